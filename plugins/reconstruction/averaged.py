@@ -1,0 +1,39 @@
+"""Step 4 ablation: each source cell's mean projection displacement shared by all of its mass.
+
+D_i = Σ_j ζ_ij d_ij / ρ̃_i, then E_j = Σ_i ζ_ij (Ẽ_i/ρ̃_i + (1 + e) D_i/τ). Total
+momentum is the same as with ``momentum``; only how the impulse is distributed
+between the mass that moves and the mass that stays differs.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from schemelab import hookimpl
+from schemelab.options import in_closed_interval, option
+from schemelab.reconstruct import carry_momentum
+from schemelab.steps import Reconstruction
+
+
+class AveragedReconstruction(Reconstruction):
+    name = "averaged"
+    summary = "Step 4 with each source cell's mean projection displacement given to all its mass"
+
+    @dataclass
+    class Options:
+        restitution: float = option(0.0, "restitution coefficient e in [0, 1]: impulse scaled by 1 + e",
+                                    in_closed_interval(0.0, 1.0))
+
+    def reconstruct(self, density, momentum, plan, ctx):
+        grid = self.grid
+        total = np.stack([np.bincount(plan.source, weights=plan.mass * plan.displacement[:, k],
+                                      minlength=grid.size) for k in range(grid.dim)], axis=1)
+        held = np.bincount(plan.source, weights=plan.mass, minlength=grid.size)
+        mean = np.zeros_like(total)
+        mean[held > 0] = total[held > 0] / held[held > 0, None]
+        return carry_momentum(grid, density, momentum, plan, (1 + self.options.restitution) * mean[plan.source], ctx.tau)
+
+
+@hookimpl
+def schemelab_register_steps(register):
+    register(AveragedReconstruction)

@@ -1,0 +1,17 @@
+"""Step 1 switched off: the velocity is left as it is (trajectories may cross)."""
+
+from schemelab import hookimpl
+from schemelab.steps import VelocityProjection, VelocityResult
+
+
+class NoVelocityProjection(VelocityProjection):
+    name = "none"
+    summary = "identity: no non-crossing constraint"
+
+    def project(self, density, velocity, ctx):
+        return VelocityResult(velocity.copy())
+
+
+@hookimpl
+def schemelab_register_steps(register):
+    register(NoVelocityProjection)

@@ -1,0 +1,141 @@
+"""Step 1 as a sparse QP: the L2_ρ projection of v on the discrete cone M^c (Section 3.1, eq. (19)).
+
+    ṽ = argmin Σ_{i∈I_ρ} ρ_i |ṽ_i - v_i|²
+        s.t. ⟨ṽ_i - ṽ_j, x_i - x_j⟩ ≥ ((c - 1)/τ) |x_i - x_j|²   for the chosen pairs (i, j)
+
+Pairs: ``all`` (the paper's formulation), ``neighbours`` (the 3^d - 1 neighbourhood)
+or ``auto``: the pairs within 2τ max|ṽ - m|/(1 - c) (m the centre of the velocity
+box), at least the neighbourhood. A pair farther apart satisfies its constraint
+whatever the velocities in that box, so once the solution's own radius is covered
+the restricted optimum is the all-pairs optimum (the radius is enlarged and the
+QP solved again until it is). The QP splits over the connected components of the
+pair graph; only components with a violated constraint are solved, the others
+keep their velocity exactly.
+"""
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+from schemelab import hookimpl, qp
+from schemelab.errors import SolverError
+from schemelab.options import in_open_interval, option
+from schemelab.steps import VelocityProjection, VelocityResult
+
+VIOLATION_TOL = 1e-10  # relative to (1 - c)|x_i - x_j|/τ: below it a constraint counts as satisfied
+VERIFY_TOL = 1e-7  # relative violation a back-end's solution may keep
+
+
+class PairwiseQPVelocityProjection(VelocityProjection):
+    name = "pairwise-qp"
+    summary = "Step 1 as a sparse QP over pairs of occupied cells (all, neighbours or auto)"
+    diagnostics = ("pairs", "solved_cells", "rounds", "iterations", "max_violation")
+
+    @dataclass
+    class Options:
+        c: float = option(0.1, "minimal relative distance kept between particles, in (0, 1)", in_open_interval(0, 1))
+        pairs: Literal["auto", "neighbours", "all"] = option(
+            "auto", "constrained pairs: auto (exact, by radius), neighbours (3^d - 1 cells) or all")
+        backend: str | list[str] = option("piqp", "QP back-end or fallback chain (qpsolvers name or cvxpy)",
+                                          qp.check_backend)
+
+    def _pairs(self, x: np.ndarray, radius: float):
+        if self.options.pairs == "all":
+            i, j = np.triu_indices(len(x), 1)
+            return i, j
+        found = cKDTree(x).query_pairs(radius, output_type="ndarray")
+        return found[:, 0], found[:, 1]
+
+    def _velocity_radius(self, v: np.ndarray, tau: float) -> float:
+        centre = 0.5 * (v.max(axis=0) + v.min(axis=0))
+        return 2 * tau * np.linalg.norm(v - centre, axis=1).max() / (1 - self.options.c)
+
+    def _constraints(self, x, radius, slope):
+        """Pairs (i, j), unit normals n_ij and bounds (1 - c)|x_i - x_j|/τ of -<ṽ_i - ṽ_j, n_ij>."""
+        i, j = self._pairs(x, radius)
+        dx = x[i] - x[j]
+        dist = np.linalg.norm(dx, axis=1)
+        return i, j, dx / dist[:, None], slope * dist
+
+    @staticmethod
+    def _violation(v, i, j, normal, bound):
+        """Relative violation of each pair's constraint (<= 0 when satisfied)."""
+        return (-np.einsum("kd,kd->k", v[i] - v[j], normal) - bound) / bound
+
+    def project(self, density, velocity, ctx):
+        occupied = np.flatnonzero(density > 0)
+        info = {"pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0}
+        if occupied.size < 2:
+            return VelocityResult(velocity.copy(), info)
+        x, v, rho = self.grid.flat_centres[occupied], velocity[occupied], density[occupied]
+        slope = (1 - self.options.c) / ctx.tau
+        neighbour_radius = np.sqrt(self.grid.dim) * self.grid.h * (1 + 1e-9)
+        radius = max(neighbour_radius, self._velocity_radius(v, ctx.tau) * (1 + 1e-9))
+        result = v
+        while True:
+            i, j, normal, bound = self._constraints(x, radius, slope)
+            info["pairs"] = int(i.size)
+            bad = self._violation(v, i, j, normal, bound) > VIOLATION_TOL
+            if not bad.any():
+                break
+            result = self._solve(v, rho, i, j, normal, bound, bad, info)
+            info["rounds"] += 1
+            violation = float(max(self._violation(result, i, j, normal, bound).max(), 0.0))
+            info["max_violation"] = violation
+            if violation > VERIFY_TOL:
+                raise SolverError(
+                    f"velocity projection at step {ctx.step} (t = {ctx.t:g}): the {self.options.backend} solution "
+                    f"violates the non-crossing constraints by {violation:.2e} (relative) > {VERIFY_TOL:g}")
+            if self.options.pairs != "auto":
+                break
+            needed = self._velocity_radius(result, ctx.tau) * (1 + 1e-9)
+            if needed <= radius:
+                break  # every pair farther apart is satisfied: the all-pairs optimum
+            radius = needed
+            i, j, normal, bound = self._constraints(x, radius, slope)
+            if self._violation(result, i, j, normal, bound).max() <= VERIFY_TOL:
+                info["pairs"] = int(i.size)
+                break  # feasible for the enlarged set and optimal for a relaxation of it
+        projected = velocity.copy()
+        projected[occupied] = result
+        return VelocityResult(projected, info)
+
+    def _solve(self, v, rho, i, j, normal, bound, violated, info):
+        """Solve for δ = ṽ - v on the components of the pair graph that hold a violated pair."""
+        n, d = v.shape
+        graph = sp.coo_matrix((np.ones(i.size), (i, j)), shape=(n, n))
+        _, labels = connected_components(graph, directed=False)
+        active_labels = np.unique(labels[i[violated]])
+        active = np.isin(labels, active_labels)
+        cells = np.flatnonzero(active)
+        keep = active[i]
+        i, j, normal, bound = i[keep], j[keep], normal[keep], bound[keep]
+        local = np.full(n, -1)
+        local[cells] = np.arange(cells.size)
+        li, lj = local[i], local[j]
+        rows = np.repeat(np.arange(i.size), d)
+        comps = np.tile(np.arange(d), i.size)
+        # -<δ_i - δ_j, n> <= bound + <v_i - v_j, n>
+        G = sp.coo_matrix(
+            (np.concatenate([-normal.ravel(), normal.ravel()]),
+             (np.concatenate([rows, rows]), np.concatenate([li.repeat(d) * d + comps, lj.repeat(d) * d + comps]))),
+            shape=(i.size, cells.size * d),
+        )
+        h = bound + np.einsum("kd,kd->k", v[i] - v[j], normal)
+        P = sp.diags(np.repeat(2 * rho[cells], d))
+        solution = qp.solve_qp(P, np.zeros(cells.size * d), G, h, backends=self.options.backend,
+                               what="velocity projection QP")
+        info["solved_cells"] = int(cells.size)
+        info["iterations"] += max(solution.iterations, 0)
+        result = v.copy()
+        result[cells] += solution.x.reshape(cells.size, d)
+        return result
+
+
+@hookimpl
+def schemelab_register_steps(register):
+    register(PairwiseQPVelocityProjection)

@@ -1,0 +1,10 @@
+"""schemelab: a laboratory for the Maury-Preux time-splitting scheme for congested pressureless flows.
+
+Public API: :func:`run`, :func:`load_config`, :class:`Result`, :data:`hookimpl`.
+"""
+
+from .hookspecs import hookimpl
+from .config import load_config
+from .runner import Result, run
+
+__all__ = ["run", "load_config", "Result", "hookimpl"]

@@ -1,0 +1,79 @@
+"""Command line: ``schemelab run`` and ``schemelab plugins``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import warnings
+
+from .errors import SchemelabError
+
+
+def _run(args) -> int:
+    from .plot import plot_density
+    from .runner import run
+
+    result = run(args.config, args.output, overrides=args.set, progress=None if not args.quiet else False)
+    s = result.summary
+    picture = plot_density(result, result.output_dir / "density.png") if not args.no_plot else None
+    print(f"{s['steps']} steps in {s['wall_time']:.2f} s; mass drift {s['largest_mass_drift']:.2e}, "
+          f"momentum drift {s['largest_momentum_drift']:.2e}, max density {s['largest_max_density']:.12g}")
+    print(f"outputs in {result.output_dir}/: config.yaml diagnostics.csv fields.nc summary.json"
+          + (f" {picture.name}" if picture else ""))
+    return 0
+
+
+def _plugins(args) -> int:
+    from . import qp
+    from .options import describe_options
+    from .registry import MODEL_KIND, get_registry
+    from .scheme import DEFAULT_VARIANTS
+
+    registry = get_registry()
+    for kind in (MODEL_KIND, *DEFAULT_VARIANTS):
+        print(f"{kind}:")
+        for name in registry.names(kind):
+            cls = registry.get(kind, name)
+            default = " (default)" if DEFAULT_VARIANTS.get(kind) == name else ""
+            dims = "" if kind == MODEL_KIND else f" [{', '.join(f'{d}D' for d in cls.dimensions)}]"
+            print(f"  {name}{default}{dims}: {cls.summary}  <- {registry.provider(kind, name)}")
+            if kind != MODEL_KIND:
+                for option, type_name, value, doc in describe_options(cls.Options):
+                    print(f"      {option} = {value!r} ({type_name}): {doc}")
+    print("QP/LP back-ends installed: " + ", ".join(qp.available_backends()) + " (LPs also: highs via scipy)")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="schemelab", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    run_p = sub.add_parser("run", help="run a configuration (YAML)")
+    run_p.add_argument("config", help="YAML run configuration")
+    run_p.add_argument("-o", "--output", required=True, help="output directory")
+    run_p.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
+                       help="override a configuration key (repeatable); the value is parsed as YAML")
+    run_p.add_argument("--no-plot", action="store_true", help="do not write density.png")
+    run_p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    run_p.set_defaults(func=_run)
+    plugins_p = sub.add_parser("plugins", help="list registered variants, their options and the back-ends")
+    plugins_p.set_defaults(func=_plugins)
+    return parser
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    with warnings.catch_warnings():
+        warnings.simplefilter("always")
+        warnings.formatwarning = lambda message, category, *rest: f"warning: {message}\n"
+        try:
+            return args.func(args)
+        except SchemelabError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2 if isinstance(exc, ValueError) else 1
+        except KeyboardInterrupt:
+            print("interrupted: outputs written so far are kept", file=sys.stderr)
+            return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

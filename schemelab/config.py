@@ -1,0 +1,296 @@
+"""Run configurations: loading (safe YAML), ``--set`` overrides, validation with key paths.
+
+Every problem found is collected and reported at once in a
+:class:`~schemelab.errors.ConfigError`, each with the dotted key path it concerns.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .errors import ConfigError, PluginNotFound
+from .grid import Grid
+from .initial import box_fraction, disc_fraction
+from .registry import MODEL_KIND, Registry, get_registry
+
+DEFAULT_MODEL = "grid"
+COMMON_SECTIONS = ("model", "domain", "time", "initial")
+DENSITY_TOL = 1e-12  # patches are averaged exactly; sums may exceed 1 by round-off only
+
+
+@dataclass
+class RunConfig:
+    """A validated configuration, with every default filled in ``resolved``."""
+
+    resolved: dict
+    grid: Grid
+    tau: float
+    t_end: float
+    n_steps: int
+    output_stride: int  # an output every this many steps
+    density: np.ndarray  # initial, flat
+    momentum: np.ndarray  # initial, flat (size, d)
+    model_cls: type
+    model_settings: object
+
+
+def read_source(source) -> dict:
+    """A configuration mapping from a dict, or a path to a YAML file (loaded safely)."""
+    if isinstance(source, dict):
+        return copy.deepcopy(source)
+    path = Path(source)
+    if not path.is_file():
+        raise ConfigError(("", f"configuration file {str(path)!r} does not exist"))
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise ConfigError(("", f"{path} is not valid YAML: {exc}")) from None
+    if not isinstance(data, dict):
+        raise ConfigError(("", f"{path} must hold a mapping of sections, got {type(data).__name__}"))
+    return data
+
+
+def apply_overrides(raw: dict, overrides) -> dict:
+    """Apply ``key.path=value`` overrides; values are parsed as YAML (numbers, lists, ...)."""
+    for item in overrides:
+        if "=" not in item:
+            raise ConfigError(("--set", f"{item!r} is not of the form key.path=value"))
+        key, text = item.split("=", 1)
+        value = yaml.safe_load(text)
+        parts = key.strip().split(".")
+        node = raw
+        for depth, part in enumerate(parts[:-1]):
+            node = _child(node, part, ".".join(parts[: depth + 1]), create=True)
+        last = parts[-1]
+        if isinstance(node, list):
+            node[_list_index(node, last, key)] = value
+        else:
+            node[last] = value
+    return raw
+
+
+def _list_index(node: list, part: str, path: str) -> int:
+    if not part.isdigit() or int(part) >= len(node):
+        raise ConfigError((path, f"{part!r} is not an index of this list (0 to {len(node) - 1})"))
+    return int(part)
+
+
+def _child(node, part, path, create):
+    if isinstance(node, list):
+        return node[_list_index(node, part, path)]
+    if not isinstance(node, dict):
+        raise ConfigError((path, "cannot set a key inside a value that is not a mapping"))
+    if part not in node or node[part] is None:
+        node[part] = {}
+    return node[part]
+
+
+class _Checker:
+    """Collects problems while reading typed values out of nested mappings."""
+
+    def __init__(self):
+        self.problems: list[tuple[str, str]] = []
+
+    def fail(self, path, message):
+        self.problems.append((path, message))
+        return None
+
+    def mapping(self, value, path, accepted):
+        if not isinstance(value, dict):
+            return self.fail(path, f"expected a mapping with keys {', '.join(accepted)}, got {value!r}")
+        for key in value:
+            if key not in accepted:
+                self.fail(f"{path}.{key}" if path else key, f"unknown key; accepted: {', '.join(accepted)}")
+        return value
+
+    def number(self, section, key, path, default=None, positive=False, lo=None, hi=None):
+        full = f"{path}.{key}"
+        if key not in section:
+            if default is None:
+                return self.fail(full, "missing (a number)")
+            return default
+        value = section[key]
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            return self.fail(full, f"got {value!r}; expected a finite number")
+        if positive and value <= 0:
+            return self.fail(full, f"got {value!r}; must be positive")
+        if lo is not None and value < lo:
+            return self.fail(full, f"got {value!r}; must be at least {lo}")
+        if hi is not None and value > hi:
+            return self.fail(full, f"got {value!r}; must be at most {hi}")
+        return float(value)
+
+    def vector(self, section, key, path, dim, default=None):
+        full = f"{path}.{key}"
+        if key not in section:
+            if default is None:
+                return self.fail(full, f"missing (a list of {dim or 'd'} numbers)")
+            return default
+        value = section[key]
+        ok = isinstance(value, list) and all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value
+        )
+        if not ok or not value:
+            return self.fail(full, f"got {value!r}; expected a list of numbers")
+        if dim is not None and len(value) != dim:
+            return self.fail(full, f"got {len(value)} components; the domain is {dim}D")
+        return np.array(value, dtype=float)
+
+
+def _parse_domain(raw, check: _Checker) -> Grid | None:
+    section = check.mapping(raw.get("domain"), "domain", ("lower", "upper", "h"))
+    if section is None:
+        return None
+    lower = check.vector(section, "lower", "domain", None)
+    dim = None if lower is None else len(lower)
+    if dim is not None and not 1 <= dim <= 3:
+        return check.fail("domain.lower", f"got {dim} components; 1, 2 or 3 are supported")
+    upper = check.vector(section, "upper", "domain", dim)
+    h = check.number(section, "h", "domain", positive=True)
+    if lower is None or upper is None or h is None:
+        return None
+    if np.any(upper <= lower):
+        return check.fail("domain.upper", f"got {upper.tolist()}; must exceed lower {lower.tolist()}")
+    counts = (upper - lower) / h
+    cells = np.ceil(counts - 1e-9)
+    if np.any(cells > 1e8):
+        return check.fail("domain.h", f"got {h}; the grid would have {cells.astype(int).tolist()} cells")
+    if np.any(cells != np.rint(counts)) or np.any(np.abs(counts - cells) > 1e-9 * cells):
+        # A whole number of cells, the box enlarged symmetrically (the paper's Ω = [-40, 40]², h = 0.3).
+        centre = 0.5 * (lower + upper)
+        lower, upper = centre - cells * h / 2, centre + cells * h / 2
+        warnings.warn(f"domain: (upper - lower)/h = {counts.tolist()} is not a whole number of cells; "
+                      f"the grid covers {lower.tolist()} to {upper.tolist()}", stacklevel=3)
+    else:
+        upper = lower + cells * h
+    return Grid(lower, upper, h)
+
+
+def _parse_time(raw, check: _Checker):
+    section = check.mapping(raw.get("time"), "time", ("tau", "t_end", "output_every"))
+    if section is None:
+        return None
+    tau = check.number(section, "tau", "time", positive=True)
+    t_end = check.number(section, "t_end", "time", positive=True)
+    if tau is None or t_end is None:
+        return None
+    n_steps = max(1, math.ceil(t_end / tau - 1e-9))
+    if abs(n_steps * tau - t_end) > 1e-9 * t_end:
+        warnings.warn(f"time.t_end = {t_end} is not a multiple of tau = {tau}; running {n_steps} steps "
+                      f"to t = {n_steps * tau:g}", stacklevel=3)
+    default_every = max(1, round(n_steps / 10)) * tau
+    output_every = check.number(section, "output_every", "time", default=default_every, positive=True)
+    if output_every is None:
+        return None
+    stride = max(1, round(output_every / tau))
+    if abs(stride * tau - output_every) > 1e-9 * output_every:
+        warnings.warn(f"time.output_every = {output_every} is not a multiple of tau = {tau}; "
+                      f"writing every {stride} steps ({stride * tau:g})", stacklevel=3)
+    return tau, n_steps * tau, n_steps, stride, {"tau": tau, "t_end": n_steps * tau, "output_every": stride * tau}
+
+
+def _parse_initial(raw, grid: Grid, check: _Checker):
+    patches = raw.get("initial")
+    if not isinstance(patches, list) or not patches:
+        check.fail("initial", f"expected a non-empty list of patches, got {patches!r}")
+        return None
+    density = np.zeros(grid.size)
+    momentum = np.zeros((grid.size, grid.dim))
+    resolved = []
+    for n, patch in enumerate(patches):
+        path = f"initial[{n}]"
+        if not isinstance(patch, dict):
+            check.fail(path, f"expected a mapping, got {patch!r}")
+            continue
+        shape = patch.get("shape")
+        if shape not in ("box", "disc"):
+            check.fail(f"{path}.shape", f"got {shape!r}; accepted: box, disc")
+            continue
+        geometry = ("lower", "upper") if shape == "box" else ("center", "radius")
+        check.mapping(patch, path, ("shape", *geometry, "density", "velocity"))
+        rho = check.number(patch, "density", path, positive=True, hi=1.0)
+        velocity = check.vector(patch, "velocity", path, grid.dim, default=np.zeros(grid.dim))
+        if shape == "box":
+            lo = check.vector(patch, "lower", path, grid.dim)
+            hi = check.vector(patch, "upper", path, grid.dim)
+            if lo is None or hi is None:
+                continue
+            if np.any(hi <= lo):
+                check.fail(f"{path}.upper", f"got {hi.tolist()}; must exceed lower {lo.tolist()}")
+                continue
+            outside = np.any(lo < grid.lower - 1e-12) or np.any(hi > grid.upper + 1e-12)
+            fraction = None if outside else box_fraction(grid, lo, hi)
+            geometry_values = {"lower": lo.tolist(), "upper": hi.tolist()}
+            bounds = (lo, hi)
+        else:
+            if grid.dim != 2:
+                check.fail(f"{path}.shape", f"disc patches need a 2D domain (this one is {grid.dim}D); use box")
+                continue
+            centre = check.vector(patch, "center", path, grid.dim)
+            radius = check.number(patch, "radius", path, positive=True)
+            if centre is None or radius is None:
+                continue
+            bounds = (centre - radius, centre + radius)
+            outside = np.any(bounds[0] < grid.lower - 1e-12) or np.any(bounds[1] > grid.upper + 1e-12)
+            fraction = None if outside else disc_fraction(grid, centre, radius)
+            geometry_values = {"center": centre.tolist(), "radius": radius}
+        if outside:
+            check.fail(path, f"patch spans {bounds[0].tolist()} to {bounds[1].tolist()}, outside the domain "
+                       f"{grid.lower.tolist()} to {grid.upper.tolist()}")
+            continue
+        if rho is None or velocity is None:
+            continue
+        density += rho * fraction
+        momentum += (rho * fraction)[:, None] * velocity[None, :]
+        resolved.append({"shape": shape, **geometry_values, "density": rho, "velocity": velocity.tolist()})
+    if check.problems:
+        return None
+    if density.max() > 1 + DENSITY_TOL:
+        worst = int(np.argmax(density))
+        check.fail("initial", f"patches sum to density {density[worst]:.6g} > 1 at x = "
+                   f"{grid.flat_centres[worst].tolist()}; the maximal density is 1")
+        return None
+    return np.minimum(density, 1.0), momentum, resolved
+
+
+def load_config(source, overrides=(), registry: Registry | None = None) -> RunConfig:
+    """Read, override and validate a run configuration; raises ConfigError listing every problem."""
+    registry = registry or get_registry()
+    raw = apply_overrides(read_source(source), overrides)
+    check = _Checker()
+    model_name = raw.get("model", DEFAULT_MODEL)
+    try:
+        model_cls = registry.get(MODEL_KIND, model_name, "model")
+    except PluginNotFound as exc:
+        model_cls = None
+        check.problems.extend(exc.problems)
+    accepted = COMMON_SECTIONS + (model_cls.sections if model_cls else ())
+    for key in raw:
+        if key not in accepted and model_cls is not None:
+            check.fail(key, f"unknown section; accepted: {', '.join(accepted)}")
+    grid = _parse_domain(raw, check)
+    timing = _parse_time(raw, check)
+    initial = _parse_initial(raw, grid, check) if grid is not None else None
+    settings, model_sections = None, {}
+    if model_cls is not None and grid is not None:
+        settings, model_sections, problems = model_cls.parse(raw, grid, registry)
+        check.problems.extend(problems)
+    if check.problems:
+        raise ConfigError(check.problems)
+    tau, t_end, n_steps, stride, time_section = timing
+    density, momentum, patches = initial
+    resolved = {
+        "model": model_name,
+        "domain": {"lower": grid.lower.tolist(), "upper": grid.upper.tolist(), "h": grid.h},
+        "time": time_section,
+        "initial": patches,
+        **model_sections,
+    }
+    return RunConfig(resolved, grid, tau, t_end, n_steps, stride, density, momentum, model_cls, settings)

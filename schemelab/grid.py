@@ -1,0 +1,123 @@
+"""Uniform Cartesian grids in dimension d = 1, 2, 3 and the state carried on them.
+
+Fields are piecewise constant per cell (the space X_h of Section 3.1 of the paper).
+Internally a field is stored flat, one row per cell in C order of ``Grid.shape``
+(axis k of the shape is coordinate k: x, y, z); :meth:`Grid.unflatten` gives the
+shaped view.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Grid:
+    """Cells of size ``h`` in every direction covering the box [lower, upper]."""
+
+    lower: np.ndarray
+    upper: np.ndarray
+    h: float
+    shape: tuple[int, ...] = field(init=False)
+
+    def __post_init__(self):
+        lower = np.asarray(self.lower, dtype=float)
+        upper = np.asarray(self.upper, dtype=float)
+        object.__setattr__(self, "lower", lower)
+        object.__setattr__(self, "upper", upper)
+        counts = (upper - lower) / self.h
+        shape = tuple(int(n) for n in np.rint(counts))
+        if np.any(np.abs(counts - shape) > 1e-9 * np.maximum(1.0, counts)) or min(shape) < 1:
+            raise ValueError(f"(upper - lower) / h = {counts.tolist()} is not a positive integer")
+        object.__setattr__(self, "shape", shape)
+
+    @property
+    def dim(self) -> int:
+        return len(self.shape)
+
+    @property
+    def size(self) -> int:
+        return int(np.prod(self.shape))
+
+    @property
+    def cell_volume(self) -> float:
+        return self.h**self.dim
+
+    @cached_property
+    def axes(self) -> tuple[np.ndarray, ...]:
+        """Cell-centre coordinates along each axis."""
+        return tuple(self.lower[k] + self.h * (np.arange(n) + 0.5) for k, n in enumerate(self.shape))
+
+    @cached_property
+    def centres(self) -> np.ndarray:
+        """Cell centres, shape (*shape, d)."""
+        return np.stack(np.meshgrid(*self.axes, indexing="ij"), axis=-1)
+
+    @cached_property
+    def flat_centres(self) -> np.ndarray:
+        """Cell centres, shape (size, d)."""
+        return self.centres.reshape(self.size, self.dim)
+
+    @cached_property
+    def flat_index(self) -> np.ndarray:
+        """Integer multi-index of every cell, shape (size, d)."""
+        return np.stack(np.unravel_index(np.arange(self.size), self.shape), axis=-1)
+
+    def unflatten(self, values: np.ndarray) -> np.ndarray:
+        """Shape a flat field (size, ...) as (*shape, ...)."""
+        return values.reshape(self.shape + values.shape[1:])
+
+    def neighbour_offsets(self) -> np.ndarray:
+        """The 3^d - 1 offsets of the cells sharing an edge or a vertex with a cell."""
+        offsets = [o for o in itertools.product((-1, 0, 1), repeat=self.dim) if any(o)]
+        return np.array(offsets, dtype=np.int64)
+
+    def neighbours(self, cells: np.ndarray, offsets: np.ndarray | None = None):
+        """Neighbour pairs (i, j) of the given flat cells, j inside the grid.
+
+        Returns ``(source, target, offset)`` arrays, one entry per existing pair,
+        ``offset`` in units of cells (shape (n, d)).
+        """
+        offsets = self.neighbour_offsets() if offsets is None else offsets
+        cells = np.asarray(cells, dtype=np.int64)
+        index = self.flat_index[cells][:, None, :] + offsets[None, :, :]
+        inside = np.all((index >= 0) & (index < np.array(self.shape)), axis=-1)
+        src = np.broadcast_to(cells[:, None], inside.shape)[inside]
+        off = np.broadcast_to(offsets[None, :, :], index.shape)[inside]
+        tgt = np.ravel_multi_index(tuple(index[inside].T), self.shape)
+        return src, tgt, off
+
+    def neighbourhood(self, cells: np.ndarray) -> np.ndarray:
+        """Sorted flat indices of the given cells and all their neighbours."""
+        _, tgt, _ = self.neighbours(cells)
+        return np.union1d(cells, tgt)
+
+
+@dataclass
+class State:
+    """Time, density rho_i and momentum E_i = rho_i v_i, flat per cell."""
+
+    t: float
+    density: np.ndarray  # (size,)
+    momentum: np.ndarray  # (size, d)
+    pressure: np.ndarray | None = None  # impulse pressure of the last congestion projection
+
+    def velocity(self) -> np.ndarray:
+        """v = E / rho on occupied cells, 0 elsewhere."""
+        return velocity_of(self.density, self.momentum)
+
+    def copy(self) -> "State":
+        pressure = None if self.pressure is None else self.pressure.copy()
+        return State(self.t, self.density.copy(), self.momentum.copy(), pressure)
+
+
+def velocity_of(density: np.ndarray, momentum: np.ndarray) -> np.ndarray:
+    """Velocity E / rho where rho > 0, 0 elsewhere."""
+    velocity = np.zeros_like(momentum)
+    occupied = density > 0
+    velocity[occupied] = momentum[occupied] / density[occupied, None]
+    return velocity

@@ -1,0 +1,90 @@
+"""Initial data: patches averaged exactly over the cells.
+
+Each patch contributes ``density * |C_i ∩ patch| / |C_i|`` to cell i, and
+``velocity`` times that to its momentum. Boxes are exact products of 1D overlaps;
+discs (2D) use the closed-form antiderivative of the chord length, so the averages
+are exact to round-off.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .grid import Grid
+
+
+ROUND_OFF = 1e-12  # overlaps within this of 0 or 1 (in cell fractions) are round-off: snapped
+
+
+def _snap(fraction: np.ndarray) -> np.ndarray:
+    fraction = np.where(fraction < ROUND_OFF, 0.0, fraction)
+    return np.where(fraction > 1 - ROUND_OFF, 1.0, fraction)
+
+
+def box_fraction(grid: Grid, lower, upper) -> np.ndarray:
+    """Volume fraction of each cell covered by the box [lower, upper] (flat)."""
+    fraction = np.ones(grid.shape)
+    for k, axis in enumerate(grid.axes):
+        lo = np.maximum(axis - grid.h / 2, lower[k])
+        hi = np.minimum(axis + grid.h / 2, upper[k])
+        overlap = _snap(np.clip(hi - lo, 0.0, None) / grid.h)
+        shape = [1] * grid.dim
+        shape[k] = -1
+        fraction = fraction * overlap.reshape(shape)
+    return fraction.reshape(-1)
+
+
+def _chord_primitive(u: np.ndarray, r: float) -> np.ndarray:
+    """S(u) = integral_0^u sqrt(r^2 - s^2) ds, extended as a constant outside [-r, r]."""
+    u = np.clip(u, -r, r)
+    return 0.5 * (u * np.sqrt(np.maximum(r * r - u * u, 0.0)) + r * r * np.arcsin(u / r))
+
+
+def disc_fraction(grid: Grid, center, radius: float) -> np.ndarray:
+    """Area fraction of each cell covered by the disc |x - center| < radius (2D, flat).
+
+    For a cell [x0, x1] x [y0, y1] the covered area is the integral over x of
+    clip(cy + s(x), y0, y1) - clip(cy - s(x), y0, y1), s(x) = sqrt(r^2 - (x - cx)^2).
+    Between the breakpoints (x = cx ± r and where cy ± s(x) crosses y0 or y1) each
+    clip is either a constant or cy ± s, integrated exactly with S.
+    """
+    if grid.dim != 2:
+        raise ValueError("disc patches need a 2D domain")
+    cx, cy = (float(c) for c in center)
+    r = float(radius)
+    x = grid.flat_centres[:, 0]
+    y = grid.flat_centres[:, 1]
+    half = grid.h / 2
+    x0, x1, y0, y1 = x - half, x + half, y - half, y + half
+    # Distances from the centre to the nearest and farthest points of each cell.
+    dx_near = np.maximum(np.maximum(x0 - cx, cx - x1), 0.0)
+    dy_near = np.maximum(np.maximum(y0 - cy, cy - y1), 0.0)
+    dx_far = np.maximum(np.abs(x0 - cx), np.abs(x1 - cx))
+    dy_far = np.maximum(np.abs(y0 - cy), np.abs(y1 - cy))
+    fraction = np.zeros(grid.size)
+    fraction[dx_far**2 + dy_far**2 <= r * r] = 1.0
+    cut = np.flatnonzero((dx_near**2 + dy_near**2 < r * r) & (dx_far**2 + dy_far**2 > r * r))
+    if cut.size == 0:
+        return fraction
+    x0, x1, y0, y1 = x0[cut], x1[cut], y0[cut], y1[cut]
+    breaks = [x0, x1, np.full_like(x0, cx - r), np.full_like(x0, cx + r)]
+    for yb in (y0, y1):
+        s = np.sqrt(np.maximum(r * r - (yb - cy) ** 2, 0.0))
+        breaks += [cx - s, cx + s]
+    points = np.sort(np.clip(np.stack(breaks, axis=1), x0[:, None], x1[:, None]), axis=1)
+    a, b = points[:, :-1], points[:, 1:]
+    m = 0.5 * (a + b)
+    s_mid = np.sqrt(np.maximum(r * r - (m - cx) ** 2, 0.0))
+    chord = _chord_primitive(b - cx, r) - _chord_primitive(a - cx, r)  # integral of s over [a, b]
+    width = b - a
+    lo, hi = y0[:, None], y1[:, None]
+
+    def clipped_integral(sign: float) -> np.ndarray:
+        value = cy + sign * s_mid
+        return np.where(
+            value >= hi, hi * width, np.where(value <= lo, lo * width, cy * width + sign * chord)
+        )
+
+    area = np.sum(clipped_integral(1.0) - clipped_integral(-1.0), axis=1)
+    fraction[cut] = _snap(np.clip(area / grid.h**2, 0.0, 1.0))
+    return fraction

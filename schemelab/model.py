@@ -1,0 +1,47 @@
+"""The model interface: what the runner drives, one step at a time.
+
+The grid scheme (four steps composed from plugins) is one model; others (e.g. a
+Lagrangian 1D model or the granular model) register through the same hook and run
+through the same CLI, runner and outputs.
+"""
+
+from __future__ import annotations
+
+from typing import ClassVar
+
+from .grid import Grid, State
+from .steps import StepContext
+
+
+class Model:
+    """A time-stepping model on a grid.
+
+    ``sections`` are the top-level configuration keys the model reads besides
+    ``model``, ``domain``, ``time`` and ``initial``; :meth:`parse` validates them.
+    """
+
+    name: ClassVar[str]
+    summary: ClassVar[str] = ""
+    sections: ClassVar[tuple[str, ...]] = ()
+
+    @classmethod
+    def parse(cls, raw: dict, grid: Grid, registry) -> tuple[object, dict, list[tuple[str, str]]]:
+        """Validate the model's sections: returns ``(settings, resolved sections, problems)``."""
+        return None, {}, []
+
+    def __init__(self, grid: Grid, tau: float, settings, registry):
+        self.grid = grid
+        self.tau = tau
+        self.settings = settings
+
+    def diagnostic_columns(self) -> list[str]:
+        """Extra per-step diagnostics columns this model reports (beyond the runner's)."""
+        return []
+
+    def step(self, state: State, ctx: StepContext) -> tuple[State, dict]:
+        """Advance ``state`` by one time step; returns the new state and its diagnostics."""
+        raise NotImplementedError
+
+    def versions(self) -> dict[str, str]:
+        """Versions of the libraries this configured model uses (written to config.yaml)."""
+        return {}

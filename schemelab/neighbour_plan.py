@@ -1,0 +1,193 @@
+"""Neighbour-restricted discrete projection on K = {ρ ≤ 1} (Step 3 of Section 3.1), on a certified region.
+
+Unknowns are the fluxes ζ_ij ≥ 0 from an occupied cell i to each of its 3^d - 1
+neighbours j; the mass that stays, ζ_ii = ρ̃_i - Σ_{j≠i} ζ_ij ≥ 0, is eliminated
+(an explicit zero-cost stay variable makes the QP singular). Constraints:
+
+    Σ_{j≠i} ζ_ij ≤ ρ̃_i                                     (stay ≥ 0)
+    ρ_j = ρ̃_j - Σ_{k≠j} ζ_jk + Σ_{i≠j} ζ_ij ≤ 1             (capacity)
+
+The cost (a :class:`NeighbourCost`) is the paper's (13) or Remark 4's straight cost.
+
+Region. The problem is solved only over a region R of source cells, fluxes leaving
+R to R ∪ N(R), capacities on R ∪ N(R). With p_j ≥ 0 the capacity multipliers, a
+flux i → j is optimal only if p_i exceeds p_j; fluxes out of cells with p = 0 vanish
+at the optimum. So the restricted optimum, extended by zero fluxes, is optimal for
+the full problem as soon as every cell outside R has p = 0, which complementary
+slackness guarantees where its final density is below 1. R starts as the
+saturated zone (ρ̃ ≥ 1 - SAT_TOL) connected to the over-congested cells, is
+grown by rings until the mass of R ∪ N(R) fits its capacity and the problem is
+feasible, and after each solve absorbs every cell of N(R) that ended saturated
+(with the saturated zone attached to it), until none does.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+
+from . import qp
+from .errors import InfeasibleProjection, SolverError
+from .grid import Grid
+from .steps import Plan, StepContext
+
+OVER_TOL = 1e-12  # ρ̃ above 1 + OVER_TOL is over-congested
+SAT_TOL = 1e-7  # ρ within SAT_TOL of 1 may carry pressure: treated as saturated
+CAPACITY_TOL = 1e-9  # verified bound on the projected density: ρ ≤ 1 + CAPACITY_TOL
+
+
+@dataclass
+class NeighbourProblem:
+    """The restricted problem handed to a cost's solver; fluxes are in density units."""
+
+    sources: np.ndarray  # occupied cells of R
+    cells: np.ndarray  # R ∪ N(R): cells with a capacity row
+    edge_source: np.ndarray
+    edge_target: np.ndarray
+    edge_offset: np.ndarray  # (m, d), in cells
+    density: np.ndarray  # ρ̃ on the whole grid
+    G: sp.csr_matrix  # rows: stay rows (sources), then capacity rows (cells)
+    h: np.ndarray
+
+    @property
+    def n_stay_rows(self) -> int:
+        return self.sources.size
+
+
+#: solve(problem) -> (fluxes, capacity multipliers or None, QPSolution)
+NeighbourSolver = Callable[[NeighbourProblem], tuple[np.ndarray, np.ndarray | None, qp.QPSolution]]
+
+
+def saturated_components(grid: Grid, saturated: np.ndarray) -> np.ndarray:
+    """Labels (-1 off the zone) of the connected components of the saturated cells (3^d - 1 adjacency)."""
+    cells = np.flatnonzero(saturated)
+    labels = np.full(grid.size, -1)
+    if cells.size == 0:
+        return labels
+    src, tgt, _ = grid.neighbours(cells)
+    keep = saturated[tgt]
+    local = np.full(grid.size, -1)
+    local[cells] = np.arange(cells.size)
+    graph = sp.coo_matrix((np.ones(keep.sum()), (local[src[keep]], local[tgt[keep]])), shape=(cells.size,) * 2)
+    _, comp = connected_components(graph, directed=False)
+    labels[cells] = comp
+    return labels
+
+
+def assemble(grid: Grid, density: np.ndarray, region: np.ndarray) -> NeighbourProblem:
+    """Assemble the restricted problem for the source region ``region`` (sorted flat cells)."""
+    sources = region[density[region] > 0]
+    cells = grid.neighbourhood(region)
+    src, tgt, off = grid.neighbours(sources)
+    m = src.size
+    stay_row = np.searchsorted(sources, src)
+    cap_in = sources.size + np.searchsorted(cells, tgt)
+    cap_out = sources.size + np.searchsorted(cells, src)
+    edge = np.arange(m)
+    G = sp.csr_matrix(
+        (np.concatenate([np.ones(m), np.ones(m), -np.ones(m)]),
+         (np.concatenate([stay_row, cap_in, cap_out]), np.concatenate([edge, edge, edge]))),
+        shape=(sources.size + cells.size, m),
+    )
+    h = np.concatenate([density[sources], 1.0 - density[cells]])
+    return NeighbourProblem(sources, cells, src, tgt, off, density, G, h)
+
+
+def _feasible(problem: NeighbourProblem) -> bool:
+    """Whether any plan satisfies the restricted constraints (an independent LP with HiGHS)."""
+    try:
+        qp.solve_lp(np.zeros(problem.edge_source.size), problem.G, problem.h,
+                    lb=np.zeros(problem.edge_source.size), backends=qp.SCIPY_HIGHS)
+        return True
+    except SolverError:
+        return False
+
+
+def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, solve: NeighbourSolver,
+                          region_mode: str = "auto", flux_tol: float = 1e-11, what: str = "projection") -> Plan:
+    """The discrete projection of ``density`` as a :class:`Plan` (see the module docstring)."""
+    info = {"region_cells": 0, "rounds": 0, "iterations": 0, "max_density": float(density.max(initial=0))}
+    over = density > 1 + OVER_TOL
+    if not over.any():
+        return Plan.identity(density, grid.dim, info)
+    occupied = density > 0
+    saturated = (density >= 1 - SAT_TOL) | over
+    labels = saturated_components(grid, saturated)
+
+    def with_attached_zone(cells: np.ndarray) -> np.ndarray:
+        touched = np.unique(labels[cells])
+        touched = touched[touched >= 0]
+        return np.union1d(cells, np.flatnonzero(np.isin(labels, touched)))
+
+    def where(extra=""):
+        excess = (density[over] - 1).sum() * grid.cell_volume
+        return (f"{what} at step {ctx.step} (t = {ctx.t:g}): max ρ̃ = {density.max():.6g}, excess mass "
+                f"{excess:.4g}{extra}")
+
+    if region_mode == "full":
+        region = np.flatnonzero(occupied)
+    else:
+        region = with_attached_zone(np.flatnonzero(over))
+
+    def grow(region):
+        bigger = with_attached_zone(grid.neighbourhood(region))
+        if bigger.size == region.size:
+            raise InfeasibleProjection(where(
+                "; the mass cannot be redistributed moving at most one cell per step inside the domain "
+                "(is the congested zone against the domain boundary?); enlarge the domain or reduce time.tau"))
+        return bigger
+
+    while True:
+        info["rounds"] += 1
+        problem = assemble(grid, density, region)
+        if density[problem.cells].sum() > problem.cells.size * (1 + CAPACITY_TOL):
+            region = grow(region)
+            continue
+        try:
+            fluxes, multipliers, solution = solve(problem)
+        except SolverError as exc:
+            if _feasible(problem):
+                raise SolverError(where(f" on {problem.sources.size} cells: {exc}")) from None
+            region = grow(region)
+            continue
+        info["iterations"] += max(solution.iterations, 0)
+        fluxes = np.where(fluxes > flux_tol, fluxes, 0.0)
+        out = np.bincount(problem.edge_source, weights=fluxes, minlength=grid.size)
+        over_spent = out > density  # a source cannot send more than it holds: scale its fluxes down
+        if over_spent.any():
+            scale = np.ones(grid.size)
+            scale[over_spent] = density[over_spent] / out[over_spent]
+            fluxes = fluxes * scale[problem.edge_source]
+            out = np.bincount(problem.edge_source, weights=fluxes, minlength=grid.size)
+        incoming = np.bincount(problem.edge_target, weights=fluxes, minlength=grid.size)
+        projected = density - out + incoming
+        if region_mode == "full":
+            break
+        rim = np.setdiff1d(problem.cells, region, assume_unique=True)
+        newly_saturated = rim[projected[rim] >= 1 - SAT_TOL]
+        if newly_saturated.size == 0:
+            break
+        region = with_attached_zone(np.union1d(region, newly_saturated))
+
+    worst = projected.max()
+    if worst > 1 + CAPACITY_TOL:
+        raise SolverError(where(f": the {solution.backend} plan leaves density {worst:.12g} > 1 + "
+                                f"{CAPACITY_TOL:g} (status {solution.status})"))
+    info.update(region_cells=int(problem.sources.size), backend=solution.backend, status=solution.status)
+    moving = fluxes > 0
+    stay_cells = np.flatnonzero(occupied)
+    stay = density[stay_cells] - out[stay_cells]
+    keep = stay > 0
+    source = np.concatenate([problem.edge_source[moving], stay_cells[keep]])
+    target = np.concatenate([problem.edge_target[moving], stay_cells[keep]])
+    mass = np.concatenate([fluxes[moving], stay[keep]])
+    displacement = np.concatenate([problem.edge_offset[moving] * grid.h, np.zeros((keep.sum(), grid.dim))])
+    pressure = None
+    if multipliers is not None:
+        pressure = np.zeros(grid.size)
+        pressure[problem.cells] = np.maximum(multipliers, 0.0) * grid.h**2 / 2
+    return Plan(source, target, mass, displacement, pressure, info)

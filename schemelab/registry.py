@@ -1,0 +1,114 @@
+"""The plugin manager and the registry of variants it fills.
+
+Variants come only from entry points of the group ``schemelab`` (see
+:mod:`schemelab.hookspecs`); nothing in a configuration is imported or evaluated.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import pluggy
+
+from . import hookspecs
+from .errors import DuplicatePluginError, PluginNotFound
+from .steps import STEP_KINDS, StepVariant
+
+MODEL_KIND = "model"
+
+
+def get_plugin_manager() -> pluggy.PluginManager:
+    """A plugin manager with schemelab's hookspecs and every installed plugin loaded."""
+    pm = pluggy.PluginManager(hookspecs.PROJECT)
+    pm.add_hookspecs(hookspecs)
+    pm.load_setuptools_entrypoints(hookspecs.ENTRY_POINT_GROUP)
+    pm.check_pending()
+    return pm
+
+
+@dataclass
+class Entry:
+    cls: type
+    provider: str
+
+
+@dataclass
+class Registry:
+    """Registered variants by kind (the four step kinds and ``model``) and name."""
+
+    entries: dict[str, dict[str, Entry]] = field(default_factory=dict)
+
+    def add(self, kind: str, cls: type, provider: str) -> None:
+        by_name = self.entries.setdefault(kind, {})
+        if cls.name in by_name:
+            raise DuplicatePluginError(
+                f"{kind} variant {cls.name!r} is registered twice: by {by_name[cls.name].provider} "
+                f"and by {provider}; uninstall or rename one of them"
+            )
+        by_name[cls.name] = Entry(cls, provider)
+
+    def names(self, kind: str) -> list[str]:
+        return sorted(self.entries.get(kind, {}))
+
+    def get(self, kind: str, name: str, path: str | None = None) -> type:
+        try:
+            return self.entries[kind][name].cls
+        except KeyError:
+            known = ", ".join(self.names(kind)) or "none"
+            raise PluginNotFound(
+                (path or kind, f"unknown {kind} plugin {name!r}; registered: {known}")
+            ) from None
+
+    def provider(self, kind: str, name: str) -> str:
+        return self.entries[kind][name].provider
+
+
+def _provider_names(pm: pluggy.PluginManager) -> dict[int, str]:
+    names = {id(plugin): pm.get_name(plugin) for plugin in pm.get_plugins()}
+    for plugin, dist in pm.list_plugin_distinfo():
+        names[id(plugin)] = f"{dist.project_name} (entry point {pm.get_name(plugin)!r})"
+    return names
+
+
+def build_registry(pm: pluggy.PluginManager | None = None) -> Registry:
+    """Ask every plugin to register its variants; a duplicate name is an error naming both."""
+    pm = pm or get_plugin_manager()
+    providers = _provider_names(pm)
+    registry = Registry()
+
+    def collect(hook, check):
+        for impl in hook.get_hookimpls():
+            provider = providers.get(id(impl.plugin), impl.plugin_name)
+
+            def register(cls, provider=provider):
+                kind = check(cls, provider)
+                registry.add(kind, cls, provider)
+
+            impl.function(register=register)
+
+    def check_step(cls, provider):
+        if not (isinstance(cls, type) and issubclass(cls, StepVariant) and cls.kind in STEP_KINDS):
+            raise TypeError(f"{provider} registered {cls!r}, which is not a step variant class")
+        return cls.kind
+
+    def check_model(cls, provider):
+        from .model import Model
+
+        if not (isinstance(cls, type) and issubclass(cls, Model)):
+            raise TypeError(f"{provider} registered {cls!r}, which is not a Model subclass")
+        return MODEL_KIND
+
+    collect(pm.hook.schemelab_register_steps, check_step)
+    collect(pm.hook.schemelab_register_models, check_model)
+    return registry
+
+
+_cached: Registry | None = None
+
+
+def get_registry(refresh: bool = False) -> Registry:
+    """The registry of installed plugins, built once per process (``refresh`` rebuilds it)."""
+    global _cached
+    if _cached is None or refresh:
+        _cached = build_registry()
+    return _cached

@@ -1,0 +1,130 @@
+"""The grid model: the time-splitting scheme (11) as a fixed sequence of four plugin steps.
+
+    1. ṽ = P_{M^c}(v)               velocity projection on the non-crossing cone (12)
+    2. ρ̃, Ẽ = (Id + τṽ)#(ρ, ρṽ)    transport (Remark 3)
+    3. ζ = plan of P^{W2}_K(ρ̃)       congestion projection, K = {ρ ≤ 1} (13)
+    4. ρ, E from ζ                    reconstruction (Step 4 of Section 3.1)
+
+The scheme knows no variant by name: each entry of the ``scheme`` section names a
+registered plugin and its options.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import qp
+from .errors import PluginNotFound
+from .grid import Grid, State
+from .model import Model
+from .options import parse_options
+from .steps import STEP_KINDS, StepContext, StepVariant
+
+#: The variant each step uses when the configuration does not name one.
+DEFAULT_VARIANTS = {
+    "velocity_projection": "pairwise-qp",
+    "transport": "lagrangian",
+    "congestion_projection": "neighbour-qp",
+    "reconstruction": "momentum",
+}
+STEP_ORDER = tuple(DEFAULT_VARIANTS)
+
+
+@dataclass
+class SchemeSettings:
+    variants: dict[str, tuple[type[StepVariant], object]]  # kind -> (class, options)
+
+
+def parse_step_entry(kind: str, entry, grid: Grid, registry, path: str):
+    """Resolve one ``scheme.<kind>`` entry: ``(cls, options, resolved, problems)``."""
+    if entry is None:
+        entry = {}
+    if isinstance(entry, str):
+        entry = {"plugin": entry}
+    if not isinstance(entry, dict):
+        return None, None, None, [(path, f"expected a mapping with 'plugin' and options, got {entry!r}")]
+    options = dict(entry)
+    name = options.pop("plugin", DEFAULT_VARIANTS[kind])
+    try:
+        cls = registry.get(kind, name, f"{path}.plugin")
+    except PluginNotFound as exc:
+        return None, None, None, exc.problems
+    if grid.dim not in cls.dimensions:
+        dims = ", ".join(f"{d}D" for d in cls.dimensions)
+        return None, None, None, [(f"{path}.plugin", f"{name!r} supports {dims} only; the domain is {grid.dim}D")]
+    parsed, problems = parse_options(cls.Options, options, path)
+    if problems:
+        return None, None, None, problems
+    return cls, parsed, cls.config(parsed), []
+
+
+class SplitScheme(Model):
+    """The Maury-Preux scheme (11) on a uniform grid, Section 3.1."""
+
+    name = "grid"
+    summary = "the four-step time-splitting scheme (11) on a uniform 1D/2D/3D grid"
+    sections = ("scheme",)
+
+    @classmethod
+    def parse(cls, raw, grid, registry):
+        section = raw.get("scheme") or {}
+        problems, variants, resolved = [], {}, {}
+        if not isinstance(section, dict):
+            return None, {}, [("scheme", f"expected a mapping of the four steps, got {section!r}")]
+        for key in section:
+            if key not in STEP_KINDS:
+                problems.append((f"scheme.{key}", f"unknown step; accepted: {', '.join(STEP_ORDER)}"))
+        for kind in STEP_ORDER:
+            variant, options, entry, errs = parse_step_entry(kind, section.get(kind), grid, registry, f"scheme.{kind}")
+            problems += errs
+            if variant is not None:
+                variants[kind] = (variant, options)
+                resolved[kind] = entry
+        return SchemeSettings(variants), {"scheme": resolved}, problems
+
+    def __init__(self, grid, tau, settings: SchemeSettings, registry):
+        super().__init__(grid, tau, settings, registry)
+        self.steps = {kind: variant(options, grid) for kind, (variant, options) in settings.variants.items()}
+
+    def diagnostic_columns(self):
+        columns = ["projection_com_shift"]
+        for kind in STEP_ORDER:
+            columns += [f"{kind}_{key}" for key in self.steps[kind].diagnostics]
+        return columns
+
+    def versions(self):
+        names = set()
+        for step in self.steps.values():
+            backend = getattr(step.options, "backend", None)
+            if backend is not None:
+                names.update([backend] if isinstance(backend, str) else backend)
+        return qp.backend_versions(sorted(names | {"qpsolvers"}))
+
+    def step(self, state: State, ctx: StepContext):
+        steps, timings, info = self.steps, {}, {}
+
+        start = time.perf_counter()
+        projected = steps["velocity_projection"].project(state.density, state.velocity(), ctx)
+        timings["velocity_projection"] = time.perf_counter() - start
+
+        start = time.perf_counter()
+        moved = steps["transport"].transport(state.density, projected.velocity, ctx)
+        timings["transport"] = time.perf_counter() - start
+
+        start = time.perf_counter()
+        plan = steps["congestion_projection"].project(moved.density, ctx)
+        timings["congestion_projection"] = time.perf_counter() - start
+
+        start = time.perf_counter()
+        rebuilt = steps["reconstruction"].reconstruct(moved.density, moved.momentum, plan, ctx)
+        timings["reconstruction"] = time.perf_counter() - start
+
+        info["projection_com_shift"] = float(np.linalg.norm(plan.mean_displacement()))
+        for kind, result_info in zip(STEP_ORDER, (projected.info, moved.info, plan.info, rebuilt.info)):
+            for key in steps[kind].diagnostics:
+                info[f"{kind}_{key}"] = result_info.get(key, 0)
+        info.update({f"time_{kind}": seconds for kind, seconds in timings.items()})
+        return State(ctx.t + ctx.tau, rebuilt.density, rebuilt.momentum, plan.pressure), info
