@@ -35,7 +35,7 @@ from .errors import InfeasibleProjection, SolverError
 from .grid import Grid
 from .steps import Plan, StepContext
 
-OVER_TOL = 1e-12  # ρ̃ above 1 + OVER_TOL is over-congested
+OVER_TOL = 1e-10  # ρ̃ above 1 + OVER_TOL is over-congested (below, round-off of the transport's sums)
 SAT_TOL = 1e-7  # ρ within SAT_TOL of 1 may carry pressure: treated as saturated
 CAPACITY_TOL = 1e-9  # verified bound on the projected density: ρ ≤ 1 + CAPACITY_TOL
 
@@ -56,6 +56,15 @@ class NeighbourProblem:
     @property
     def n_stay_rows(self) -> int:
         return self.sources.size
+
+    @property
+    def flux_scale(self) -> float:
+        """The largest excess max(ρ̃ - 1): fluxes in these units are O(1), whatever the excess.
+
+        Back-ends' tolerances are absolute; without this a problem with an excess of 1e-6 is
+        "solved" at a duality gap larger than its whole objective.
+        """
+        return float(max(self.density[self.cells].max() - 1.0, OVER_TOL))
 
 
 #: solve(problem) -> (fluxes, capacity multipliers or None, QPSolution)
@@ -98,9 +107,12 @@ def assemble(grid: Grid, density: np.ndarray, region: np.ndarray) -> NeighbourPr
 
 
 def _feasible(problem: NeighbourProblem) -> bool:
-    """Whether any plan satisfies the restricted constraints (an independent LP with HiGHS)."""
+    """Whether any plan satisfies the restricted constraints (an independent LP with HiGHS).
+
+    Posed in the same flux units as the cost solvers see (see ``flux_scale``).
+    """
     try:
-        qp.solve_lp(np.zeros(problem.edge_source.size), problem.G, problem.h,
+        qp.solve_lp(np.zeros(problem.edge_source.size), problem.G, problem.h / problem.flux_scale,
                     lb=np.zeros(problem.edge_source.size), backends=qp.SCIPY_HIGHS)
         return True
     except SolverError:

@@ -16,7 +16,14 @@ from typing import Any, Literal
 
 def option(default: Any, doc: str, check=None):
     """A dataclass field with a documentation line and an optional value check."""
-    return dataclasses.field(default=default, metadata={"doc": doc, "check": check})
+    metadata = {"doc": doc, "check": check}
+    if isinstance(default, list):
+        return dataclasses.field(default_factory=lambda: list(default), metadata=metadata)
+    return dataclasses.field(default=default, metadata=metadata)
+
+
+def default_of(f: dataclasses.Field):
+    return f.default_factory() if f.default is dataclasses.MISSING else f.default
 
 
 def describe_type(tp) -> str:
@@ -87,7 +94,7 @@ def describe_options(options_cls) -> list[tuple[str, str, Any, str]]:
     """``(name, type, default, doc)`` for each declared option."""
     hints = typing.get_type_hints(options_cls)
     return [
-        (f.name, describe_type(hints[f.name]), f.default, f.metadata.get("doc", ""))
+        (f.name, describe_type(hints[f.name]), default_of(f), f.metadata.get("doc", ""))
         for f in dataclasses.fields(options_cls)
     ]
 

@@ -9,6 +9,6 @@ initial:
   - {shape: box, lower: [-20.5, -10.0], upper: [-0.5, 10.0], density: 0.5, velocity: [10.0, 0.0]}
 scheme:
   velocity_projection: {plugin: pairwise-qp, c: 0.1}
-  transport: {plugin: lagrangian}
+  transport: {plugin: lagrangian, outflow: remove}   # dust ejected at h/tau = 40 reaches the walls at t = 0.87
   congestion_projection: {plugin: neighbour-qp}
   reconstruction: {plugin: momentum}

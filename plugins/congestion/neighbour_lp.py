@@ -39,11 +39,12 @@ class NeighbourLPProjection(CongestionProjection):
         flux_tol: float = option(1e-11, "fluxes below this (density units) are solver noise and dropped", positive)
 
     def _solve(self, problem):
+        sigma = problem.flux_scale  # fluxes in units of the largest excess (see NeighbourProblem)
         cost = np.sum(problem.edge_offset**2, axis=1).astype(float)
-        solution = qp.solve_lp(cost, problem.G, problem.h, lb=np.zeros(cost.size),
+        solution = qp.solve_lp(cost, problem.G, problem.h / sigma, lb=np.zeros(cost.size),
                                backends=self.options.backend, what="congestion projection LP")
         multipliers = None if solution.z is None else solution.z[problem.n_stay_rows:]
-        return solution.x, multipliers, solution
+        return sigma * solution.x, multipliers, solution
 
     def project(self, density, ctx):
         return project_on_neighbours(self.grid, density, ctx, self._solve, self.options.region,

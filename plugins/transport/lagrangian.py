@@ -18,7 +18,7 @@ from schemelab.options import option
 from schemelab.steps import Transport, TransportResult
 
 SNAP = 1e-10  # sub-cell shifts within SNAP (in cells) of an integer are round-off: snapped
-ROUND_OFF_OUTFLOW = 1e-14  # outflow below this fraction of the mass is round-off, removed in any mode
+ROUND_OFF_OUTFLOW = 1e-12  # outflow below this fraction of the mass is dust or round-off: removed in any mode
 
 
 class LagrangianTransport(Transport):

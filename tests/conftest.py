@@ -1,0 +1,34 @@
+import warnings
+
+import numpy as np
+import pytest
+
+from schemelab.grid import Grid
+
+
+def blocks_1d(blocks, h=0.01, tau=0.01, t_end=0.3, output_every=None, scheme=None, lower=-1.0, upper=1.0):
+    """A 1D configuration of saturated (or not) blocks: blocks = [(lo, hi, density, velocity), ...]."""
+    return {
+        "domain": {"lower": [lower], "upper": [upper], "h": h},
+        "time": {"tau": tau, "t_end": t_end, "output_every": output_every or tau},
+        "initial": [{"shape": "box", "lower": [lo], "upper": [hi], "density": rho, "velocity": [v]}
+                    for lo, hi, rho, v in blocks],
+        "scheme": scheme or {},
+    }
+
+
+@pytest.fixture
+def grid2d():
+    return Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+
+
+@pytest.fixture(autouse=True)
+def _no_warning_noise():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        yield
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(20151103)

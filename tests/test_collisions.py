@@ -1,0 +1,144 @@
+"""Block collisions against exact solutions (Proposition 3, momentum conservation) and the paper's Example 2.
+
+Numbers measured when these tests were written (h = 0.01, c = 0.1, default variants) are quoted next
+to each bound; the notes of the core issue discuss them.
+"""
+
+import numpy as np
+import pytest
+
+import schemelab
+from tests.conftest import blocks_1d
+
+H = 0.01
+
+
+def exact_blocks(x, intervals):
+    return sum(((x > lo - 1e-12) & (x < hi + 1e-12)).astype(float) for lo, hi in intervals)
+
+
+def run_symmetric(h=H, **scheme):
+    """Two identical saturated blocks, v = ±1, τ|v|/h = 1; they touch at t0 = 0.1 at x = 0."""
+    config = blocks_1d([(-0.5, -0.1, 1.0, 1.0), (0.1, 0.5, 1.0, -1.0)], h=h, tau=h, t_end=0.4,
+                       output_every=h, scheme=scheme)
+    return schemelab.run(config)
+
+
+def l1_to_merged(result):
+    x = result.grid.axes[0]
+    return np.abs(result.density - exact_blocks(x, [(-0.4, 0.4)])).sum(axis=1) * result.grid.h
+
+
+def test_symmetric_collision_before_contact_is_an_exact_translation():
+    result = run_symmetric()
+    x = result.grid.axes[0]
+    for t, rho, E in zip(result.times, result.density, result.momentum[..., 0]):
+        if t > 0.1 + 1e-12:
+            break
+        expected = exact_blocks(x, [(-0.5 + t, -0.1 + t), (0.1 - t, 0.5 - t)])
+        assert np.array_equal(rho, expected), t
+        assert np.array_equal(E, exact_blocks(x, [(-0.5 + t, -0.1 + t)]) - exact_blocks(x, [(0.1 - t, 0.5 - t)]))
+
+
+def test_symmetric_collision_after_contact_approaches_one_block_at_rest():
+    result = run_symmetric()
+    d = result.diagnostics
+    assert np.abs(d["mass"] - d["mass"][0]).max() <= 1e-14
+    assert np.abs(d["momentum_x"]).max() <= 1e-12  # zero by symmetry
+    assert d["max_density"].max() <= 1 + 1e-9
+    after = result.times >= 0.15
+    # Measured: L1 = 0.0142 (1.42 h) and kinetic energy 1.5e-4 (3.7e-4 of the initial 0.4) from t = 0.15
+    # on: the discrete collision window smears about one cell of mass near the contact and at the ends
+    # (Prop. 3 is exact only for the time-discrete scheme in continuous space).
+    assert l1_to_merged(result)[after].max() <= 2 * H
+    assert d["kinetic_energy"][d["t"] >= 0.15].max() <= 1e-3 * d["kinetic_energy"][0]
+
+
+def test_symmetric_collision_error_is_first_order_in_h():
+    errors = [l1_to_merged(run_symmetric(h=h))[-1] for h in (0.01, 0.0025)]
+    # Measured 0.01421 and 0.003565: ratio 3.99 for h divided by 4.
+    assert errors[1] <= 0.0025 * 2
+    assert errors[0] / errors[1] >= 3.0
+
+
+def test_straight_cost_resolves_the_integer_collision_exactly():
+    # The LP of Remark 4 sends the overlap to the two ends in whole cells: measured L1 = 4e-12, the
+    # LP's feasibility tolerance (1e-10, in units of the excess).
+    result = run_symmetric(congestion_projection={"plugin": "neighbour-lp"})
+    assert l1_to_merged(result)[result.times >= 0.12].max() <= 1e-10
+
+
+def unequal_blocks(tau, **scheme):
+    """A (length 0.4, v = 1) meets B (length 0.2, v = -1): the merged block moves at 0.2 / 0.6 = 1/3."""
+    config = blocks_1d([(-0.6, -0.2, 1.0, 1.0), (0.1, 0.3, 1.0, -1.0)], tau=tau, t_end=0.6, output_every=tau,
+                       scheme={"transport": {"outflow": "remove"}, **scheme})
+    return schemelab.run(config)
+
+
+def test_momentum_change_is_the_projection_centre_of_mass_shift():
+    """Steps 1, 2 conserve momentum; Steps 3-4 change it by mass × (centre-of-mass shift of ζ) / τ."""
+    for tau in (0.01, 0.005):
+        result = unequal_blocks(tau)
+        d = result.diagnostics
+        jumps = np.abs(np.diff(d["momentum_x"]))
+        predicted = d["mass"][1:] * d["projection_com_shift"][1:] / tau
+        removed = d["transport_mass_removed"][1:] > 0
+        np.testing.assert_allclose(jumps[~removed], predicted[~removed], atol=1e-9)
+
+
+@pytest.mark.parametrize("tau,expected_ratio,tolerance", [(0.01, 0.0, 1e-3), (0.005, 1.0, 0.03)])
+def test_unequal_blocks_momentum_as_measured(tau, expected_ratio, tolerance):
+    """τ|v|/h = 1: the neighbour plan moves both blocks back a whole cell, the centre of mass shifts by
+    h/3 and all the momentum is lost (measured P_end/P_0 = 4e-4). τ|v|/h = 1/2: every displacement fits
+    in one cell and the merged block moves at 0.3396 instead of 1/3 (measured P_end/P_0 = 1.019)."""
+    result = unequal_blocks(tau)
+    d = result.diagnostics
+    assert d["momentum_x"][-1] / d["momentum_x"][0] == pytest.approx(expected_ratio, abs=tolerance)
+    x = result.grid.axes[0]
+    centre = (result.density * x).sum(axis=1) / result.density.sum(axis=1)
+    late = result.times >= 0.3
+    speed = np.polyfit(result.times[late], centre[late], 1)[0]
+    assert speed == pytest.approx(expected_ratio / 3, abs=tolerance)
+
+
+def test_two_squares_head_on_2d():
+    config = {
+        "domain": {"lower": [-2.0, -2.0], "upper": [2.0, 2.0], "h": 0.05},
+        "time": {"tau": 0.025, "t_end": 0.6, "output_every": 0.1},
+        "scheme": {"transport": {"outflow": "remove"}},
+        "initial": [{"shape": "box", "lower": [-0.55, -0.25], "upper": [-0.05, 0.25], "density": 1.0,
+                     "velocity": [1.0, 0.0]},
+                    {"shape": "box", "lower": [0.05, -0.25], "upper": [0.55, 0.25], "density": 1.0,
+                     "velocity": [-1.0, 0.0]}],
+    }
+    result = schemelab.run(config)
+    d = result.diagnostics
+    rho = result.density[-1]
+    u = result.momentum[-1]
+    assert np.abs(rho - rho[::-1, :]).max() <= 1e-10 and np.abs(rho - rho[:, ::-1]).max() <= 1e-10
+    assert np.abs(u[..., 0] + u[::-1, :, 0]).max() <= 1e-10  # x-momentum antisymmetric in x
+    assert np.abs(d["momentum_x"]).max() <= 1e-12 and np.abs(d["momentum_y"]).max() <= 1e-12
+    removed = np.cumsum(d["transport_mass_removed"])
+    assert np.abs(d["mass"] + removed - d["mass"][0]).max() <= 1e-13 * d["mass"][0]
+    # Dust: mass pushed into nearly empty cells gets the kick h/τ = 2 (twice the flow speed) and some
+    # reaches the walls at ±2 by t = 0.5; measured removed fraction 3.2e-3.
+    assert removed[-1] <= 5e-3 * d["mass"][0]
+    assert d["max_density"].max() <= 1 + 1e-9
+    # merged: one connected saturated cluster across x = 0
+    centre_row = rho[:, rho.shape[1] // 2]
+    assert centre_row[rho.shape[0] // 2 - 1 : rho.shape[0] // 2 + 1].min() >= 1 - 1e-9
+    # The head-on x-motion is mostly stopped: x-momentum of the left half 0.031 at t = 0.6, 12% of its
+    # initial 0.25 (the 2D collision is not a 1D one: mass squirts out sideways, as the Poisson
+    # problem of Figure 1 predicts, and the remaining x-momentum is in that spreading fringe).
+    half = rho.shape[0] // 2
+    assert 0 <= u[:half, :, 0].sum() * 0.05**2 <= 0.2 * 0.25
+
+
+def test_paper_example2_coarse_completes():
+    result = schemelab.run("studies/paper-example2-coarse.yaml", overrides=["time.t_end=0.9"])
+    d = result.diagnostics
+    assert result.summary["status"] == "completed"
+    assert d["max_density"].max() <= 1 + 1e-9
+    assert (d["congestion_projection_region_cells"] > 0).any()
+    assert np.abs(d["momentum_x"]).max() <= 1e-9 * d["mass"][0] * 10  # ±10 velocities cancel
+    assert d["mass_drift"].max() <= 1e-8  # only dust below 1e-12 of the mass may be removed

@@ -1,0 +1,101 @@
+"""Configuration: defaults, overrides, exact patch averages and one clear error per problem."""
+
+import numpy as np
+import pytest
+
+from schemelab import load_config
+from schemelab.errors import ConfigError
+from schemelab.grid import Grid
+from schemelab.initial import box_fraction, disc_fraction
+from tests.conftest import blocks_1d
+
+BASE = blocks_1d([(-0.6, -0.3, 1.0, 2.0), (0.1, 0.4, 1.0, -1.0)], tau=0.005, t_end=0.5, output_every=0.05)
+
+
+def test_defaults_fill_every_scheme_entry():
+    cfg = load_config({k: v for k, v in BASE.items() if k != "scheme"})
+    scheme = cfg.resolved["scheme"]
+    assert scheme["velocity_projection"] == {"plugin": "pairwise-qp", "c": 0.1, "pairs": "auto", "backend": "piqp"}
+    assert scheme["transport"]["plugin"] == "lagrangian"
+    assert scheme["congestion_projection"]["plugin"] == "neighbour-qp"
+    assert scheme["reconstruction"] == {"plugin": "momentum", "restitution": 0.0}
+    assert cfg.n_steps == 100 and cfg.output_stride == 10
+
+
+def test_set_overrides_any_key():
+    cfg = load_config(BASE, ["scheme.congestion_projection.plugin=neighbour-lp", "time.tau=0.002",
+                             "initial.0.velocity=[3.0]"])
+    assert cfg.resolved["scheme"]["congestion_projection"]["plugin"] == "neighbour-lp"
+    assert cfg.tau == 0.002 and cfg.n_steps == 250
+    assert cfg.resolved["initial"][0]["velocity"] == [3.0]
+
+
+def test_box_edges_inside_cells_give_partial_densities():
+    grid = Grid([0.0], [1.0], 0.1)
+    fraction = box_fraction(grid, [0.25], [0.62])
+    expected = np.zeros(10)
+    expected[2], expected[3:6], expected[6] = 0.5, 1.0, 0.2
+    np.testing.assert_allclose(fraction, expected, atol=1e-12)
+
+
+@pytest.mark.parametrize("centre,radius", [((0.013, -0.021), 0.37), ((0.3, 0.2), 0.05), ((0.0, 0.0), 0.5)])
+def test_disc_average_is_exact(centre, radius):
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+    fraction = disc_fraction(grid, centre, radius)
+    assert fraction.sum() * grid.h**2 == pytest.approx(np.pi * radius**2, rel=1e-12)
+    # each cell against an independent midpoint-rule count on a 400 x 400 sub-grid
+    sub = (np.arange(400) + 0.5) / 400
+    for cell in np.flatnonzero((fraction > 0) & (fraction < 1))[:12]:
+        x0, y0 = grid.flat_centres[cell] - grid.h / 2
+        X, Y = np.meshgrid(x0 + sub * grid.h, y0 + sub * grid.h, indexing="ij")
+        inside = ((X - centre[0]) ** 2 + (Y - centre[1]) ** 2 < radius**2).mean()
+        assert fraction[cell] == pytest.approx(inside, abs=5e-3)
+
+
+def test_domain_not_a_whole_number_of_cells_is_enlarged_symmetrically():
+    cfg = load_config({**BASE, "domain": {"lower": [-40.0], "upper": [40.0], "h": 0.3}})
+    assert cfg.grid.shape == (267,)
+    np.testing.assert_allclose(cfg.grid.lower + cfg.grid.upper, 0.0, atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "overrides,path,words",
+    [
+        (["initial.0.density=1.5"], "initial[0].density", "at most 1"),
+        (["initial.1.upper=[0.7]", "initial.1.lower=[0.3]", "initial.0.upper=[0.5]"], "initial", "> 1"),
+        (["initial.0.lower=[-1.5]"], "initial[0]", "outside the domain"),
+        (["time.tau=-0.1"], "time.tau", "positive"),
+        (["time.tau=fast"], "time.tau", "finite number"),
+        (["domain.resolution=3"], "domain.resolution", "accepted: lower, upper, h"),
+        (["scheme.velocity_projection.c=1.5"], "scheme.velocity_projection.c", "(0, 1)"),
+        (["scheme.velocity_projection.backend=nosuchsolver"], "scheme.velocity_projection.backend", "installed"),
+        (["scheme.congestion_projection.plugin=exact"], "scheme.congestion_projection.plugin",
+         "registered: neighbour-lp, neighbour-qp, none"),
+        (["scheme.congestion_projection.epsilon=0.1"], "scheme.congestion_projection.epsilon", "accepted: backend"),
+        (["scheme.velocity_projection.pairs=some"], "scheme.velocity_projection.pairs", "'auto' | 'neighbours'"),
+        (["initial.0.velocity=[1.0, 2.0]"], "initial[0].velocity", "1D"),
+        (["initial.0.shape=disc"], "initial[0].shape", "2D"),
+        (["model=granular"], "model", "registered: grid"),
+        (["solver=piqp"], "solver", "unknown section"),
+    ],
+)
+def test_bad_configuration_names_the_key(overrides, path, words):
+    with pytest.raises(ConfigError) as info:
+        load_config(BASE, overrides)
+    paths = [p for p, _ in info.value.problems]
+    assert path in paths, info.value
+    assert words in str(info.value)
+    assert "\n" not in str(info.value)
+
+
+def test_every_problem_is_reported_at_once():
+    with pytest.raises(ConfigError) as info:
+        load_config(BASE, ["time.tau=0", "scheme.transport.plugin=euler", "initial.1.density=-1"])
+    assert {p for p, _ in info.value.problems} == {"time.tau", "scheme.transport.plugin", "initial[1].density"}
+
+
+def test_yaml_is_loaded_safely(tmp_path):
+    path = tmp_path / "evil.yaml"
+    path.write_text("domain: !!python/object/apply:os.system ['echo pwned']\n")
+    with pytest.raises(ConfigError, match="not valid YAML"):
+        load_config(path)

@@ -1,0 +1,163 @@
+"""Each step on random inputs: the invariants the paper states for it, and agreement between variants."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from schemelab.grid import Grid
+from schemelab.steps import StepContext
+from schemelab_plugins.congestion.neighbour_lp import NeighbourLPProjection
+from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
+from schemelab_plugins.transport.lagrangian import LagrangianTransport
+from schemelab_plugins.velocity.isotonic import IsotonicVelocityProjection
+from schemelab_plugins.velocity.pairwise_qp import PairwiseQPVelocityProjection
+
+CTX = StepContext(step=1, t=0.0, tau=0.05)
+
+
+def random_state(rng, grid, fill=0.4, vmax=2.0):
+    density = np.where(rng.random(grid.size) < fill, rng.uniform(0.05, 1.0, grid.size), 0.0)
+    velocity = rng.normal(0.0, vmax, (grid.size, grid.dim)) * (density > 0)[:, None]
+    return density, velocity
+
+
+def all_pair_violation(grid, density, velocity, c, tau):
+    """Largest relative violation of (12) over every pair of occupied cells."""
+    occ = np.flatnonzero(density > 0)
+    x, v = grid.flat_centres[occ], velocity[occ]
+    i, j = np.triu_indices(occ.size, 1)
+    dx = x[i] - x[j]
+    lhs = np.einsum("kd,kd->k", v[i] - v[j], dx)
+    rhs = (c - 1) / tau * np.sum(dx**2, axis=1)
+    return np.max((rhs - lhs) / np.abs(rhs))
+
+
+def qp_options(**kw):
+    return PairwiseQPVelocityProjection.Options(**kw)
+
+
+@pytest.mark.parametrize("backend", ["piqp", "clarabel", "proxqp", "cvxpy"])
+def test_velocity_projection_invariants_2d(rng, backend):
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+    density, velocity = random_state(rng, grid)
+    step = PairwiseQPVelocityProjection(qp_options(c=0.1, backend=backend), grid)
+    result = step.project(density, velocity, CTX)
+    v = result.velocity
+    assert result.info["rounds"] >= 1, "random data should violate the cone"
+    momentum_in = density @ velocity
+    np.testing.assert_allclose(density @ v, momentum_in, atol=1e-7 * np.abs(momentum_in).max() + 1e-9)
+    assert np.sum(density * np.sum(v**2, 1)) <= np.sum(density * np.sum(velocity**2, 1)) * (1 + 1e-9)
+    assert all_pair_violation(grid, density, v, 0.1, CTX.tau) <= 1e-6
+    # M^c = K - (1 - c)x/τ with K = {<w_i - w_j, x_i - x_j> >= 0} a cone: Moreau's <w - w̃, w̃>_ρ = 0
+    shift = (1 - 0.1) / CTX.tau * grid.flat_centres
+    w, w_tilde = velocity + shift, v + shift
+    assert abs(np.sum(density[:, None] * (w - w_tilde) * w_tilde)) <= 1e-6 * np.sum(density[:, None] * w**2)
+
+
+def test_auto_pairs_equal_all_pairs(rng):
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+    density, velocity = random_state(rng, grid, vmax=1.0)
+    auto = PairwiseQPVelocityProjection(qp_options(pairs="auto"), grid).project(density, velocity, CTX)
+    full = PairwiseQPVelocityProjection(qp_options(pairs="all"), grid).project(density, velocity, CTX)
+    assert auto.info["pairs"] < full.info["pairs"]
+    np.testing.assert_allclose(auto.velocity, full.velocity, atol=1e-6)
+
+
+def test_feasible_velocity_is_returned_bit_for_bit():
+    grid = Grid([0.0, 0.0], [1.0, 1.0], 0.1)
+    density = np.ones(grid.size) * 0.5
+    velocity = np.tile([0.3, -0.2], (grid.size, 1))
+    result = PairwiseQPVelocityProjection(qp_options(), grid).project(density, velocity, CTX)
+    assert result.info["rounds"] == 0 and np.array_equal(result.velocity, velocity)
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), c=st.floats(0.05, 0.6), fill=st.floats(0.2, 1.0))
+def test_isotonic_equals_all_pairs_qp(seed, c, fill):
+    rng = np.random.default_rng(seed)
+    grid = Grid([0.0], [1.0], 0.02)
+    density, velocity = random_state(rng, grid, fill=fill, vmax=3.0)
+    exact = IsotonicVelocityProjection(IsotonicVelocityProjection.Options(c=c), grid).project(density, velocity, CTX)
+    qp = PairwiseQPVelocityProjection(qp_options(c=c, pairs="all"), grid).project(density, velocity, CTX)
+    np.testing.assert_allclose(qp.velocity, exact.velocity, atol=1e-6 * (1 + np.abs(velocity).max()))
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+def test_transport_conserves_mass_and_momentum(rng, dim):
+    n = {1: 40, 2: 16, 3: 8}[dim]
+    grid = Grid([-1.0] * dim, [1.0] * dim, 2.0 / n)
+    density, velocity = random_state(rng, grid, vmax=1.0)
+    density[grid.flat_index.min(1) < 3] = 0.0  # keep mass away from the walls
+    density[grid.flat_index.max(1) >= n - 3] = 0.0
+    velocity *= (density > 0)[:, None]
+    moved = LagrangianTransport(grid=grid).transport(density, velocity, StepContext(1, 0.0, 0.1))
+    assert moved.density.sum() == pytest.approx(density.sum(), rel=1e-13)
+    np.testing.assert_allclose(moved.momentum.sum(0), (density[:, None] * velocity).sum(0), atol=1e-12)
+
+
+def test_integer_shift_is_an_exact_translation():
+    grid = Grid([0.0, 0.0], [2.0, 2.0], 0.1)
+    density = np.zeros(grid.shape)
+    density[3:7, 5:9] = 0.7
+    density = density.ravel()
+    velocity = np.tile([2.0, -2.0], (grid.size, 1))  # τv/h = (1, -1)
+    moved = LagrangianTransport(grid=grid).transport(density, velocity, StepContext(1, 0.0, 0.05))
+    expected = np.zeros(grid.shape)
+    expected[4:8, 4:8] = 0.7
+    assert np.array_equal(moved.density, expected.ravel())
+
+
+def over_congested(rng, grid):
+    density = np.zeros(grid.size)
+    inner = np.all(np.abs(grid.flat_centres) < 0.5, axis=1)
+    density[inner] = rng.uniform(0.6, 1.4, inner.sum())
+    return density
+
+
+@pytest.mark.parametrize("projector,backend", [(NeighbourQPProjection, "clarabel"), (NeighbourQPProjection, "piqp"),
+                                               (NeighbourLPProjection, "highs")])
+def test_congestion_plan_marginals(rng, projector, backend):
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+    density = over_congested(rng, grid)
+    plan = projector(projector.Options(backend=backend), grid).project(density, CTX)
+    np.testing.assert_allclose(plan.first_marginal(grid.size), density, atol=1e-12)
+    assert plan.second_marginal(grid.size).max() <= 1 + 1e-9
+    assert np.all(plan.mass > 0)
+    moved = plan.source != plan.target
+    assert np.all(np.abs(plan.displacement[moved]).max(1) <= grid.h * (1 + 1e-12))
+
+
+def plan_cost_qp(plan, density, grid):
+    moved = plan.source != plan.target
+    return np.sum(plan.mass[moved] ** 2 / density[plan.source[moved]] * np.sum(plan.displacement[moved] ** 2, 1))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_restricted_region_equals_full_problem(seed):
+    rng = np.random.default_rng(seed)
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+    density = over_congested(rng, grid)
+    density[rng.random(grid.size) < 0.05] += 0.3 * (density[rng.random(grid.size) < 0.05].size > 0)
+    restricted = NeighbourQPProjection(grid=grid).project(density, CTX)
+    full = NeighbourQPProjection(NeighbourQPProjection.Options(region="full"), grid).project(density, CTX)
+    assert restricted.info["region_cells"] < full.info["region_cells"]
+    np.testing.assert_allclose(restricted.second_marginal(grid.size), full.second_marginal(grid.size), atol=1e-7)
+    assert plan_cost_qp(restricted, density, grid) == pytest.approx(plan_cost_qp(full, density, grid), rel=1e-7)
+
+
+def test_backends_agree_on_the_congestion_qp(rng):
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+    density = over_congested(rng, grid)
+    costs = {}
+    for backend in ["clarabel", "piqp", "cvxpy"]:
+        plan = NeighbourQPProjection(NeighbourQPProjection.Options(backend=backend), grid).project(density, CTX)
+        costs[backend] = plan_cost_qp(plan, density, grid)
+    assert max(costs.values()) - min(costs.values()) <= 1e-7 * max(costs.values())
+
+
+def test_projection_skipped_when_admissible():
+    grid = Grid([0.0], [1.0], 0.1)
+    density = np.linspace(0, 1, 10)
+    plan = NeighbourQPProjection(grid=grid).project(density, CTX)
+    assert np.all(plan.source == plan.target) and plan.info["rounds"] == 0
