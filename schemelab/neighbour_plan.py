@@ -38,6 +38,7 @@ from .steps import Plan, StepContext
 OVER_TOL = 1e-10  # ρ̃ above 1 + OVER_TOL is over-congested (below, round-off of the transport's sums)
 SAT_TOL = 1e-7  # ρ within SAT_TOL of 1 may carry pressure: treated as saturated
 CAPACITY_TOL = 1e-9  # verified bound on the projected density: ρ ≤ 1 + CAPACITY_TOL
+MAX_FAILED_GROWTHS = 3  # rings added after back-end failures before feasibility is tested
 
 
 @dataclass
@@ -153,6 +154,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
                 "(is the congested zone against the domain boundary?); enlarge the domain or reduce time.tau"))
         return bigger
 
+    failures = 0
     while True:
         info["rounds"] += 1
         problem = assemble(grid, density, region)
@@ -162,6 +164,15 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
         try:
             fluxes, multipliers, solution = solve(problem)
         except SolverError as exc:
+            # A barely feasible region (capacity matched exactly) defeats interior-point back-ends:
+            # a larger region gives them slack and is certified the same way.
+            failures += 1
+            if failures <= MAX_FAILED_GROWTHS:
+                try:
+                    region = grow(region)
+                    continue
+                except InfeasibleProjection:
+                    pass
             if _feasible(problem):
                 raise SolverError(where(f" on {problem.sources.size} cells: {exc}")) from None
             region = grow(region)

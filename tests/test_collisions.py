@@ -142,3 +142,37 @@ def test_paper_example2_coarse_completes():
     assert (d["congestion_projection_region_cells"] > 0).any()
     assert np.abs(d["momentum_x"]).max() <= 1e-9 * d["mass"][0] * 10  # ±10 velocities cancel
     assert d["mass_drift"].max() <= 1e-8  # only dust below 1e-12 of the mass may be removed
+
+
+def test_two_cubes_collide_in_3d():
+    config = {
+        "domain": {"lower": [-1.0, -1.0, -1.0], "upper": [1.0, 1.0, 1.0], "h": 0.125},
+        "time": {"tau": 0.0625, "t_end": 0.5, "output_every": 0.25},
+        "scheme": {"transport": {"outflow": "remove"}},
+        "initial": [{"shape": "box", "lower": [-0.625, -0.25, -0.25], "upper": [-0.125, 0.25, 0.25],
+                     "density": 1.0, "velocity": [1.0, 0.0, 0.0]},
+                    {"shape": "box", "lower": [0.125, -0.25, -0.25], "upper": [0.625, 0.25, 0.25],
+                     "density": 1.0, "velocity": [-1.0, 0.0, 0.0]}],
+    }
+    result = schemelab.run(config)
+    d = result.diagnostics
+    assert (d["congestion_projection_region_cells"] > 0).any()  # the cubes did collide
+    assert d["max_density"].max() <= 1 + 1e-9
+    removed = np.cumsum(d["transport_mass_removed"])
+    assert np.abs(d["mass"] + removed - d["mass"][0]).max() <= 1e-13
+    for axis in "xyz":
+        assert np.abs(d[f"momentum_{axis}"]).max() <= 1e-12
+    rho = result.density[-1]
+    assert np.abs(rho - rho[::-1]).max() <= 1e-10 and np.abs(rho - rho[:, ::-1]).max() <= 1e-10
+
+
+@pytest.mark.parametrize("restitution", [0.5, 1.0])
+def test_restitution_keeps_symmetry_and_the_constraint(restitution):
+    result = run_symmetric(reconstruction={"plugin": "momentum", "restitution": restitution},
+                           transport={"outflow": "remove"})
+    d = result.diagnostics
+    assert np.abs(d["momentum_x"]).max() <= 1e-12
+    assert d["max_density"].max() <= 1 + 1e-9
+    rho = result.density[-1]
+    # symmetric to the back-ends' accuracy (measured 3e-8 where the fallback chain was used)
+    assert np.abs(rho - rho[::-1]).max() <= 1e-6

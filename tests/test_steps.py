@@ -161,3 +161,24 @@ def test_projection_skipped_when_admissible():
     density = np.linspace(0, 1, 10)
     plan = NeighbourQPProjection(grid=grid).project(density, CTX)
     assert np.all(plan.source == plan.target) and plan.info["rounds"] == 0
+
+
+@pytest.mark.parametrize("projector", [NeighbourQPProjection, NeighbourLPProjection])
+def test_infeasible_projection_says_so(projector):
+    from schemelab.errors import InfeasibleProjection
+
+    grid = Grid([0.0], [1.0], 0.1)
+    density = np.ones(grid.size)
+    density[9] = 1.5  # against the wall of a full domain: nowhere to go
+    with pytest.raises(InfeasibleProjection, match=r"step 1 \(t = 0\).*cannot be redistributed.*enlarge"):
+        projector(grid=grid).project(density, CTX)
+
+
+def test_one_cell_per_step_limit_is_infeasible_not_a_solver_failure():
+    from schemelab.errors import InfeasibleProjection
+
+    grid = Grid([0.0], [1.0], 0.1)
+    density = np.zeros(grid.size)
+    density[:3] = [3.0, 0.0, 0.0]  # 2 units of excess, but only the next cell is reachable
+    with pytest.raises(InfeasibleProjection):
+        NeighbourQPProjection(grid=grid).project(density, CTX)
