@@ -24,7 +24,7 @@ feasible, and after each solve absorbs every cell of N(R) that ended saturated
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, Literal
 
 import numpy as np
 import scipy.sparse as sp
@@ -33,7 +33,8 @@ from scipy.sparse.csgraph import connected_components
 from . import qp
 from .errors import InfeasibleProjection, SolverError
 from .grid import Grid
-from .steps import Plan, StepContext
+from .options import option, positive
+from .steps import CongestionProjection, Plan, StepContext
 
 OVER_TOL = 1e-10  # ρ̃ above 1 + OVER_TOL is over-congested (below, round-off of the transport's sums)
 SAT_TOL = 1e-7  # ρ within SAT_TOL of 1 may carry pressure: treated as saturated
@@ -214,3 +215,23 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
         pressure = np.zeros(grid.size)
         pressure[problem.cells] = np.maximum(multipliers, 0.0) * grid.h**2 / 2
     return Plan(source, target, mass, displacement, pressure, info)
+
+
+class NeighbourProjection(CongestionProjection):
+    """Base of the neighbour-restricted projectors; a subclass supplies the cost through :meth:`solve`."""
+
+    diagnostics = ("max_density", "region_cells", "rounds", "iterations", "backend", "status")
+
+    @dataclass
+    class Options:
+        region: Literal["auto", "full"] = option(
+            "auto", "auto: the certified region around the congestion; full: every occupied cell")
+        flux_tol: float = option(1e-11, "fluxes below this (density units) are solver noise and dropped", positive)
+
+    def solve(self, problem: NeighbourProblem):
+        """Return (fluxes, capacity multipliers or None, QPSolution) for the restricted problem."""
+        raise NotImplementedError
+
+    def project(self, density, ctx):
+        return project_on_neighbours(self.grid, density, ctx, self.solve, self.options.region,
+                                     self.options.flux_tol, what=f"congestion projection ({self.name})")

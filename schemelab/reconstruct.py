@@ -2,10 +2,19 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .grid import Grid, velocity_of
+from .options import in_closed_interval, option
 from .steps import Plan, ReconstructionResult
+
+
+@dataclass
+class RestitutionOptions:
+    restitution: float = option(0.0, "restitution coefficient e in [0, 1]: impulse scaled by 1 + e",
+                                in_closed_interval(0.0, 1.0))
 
 
 def carry_momentum(grid: Grid, density: np.ndarray, momentum: np.ndarray, plan: Plan,

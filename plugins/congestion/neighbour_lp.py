@@ -7,14 +7,12 @@ certified region of :mod:`schemelab.neighbour_plan`.
 """
 
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 
 from schemelab import hookimpl, qp
-from schemelab.neighbour_plan import project_on_neighbours
-from schemelab.options import option, positive
-from schemelab.steps import CongestionProjection
+from schemelab.neighbour_plan import NeighbourProjection
+from schemelab.options import option
 
 
 def _check_lp_backend(value):
@@ -24,31 +22,23 @@ def _check_lp_backend(value):
     return qp.check_backend([n for n in names if n != qp.SCIPY_HIGHS])
 
 
-class NeighbourLPProjection(CongestionProjection):
+class NeighbourLPProjection(NeighbourProjection):
     name = "neighbour-lp"
     summary = "Step 3 with the straight cost ζ|x_i - x_j|² of Remark 4 (an LP), on a certified region"
-    diagnostics = ("max_density", "region_cells", "rounds", "iterations", "backend", "status")
 
     @dataclass
-    class Options:
+    class Options(NeighbourProjection.Options):
         backend: str | list[str] = option(
             "highs", "LP back-end or fallback chain: highs (scipy's HiGHS), cvxpy or a qpsolvers name",
             _check_lp_backend)
-        region: Literal["auto", "full"] = option(
-            "auto", "auto: the certified region around the congestion; full: every occupied cell")
-        flux_tol: float = option(1e-11, "fluxes below this (density units) are solver noise and dropped", positive)
 
-    def _solve(self, problem):
+    def solve(self, problem):
         sigma = problem.flux_scale  # fluxes in units of the largest excess (see NeighbourProblem)
         cost = np.sum(problem.edge_offset**2, axis=1).astype(float)
         solution = qp.solve_lp(cost, problem.G, problem.h / sigma, lb=np.zeros(cost.size),
                                backends=self.options.backend, what="congestion projection LP")
         multipliers = None if solution.z is None else solution.z[problem.n_stay_rows:]
         return sigma * solution.x, multipliers, solution
-
-    def project(self, density, ctx):
-        return project_on_neighbours(self.grid, density, ctx, self._solve, self.options.region,
-                                     self.options.flux_tol, what="congestion projection (neighbour-lp)")
 
 
 @hookimpl

@@ -7,32 +7,26 @@ pressure π = p/2 (in length², r = Id + ∇π).
 """
 
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 import scipy.sparse as sp
 
 from schemelab import hookimpl, qp
 from schemelab.errors import SolverError
-from schemelab.neighbour_plan import project_on_neighbours
-from schemelab.options import option, positive
-from schemelab.steps import CongestionProjection
+from schemelab.neighbour_plan import NeighbourProjection
+from schemelab.options import option
 
 
-class NeighbourQPProjection(CongestionProjection):
+class NeighbourQPProjection(NeighbourProjection):
     name = "neighbour-qp"
     summary = "Step 3 with the cost (13) over neighbouring cells, a sparse QP on a certified region"
-    diagnostics = ("max_density", "region_cells", "rounds", "iterations", "backend", "status")
 
     @dataclass
-    class Options:
-        backend: str | list[str] = option(["piqp", "clarabel", "osqp"], "QP back-end or fallback chain, tried in order",
-                                          qp.check_backend)
-        region: Literal["auto", "full"] = option(
-            "auto", "auto: the certified region around the congestion; full: every occupied cell")
-        flux_tol: float = option(1e-11, "fluxes below this (density units) are solver noise and dropped", positive)
+    class Options(NeighbourProjection.Options):
+        backend: str | list[str] = option(["piqp", "clarabel", "osqp"],
+                                          "QP back-end or fallback chain, tried in order", qp.check_backend)
 
-    def _solve(self, problem):
+    def solve(self, problem):
         # Unknown y = ζ / (σ sqrt(ρ̃_i)), σ the problem's flux scale: the cost (|offset|²/ρ̃_i) ζ² (in units
         # of h²) becomes σ² |offset|² y², nearly empty sources put no 1/ρ̃ into the Hessian, and y = O(1).
         sigma = problem.flux_scale
@@ -77,10 +71,6 @@ class NeighbourQPProjection(CongestionProjection):
                 return polished, polished_solution
             keep |= wrong
         return y, solution
-
-    def project(self, density, ctx):
-        return project_on_neighbours(self.grid, density, ctx, self._solve, self.options.region,
-                                     self.options.flux_tol, what="congestion projection (neighbour-qp)")
 
 
 @hookimpl

@@ -5,13 +5,10 @@ momentum is the same as with ``momentum``; only how the impulse is distributed
 between the mass that moves and the mass that stays differs.
 """
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.options import in_closed_interval, option
-from schemelab.reconstruct import carry_momentum
+from schemelab.reconstruct import RestitutionOptions, carry_momentum
 from schemelab.steps import Reconstruction
 
 
@@ -19,10 +16,7 @@ class AveragedReconstruction(Reconstruction):
     name = "averaged"
     summary = "Step 4 with each source cell's mean projection displacement given to all its mass"
 
-    @dataclass
-    class Options:
-        restitution: float = option(0.0, "restitution coefficient e in [0, 1]: impulse scaled by 1 + e",
-                                    in_closed_interval(0.0, 1.0))
+    Options = RestitutionOptions
 
     def reconstruct(self, density, momentum, plan, ctx):
         grid = self.grid

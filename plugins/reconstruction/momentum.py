@@ -7,11 +7,8 @@ restitution coefficient e the projection impulse is scaled by (1 + e), the
 collision law u⁺ = u⁻ - (1 + e) P_N(u⁻) of the paper's conclusion; e = 0 is (8).
 """
 
-from dataclasses import dataclass
-
 from schemelab import hookimpl
-from schemelab.options import in_closed_interval, option
-from schemelab.reconstruct import carry_momentum
+from schemelab.reconstruct import RestitutionOptions, carry_momentum
 from schemelab.steps import Reconstruction
 
 
@@ -19,14 +16,11 @@ class MomentumReconstruction(Reconstruction):
     name = "momentum"
     summary = "Step 4 of the paper: each moved mass carries its velocity plus its displacement / τ"
 
-    @dataclass
-    class Options:
-        restitution: float = option(0.0, "restitution coefficient e in [0, 1]: impulse scaled by 1 + e",
-                                    in_closed_interval(0.0, 1.0))
+    Options = RestitutionOptions
 
     def reconstruct(self, density, momentum, plan, ctx):
-        return carry_momentum(self.grid, density, momentum, plan,
-                       (1 + self.options.restitution) * plan.displacement, ctx.tau)
+        displacement = (1 + self.options.restitution) * plan.displacement
+        return carry_momentum(self.grid, density, momentum, plan, displacement, ctx.tau)
 
 
 @hookimpl
