@@ -182,3 +182,14 @@ def test_one_cell_per_step_limit_is_infeasible_not_a_solver_failure():
     density[:3] = [3.0, 0.0, 0.0]  # 2 units of excess, but only the next cell is reachable
     with pytest.raises(InfeasibleProjection):
         NeighbourQPProjection(grid=grid).project(density, CTX)
+
+
+def test_neighbour_pairs_are_exact_in_1d_on_a_connected_support(rng):
+    """In 1D, adjacent pairs imply all pairs (w non-decreasing), when no empty cell splits the support."""
+    grid = Grid([0.0], [1.0], 0.02)
+    density = rng.uniform(0.1, 1.0, grid.size)
+    velocity = rng.normal(0, 3.0, (grid.size, 1))
+    exact = IsotonicVelocityProjection(grid=grid).project(density, velocity, CTX)
+    near = PairwiseQPVelocityProjection(qp_options(pairs="neighbours"), grid).project(density, velocity, CTX)
+    assert near.info["pairs"] == grid.size - 1
+    np.testing.assert_allclose(near.velocity, exact.velocity, atol=1e-6 * np.abs(velocity).max())

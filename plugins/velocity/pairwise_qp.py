@@ -74,7 +74,9 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         x, v, rho = self.grid.flat_centres[occupied], velocity[occupied], density[occupied]
         slope = (1 - self.options.c) / ctx.tau
         neighbour_radius = np.sqrt(self.grid.dim) * self.grid.h * (1 + 1e-9)
-        radius = max(neighbour_radius, self._velocity_radius(v, ctx.tau) * (1 + 1e-9))
+        radius = neighbour_radius
+        if self.options.pairs == "auto":
+            radius = max(radius, self._velocity_radius(v, ctx.tau) * (1 + 1e-9))
         result = v
         while True:
             i, j, normal, bound = self._constraints(x, radius, slope)
