@@ -12,7 +12,10 @@ def test_paper_example2_full_resolution(tmp_path):
     d = result.diagnostics
     assert result.summary["status"] == "completed"
     assert d["max_density"].max() <= 1 + 1e-9
-    assert d["mass_drift"].max() <= 1e-8  # dust removed at the walls, if any, is below this
+    removed = np.cumsum(d["transport_mass_removed"])
+    assert np.abs(d["mass"] + removed - d["mass"][0]).max() <= 1e-12 * d["mass"][0]
+    # dust ejected at h/τ = 40 reaches the walls from t ≈ 0.9: measured 7.5e-6 of the mass by t = 1
+    assert removed[-1] <= 2e-5 * d["mass"][0]
     rho = result.density[-1]
     assert np.abs(rho - rho[:, ::-1]).max() <= 1e-6  # mirror symmetry in y
     assert np.abs(rho - rho[::-1, :]).max() <= 1e-6  # and in x

@@ -1,12 +1,14 @@
 """Plugins: found through the 'schemelab' entry points, a third-party one included; duplicates refused."""
 
+import csv
+import os
 import subprocess
 import sys
 import textwrap
 
 import pytest
+import yaml
 
-import schemelab
 from schemelab.errors import DuplicatePluginError
 from schemelab.registry import build_registry, get_registry
 from tests.conftest import blocks_1d
@@ -75,11 +77,19 @@ def test_third_party_plugin_runs_from_yaml(third_party):
     config = blocks_1d([(-0.5, -0.1, 0.5, 1.0)], t_end=0.02,
                        scheme={"velocity_projection": {"plugin": "damping", "factor": 0.25},
                                "congestion_projection": "none"})
-    result = schemelab.run(config)
-    assert "damping_plugin" in get_registry().provider("velocity_projection", "damping")
+    path = third_party / "damped.yaml"
+    path.write_text(yaml.safe_dump(config))
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(third_party), os.environ.get("PYTHONPATH", "")])}
+    done = subprocess.run([sys.executable, "-m", "schemelab.cli", "run", str(path), "-o", str(third_party / "out"),
+                           "--no-plot"], capture_output=True, text=True, env=env)
+    assert done.returncode == 0, done.stderr
+    with open(third_party / "out" / "diagnostics.csv") as f:
+        rows = list(csv.DictReader(f))
     # velocity 1 damped to 0.25 then 0.0625: momentum 0.5 * 0.4 * 0.0625
-    assert result.diagnostics["momentum_x"][-1] == pytest.approx(0.5 * 0.4 * 0.0625, rel=1e-12)
-    assert result.config["scheme"]["velocity_projection"] == {"plugin": "damping", "factor": 0.25}
+    assert float(rows[-1]["momentum_x"]) == pytest.approx(0.5 * 0.4 * 0.0625, rel=1e-12)
+    resolved = yaml.safe_load((third_party / "out" / "config.yaml").read_text())
+    assert resolved["scheme"]["velocity_projection"] == {"plugin": "damping", "factor": 0.25}
+    assert "damping_plugin" in get_registry().provider("velocity_projection", "damping")
 
 
 def test_duplicate_name_names_both_providers(third_party):
