@@ -13,7 +13,8 @@ def _run(args) -> int:
     from .plot import plot_density
     from .runner import run
 
-    result = run(args.config, args.output, overrides=args.set, progress=None if not args.quiet else False)
+    result = run(args.config, args.output, overrides=args.set, progress=None if not args.quiet else False,
+                 checkpoint_every=args.checkpoint_every, resume=args.resume)
     s = result.summary
     picture = plot_density(result, result.output_dir / "density.png") if not args.no_plot else None
     print(f"{s['steps']} steps in {s['wall_time']:.2f} s; mass drift {s['largest_mass_drift']:.2e}, "
@@ -52,6 +53,10 @@ def build_parser() -> argparse.ArgumentParser:
     run_p.add_argument("-o", "--output", required=True, help="output directory")
     run_p.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
                        help="override a configuration key (repeatable); the value is parsed as YAML")
+    run_p.add_argument("--checkpoint-every", type=int, metavar="N",
+                       help="steps between checkpoints (default: every output, at least every 200 steps)")
+    run_p.add_argument("--resume", action="store_true",
+                       help="continue the run in the output directory from its last checkpoint")
     run_p.add_argument("--no-plot", action="store_true", help="do not write density.png")
     run_p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     run_p.set_defaults(func=_run)

@@ -1,9 +1,13 @@
-"""Run outputs in a directory: config.yaml, diagnostics.csv, fields.nc, summary.json.
+"""Run outputs in a directory: config.yaml, diagnostics.csv, fields.nc, summary.json, checkpoint.npz.
 
-diagnostics.csv gets one row per step, flushed as it is written; fields.nc is
-appended one output time at a time (unlimited ``t`` dimension) and synced, so an
-interrupted run keeps everything written before. config.yaml and summary.json
-are written to a temporary name and renamed.
+Nothing already written is lost when a run is interrupted:
+
+- diagnostics.csv gets one row per step, flushed as it is written;
+- fields.nc (netCDF classic, 64-bit offsets) is appended one output time at a time along its
+  unlimited ``t`` dimension and synced. Each record's ``t`` is written last, so a record cut short
+  by a crash has ``t`` = NaN (its fill value), and :meth:`RunWriter.reopen` drops it; the records
+  before it are intact, since appending never rewrites them;
+- config.yaml, summary.json and the checkpoint are written to a temporary name and renamed.
 """
 
 from __future__ import annotations
@@ -20,6 +24,8 @@ import yaml
 from .grid import Grid, State
 
 AXIS_NAMES = ("x", "y", "z")
+FIELDS = "fields.nc"
+DIAGNOSTICS = "diagnostics.csv"
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -28,54 +34,108 @@ def write_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
+def _create_fields(path: Path, grid: Grid) -> netCDF4.Dataset:
+    ds = netCDF4.Dataset(path, "w", format="NETCDF3_64BIT_OFFSET")
+    ds.createDimension("t", None)
+    ds.createVariable("t", "f8", ("t",), fill_value=np.nan)
+    axes = AXIS_NAMES[: grid.dim]
+    for name, coords in zip(axes, grid.axes):
+        ds.createDimension(name, coords.size)
+        ds.createVariable(name, "f8", (name,))[:] = coords
+    ds.createDimension("component", grid.dim)
+    ds.createDimension("name_length", 1)
+    component = ds.createVariable("component", "S1", ("component", "name_length"))
+    component[:] = netCDF4.stringtochar(np.array(axes, dtype="S1"))
+    component._Encoding = "utf-8"
+    spatial = ("t",) + axes[::-1]  # density(t, y, x)
+    ds.createVariable("density", "f8", spatial).long_name = "density rho"
+    ds.createVariable("momentum", "f8", spatial + ("component",)).long_name = "momentum rho u"
+    pressure = ds.createVariable("pressure", "f8", spatial)
+    pressure.long_name = "impulse pressure pi of the last congestion projection (r = Id + grad pi)"
+    pressure.units = "length^2"
+    ds.h = grid.h
+    return ds
+
+
+def _to_file_layout(grid: Grid, values: np.ndarray) -> np.ndarray:
+    """Flat (size, ...) field as (nz, ny, nx, ...)."""
+    shaped = grid.unflatten(values)
+    return np.transpose(shaped, tuple(range(grid.dim))[::-1] + tuple(range(grid.dim, shaped.ndim)))
+
+
+def _from_file_layout(grid: Grid, values: np.ndarray) -> np.ndarray:
+    """(nz, ny, nx, ...) as a flat (size, ...) field."""
+    shaped = np.transpose(values, tuple(range(grid.dim))[::-1] + tuple(range(grid.dim, values.ndim)))
+    return shaped.reshape((grid.size,) + values.shape[grid.dim:])
+
+
+def read_fields(directory, grid: Grid) -> list[State]:
+    """The complete output records of fields.nc, as states (a record cut short by a crash is skipped)."""
+    with netCDF4.Dataset(Path(directory) / FIELDS) as ds:
+        times = np.ma.filled(ds["t"][:], np.nan)
+        states = []
+        for k in np.flatnonzero(np.isfinite(times)):
+            states.append(State(float(times[k]), _from_file_layout(grid, np.asarray(ds["density"][k])),
+                                _from_file_layout(grid, np.asarray(ds["momentum"][k])),
+                                _from_file_layout(grid, np.asarray(ds["pressure"][k]))))
+    return states
+
+
+def read_diagnostics(directory) -> list[dict]:
+    """diagnostics.csv rows with numbers parsed (floats round-trip exactly through the CSV)."""
+    def parse(value):
+        try:
+            return float(value)
+        except ValueError:
+            return value
+
+    with open(Path(directory) / DIAGNOSTICS, newline="") as f:
+        return [{key: parse(value) for key, value in row.items()} for row in csv.DictReader(f)]
+
+
 class RunWriter:
     """Writes one run's outputs into ``directory`` as the run goes."""
 
-    def __init__(self, directory, grid: Grid, columns: list[str]):
+    def __init__(self, directory, grid: Grid, columns: list[str], _fields=None, _csv_mode="w"):
         self.directory = Path(directory)
         self.directory.mkdir(parents=True, exist_ok=True)
         self.grid = grid
         self.columns = columns
-        self._csv_file = open(self.directory / "diagnostics.csv", "w", newline="")
+        self._csv_file = open(self.directory / DIAGNOSTICS, _csv_mode, newline="")
         self._csv = csv.DictWriter(self._csv_file, fieldnames=columns, extrasaction="ignore")
-        self._csv.writeheader()
-        self._fields = self._open_fields()
+        if _csv_mode == "w":
+            self._csv.writeheader()
+        self._fields = _fields if _fields is not None else _create_fields(self.directory / FIELDS, grid)
 
-    def _open_fields(self) -> netCDF4.Dataset:
-        grid = self.grid
-        ds = netCDF4.Dataset(self.directory / "fields.nc", "w", format="NETCDF4")
-        ds.createDimension("t", None)
-        ds.createVariable("t", "f8", ("t",))
-        axes = AXIS_NAMES[: grid.dim]
-        for name, coords in zip(axes, grid.axes):
-            ds.createDimension(name, coords.size)
-            ds.createVariable(name, "f8", (name,))[:] = coords
-        ds.createDimension("component", grid.dim)
-        ds.createVariable("component", str, ("component",))[:] = np.array(axes, dtype=object)
-        spatial = ("t",) + axes[::-1]  # density(t, y, x)
-        ds.createVariable("density", "f8", spatial).long_name = "density rho"
-        ds.createVariable("momentum", "f8", spatial + ("component",)).long_name = "momentum rho u"
-        pressure = ds.createVariable("pressure", "f8", spatial)
-        pressure.long_name = "impulse pressure pi of the last congestion projection (r = Id + grad pi)"
-        pressure.units = "length^2"
-        ds.h = grid.h
-        return ds
+    @classmethod
+    def reopen(cls, directory, grid: Grid, columns: list[str], last_step: int, n_outputs: int) -> "RunWriter":
+        """Continue the outputs of an interrupted run from a checkpoint taken after ``last_step``.
 
-    def _spatial(self, values: np.ndarray) -> np.ndarray:
-        """Flat (size, ...) field as (nz, ny, nx, ...)."""
-        shaped = self.grid.unflatten(values)
-        axes = tuple(range(self.grid.dim))[::-1] + tuple(range(self.grid.dim, shaped.ndim))
-        return np.transpose(shaped, axes)
+        Rows after ``last_step`` and output records beyond the first ``n_outputs`` were written after
+        the checkpoint: they are dropped (both files are rewritten under a temporary name first).
+        """
+        directory = Path(directory)
+        with open(directory / DIAGNOSTICS, newline="") as f:
+            rows = [row for row in csv.DictReader(f)  # kept as written; a torn last line has missing fields
+                    if None not in row.values() and int(row["step"]) <= last_step]
+        tmp = directory / (DIAGNOSTICS + ".tmp")
+        with open(tmp, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
+            writer.writeheader()
+            writer.writerows(rows)
+        os.replace(tmp, directory / DIAGNOSTICS)
+        states = read_fields(directory, grid)[:n_outputs]
+        tmp = directory / (FIELDS + ".tmp")
+        ds = _create_fields(tmp, grid)
+        for state in states:
+            _append(ds, grid, state)
+        ds.close()
+        os.replace(tmp, directory / FIELDS)
+        return cls(directory, grid, columns, netCDF4.Dataset(directory / FIELDS, "a"), "a")
 
     def write_fields(self, state: State) -> None:
-        ds = self._fields
-        k = ds.dimensions["t"].size
-        ds["t"][k] = state.t
-        ds["density"][k] = self._spatial(state.density)
-        ds["momentum"][k] = self._spatial(state.momentum)
-        pressure = state.pressure if state.pressure is not None else np.zeros(self.grid.size)
-        ds["pressure"][k] = self._spatial(pressure)
-        ds.sync()
+        _append(self._fields, self.grid, state)
+        self._fields.sync()
 
     def write_row(self, row: dict) -> None:
         self._csv.writerow(row)
@@ -91,3 +151,12 @@ class RunWriter:
         self._csv_file.close()
         if self._fields.isopen():
             self._fields.close()
+
+
+def _append(ds: netCDF4.Dataset, grid: Grid, state: State) -> None:
+    k = ds.dimensions["t"].size
+    ds["density"][k] = _to_file_layout(grid, state.density)
+    ds["momentum"][k] = _to_file_layout(grid, state.momentum)
+    pressure = state.pressure if state.pressure is not None else np.zeros(grid.size)
+    ds["pressure"][k] = _to_file_layout(grid, pressure)
+    ds["t"][k] = state.t  # last: a record without its time was cut short

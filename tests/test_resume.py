@@ -1,0 +1,88 @@
+"""Checkpoints and resume: a run killed with SIGKILL at a random moment and resumed gives the same results."""
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+import schemelab
+from schemelab.errors import ConfigError
+from tests.conftest import blocks_1d
+
+CONFIG_1D = blocks_1d([(-0.6, -0.2, 1.0, 1.0), (0.1, 0.3, 1.0, -1.0)], h=0.005, tau=0.0025, t_end=0.5,
+                      output_every=0.05, scheme={"transport": {"outflow": "remove"}})
+CONFIG_2D = {
+    "domain": {"lower": [-1.0, -1.0], "upper": [1.0, 1.0], "h": 0.05},
+    "time": {"tau": 0.0125, "t_end": 0.5, "output_every": 0.05},
+    "scheme": {"transport": {"outflow": "remove"}},
+    "initial": [{"shape": "box", "lower": [-0.55, -0.25], "upper": [-0.05, 0.2], "density": 0.9,
+                 "velocity": [1.0, 0.2]},
+                {"shape": "disc", "center": [0.3, 0.0], "radius": 0.25, "density": 1.0, "velocity": [-1.0, 0.0]}],
+}
+
+
+def cli(*args, **kwargs):
+    return [sys.executable, "-m", "schemelab.cli", *args]
+
+
+def read_rows(directory):
+    with open(directory / "diagnostics.csv", newline="") as f:
+        return [{k: v for k, v in row.items() if not k.startswith("time_")} for row in csv.DictReader(f)]
+
+
+@pytest.mark.parametrize("config", [CONFIG_1D, CONFIG_2D], ids=["1d", "2d"])
+def test_sigkill_then_resume_is_bit_for_bit(tmp_path, config):
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(config))
+    reference, killed = tmp_path / "reference", tmp_path / "killed"
+    subprocess.run(cli("run", str(path), "-o", str(reference), "-q", "--no-plot"), check=True, capture_output=True)
+    n_rows = len(read_rows(reference))
+
+    rng = np.random.default_rng()
+    kill_after = int(rng.integers(5, n_rows - 5))
+    process = subprocess.Popen(cli("run", str(path), "-o", str(killed), "-q", "--no-plot", "--checkpoint-every", "7"),
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and process.poll() is None:
+        csv_path = killed / "diagnostics.csv"
+        if csv_path.exists() and csv_path.read_text().count("\n") > kill_after:
+            time.sleep(rng.uniform(0, 0.05))
+            break
+        time.sleep(0.005)
+    assert process.poll() is None, "the run ended before it could be killed; make it longer"
+    os.kill(process.pid, signal.SIGKILL)
+    process.wait()
+    with xr.open_dataset(killed / "fields.nc") as partial:  # readable after the kill
+        assert partial.sizes["t"] >= 1
+
+    done = subprocess.run(cli("run", str(path), "-o", str(killed), "-q", "--no-plot", "--resume"),
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    with xr.open_dataset(reference / "fields.nc") as a, xr.open_dataset(killed / "fields.nc") as b:
+        assert np.array_equal(a["t"].values, b["t"].values)
+        assert np.array_equal(a["density"].values, b["density"].values)
+        assert np.array_equal(a["momentum"].values, b["momentum"].values)
+        assert np.array_equal(a["pressure"].values, b["pressure"].values)
+    rows = read_rows(killed)
+    assert [int(r["step"]) for r in rows] == list(range(n_rows))  # no duplicates, no gaps
+    assert rows == read_rows(reference)
+
+
+def test_resume_continues_further_and_refuses_another_grid(tmp_path):
+    short = schemelab.run(CONFIG_1D, tmp_path, overrides=["time.t_end=0.1"])
+    longer = schemelab.run(CONFIG_1D, tmp_path, overrides=["time.t_end=0.2"], resume=True)
+    straight = schemelab.run(CONFIG_1D, None, overrides=["time.t_end=0.2"])
+    assert short.summary["steps"] == 40 and longer.summary["steps"] == 80
+    assert np.array_equal(longer.density, straight.density)
+    np.testing.assert_array_equal(longer.diagnostics["momentum_x"], straight.diagnostics["momentum_x"])
+    with pytest.raises(ConfigError, match="domain: differs from the run"):
+        schemelab.run(CONFIG_1D, tmp_path, overrides=["domain.h=0.01"], resume=True)
+    with pytest.raises(ConfigError, match="no run to resume"):
+        schemelab.run(CONFIG_1D, tmp_path / "empty", resume=True)
