@@ -33,7 +33,7 @@ VERIFY_TOL = 1e-7  # relative violation a back-end's solution may keep
 class PairwiseQPVelocityProjection(VelocityProjection):
     name = "pairwise-qp"
     summary = "Step 1 as a sparse QP over pairs of occupied cells (all, neighbours or auto)"
-    diagnostics = ("pairs", "solved_cells", "rounds", "iterations", "max_violation")
+    diagnostics = ("pairs", "solved_cells", "rounds", "iterations", "max_violation", "backend")
 
     @dataclass
     class Options:
@@ -68,7 +68,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
 
     def project(self, density, velocity, ctx):
         occupied = np.flatnonzero(density > 0)
-        info = {"pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0}
+        info = {"pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0, "backend": ""}
         if occupied.size < 2:
             return VelocityResult(velocity.copy(), info)
         x, v, rho = self.grid.flat_centres[occupied], velocity[occupied], density[occupied]
@@ -84,7 +84,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
             bad = self._violation(v, i, j, normal, bound) > VIOLATION_TOL
             if not bad.any():
                 break
-            result = self._solve(v, rho, i, j, normal, bound, bad, info)
+            result = self._solve(v, rho, i, j, normal, bound, bad, info, ctx)
             info["rounds"] += 1
             violation = float(max(self._violation(result, i, j, normal, bound).max(), 0.0))
             info["max_violation"] = violation
@@ -106,7 +106,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         projected[occupied] = result
         return VelocityResult(projected, info)
 
-    def _solve(self, v, rho, i, j, normal, bound, violated, info):
+    def _solve(self, v, rho, i, j, normal, bound, violated, info, ctx):
         """Solve for δ = ṽ - v on the components of the pair graph that hold a violated pair."""
         n, d = v.shape
         graph = sp.coo_matrix((np.ones(i.size), (i, j)), shape=(n, n))
@@ -129,8 +129,13 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         )
         h = bound + np.einsum("kd,kd->k", v[i] - v[j], normal)
         P = sp.diags(np.repeat(2 * rho[cells], d))
-        solution = qp.solve_qp(P, np.zeros(cells.size * d), G, h, backends=self.options.backend,
-                               what="velocity projection QP")
+        try:
+            solution = qp.solve_qp(P, np.zeros(cells.size * d), G, h, backends=self.options.backend,
+                                   what="QP")
+        except SolverError as exc:
+            raise SolverError(f"velocity projection at step {ctx.step} (t = {ctx.t:g}) on {cells.size} cells "
+                              f"and {i.size} pairs: {exc}") from None
+        info["backend"] = solution.backend
         info["solved_cells"] = int(cells.size)
         info["iterations"] += max(solution.iterations, 0)
         result = v.copy()
