@@ -70,7 +70,8 @@ class SplitScheme(Model):
 
     @classmethod
     def parse(cls, raw, grid, registry):
-        section = raw.get("scheme") or {}
+        section = raw.get("scheme")
+        section = {} if section is None else section
         problems, variants, resolved = [], {}, {}
         if not isinstance(section, dict):
             return None, {}, [("scheme", f"expected a mapping of the four steps, got {section!r}")]
