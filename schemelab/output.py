@@ -2,7 +2,8 @@
 
 Nothing already written is lost when a run is interrupted:
 
-- diagnostics.csv gets one row per step, flushed as it is written;
+- diagnostics.csv gets one row per step, each appended with a single write() call, so a killed
+  process leaves whole rows only;
 - fields.nc (netCDF classic, 64-bit offsets) is appended one output time at a time along its
   unlimited ``t`` dimension and synced. Each record's ``t`` is written last, so a record cut short
   by a crash has ``t`` = NaN (its fill value), and :meth:`RunWriter.reopen` drops it; the records
@@ -13,6 +14,7 @@ Nothing already written is lost when a run is interrupted:
 from __future__ import annotations
 
 import csv
+import io
 import json
 import os
 from pathlib import Path
@@ -96,16 +98,21 @@ def read_diagnostics(directory) -> list[dict]:
 class RunWriter:
     """Writes one run's outputs into ``directory`` as the run goes."""
 
-    def __init__(self, directory, grid: Grid, columns: list[str], _fields=None, _csv_mode="w"):
+    def __init__(self, directory, grid: Grid, columns: list[str], _fields=None, _append=False):
         self.directory = Path(directory)
         self.directory.mkdir(parents=True, exist_ok=True)
         self.grid = grid
         self.columns = columns
-        self._csv_file = open(self.directory / DIAGNOSTICS, _csv_mode, newline="")
-        self._csv = csv.DictWriter(self._csv_file, fieldnames=columns, extrasaction="ignore")
-        if _csv_mode == "w":
-            self._csv.writeheader()
+        flags = os.O_WRONLY | os.O_APPEND | os.O_CREAT | (0 if _append else os.O_TRUNC)
+        self._csv_fd = os.open(self.directory / DIAGNOSTICS, flags, 0o644)
+        if not _append:
+            self._write_line(dict(zip(columns, columns)))
         self._fields = _fields if _fields is not None else _create_fields(self.directory / FIELDS, grid)
+
+    def _write_line(self, row: dict) -> None:
+        line = io.StringIO()
+        csv.DictWriter(line, fieldnames=self.columns, extrasaction="ignore").writerow(row)
+        os.write(self._csv_fd, line.getvalue().encode())
 
     @classmethod
     def reopen(cls, directory, grid: Grid, columns: list[str], last_step: int, n_outputs: int) -> "RunWriter":
@@ -131,15 +138,14 @@ class RunWriter:
             _append(ds, grid, state)
         ds.close()
         os.replace(tmp, directory / FIELDS)
-        return cls(directory, grid, columns, netCDF4.Dataset(directory / FIELDS, "a"), "a")
+        return cls(directory, grid, columns, netCDF4.Dataset(directory / FIELDS, "a"), _append=True)
 
     def write_fields(self, state: State) -> None:
         _append(self._fields, self.grid, state)
         self._fields.sync()
 
     def write_row(self, row: dict) -> None:
-        self._csv.writerow(row)
-        self._csv_file.flush()
+        self._write_line(row)
 
     def write_config(self, config: dict) -> None:
         write_atomic(self.directory / "config.yaml", yaml.safe_dump(config, sort_keys=False))
@@ -148,7 +154,7 @@ class RunWriter:
         write_atomic(self.directory / "summary.json", json.dumps(summary, indent=2, default=float))
 
     def close(self) -> None:
-        self._csv_file.close()
+        os.close(self._csv_fd)
         if self._fields.isopen():
             self._fields.close()
 

@@ -59,8 +59,11 @@ def test_sigkill_then_resume_is_bit_for_bit(tmp_path, config):
     assert process.poll() is None, "the run ended before it could be killed; make it longer"
     os.kill(process.pid, signal.SIGKILL)
     process.wait()
-    with xr.open_dataset(killed / "fields.nc") as partial:  # readable after the kill
-        assert partial.sizes["t"] >= 1
+    with xr.open_dataset(killed / "fields.nc") as partial:  # readable after the kill, whole records only
+        assert partial.sizes["t"] >= 1 and np.isfinite(partial["t"].values).all()
+        assert np.isfinite(partial["density"].values).all()
+    with open(killed / "diagnostics.csv", newline="") as f:  # whole rows only
+        assert all(None not in row.values() for row in csv.DictReader(f))
 
     done = subprocess.run(cli("run", str(path), "-o", str(killed), "-q", "--no-plot", "--resume"),
                           capture_output=True, text=True)
