@@ -176,3 +176,20 @@ def test_restitution_keeps_symmetry_and_the_constraint(restitution):
     rho = result.density[-1]
     # symmetric to the back-ends' accuracy (measured 3e-8 where the fallback chain was used)
     assert np.abs(rho - rho[::-1]).max() <= 1e-6
+
+
+@pytest.mark.parametrize("tau", [0.0025, 0.005])
+def test_collision_pressure_is_the_hat_of_figure_1(tau):
+    """π (r = Id + ∇π) summed over the collision steps: at the contact it is τ times the momentum
+    ρLv = 0.4 each block brings (the velocity jump is -∇π/τ), and it vanishes at the block ends.
+    Measured ratio to τ·0.4: 0.964 (τ = 0.0025), 0.965 (τ = 0.005)."""
+    config = blocks_1d([(-0.5, -0.1, 1.0, 1.0), (0.1, 0.5, 1.0, -1.0)], tau=tau, t_end=0.3, output_every=tau)
+    result = schemelab.run(config)
+    x = result.grid.axes[0]
+    impulse = result.pressure.sum(axis=0)
+    contact = np.abs(x) < H
+    assert impulse[contact].max() == pytest.approx(tau * 0.4, rel=0.1)
+    assert impulse[np.abs(x) > 0.4 + H].max() == 0.0
+    left = (x > -0.35) & (x < -0.05)  # linear rise of the hat on the left block
+    slope = np.polyfit(x[left], impulse[left], 1)[0]
+    assert slope == pytest.approx(tau, rel=0.15)
