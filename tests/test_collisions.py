@@ -46,17 +46,18 @@ def test_symmetric_collision_after_contact_approaches_one_block_at_rest():
     assert np.abs(d["mass"] - d["mass"][0]).max() <= 1e-14
     assert np.abs(d["momentum_x"]).max() <= 1e-12  # zero by symmetry
     assert d["max_density"].max() <= 1 + 1e-9
-    after = result.times >= 0.15
-    # Measured: L1 = 0.0142 (1.42 h) and kinetic energy 1.5e-4 (3.7e-4 of the initial 0.4) from t = 0.15
-    # on: the discrete collision window smears about one cell of mass near the contact and at the ends
-    # (Prop. 3 is exact only for the time-discrete scheme in continuous space).
-    assert l1_to_merged(result)[after].max() <= 2 * H
+    # One step after contact the density is exactly the merged block (measured L1 = 6e-13) ...
+    assert l1_to_merged(result)[np.isclose(result.times, 0.11)][0] <= 1e-9
+    # ... then a little mass pushed out at the two ends in the collision steps drifts away as dust
+    # at about 0.28: measured L1 = 0.0018 at t = 0.15, 0.0092 at 0.3, 0.0142 (1.4 h) at 0.4, and the
+    # kinetic energy left is that dust's, 1.5e-4 (3.7e-4 of the initial 0.4).
+    assert l1_to_merged(result)[result.times >= 0.11].max() <= 2 * H
     assert d["kinetic_energy"][d["t"] >= 0.15].max() <= 1e-3 * d["kinetic_energy"][0]
 
 
 def test_symmetric_collision_error_is_first_order_in_h():
     errors = [l1_to_merged(run_symmetric(h=h))[-1] for h in (0.01, 0.0025)]
-    # Measured 0.01421 and 0.003565: ratio 3.99 for h divided by 4.
+    # The dust's mass is proportional to h: measured L1 at t = 0.4 0.01421 and 0.003565, ratio 3.99.
     assert errors[1] <= 0.0025 * 2
     assert errors[0] / errors[1] >= 3.0
 
@@ -193,3 +194,19 @@ def test_collision_pressure_is_the_hat_of_figure_1(tau):
     left = (x > -0.35) & (x < -0.05)  # linear rise of the hat on the left block
     slope = np.polyfit(x[left], impulse[left], 1)[0]
     assert slope == pytest.approx(tau, rel=0.15)
+
+
+def test_blocks_of_different_lengths_and_speeds_merge_at_the_momentum_velocity():
+    """A (0.4, v = 2) meets B (0.2, v = -1): (m1 v1 + m2 v2)/(m1 + m2) = 1. τ = 0.005 (shifts of 1 and
+    1/2 cell). Measured: P_end/P_0 = 0.984 and the merged block's centre moves at 0.984."""
+    config = blocks_1d([(-0.6, -0.2, 1.0, 2.0), (0.1, 0.3, 1.0, -1.0)], tau=0.005, t_end=0.6, output_every=0.005,
+                       scheme={"transport": {"outflow": "remove"}})
+    result = schemelab.run(config)
+    d = result.diagnostics
+    assert d["momentum_x"][0] == pytest.approx(0.6, rel=1e-12)
+    assert d["momentum_x"][-1] / d["momentum_x"][0] == pytest.approx(1.0, abs=0.03)
+    x = result.grid.axes[0]
+    centre = (result.density * x).sum(axis=1) / result.density.sum(axis=1)
+    late = result.times >= 0.3
+    assert np.polyfit(result.times[late], centre[late], 1)[0] == pytest.approx(1.0, abs=0.03)
+    assert d["transport_mass_removed"].sum() <= 1e-12
