@@ -53,7 +53,7 @@ class Registry:
     def get(self, kind: str, name: str, path: str | None = None) -> type:
         try:
             return self.entries[kind][name].cls
-        except KeyError:
+        except (KeyError, TypeError):  # TypeError: a name that is not a string (a list, a mapping)
             known = ", ".join(self.names(kind)) or "none"
             raise PluginNotFound(
                 (path or kind, f"unknown {kind} plugin {name!r}; registered: {known}")

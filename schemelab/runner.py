@@ -106,11 +106,12 @@ def run(config, output_dir=None, overrides=(), progress: bool | None = None,
         writer = RunWriter.reopen(directory, grid, columns, start.step, start.n_outputs)
         state, first, first_step = start.state, start.first, start.step + 1
         rows = [row for row in read_diagnostics(directory) if row["step"] <= start.step]
-        snapshots = read_fields(directory, grid)
+        outputs = start.n_outputs
     else:
         writer = RunWriter(directory, grid, columns) if directory is not None else None
         state = State(0.0, cfg.density.copy(), cfg.momentum.copy())
-        first, first_step, rows, snapshots = state_diagnostics(grid, state), 1, [], []
+        first, first_step, rows, outputs = state_diagnostics(grid, state), 1, [], 0
+    snapshots: list[State] = []  # kept in memory only when nothing is written
     if writer:
         writer.write_config(resolved)
 
@@ -125,13 +126,16 @@ def run(config, output_dir=None, overrides=(), progress: bool | None = None,
             writer.write_row(row)
 
     def snapshot():
-        snapshots.append(state.copy())
+        nonlocal outputs
+        outputs += 1
         if writer:
             writer.write_fields(state)
+        else:
+            snapshots.append(state.copy())
 
     def save_checkpoint(step: int):
         if writer:
-            checkpoint.save(directory, checkpoint.Checkpoint(step, state, len(snapshots), first))
+            checkpoint.save(directory, checkpoint.Checkpoint(step, state, outputs, first))
 
     started = time.perf_counter()
     status, error, n = "completed", None, first_step - 1
@@ -180,6 +184,9 @@ def run(config, output_dir=None, overrides=(), progress: bool | None = None,
         if writer:
             writer.write_summary(summary)
             writer.close()
+
+    if writer:
+        snapshots = read_fields(directory, grid)
 
     def stack(name):
         return np.stack([grid.unflatten(getattr(s, name)) for s in snapshots])

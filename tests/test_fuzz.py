@@ -103,9 +103,9 @@ BAD_VALUES = {
     ("scheme", "velocity_projection", "backend"): ["nosuch", [], ["piqp", "nosuch"], 3],
     ("scheme", "congestion_projection"): [{"plugin": "exact"}, {"region": "half"}, {"flux_tol": -1}, []],
     ("scheme", "reconstruction", "restitution"): [-0.1, 1.1, "elastic"],
-    ("scheme", "velocity_projection", "plugin"): ["isotonic", "projection", 0],  # isotonic is 1D only
+    ("scheme", "velocity_projection", "plugin"): ["isotonic", "projection", 0, [1], {"a": 1}],  # isotonic: 1D
     ("scheme",): [[], "grid", 1],
-    ("model",): ["granular", 3, None],
+    ("model",): ["granular", 3, None, ["grid"]],
     ("solver",): ["piqp"],
 }
 
