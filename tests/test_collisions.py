@@ -48,16 +48,17 @@ def test_symmetric_collision_after_contact_approaches_one_block_at_rest():
     assert d["max_density"].max() <= 1 + 1e-9
     # One step after contact the density is exactly the merged block (measured L1 = 6e-13) ...
     assert l1_to_merged(result)[np.isclose(result.times, 0.11)][0] <= 1e-9
-    # ... then a little mass pushed out at the two ends in the collision steps drifts away as dust
-    # at about 0.28: measured L1 = 0.0018 at t = 0.15, 0.0092 at 0.3, 0.0142 (1.4 h) at 0.4, and the
-    # kinetic energy left is that dust's, 1.5e-4 (3.7e-4 of the initial 0.4).
+    # ... but the contact cells keep ±0.5 from Step 1's pooled zone, which the next projections turn
+    # into a slow recession of the two halves at ±0.012 (effective restitution ~0.012): measured
+    # L1 = 0.0018 at t = 0.15, 0.0092 at 0.3, 0.0142 (1.4 h) at 0.4; kinetic energy 1.5e-4 (3.7e-4
+    # of the initial 0.4).
     assert l1_to_merged(result)[result.times >= 0.11].max() <= 2 * H
     assert d["kinetic_energy"][d["t"] >= 0.15].max() <= 1e-3 * d["kinetic_energy"][0]
 
 
 def test_symmetric_collision_error_is_first_order_in_h():
     errors = [l1_to_merged(run_symmetric(h=h))[-1] for h in (0.01, 0.0025)]
-    # The dust's mass is proportional to h: measured L1 at t = 0.4 0.01421 and 0.003565, ratio 3.99.
+    # Measured L1 at t = 0.4: 0.01421 and 0.003565, ratio 3.99 for h divided by 4.
     assert errors[1] <= 0.0025 * 2
     assert errors[0] / errors[1] >= 3.0
 
