@@ -15,7 +15,8 @@ BASE = blocks_1d([(-0.6, -0.3, 1.0, 2.0), (0.1, 0.4, 1.0, -1.0)], tau=0.005, t_e
 def test_defaults_fill_every_scheme_entry():
     cfg = load_config({k: v for k, v in BASE.items() if k != "scheme"})
     scheme = cfg.resolved["scheme"]
-    assert scheme["velocity_projection"] == {"plugin": "pairwise-qp", "c": 0.1, "pairs": "auto", "backend": "piqp"}
+    assert scheme["velocity_projection"] == {"plugin": "pairwise-qp", "c": 0.1, "pairs": "auto",
+                                             "backend": ["piqp", "clarabel", "osqp"]}
     assert scheme["transport"]["plugin"] == "lagrangian"
     assert scheme["congestion_projection"]["plugin"] == "neighbour-qp"
     assert scheme["reconstruction"] == {"plugin": "momentum", "restitution": 0.0}
@@ -70,7 +71,7 @@ def test_domain_not_a_whole_number_of_cells_is_enlarged_symmetrically():
         (["scheme.velocity_projection.c=1.5"], "scheme.velocity_projection.c", "(0, 1)"),
         (["scheme.velocity_projection.backend=nosuchsolver"], "scheme.velocity_projection.backend", "installed"),
         (["scheme.congestion_projection.plugin=exact"], "scheme.congestion_projection.plugin",
-         "registered: neighbour-lp, neighbour-qp, none"),
+         "registered: exact-ot, neighbour-lp, neighbour-qp, none"),
         (["scheme.congestion_projection.epsilon=0.1"], "scheme.congestion_projection.epsilon", "accepted: backend"),
         (["scheme.velocity_projection.pairs=some"], "scheme.velocity_projection.pairs", "'auto' | 'neighbours'"),
         (["initial.0.velocity=[1.0, 2.0]"], "initial[0].velocity", "1D"),

@@ -63,7 +63,7 @@ def test_builtins_come_from_the_entry_point_group():
     expected = {
         "velocity_projection": ["isotonic", "none", "pairwise-qp"],
         "transport": ["lagrangian"],
-        "congestion_projection": ["neighbour-lp", "neighbour-qp", "none"],
+        "congestion_projection": ["exact-ot", "neighbour-lp", "neighbour-qp", "none"],
         "reconstruction": ["averaged", "momentum"],
         "model": ["grid"],
     }
@@ -103,7 +103,7 @@ def test_duplicate_name_names_both_providers(third_party):
 def test_plugins_command_lists_every_variant():
     out = subprocess.run([sys.executable, "-m", "schemelab.cli", "plugins"], capture_output=True, text=True,
                          check=True).stdout
-    for name in ("pairwise-qp", "isotonic", "lagrangian", "neighbour-qp", "neighbour-lp", "momentum",
+    for name in ("pairwise-qp", "isotonic", "lagrangian", "neighbour-qp", "neighbour-lp", "exact-ot", "momentum",
                  "averaged", "grid"):
         assert f"  {name}" in out
     assert "c = 0.1 (float)" in out and "pairs = 'auto'" in out
