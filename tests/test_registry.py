@@ -65,7 +65,7 @@ def test_builtins_come_from_the_entry_point_group():
         "transport": ["lagrangian"],
         "congestion_projection": ["exact-ot", "neighbour-lp", "neighbour-qp", "none"],
         "reconstruction": ["averaged", "momentum"],
-        "model": ["grid"],
+        "model": ["grid", "jko-transport"],
     }
     for kind, names in expected.items():
         assert registry.names(kind) == names

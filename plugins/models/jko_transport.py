@@ -1,0 +1,120 @@
+"""The Remark 4 experiment as a model: the JKO scheme for transport at a constant velocity U.
+
+    ρⁿ⁺¹ = argmin_ρ  ∫ -U·x dρ + C(ρⁿ → ρ) / (2τ)      [+ ρ ≤ 1 with ``congestion: true``]
+
+over plans ζ from ρⁿ moving mass to neighbouring cells only (stay mass eliminated), with the
+discrete transport cost C either ``straight`` (Σ ζ_ij |x_i - x_j|², an LP) or ``modified``
+(Σ (ζ_ij²/ρ_i)|x_i - x_j|², the cost (13)). With ``modified`` the optimal flux to the downwind
+neighbour in 1D is τUρ_i/h: the upwind scheme. With ``straight`` moving mass gains hU per unit
+and costs h²/(2τ), so the density does not move at all when τ|U| < h/2 (locking). The
+neighbourhood is edges only (4) or edges and vertices (8, the paper's); in 1D both are the two
+adjacent cells. ``initial`` gives the density (the patches' velocity is ignored); the momentum
+written is ρ times the velocity of the mass actually moved, Σ_j ζ_ij (x_j - x_i)/τ.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import scipy.sparse as sp
+
+from schemelab import hookimpl, qp
+from schemelab.errors import SolverError
+from schemelab.grid import State
+from schemelab.model import Model
+from schemelab.neighbour_plan import CAPACITY_TOL
+from schemelab.options import option, parse_options
+
+
+@dataclass
+class JKOOptions:
+    velocity: list[float] = option([1.0], "the constant velocity U, one component per dimension")
+    cost: Literal["straight", "modified"] = option("modified", "straight: Σζ|Δx|² (LP); modified: Σ(ζ²/ρ)|Δx|²")
+    neighbourhood: Literal[4, 8] = option(8, "4: cells sharing an edge; 8: also a vertex (in 1D both: 2 cells)")
+    congestion: bool = option(False, "add the constraint ρ ≤ 1 (crowd motion model (7))")
+    backend: str | list[str] = option(["piqp", "clarabel", "osqp"], "QP back-end or fallback chain",
+                                      qp.check_backend)
+
+
+class JKOTransport(Model):
+    name = "jko-transport"
+    summary = "JKO scheme for transport at constant velocity with the costs of Remark 4 (locking vs upwind)"
+    sections = ("jko",)
+
+    @classmethod
+    def parse(cls, raw, grid, registry):
+        section = raw.get("jko")
+        section = {} if section is None else section
+        if not isinstance(section, dict):
+            return None, {}, [("jko", f"expected a mapping of options, got {section!r}")]
+        options, problems = parse_options(JKOOptions, section, "jko")
+        if options is not None and len(options.velocity) != grid.dim:
+            problems.append(("jko.velocity", f"got {len(options.velocity)} components; the domain is {grid.dim}D"))
+        if problems:
+            return None, {}, problems
+        options.velocity = [float(v) for v in options.velocity]
+        return options, {"jko": dict(vars(options))}, []
+
+    def __init__(self, grid, tau, settings: JKOOptions, registry):
+        super().__init__(grid, tau, settings, registry)
+        offsets = grid.neighbour_offsets()
+        if settings.neighbourhood == 4 or grid.dim == 1:
+            offsets = offsets[np.abs(offsets).sum(axis=1) == 1]
+        self.offsets = offsets
+        self.velocity = np.array(settings.velocity)
+
+    def diagnostic_columns(self):
+        return ["jko_moved_mass", "jko_backend"]
+
+    def versions(self):
+        return qp.backend_versions(["qpsolvers"] + ([self.settings.backend] if isinstance(self.settings.backend, str)
+                                                   else list(self.settings.backend)))
+
+    def step(self, state: State, ctx):
+        grid, tau = self.grid, self.tau
+        density = state.density
+        sources = np.flatnonzero(density > 0)
+        src, tgt, off = grid.neighbours(sources, self.offsets)
+        displacement = off * grid.h
+        m = src.size
+        # in units of h²: gain -τ U·Δx ζ (×2, the JKO weight 1/(2τ) moved to the cost) plus the cost
+        gain = -2 * tau * displacement @ self.velocity / grid.h**2
+        offset2 = np.sum(off**2, axis=1).astype(float)
+        stay_row = np.searchsorted(sources, src)
+        rows = [sp.csr_matrix((np.ones(m), (stay_row, np.arange(m))), shape=(sources.size, m))]
+        bounds = [density[sources]]
+        if self.settings.congestion:
+            cells = grid.neighbourhood(sources)
+            cap = sp.csr_matrix((np.concatenate([np.ones(m), -np.ones(m)]),
+                                 (np.concatenate([np.searchsorted(cells, tgt), np.searchsorted(cells, src)]),
+                                  np.concatenate([np.arange(m), np.arange(m)]))), shape=(cells.size, m))
+            rows.append(cap)
+            bounds.append(1.0 - density[cells])
+        G, h = sp.vstack(rows).tocsr(), np.concatenate(bounds)
+        if self.settings.cost == "straight":
+            solution = qp.solve_lp(gain + offset2, G, h, lb=np.zeros(m), backends=qp.SCIPY_HIGHS,
+                                   what="JKO transport LP")
+            flux = solution.x
+        else:  # in y = ζ / sqrt(ρ_i), so that nearly empty cells put no 1/ρ into the Hessian
+            scale = np.sqrt(density[src])
+            solution = qp.solve_qp(sp.diags(2 * offset2), gain * scale, G @ sp.diags(scale), h, lb=np.zeros(m),
+                                   backends=self.settings.backend, what="JKO transport QP")
+            flux = scale * solution.x
+        flux = np.where(flux > 1e-13, flux, 0.0)
+        out = np.bincount(src, weights=flux, minlength=grid.size)
+        flux *= np.minimum(1.0, density[src] / np.maximum(out[src], 1e-300))  # stay mass ≥ 0 exactly
+        out = np.bincount(src, weights=flux, minlength=grid.size)
+        new_density = density - out + np.bincount(tgt, weights=flux, minlength=grid.size)
+        if self.settings.congestion and new_density.max() > 1 + CAPACITY_TOL:
+            raise SolverError(f"JKO step {ctx.step}: density {new_density.max():.12g} > 1 after the solve")
+        momentum = np.stack([np.bincount(tgt, weights=flux * displacement[:, k] / tau, minlength=grid.size)
+                             for k in range(grid.dim)], axis=1)
+        info = {"jko_moved_mass": float(flux.sum() * grid.cell_volume), "jko_backend": solution.backend}
+        return State(ctx.t + tau, np.maximum(new_density, 0.0), momentum), info
+
+
+@hookimpl
+def schemelab_register_models(register):
+    register(JKOTransport)
