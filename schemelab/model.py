@@ -24,6 +24,15 @@ class Model:
     summary: ClassVar[str] = ""
     sections: ClassVar[tuple[str, ...]] = ()
 
+    @staticmethod
+    def section(raw: dict, key: str, expected: str) -> tuple[object, list[tuple[str, str]]]:
+        """The mapping under ``key`` (empty when absent) or a problem saying what was expected."""
+        section = raw.get(key)
+        section = {} if section is None else section
+        if not isinstance(section, dict):
+            return None, [(key, f"expected a mapping of {expected}, got {section!r}")]
+        return section, []
+
     @classmethod
     def parse(cls, raw: dict, grid: Grid, registry) -> tuple[object, dict, list[tuple[str, str]]]:
         """Validate the model's sections: returns ``(settings, resolved sections, problems)``."""

@@ -89,6 +89,13 @@ def saturated_components(grid: Grid, saturated: np.ndarray) -> np.ndarray:
     return labels
 
 
+def attached_zone(labels: np.ndarray, cells: np.ndarray) -> np.ndarray:
+    """``cells`` together with every saturated component (labels of :func:`saturated_components`) they touch."""
+    touched = np.unique(labels[cells])
+    touched = touched[touched >= 0]
+    return np.union1d(cells, np.flatnonzero(np.isin(labels, touched)))
+
+
 def assemble(grid: Grid, density: np.ndarray, region: np.ndarray) -> NeighbourProblem:
     """Assemble the restricted problem for the source region ``region`` (sorted flat cells)."""
     sources = region[density[region] > 0]
@@ -133,9 +140,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     labels = saturated_components(grid, saturated)
 
     def with_attached_zone(cells: np.ndarray) -> np.ndarray:
-        touched = np.unique(labels[cells])
-        touched = touched[touched >= 0]
-        return np.union1d(cells, np.flatnonzero(np.isin(labels, touched)))
+        return attached_zone(labels, cells)
 
     def where(extra=""):
         excess = (density[over] - 1).sum() * grid.cell_volume

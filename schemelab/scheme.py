@@ -70,11 +70,10 @@ class SplitScheme(Model):
 
     @classmethod
     def parse(cls, raw, grid, registry):
-        section = raw.get("scheme")
-        section = {} if section is None else section
-        problems, variants, resolved = [], {}, {}
-        if not isinstance(section, dict):
-            return None, {}, [("scheme", f"expected a mapping of the four steps, got {section!r}")]
+        section, problems = cls.section(raw, "scheme", "the four steps")
+        if problems:
+            return None, {}, problems
+        variants, resolved = {}, {}
         for key in section:
             if key not in STEP_KINDS:
                 problems.append((f"scheme.{key}", f"unknown step; accepted: {', '.join(STEP_ORDER)}"))

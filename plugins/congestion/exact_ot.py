@@ -22,7 +22,7 @@ from scipy.spatial import cKDTree
 
 from schemelab import hookimpl
 from schemelab.errors import InfeasibleProjection, SolverError
-from schemelab.neighbour_plan import CAPACITY_TOL, OVER_TOL, SAT_TOL, saturated_components
+from schemelab.neighbour_plan import CAPACITY_TOL, OVER_TOL, SAT_TOL, attached_zone, saturated_components
 from schemelab.options import option, positive
 from schemelab.steps import CongestionProjection, Plan
 
@@ -50,12 +50,7 @@ class ExactOTProjection(CongestionProjection):
         where = f"congestion projection (exact-ot) at step {ctx.step} (t = {ctx.t:g})"
         labels = saturated_components(grid, (density >= 1 - SAT_TOL) | over)
 
-        def with_attached_zone(cells):
-            touched = np.unique(labels[cells])
-            touched = touched[touched >= 0]
-            return np.union1d(cells, np.flatnonzero(np.isin(labels, touched)))
-
-        sources = with_attached_zone(np.flatnonzero(over))
+        sources = attached_zone(labels, np.flatnonzero(over))
         targets = sources
         for _ in range(self.options.margin):
             targets = grid.neighbourhood(targets)
@@ -87,10 +82,12 @@ class ExactOTProjection(CongestionProjection):
             u = (log["u"][:-1] - log["u"][-1]) * grid.h**2
             w = np.maximum(-log["u"][-1] - log["v"], 0.0) * grid.h**2
             outside = np.setdiff1d(np.arange(grid.size), targets, assume_unique=True)
-            nearest_out = (cKDTree(centres[outside]).query(centres) [0] ** 2 if outside.size
-                           else np.full(grid.size, np.inf))
-            grow_targets = np.any(u > nearest_out[sources] + tol)
             occupied_fixed = fixed[density[fixed] > 0]
+            checked = np.concatenate([sources, occupied_fixed])
+            nearest_out = np.full(grid.size, np.inf)  # squared distance to the nearest cell outside T
+            if outside.size:
+                nearest_out[checked] = cKDTree(centres[outside]).query(centres[checked])[0] ** 2
+            grow_targets = np.any(u > nearest_out[sources] + tol)
             w_fixed = w[np.searchsorted(targets, occupied_fixed)]
             reduced = (w_fixed[:, None] - w[None, :]
                        - ot.dist(centres[occupied_fixed], centres[targets])) if occupied_fixed.size else np.zeros((0, 1))
@@ -99,7 +96,7 @@ class ExactOTProjection(CongestionProjection):
                 break
             if grow_targets:
                 targets = grid.neighbourhood(targets)
-            sources = with_attached_zone(np.union1d(sources, occupied_fixed[must_move]))
+            sources = attached_zone(labels, np.union1d(sources, occupied_fixed[must_move]))
         moved = plan[:-1]
         rows, cols = np.nonzero(moved > 0)
         mass = moved[rows, cols]

@@ -45,10 +45,9 @@ class JKOTransport(Model):
 
     @classmethod
     def parse(cls, raw, grid, registry):
-        section = raw.get("jko")
-        section = {} if section is None else section
-        if not isinstance(section, dict):
-            return None, {}, [("jko", f"expected a mapping of options, got {section!r}")]
+        section, problems = cls.section(raw, "jko", "options")
+        if problems:
+            return None, {}, problems
         options, problems = parse_options(JKOOptions, section, "jko")
         if options is not None and len(options.velocity) != grid.dim:
             problems.append(("jko.velocity", f"got {len(options.velocity)} components; the domain is {grid.dim}D"))
