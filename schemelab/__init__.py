@@ -3,8 +3,8 @@
 Public API: :func:`run`, :func:`load_config`, :class:`Result`, :data:`hookimpl`.
 """
 
-from .hookspecs import hookimpl
 from .config import load_config
+from .hookspecs import hookimpl
 from .runner import Result, run
 
-__all__ = ["run", "load_config", "Result", "hookimpl"]
+__all__ = ["Result", "hookimpl", "load_config", "run"]

@@ -100,7 +100,6 @@ class _Checker:
 
     def fail(self, path, message):
         self.problems.append((path, message))
-        return None
 
     def mapping(self, value, path, accepted):
         if not isinstance(value, dict):

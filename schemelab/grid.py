@@ -110,7 +110,7 @@ class State:
         """v = E / rho on occupied cells, 0 elsewhere."""
         return velocity_of(self.density, self.momentum)
 
-    def copy(self) -> "State":
+    def copy(self) -> State:
         pressure = None if self.pressure is None else self.pressure.copy()
         return State(self.t, self.density.copy(), self.momentum.copy(), pressure)
 

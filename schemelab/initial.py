@@ -12,7 +12,6 @@ import numpy as np
 
 from .grid import Grid
 
-
 ROUND_OFF = 1e-12  # overlaps within this of 0 or 1 (in cell fractions) are round-off: snapped
 
 

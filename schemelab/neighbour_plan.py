@@ -23,8 +23,9 @@ feasible, and after each solve absorbs every cell of N(R) that ended saturated
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, Literal
+from typing import Literal
 
 import numpy as np
 import scipy.sparse as sp

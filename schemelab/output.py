@@ -115,7 +115,7 @@ class RunWriter:
         os.write(self._csv_fd, line.getvalue().encode())
 
     @classmethod
-    def reopen(cls, directory, grid: Grid, columns: list[str], last_step: int, n_outputs: int) -> "RunWriter":
+    def reopen(cls, directory, grid: Grid, columns: list[str], last_step: int, n_outputs: int) -> RunWriter:
         """Continue the outputs of an interrupted run from a checkpoint taken after ``last_step``.
 
         Rows after ``last_step`` and output records beyond the first ``n_outputs`` were written after

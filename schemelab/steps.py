@@ -107,7 +107,7 @@ class Plan:
     info: dict = field(default_factory=dict)
 
     @classmethod
-    def identity(cls, density: np.ndarray, dim: int, info: dict | None = None) -> "Plan":
+    def identity(cls, density: np.ndarray, dim: int, info: dict | None = None) -> Plan:
         cells = np.flatnonzero(density > 0)
         return cls(cells, cells.copy(), density[cells].copy(), np.zeros((cells.size, dim)), None, info or {})
 

@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 import scipy.sparse as sp
+from schemelab_plugins.congestion.exact_ot import ExactOTProjection
 from scipy.optimize import linprog
 
 from schemelab.grid import Grid
 from schemelab.steps import StepContext
-from schemelab_plugins.congestion.exact_ot import ExactOTProjection
 
 CTX = StepContext(step=1, t=0.0, tau=0.01)
 

@@ -4,14 +4,14 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-from schemelab.grid import Grid
-from schemelab.steps import StepContext
 from schemelab_plugins.congestion.neighbour_lp import NeighbourLPProjection
 from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
 from schemelab_plugins.transport.lagrangian import LagrangianTransport
 from schemelab_plugins.velocity.isotonic import IsotonicVelocityProjection
 from schemelab_plugins.velocity.pairwise_qp import PairwiseQPVelocityProjection
+
+from schemelab.grid import Grid
+from schemelab.steps import StepContext
 
 CTX = StepContext(step=1, t=0.0, tau=0.05)
 

@@ -22,7 +22,13 @@ from scipy.spatial import cKDTree
 
 from schemelab import hookimpl
 from schemelab.errors import InfeasibleProjection, SolverError
-from schemelab.neighbour_plan import CAPACITY_TOL, OVER_TOL, SAT_TOL, attached_zone, saturated_components
+from schemelab.neighbour_plan import (
+    CAPACITY_TOL,
+    OVER_TOL,
+    SAT_TOL,
+    attached_zone,
+    saturated_components,
+)
 from schemelab.options import option, positive
 from schemelab.steps import CongestionProjection, Plan
 
