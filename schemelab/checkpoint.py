@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +20,7 @@ class Checkpoint:
     state: State
     n_outputs: int  # output records written when the checkpoint was taken
     first: dict  # the step-0 diagnostics the drifts are measured from
+    model_state: dict = field(default_factory=dict)  # Model.internal_state(), saved as model_<key>
 
 
 def save(directory, checkpoint: Checkpoint) -> None:
@@ -30,7 +31,8 @@ def save(directory, checkpoint: Checkpoint) -> None:
     np.savez(tmp, step=checkpoint.step, t=state.t, density=state.density, momentum=state.momentum,
              pressure=state.pressure if state.pressure is not None else np.array([]),
              n_outputs=checkpoint.n_outputs, first_keys=np.array(first_keys),
-             first_values=np.array([float(checkpoint.first[k]) for k in first_keys]))
+             first_values=np.array([float(checkpoint.first[k]) for k in first_keys]),
+             **{f"model_{key}": value for key, value in checkpoint.model_state.items()})
     os.replace(tmp, path)
 
 
@@ -43,4 +45,5 @@ def load(directory) -> Checkpoint:
         state = State(float(data["t"]), data["density"].copy(), data["momentum"].copy(),
                       None if pressure is None else pressure.copy())
         first = dict(zip(data["first_keys"].tolist(), data["first_values"].tolist()))
-        return Checkpoint(int(data["step"]), state, int(data["n_outputs"]), first)
+        model_state = {key[6:]: data[key].copy() for key in data.files if key.startswith("model_")}
+        return Checkpoint(int(data["step"]), state, int(data["n_outputs"]), first, model_state)

@@ -43,6 +43,16 @@ class Model:
         self.tau = tau
         self.settings = settings
 
+    def start(self, resolved: dict) -> None:
+        """Set up any state of the model's own from the resolved configuration (a fresh run)."""
+
+    def internal_state(self) -> dict:
+        """Arrays of the model's own state (beyond the grid fields) that a checkpoint must keep."""
+        return {}
+
+    def restore(self, arrays: dict) -> None:
+        """Take back :meth:`internal_state` from a checkpoint (a resumed run)."""
+
     def diagnostic_columns(self) -> list[str]:
         """Extra per-step diagnostics columns this model reports (beyond the runner's)."""
         return []

@@ -103,11 +103,13 @@ def run(config, output_dir=None, overrides=(), progress: bool | None = None,
     if resume:
         _check_resumable(directory, resolved, cfg.tau)
         start = checkpoint.load(directory)
+        model.restore(start.model_state)
         writer = RunWriter.reopen(directory, grid, columns, start.step, start.n_outputs)
         state, first, first_step = start.state, start.first, start.step + 1
         rows = [row for row in read_diagnostics(directory) if row["step"] <= start.step]
         outputs = start.n_outputs
     else:
+        model.start(resolved)
         writer = RunWriter(directory, grid, columns) if directory is not None else None
         state = State(0.0, cfg.density.copy(), cfg.momentum.copy())
         first, first_step, rows, outputs = state_diagnostics(grid, state), 1, [], 0
@@ -135,7 +137,7 @@ def run(config, output_dir=None, overrides=(), progress: bool | None = None,
 
     def save_checkpoint(step: int):
         if writer:
-            checkpoint.save(directory, checkpoint.Checkpoint(step, state, outputs, first))
+            checkpoint.save(directory, checkpoint.Checkpoint(step, state, outputs, first, model.internal_state()))
 
     started = time.perf_counter()
     status, error, n = "completed", None, first_step - 1

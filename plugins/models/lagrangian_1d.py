@@ -1,0 +1,153 @@
+"""The four steps of scheme (11) in 1D on the mass coordinate: no grid, no numerical diffusion, O(N).
+
+The density is its quantile function, sampled on N mass elements k (mass μ_k, centre X_k, sorted,
+mass coordinate of the centre M_k = Σ_{j<k} μ_j + μ_k/2), each with one velocity v_k:
+
+1. Step 1, the projection on M^c (12): the weighted isotonic regression of w = v + (1 - c)X/τ
+   with weights μ (scheme-notes §3; for point masses this is the all-pairs constraint);
+2. Step 2, exact transport: X̃ = X + τṽ;
+3. Step 3, the W2 projection on {ρ ≤ 1} in the domain: Y = M + g, g the weighted isotonic
+   regression of X̃ - M clipped to [lower, upper - mass], i.e. element centres at least
+   (μ_k + μ_{k+1})/2 apart (one unit of length per unit of mass) and inside the walls;
+4. Step 4: v = (Y - X)/τ, each element's whole displacement over the step.
+
+Both regressions keep the weighted mean of each pool, so the momentum Σμv and the centre of mass
+are conserved to round-off at every step (walls apart). Fields on the ``domain`` grid are cell
+averages of the elements seen as segments of length ℓ_k ≥ μ_k centred at X_k (their own density
+μ_k/ℓ_k ≤ 1): ℓ_k starts as the patch length over its element count and shrinks when Step 3
+packs the element closer to its neighbours, so segments never overlap. The elements themselves
+are in checkpoint.npz (``model_*`` arrays).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import isotonic_regression
+
+from schemelab import hookimpl
+from schemelab.grid import State
+from schemelab.model import Model
+from schemelab.options import in_open_interval, option, parse_options, positive
+
+
+@dataclass
+class LagrangianOptions:
+    elements: int = option(10_000, "number of mass elements, shared among the patches in proportion to mass",
+                           positive)
+    c: float = option(0.1, "minimal relative distance kept between elements in Step 1, in (0, 1)",
+                      in_open_interval(0, 1))
+
+
+@dataclass
+class Elements:
+    mass: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    length: np.ndarray
+
+
+def initial_elements(patches: list[dict], count: int) -> Elements:
+    """Elements of equal mass within each patch (their number in proportion to the patch's mass)."""
+    lo = np.array([p["lower"][0] for p in patches])
+    hi = np.array([p["upper"][0] for p in patches])
+    rho = np.array([p["density"] for p in patches])
+    patch_mass = rho * (hi - lo)
+    n = np.maximum(1, np.round(count * patch_mass / patch_mass.sum()).astype(int))
+    owner = np.repeat(np.arange(len(patches)), n)
+    j = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
+    length = (hi - lo)[owner] / n[owner]
+    x = lo[owner] + (j + 0.5) * length
+    order = np.argsort(x, kind="stable")
+    v = np.array([p["velocity"][0] for p in patches])[owner]
+    return Elements((patch_mass / n)[owner][order], x[order], v[order], length[order])
+
+
+class Lagrangian1D(Model):
+    name = "lagrangian-1d"
+    summary = "scheme (11) in 1D on mass elements: isotonic Steps 1 and 3, exact transport, O(N) per step"
+    sections = ("lagrangian",)
+
+    @classmethod
+    def parse(cls, raw, grid, registry):
+        section, problems = cls.section(raw, "lagrangian", "options")
+        if problems:
+            return None, {}, problems
+        options, problems = parse_options(LagrangianOptions, section, "lagrangian")
+        if grid.dim != 1:
+            problems.append(("model", f"lagrangian-1d needs a 1D domain (this one is {grid.dim}D); use model: grid"))
+        patches = raw.get("initial") if isinstance(raw.get("initial"), list) else []
+        boxes = [p for p in patches if isinstance(p, dict) and p.get("shape") == "box"
+                 and isinstance(p.get("lower"), list) and isinstance(p.get("upper"), list)]
+        if grid.dim == 1 and len(boxes) == len(patches) > 1:
+            spans = sorted((float(p["lower"][0]), float(p["upper"][0]), n) for n, p in enumerate(boxes))
+            for (_, hi, a), (lo, _, b) in zip(spans, spans[1:]):
+                if lo < hi:
+                    problems.append((f"initial[{b}]", f"overlaps initial[{a}]; lagrangian-1d needs disjoint "
+                                                      f"patches (merge them into one of the summed density)"))
+        if problems:
+            return None, {}, problems
+        return options, {"lagrangian": dict(vars(options))}, []
+
+    def __init__(self, grid, tau, settings: LagrangianOptions, registry):
+        super().__init__(grid, tau, settings, registry)
+        self.elements: Elements | None = None
+
+    def start(self, resolved: dict) -> None:
+        self.elements = initial_elements(resolved["initial"], self.settings.elements)
+
+    def internal_state(self) -> dict[str, np.ndarray]:
+        e = self.elements
+        return {"mass": e.mass, "x": e.x, "v": e.v, "length": e.length}
+
+    def restore(self, arrays: dict[str, np.ndarray]) -> None:
+        self.elements = Elements(arrays["mass"], arrays["x"], arrays["v"], arrays["length"])
+
+    def diagnostic_columns(self):
+        return ["lagrangian_elements", "lagrangian_pooled_velocity", "lagrangian_pooled_position",
+                "lagrangian_com"]
+
+    def step(self, state, ctx):
+        e, tau, c = self.elements, self.tau, self.settings.c
+        lower, upper = float(self.grid.lower[0]), float(self.grid.upper[0])
+        w = e.v + (1 - c) * e.x / tau
+        w_iso = isotonic_regression(w, weights=e.mass).x
+        v_tilde = np.where(w_iso != w, w_iso - (1 - c) * e.x / tau, e.v)
+        x_tilde = e.x + tau * v_tilde
+        total = e.mass.sum()
+        m = np.cumsum(e.mass) - e.mass / 2
+        g = np.clip(isotonic_regression(x_tilde - m, weights=e.mass).x, lower, upper - total)
+        moved = g != x_tilde - m
+        y = np.where(moved, m + g, x_tilde)
+        spacing = np.diff(y) / ((e.mass[1:] + e.mass[:-1]) / 2)
+        room = np.minimum(np.append(spacing, np.inf), np.insert(spacing, 0, np.inf))
+        length = np.maximum(e.mass, np.minimum(e.length, e.mass * room))
+        self.elements = Elements(e.mass, y, (y - e.x) / tau, length)
+        info = {"lagrangian_elements": e.mass.size, "lagrangian_pooled_velocity": int((w_iso != w).sum()),
+                "lagrangian_pooled_position": int(moved.sum()), "lagrangian_com": float(e.mass @ y / total)}
+        return self.state(ctx.t + tau), info
+
+    def state(self, t: float) -> State:
+        """Cell averages of density and momentum on the grid."""
+        grid, e = self.grid, self.elements
+        edges = grid.lower[0] + grid.h * np.arange(grid.size + 1)
+        start = e.x - e.length / 2
+        j = np.searchsorted(start, edges, side="right") - 1
+        inside = j >= 0
+        jj = np.maximum(j, 0)
+        fraction = np.where(inside, np.clip((edges - start[jj]) / e.length[jj], 0.0, 1.0), 0.0)
+
+        def cell_averages(weight):
+            before = np.concatenate([[0.0], np.cumsum(weight)])
+            cumulative = np.where(inside, before[jj] + weight[jj] * fraction, 0.0)
+            return np.diff(cumulative) / grid.h
+
+        density = cell_averages(e.mass)
+        momentum = cell_averages(e.mass * e.v)[:, None]
+        return State(t, density, momentum)
+
+
+@hookimpl
+def schemelab_register_models(register):
+    register(Lagrangian1D)
