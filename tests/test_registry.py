@@ -63,9 +63,9 @@ def test_builtins_come_from_the_entry_point_group():
     expected = {
         "velocity_projection": ["isotonic", "none", "pairwise-qp"],
         "transport": ["lagrangian"],
-        "congestion_projection": ["exact-ot", "neighbour-lp", "neighbour-qp", "none"],
+        "congestion_projection": ["entropic-ot", "exact-ot", "isotonic-1d", "neighbour-lp", "neighbour-qp", "none"],
         "reconstruction": ["averaged", "momentum"],
-        "model": ["grid", "jko-transport"],
+        "model": ["grid", "jko-transport", "lagrangian-1d"],
     }
     for kind, names in expected.items():
         assert registry.names(kind) == names

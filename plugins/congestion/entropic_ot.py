@@ -1,0 +1,194 @@
+"""Step 3 with entropic regularisation: the W2 projection on {ρ ≤ 1} smoothed by ε KL(γ).
+
+    min_γ  Σ γ_ij |x_i - x_j|²/h² + ε Σ γ_ij (log γ_ij - 1)   s.t.  Σ_j γ_ij = ρ̃_i,  Σ_i γ_ij ≤ 1
+
+(density units, costs and ``epsilon`` in units of h²). Its dual is maximised by alternating
+exact maximisations (Sinkhorn with a capped marginal, Peyré 2015 / Chizat et al. 2018):
+
+    φ_i = ε log ρ̃_i - ε LSE_j((ψ_j - C_ij)/ε),   ψ_j = min(0, -ε LSE_i((φ_i - C_ij)/ε))
+
+(ψ ≤ 0 is the KL proximal step of the cap; -ψ is the capacity potential, the analogue of
+exact-ot's w). As ε → 0 the cost tends to exact-ot's (tested). The regularised plan is not
+sparse: every cell spreads a little (variance ≈ ε h²/2 per step), congested or not.
+
+Methods, same problem:
+- ``convolutional``: the Gaussian kernel exp(-|x_i - x_j|²/(εh²)) is separable, so each LSE is a
+  sequence of 1D log-domain convolutions along the axes of the whole grid, on a stencil of R cells
+  per axis: O(N R d) per iteration, log-stabilised, ε-scaling from ε = 1 down. R is doubled until
+  the plan on the stencil's edge is below 1e-15 of its row (the reported ``kernel_radius``).
+- ``pot``: POT's ``ot.partial.entropic_partial_wasserstein`` (log domain, Bregman projections),
+  from the occupied cells to the cells within ``pot_rings`` of them (dense: for small problems
+  and as an independent check of the convolutional method).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import ot
+from scipy.special import logsumexp
+
+from schemelab import hookimpl
+from schemelab.errors import InfeasibleProjection, SolverError
+from schemelab.neighbour_plan import OVER_TOL
+from schemelab.options import option, positive
+from schemelab.steps import CongestionProjection, Plan
+
+KERNEL_FLOOR = 69.0  # exp(-69) ≈ 1e-30: the kernel alone is negligible beyond √(69ε) cells
+PLAN_FLOOR = 1e-15  # plan entries below this fraction of their row's mass are dropped (rows renormalised)
+
+
+def log_convolve(values: np.ndarray, axis: int, epsilon: float, radius: int) -> np.ndarray:
+    """LSE_k (values[.., j + k, ..] - k²/ε) for |k| ≤ radius along ``axis`` (outside the grid: -inf)."""
+    moved = np.moveaxis(values, axis, -1)
+    n = moved.shape[-1]
+    padded = np.full(moved.shape[:-1] + (n + 2 * radius,), -np.inf)
+    padded[..., radius : radius + n] = moved
+    k = np.arange(-radius, radius + 1)
+    windows = np.lib.stride_tricks.sliding_window_view(padded, 2 * radius + 1, axis=-1)
+    with np.errstate(invalid="ignore"):
+        out = logsumexp(windows - (k**2 / epsilon), axis=-1)
+    return np.moveaxis(out, -1, axis)
+
+
+class EntropicOTProjection(CongestionProjection):
+    name = "entropic-ot"
+    summary = "entropic W2 projection on {ρ ≤ 1}: Sinkhorn with a capped marginal (convolutional or POT)"
+    diagnostics = ("max_density", "iterations", "residual", "status", "kernel_radius")
+
+    @dataclass
+    class Options:
+        epsilon: float = option(0.1, "entropic regularisation ε, in units of h²", positive)
+        method: Literal["convolutional", "pot"] = option(
+            "convolutional", "convolutional: separable log-domain kernel on the grid; pot: POT on occupied cells")
+        tolerance: float = option(1e-10, "largest marginal violation accepted (density units)", positive)
+        max_iterations: int = option(100_000, "Sinkhorn iterations before giving up", positive)
+        pot_rings: int = option(6, "method pot: target cells within this many rings of the occupied ones", positive)
+        max_entries: int = option(20_000_000, "largest dense cost matrix for method pot", positive)
+
+    def kernel_radius(self, epsilon: float) -> int:
+        """Cells beyond which the kernel alone is below exp(-69) ≈ 1e-30."""
+        return int(np.ceil(np.sqrt(KERNEL_FLOOR * epsilon)))
+
+    def project(self, density, ctx):
+        grid = self.grid
+        info = {"max_density": float(density.max(initial=0)), "iterations": 0, "residual": 0.0,
+                "status": "skipped", "kernel_radius": 0}
+        if not (density > 1 + OVER_TOL).any():
+            return Plan.identity(density, grid.dim, info)
+        where = f"congestion projection (entropic-ot, {self.options.method}) at step {ctx.step} (t = {ctx.t:g})"
+        if density.sum() > grid.size * (1 + OVER_TOL):
+            raise InfeasibleProjection(f"{where}: the domain cannot hold the mass; enlarge the domain")
+        solve = self._convolutional if self.options.method == "convolutional" else self._pot
+        source, target, mass, potential, found = solve(density, where)
+        info.update(found)
+        if info["residual"] > self.options.tolerance:
+            raise SolverError(f"{where}: marginals off by {info['residual']:.3g} > tolerance "
+                              f"{self.options.tolerance:g} after {info['iterations']} iterations; raise "
+                              f"congestion.max_iterations or epsilon")
+        info["status"] = "converged"
+        centres = grid.flat_centres
+        pressure = None if potential is None else np.maximum(-potential, 0.0) * grid.h**2 / 2  # as exact-ot's
+        return Plan(source, target, mass, centres[target] - centres[source], pressure, info)
+
+    def _convolutional(self, density, where):
+        """Sinkhorn with ε-scaling on a stencil of radius R, R doubled until the plan vanishes at its edge.
+
+        The kernel alone cannot set R: the potentials move mass as far as the projection needs
+        (several cells), where exp(-|δ|²/ε) is tiny. R starts at max(4, 2 × the kernel radius).
+        """
+        grid, eps = self.grid, self.options.epsilon
+        log_a = np.log(np.where(density > 0, density, 1.0)).reshape(grid.shape)
+        log_a[density.reshape(grid.shape) == 0] = -np.inf
+        radius = max(4, 2 * self.kernel_radius(eps))
+        psi = np.zeros(grid.shape)
+        total = 0
+        while True:
+            phi, psi, iterations, residual = self._sinkhorn(log_a, psi, radius, density, where)
+            total += iterations
+            source, target, mass, edge = self._stencil_plan(phi.reshape(-1), psi.reshape(-1), density, radius)
+            if edge <= PLAN_FLOOR or 2 * radius + 1 >= 2 * max(grid.shape):
+                break
+            radius *= 2
+        return source, target, mass, psi.reshape(-1), {"iterations": total, "residual": residual,
+                                                       "kernel_radius": radius}
+
+    def _sinkhorn(self, log_a, psi, radius, density, where):
+        grid, eps_final = self.grid, self.options.epsilon
+        target_density = density.reshape(grid.shape)
+        schedule = [eps_final * 2.0**k for k in range(int(np.ceil(np.log2(max(1.0, 1.0 / eps_final)))), 0, -1)]
+        schedule.append(eps_final)  # ε-scaling from 1 (in h²) down, warm-started: Sinkhorn is slow at small ε
+
+        def lse(values, eps):  # LSE_j (values_j - |i - j|²/ε) on the stencil, axis by axis
+            for axis in range(grid.dim):
+                values = log_convolve(values, axis, eps, radius)
+            return values
+
+        iterations, residual = 0, np.inf
+        for stage, eps in enumerate(schedule):
+            final = stage == len(schedule) - 1
+            tolerance = self.options.tolerance if final else 1e-4 * target_density.max()
+            for _ in range(self.options.max_iterations - iterations if final else 2000):
+                iterations += 1
+                phi = eps * log_a - eps * lse(psi / eps, eps)
+                psi = np.minimum(0.0, -eps * lse(phi / eps, eps))
+                if iterations % 10 == 0:
+                    # with ψ just updated the columns satisfy the cap exactly; the rows are what is off
+                    row = np.exp(phi / eps + lse(psi / eps, eps))
+                    residual = float(np.abs(row - target_density).max())
+                    if not np.isfinite(residual):
+                        raise SolverError(f"{where}: non-finite potentials after {iterations} iterations (ε = {eps})")
+                    if residual <= tolerance:
+                        break
+        phi = eps_final * log_a - eps_final * lse(psi / eps_final, eps_final)  # rows exact, columns within residual
+        return phi, psi, iterations, residual
+
+    def _stencil_plan(self, phi, psi, density, radius):
+        """γ_ij = exp((φ_i + ψ_j - |i - j|²)/ε) for occupied i, j within ``radius`` (per axis).
+
+        Also returns the largest entry on the stencil's edge relative to its row's mass.
+        """
+        grid, eps = self.grid, self.options.epsilon
+        occupied = np.flatnonzero(density > 0)
+        offsets = np.array(list(itertools.product(range(-radius, radius + 1), repeat=grid.dim)))
+        src, tgt, off = grid.neighbours(occupied, offsets)
+        mass = np.exp((phi[src] + psi[tgt] - np.sum(off**2, axis=1)) / eps)
+        on_edge = np.abs(off).max(axis=1) == radius
+        edge = float((mass[on_edge] / density[src[on_edge]]).max(initial=0.0))
+        keep = mass > PLAN_FLOOR * density[src]
+        src, tgt, mass = src[keep], tgt[keep], mass[keep]
+        mass *= density[src] / np.bincount(src, weights=mass, minlength=grid.size)[src]
+        return src, tgt, mass, edge
+
+    def _pot(self, density, where):
+        """All occupied cells to all cells within ``pot_rings`` of them (dense): POT's log-domain solver."""
+        grid, eps = self.grid, self.options.epsilon
+        sources = np.flatnonzero(density > 0)
+        targets = sources
+        for _ in range(self.options.pot_rings):
+            targets = grid.neighbourhood(targets)
+        if sources.size * targets.size > self.options.max_entries:
+            raise SolverError(f"{where}: method pot needs a dense {sources.size} x {targets.size} cost matrix "
+                              f"(> congestion.max_entries = {self.options.max_entries}); use method: convolutional")
+        centres = grid.flat_centres
+        cost = ot.dist(centres[sources], centres[targets]) / grid.h**2
+        a, b = density[sources], np.ones(targets.size)
+        plan, log = ot.partial.entropic_partial_wasserstein(
+            a, b, cost, eps, m=a.sum(), method="sinkhorn_log", numItermax=self.options.max_iterations,
+            stopThr=self.options.tolerance * 1e-2, log=True)
+        residual = float(max(np.abs(plan.sum(axis=1) - a).max(), (plan.sum(axis=0) - b).max(initial=0)))
+        iterations = 10 * len(log["err"])
+        rows, cols = np.nonzero(plan > PLAN_FLOOR * a[:, None])
+        mass = plan[rows, cols]
+        mass *= a[rows] / np.bincount(rows, weights=mass, minlength=sources.size)[rows]
+        # POT does not return the dual of its Bregman iterations: no pressure
+        return sources[rows], targets[cols], mass, None, {"iterations": iterations, "residual": residual,
+                                                          "kernel_radius": self.options.pot_rings}
+
+
+@hookimpl
+def schemelab_register_steps(register):
+    register(EntropicOTProjection)

@@ -1,0 +1,64 @@
+"""entropic-ot: both methods solve the same regularised problem, and tend to exact-ot as ε → 0."""
+
+import numpy as np
+import pytest
+
+from schemelab.errors import SolverError
+from schemelab.grid import Grid
+from schemelab.registry import get_registry
+from schemelab.steps import StepContext
+
+CTX = StepContext(1, 0.0, 0.01)
+
+
+def projector(name, grid, **options):
+    cls = get_registry().get("congestion_projection", name, "congestion_projection")
+    return cls(cls.Options(**options), grid)
+
+
+def cost(plan, grid):
+    return np.sum(plan.mass * np.sum(plan.displacement**2, axis=1)) / grid.h**2
+
+
+def band_1d():
+    grid = Grid([-1.0], [1.0], 0.05)
+    x = grid.flat_centres[:, 0]
+    return grid, np.where(np.abs(x) < 0.1, 1.6, np.where(np.abs(x) < 0.4, 0.6, 0.0))
+
+
+def blob_2d():
+    grid = Grid([-0.6, -0.6], [0.6, 0.6], 0.1)
+    r2 = np.sum(grid.flat_centres**2, axis=1)
+    return grid, np.where(r2 < 0.05, 1.5, np.where(r2 < 0.2, 0.5, 0.0))
+
+
+@pytest.mark.parametrize("method", ["convolutional", "pot"])
+def test_entropic_cost_tends_to_the_exact_cost(method):
+    grid, rho = band_1d()
+    exact = cost(projector("exact-ot", grid).project(rho, CTX), grid)
+    gaps = []
+    for eps in (1.0, 0.3, 0.1, 0.03):
+        plan = projector("entropic-ot", grid, epsilon=eps, method=method).project(rho, CTX)
+        np.testing.assert_allclose(plan.first_marginal(grid.size), rho, rtol=1e-12)
+        assert plan.second_marginal(grid.size).max() <= 1 + 1e-10
+        gaps.append(abs(cost(plan, grid) - exact))
+    assert all(a > b for a, b in zip(gaps, gaps[1:])), gaps
+    assert gaps[-1] < 1e-6 * exact
+
+
+@pytest.mark.parametrize("instance", [band_1d, blob_2d], ids=["1d", "2d"])
+def test_convolutional_and_pot_agree(instance):
+    grid, rho = instance()
+    plans = {m: projector("entropic-ot", grid, epsilon=0.3, method=m).project(rho, CTX)
+             for m in ("convolutional", "pot")}
+    costs = {m: cost(p, grid) for m, p in plans.items()}
+    # both stop at marginal violations ≤ 1e-10; the cost moves by about that times the largest cost
+    assert abs(costs["convolutional"] - costs["pot"]) < 1e-8 * costs["pot"], costs
+    np.testing.assert_allclose(plans["convolutional"].second_marginal(grid.size),
+                               plans["pot"].second_marginal(grid.size), atol=1e-8)
+
+
+def test_non_convergence_is_an_error_with_the_numbers():
+    grid, rho = band_1d()
+    with pytest.raises(SolverError, match=r"marginals off by .* after \d+ iterations"):
+        projector("entropic-ot", grid, epsilon=0.1, max_iterations=20).project(rho, CTX)
