@@ -1,4 +1,4 @@
-"""Command line: ``schemelab run`` and ``schemelab plugins``."""
+"""Command line: ``schemelab run``, ``schemelab study``, ``schemelab plot`` and ``schemelab plugins``."""
 
 from __future__ import annotations
 
@@ -24,19 +24,58 @@ def _run(args) -> int:
     return 0
 
 
+def _study(args) -> int:
+    from .study import run_study
+
+    if args.jobs < 1:
+        from .errors import ConfigError
+
+        raise ConfigError(("--jobs", f"got {args.jobs}; expected a positive number of processes"))
+    result = run_study(args.study, args.output, jobs=args.jobs, dask_scheduler=args.dask_scheduler,
+                       progress=None if not args.quiet else False)
+    print(f"{result.ran} cases run, {result.skipped} skipped (already finished), {result.failed} failed; "
+          f"{result.output}/results.csv and {result.output}/report.md")
+    return 0 if result.ok else 3
+
+
+def _plot(args) -> int:
+    from pathlib import Path
+
+    from .errors import ConfigError
+
+    directory = Path(args.directory)
+    if (directory / "results.csv").is_file():
+        import yaml
+
+        from .study.execute import STUDY_COPY
+        from .study.report import plot_all
+        from .study.results import read_results
+
+        report = (yaml.safe_load((directory / STUDY_COPY).read_text()) or {}).get("report") or {}
+        paths = [path for _, path in plot_all(read_results(directory), report, directory)]
+    elif (directory / "fields.nc").is_file():
+        from .plot import plot_run
+
+        paths = plot_run(directory)
+    else:
+        raise ConfigError(("directory", f"{directory} holds neither a run (fields.nc) nor a study (results.csv)"))
+    print("wrote " + (", ".join(str(p) for p in paths) if paths else "nothing (the study's report has no plots)"))
+    return 0
+
+
 def _plugins(args) -> int:
     from . import qp
     from .options import describe_options
-    from .registry import MODEL_KIND, get_registry
+    from .registry import METRIC_KIND, MODEL_KIND, get_registry
     from .scheme import DEFAULT_VARIANTS
 
     registry = get_registry()
-    for kind in (MODEL_KIND, *DEFAULT_VARIANTS):
+    for kind in (MODEL_KIND, *DEFAULT_VARIANTS, METRIC_KIND):
         print(f"{kind}:")
         for name in registry.names(kind):
             cls = registry.get(kind, name)
             default = " (default)" if DEFAULT_VARIANTS.get(kind) == name else ""
-            dims = "" if kind == MODEL_KIND else f" [{', '.join(f'{d}D' for d in cls.dimensions)}]"
+            dims = "" if kind in (MODEL_KIND, METRIC_KIND) else f" [{', '.join(f'{d}D' for d in cls.dimensions)}]"
             print(f"  {name}{default}{dims}: {cls.summary}  <- {registry.provider(kind, name)}")
             if kind != MODEL_KIND:
                 for option, type_name, value, doc in describe_options(cls.Options):
@@ -60,6 +99,17 @@ def build_parser() -> argparse.ArgumentParser:
     run_p.add_argument("--no-plot", action="store_true", help="do not write density.png")
     run_p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     run_p.set_defaults(func=_run)
+    study_p = sub.add_parser("study", help="run a study (YAML sweep/ablation): results.csv and report.md")
+    study_p.add_argument("study", help="YAML study file")
+    study_p.add_argument("-o", "--output", required=True, help="study directory (re-running skips finished cases)")
+    study_p.add_argument("--jobs", type=int, default=1, help="cases run in parallel local processes (default 1)")
+    study_p.add_argument("--dask-scheduler", metavar="ADDRESS",
+                         help="run the cases on this Dask distributed scheduler (e.g. tcp://host:8786)")
+    study_p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    study_p.set_defaults(func=_study)
+    plot_p = sub.add_parser("plot", help="pictures of a run (snapshots, diagnostics, GIF) or a study's plots")
+    plot_p.add_argument("directory", help="a run's or a study's output directory")
+    plot_p.set_defaults(func=_plot)
     plugins_p = sub.add_parser("plugins", help="list registered variants, their options and the back-ends")
     plugins_p.set_defaults(func=_plugins)
     return parser

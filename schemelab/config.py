@@ -63,17 +63,21 @@ def apply_overrides(raw: dict, overrides) -> dict:
         if "=" not in item:
             raise ConfigError(("--set", f"{item!r} is not of the form key.path=value"))
         key, text = item.split("=", 1)
-        value = yaml.safe_load(text)
-        parts = key.strip().split(".")
-        node = raw
-        for depth, part in enumerate(parts[:-1]):
-            node = _child(node, part, ".".join(parts[: depth + 1]), create=True)
-        last = parts[-1]
-        if isinstance(node, list):
-            node[_list_index(node, last, key)] = value
-        else:
-            node[last] = value
+        set_path(raw, key.strip(), yaml.safe_load(text))
     return raw
+
+
+def set_path(raw: dict, key: str, value) -> None:
+    """Set the dotted ``key`` (list items by index: ``initial.0.density``) of ``raw`` to ``value``."""
+    parts = key.split(".")
+    node = raw
+    for depth, part in enumerate(parts[:-1]):
+        node = _child(node, part, ".".join(parts[: depth + 1]), create=True)
+    last = parts[-1]
+    if isinstance(node, list):
+        node[_list_index(node, last, key)] = value
+    else:
+        node[last] = value
 
 
 def _list_index(node: list, part: str, path: str) -> int:

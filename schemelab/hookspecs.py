@@ -1,4 +1,4 @@
-"""Hook specifications: how a package adds step variants and models to schemelab.
+"""Hook specifications: how a package adds step variants, models and study metrics to schemelab.
 
 A plugin is a module exposed through an entry point in the group ``schemelab``
 (``[project.entry-points.schemelab]`` in its pyproject.toml) that implements one
@@ -32,4 +32,13 @@ def schemelab_register_models(register):
 
     :param register: call ``register(cls)`` once per model; ``cls`` subclasses
         :class:`schemelab.model.Model` and sets ``name``.
+    """
+
+
+@hookspec
+def schemelab_register_metrics(register):
+    """Register study metrics (numbers computed from a case's outputs, columns of results.csv).
+
+    :param register: call ``register(cls)`` once per metric; ``cls`` subclasses
+        :class:`schemelab.metrics.Metric` and sets ``name``.
     """

@@ -15,6 +15,7 @@ from .errors import DuplicatePluginError, PluginNotFound
 from .steps import STEP_KINDS, StepVariant
 
 MODEL_KIND = "model"
+METRIC_KIND = "metric"
 
 
 def get_plugin_manager() -> pluggy.PluginManager:
@@ -34,7 +35,7 @@ class Entry:
 
 @dataclass
 class Registry:
-    """Registered variants by kind (the four step kinds and ``model``) and name."""
+    """Registered plugins by kind (the four step kinds, ``model`` and ``metric``) and name."""
 
     entries: dict[str, dict[str, Entry]] = field(default_factory=dict)
 
@@ -98,8 +99,16 @@ def build_registry(pm: pluggy.PluginManager | None = None) -> Registry:
             raise TypeError(f"{provider} registered {cls!r}, which is not a Model subclass")
         return MODEL_KIND
 
+    def check_metric(cls, provider):
+        from .metrics import Metric
+
+        if not (isinstance(cls, type) and issubclass(cls, Metric)):
+            raise TypeError(f"{provider} registered {cls!r}, which is not a Metric subclass")
+        return METRIC_KIND
+
     collect(pm.hook.schemelab_register_steps, check_step)
     collect(pm.hook.schemelab_register_models, check_model)
+    collect(pm.hook.schemelab_register_metrics, check_metric)
     return registry
 
 

@@ -1,0 +1,35 @@
+"""Metric ``qp-benchmark``: summary of a ``qp-benchmark`` job's problems.csv (qpbenchmark's measures)."""
+
+import csv
+
+import numpy as np
+
+from schemelab import hookimpl
+from schemelab.metrics import Metric, MetricError
+from schemelab.qp_benchmark import SHIFT, shifted_geometric_mean
+
+
+class QPBenchmark(Metric):
+    name = "qp-benchmark"
+    summary = "shifted geometric mean of solve times (1 ms shift), failures, worst objective gap and violation"
+
+    def compute(self, case, reference):
+        path = case.directory / "problems.csv"
+        if not path.is_file():
+            raise MetricError("qp-benchmark needs a case of job qp-benchmark (problems.csv)")
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        solved = [r for r in rows if r["status"] == "solved"]
+        return {
+            "sgm_time": shifted_geometric_mean([float(r["time"]) for r in rows], SHIFT),
+            "problems": len(rows),
+            "failed": len(rows) - len(solved),
+            "mean_iterations": float(np.mean([float(r["iterations"]) for r in solved])) if solved else 0.0,
+            "max_gap": max((float(r["gap"]) for r in solved), default=0.0),
+            "max_violation": max((float(r["violation"]) for r in solved), default=0.0),
+        }
+
+
+@hookimpl
+def schemelab_register_metrics(register):
+    register(QPBenchmark)

@@ -1,0 +1,42 @@
+"""Metric ``sticky-blocks``: distance to the exact solution of saturated 1D blocks (Proposition 3)."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from schemelab import hookimpl
+from schemelab.exact import sticky_blocks, sticky_blocks_fields
+from schemelab.metrics import Metric, MetricError, time_label
+from schemelab.options import option
+
+
+class StickyBlocks(Metric):
+    name = "sticky-blocks"
+    summary = "L1 errors of density and momentum ρu against the sticky-block solution, momentum error"
+
+    @dataclass
+    class Options:
+        times: list[float] = option([-1.0], "output times to compare at (-1: the last output)")
+
+    def compute(self, case, reference):
+        grid, patches = case.grid, case.config["initial"]
+        if grid.dim != 1 or any(p["shape"] != "box" or p["density"] != 1.0 for p in patches):
+            raise MetricError("sticky-blocks needs a 1D run whose initial patches are saturated boxes (density 1)")
+        blocks = [(p["lower"][0], p["upper"][0], p["velocity"][0]) for p in patches]
+        times_out = case.fields[0]
+        values = {}
+        for t in self.options.times:
+            t = float(times_out[-1]) if t < 0 else t
+            density, momentum = case.at(t)
+            exact_density, exact_momentum = sticky_blocks_fields(grid, blocks, t)
+            values[f"l1_density@{time_label(t)}"] = float(np.abs(density - exact_density).sum() * grid.h)
+            values[f"l1_momentum@{time_label(t)}"] = float(np.abs(momentum - exact_momentum).sum() * grid.h)
+        exact_p = sum((hi - lo) * v for lo, hi, v in blocks)
+        values["momentum_error"] = float(np.abs(case.diagnostics["momentum_x"] - exact_p).max())
+        values["collisions"] = len(sticky_blocks(blocks, float(times_out[-1]))[1])
+        return values
+
+
+@hookimpl
+def schemelab_register_metrics(register):
+    register(StickyBlocks)

@@ -1,0 +1,93 @@
+"""Study metrics: named numbers computed from one case's outputs (and, for some, a reference case's).
+
+A metric subclasses :class:`Metric`, sets ``name`` and ``summary``, declares ``Options`` like a step
+variant (see :mod:`schemelab.options`) and implements :meth:`Metric.compute`, returning
+``{key: number}``; results.csv gets one column ``<label>.<key>`` per key (the label is the
+metric's name unless the study gives ``as:``). Metrics register through the hook
+``schemelab_register_metrics``; the built-ins live in plugins/metrics/.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import ClassVar
+
+import numpy as np
+import yaml
+
+from .errors import SchemelabError
+from .grid import Grid
+from .output import read_diagnostics, read_fields
+
+
+class MetricError(SchemelabError):
+    """A metric does not apply to a case (wrong model, dimension, missing outputs)."""
+
+
+@dataclass
+class CaseOutputs:
+    """What a finished case left in its directory, loaded on first use."""
+
+    directory: Path
+    parameters: dict = field(default_factory=dict)
+
+    @cached_property
+    def config(self) -> dict:
+        return yaml.safe_load((self.directory / "config.yaml").read_text())
+
+    @cached_property
+    def summary(self) -> dict:
+        return json.loads((self.directory / "summary.json").read_text())
+
+    @cached_property
+    def grid(self) -> Grid:
+        domain = self.config["domain"]
+        return Grid(domain["lower"], domain["upper"], domain["h"])
+
+    @cached_property
+    def diagnostics(self) -> dict[str, np.ndarray]:
+        rows = read_diagnostics(self.directory)
+        return {key: np.array([row[key] for row in rows]) for key in rows[0]}
+
+    @cached_property
+    def fields(self):
+        """``(times, density (n, size), momentum (n, size, d))`` at the output times, flat per cell."""
+        states = read_fields(self.directory, self.grid)
+        return (np.array([s.t for s in states]), np.stack([s.density for s in states]),
+                np.stack([s.momentum for s in states]))
+
+    def at(self, t: float):
+        """``(density, momentum)`` at the output time closest to t (which must be an output time)."""
+        times, density, momentum = self.fields
+        k = int(np.argmin(np.abs(times - t)))
+        if abs(times[k] - t) > 1e-9 * max(1.0, abs(t)):
+            raise MetricError(f"t = {t:g} is not an output time of {self.directory.name} (outputs: "
+                              f"{', '.join(f'{s:g}' for s in times[:8])}{' ...' if len(times) > 8 else ''})")
+        return density[k], momentum[k]
+
+
+class Metric:
+    name: ClassVar[str]
+    summary: ClassVar[str] = ""
+    needs_reference: ClassVar[bool] = False
+
+    @dataclass
+    class Options:
+        pass
+
+    def __init__(self, options=None):
+        self.options = options if options is not None else self.Options()
+
+    def reference(self):
+        """Which case of the study is the reference: a case name, or parameter values to match."""
+        return None
+
+    def compute(self, case: CaseOutputs, reference: CaseOutputs | None) -> dict[str, float]:
+        raise NotImplementedError
+
+
+def time_label(t: float) -> str:
+    return f"{t:g}"

@@ -1,0 +1,141 @@
+"""results.csv: one row per case with its parameters, status, wall time and metrics.
+
+Metric values are cached per case in ``metrics.json`` with a digest of the metric's
+configuration and of the reference case, so a re-run computes only what changed.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from pathlib import Path
+
+from ..errors import SchemelabError
+from ..metrics import CaseOutputs
+from ..output import write_atomic
+from .jobs import CASE_FILE
+from .spec import Case, MetricSpec, Study, digest
+
+RESULTS = "results.csv"
+FIXED_COLUMNS = ("case", "name", "status", "error", "wall_time")
+
+
+def case_dir(output: Path, case: Case) -> Path:
+    return output / "cases" / case.case_id
+
+
+def outcome_of(output: Path, case: Case) -> dict | None:
+    path = case_dir(output, case) / CASE_FILE
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def _matches(case: Case, selector) -> bool:
+    if isinstance(selector, str):
+        return case.name == selector
+    return all(key in case.parameters and _same(case.parameters[key], value) for key, value in selector.items())
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
+        return abs(a - b) <= 1e-12 * max(1.0, abs(a), abs(b))
+    return a == b
+
+
+def find_reference(study: Study, selector) -> Case:
+    found = [c for c in study.cases if _matches(c, selector)]
+    if len(found) != 1:
+        names = ", ".join(c.case_id for c in found) or "none"
+        raise SchemelabError(f"reference {selector!r} matches {len(found)} cases ({names}); it must match one")
+    return found[0]
+
+
+def case_metrics(study: Study, output: Path, case: Case, with_reference: bool) -> tuple[dict, list[str]]:
+    """The metric columns of a completed case, and the errors of metrics that do not apply."""
+    directory = case_dir(output, case)
+    cache_path = directory / "metrics.json"
+    cache = json.loads(cache_path.read_text()) if cache_path.is_file() else {}
+    values, errors, changed = {}, [], False
+    outputs = CaseOutputs(directory, case.parameters)
+    for spec in study.metrics:
+        reference = None
+        if spec.metric.needs_reference:
+            if not with_reference:
+                continue
+            try:
+                reference = find_reference(study, spec.metric.reference())
+                if (outcome_of(output, reference) or {}).get("status") != "completed":
+                    raise SchemelabError(f"reference case {reference.case_id} did not complete")
+            except SchemelabError as exc:
+                errors.append(f"{spec.label}: {exc}")
+                continue
+        key = _cache_key(spec, reference)
+        entry = cache.get(spec.label)
+        if entry is None or entry.get("key") != key:
+            try:
+                ref_outputs = CaseOutputs(case_dir(output, reference), reference.parameters) if reference else None
+                entry = {"key": key, "values": spec.metric.compute(outputs, ref_outputs), "error": None}
+            except (SchemelabError, FileNotFoundError, KeyError) as exc:
+                entry = {"key": key, "values": {}, "error": f"{type(exc).__name__}: {exc}"}
+            cache[spec.label] = entry
+            changed = True
+        if entry["error"]:
+            errors.append(f"{spec.label}: {entry['error']}")
+        values.update({f"{spec.label}.{k}": v for k, v in entry["values"].items()})
+    if changed:
+        write_atomic(cache_path, json.dumps(cache, indent=1, default=float))
+    return values, errors
+
+
+def _cache_key(spec: MetricSpec, reference: Case | None) -> str:
+    import dataclasses
+
+    return digest({"metric": spec.metric.name, "options": dataclasses.asdict(spec.metric.options),
+                   "reference": reference.case_id if reference else None})
+
+
+def result_rows(study: Study, output: Path, with_reference: bool = True) -> list[dict]:
+    """A row per case that has an outcome (finished or failed); cases not run yet are left out."""
+    rows = []
+    for case in study.cases:
+        outcome = outcome_of(output, case)
+        if outcome is None:
+            continue
+        row = {"case": case.case_id, "name": case.name, "status": outcome["status"],
+               "error": (outcome["error"] or "").splitlines()[0] if outcome["error"] else "",
+               "wall_time": outcome["wall_time"], **{k: _cell(v) for k, v in case.parameters.items()}}
+        if outcome["status"] == "completed":
+            values, errors = case_metrics(study, output, case, with_reference)
+            row.update(values)
+            if errors:
+                row["metric_errors"] = "; ".join(errors)
+        rows.append(row)
+    return rows
+
+
+def _cell(value):
+    return json.dumps(value) if isinstance(value, (list, dict)) else value
+
+
+def write_results(study: Study, output: Path, rows: list[dict]) -> Path:
+    columns = list(FIXED_COLUMNS) + [k for k in study.parameter_keys]
+    for row in rows:
+        columns += [k for k in row if k not in columns]
+    text = io.StringIO()
+    writer = csv.DictWriter(text, fieldnames=columns, restval="")
+    writer.writeheader()
+    writer.writerows(rows)
+    write_atomic(output / RESULTS, text.getvalue())
+    return output / RESULTS
+
+
+def read_results(output: Path) -> list[dict]:
+    """results.csv with numbers parsed back (floats written with repr round-trip exactly)."""
+    def parse(value):
+        try:
+            return float(value) if value not in ("", "True", "False") else value
+        except ValueError:
+            return value
+
+    with open(Path(output) / RESULTS, newline="") as f:
+        return [{k: parse(v) for k, v in row.items()} for row in csv.DictReader(f)]

@@ -1,0 +1,235 @@
+"""Study files: a base configuration, cases and sweeps over dotted keys, metrics and a report.
+
+    title: ...                       # optional; the header comment is the description
+    base: run-config.yaml            # or an inline mapping; paths are relative to the study file
+    cases:                           # optional: named sets of overrides
+      - {name: coarse, domain.h: 0.02}
+    sweep:                           # optional: product and/or zip over dotted keys
+      product: {scheme.congestion_projection.plugin: [neighbour-qp, exact-ot]}
+      zip: {domain.h: [0.02, 0.01], time.tau: [0.02, 0.01]}
+    metrics: [conservation, {metric: sticky-blocks, as: exact, times: [0.3]}]
+    report: {tables: [...], orders: [...], plots: [...]}
+
+Every case is one of ``cases`` (or the base alone) combined with one point of the sweep (the
+product of the ``product`` keys, times the ``zip`` keys taken together). A case's id is a slug of
+its parameter values and a hash of its resolved configuration, so re-running a study finds the
+cases it already has. ``job: qp-benchmark`` in the base makes the cases QP benchmarks instead of
+runs (see :mod:`schemelab.study.jobs`).
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import itertools
+import json
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..config import read_source, set_path
+from ..errors import ConfigError, PluginNotFound, SchemelabError
+from ..metrics import Metric
+from ..options import parse_options
+from ..registry import METRIC_KIND, get_registry
+from . import jobs
+
+STUDY_KEYS = ("title", "description", "base", "cases", "sweep", "metrics", "report")
+REPORT_KEYS = ("tables", "orders", "plots")
+
+
+@dataclass
+class Case:
+    case_id: str
+    name: str
+    parameters: dict  # dotted key -> value, as the study gives them
+    config: dict  # the configuration to run (base with the overrides applied)
+    job: str
+    error: str | None = None  # the configuration does not validate: the case fails without running
+
+
+@dataclass
+class MetricSpec:
+    label: str
+    metric: Metric
+
+
+@dataclass
+class Study:
+    path: Path
+    title: str
+    description: str
+    cases: list[Case]
+    parameter_keys: list[str]
+    metrics: list[MetricSpec]
+    report: dict = field(default_factory=dict)
+    raw: dict = field(default_factory=dict)
+
+
+def header_comment(text: str) -> str:
+    lines = []
+    for line in text.splitlines():
+        if not line.startswith("#"):
+            break
+        lines.append(line.lstrip("#").strip())
+    return " ".join(line for line in lines if line) if lines else ""
+
+
+def slug(name: str, parameters: dict) -> str:
+    words = [name] if name else []
+    words += [str(v) for v in parameters.values()]
+    text = "_".join(words) or "base"
+    return re.sub(r"[^A-Za-z0-9.+-]+", "-", text).strip("-")[:48] or "case"
+
+
+def digest(config: dict) -> str:
+    return hashlib.sha1(json.dumps(config, sort_keys=True, default=str).encode()).hexdigest()[:10]
+
+
+def _sweep_points(sweep, problems) -> list[dict]:
+    if sweep is None:
+        return [{}]
+    if not isinstance(sweep, dict) or set(sweep) - {"product", "zip"} or not sweep:
+        problems.append(("sweep", f"expected a mapping with product and/or zip, got {sweep!r}"))
+        return [{}]
+    axes = []
+    for mode in ("product", "zip"):
+        group = sweep.get(mode)
+        if group is None:
+            continue
+        if not isinstance(group, dict) or not group:
+            problems.append((f"sweep.{mode}", f"expected a mapping of dotted keys to lists, got {group!r}"))
+            continue
+        bad = [k for k, v in group.items() if not isinstance(v, list) or not v]
+        for key in bad:
+            problems.append((f"sweep.{mode}.{key}", f"expected a non-empty list of values, got {group[key]!r}"))
+        if bad:
+            continue
+        if mode == "product":
+            axes += [[{key: value} for value in values] for key, values in group.items()]
+        else:
+            lengths = {len(v) for v in group.values()}
+            if len(lengths) > 1:
+                problems.append(("sweep.zip", f"lists of different lengths {sorted(lengths)}; zip needs equal ones"))
+                continue
+            axes.append([dict(zip(group, values)) for values in zip(*group.values())])
+    return [{k: v for part in combo for k, v in part.items()} for combo in itertools.product(*axes)] or [{}]
+
+
+def _case_overrides(cases, problems) -> list[tuple[str, dict]]:
+    if cases is None:
+        return [("", {})]
+    if not isinstance(cases, list) or not cases:
+        problems.append(("cases", f"expected a non-empty list of mappings, got {cases!r}"))
+        return [("", {})]
+    out = []
+    for n, case in enumerate(cases):
+        if not isinstance(case, dict):
+            problems.append((f"cases[{n}]", f"expected a mapping of dotted keys (and name), got {case!r}"))
+            continue
+        overrides = {k: v for k, v in case.items() if k != "name"}
+        out.append((str(case.get("name", "")), overrides))
+    return out
+
+
+def _metrics(entries, problems) -> list[MetricSpec]:
+    registry = get_registry()
+    if entries is None:
+        entries = ["conservation", "max-density", "kinetic-energy", "wall-time"]
+    if not isinstance(entries, list):
+        problems.append(("metrics", f"expected a list of metric names or mappings, got {entries!r}"))
+        return []
+    specs = []
+    for n, entry in enumerate(entries):
+        path = f"metrics[{n}]"
+        entry = {"metric": entry} if isinstance(entry, str) else entry
+        if not isinstance(entry, dict) or "metric" not in entry:
+            problems.append((path, f"expected a metric name or a mapping with key metric, got {entry!r}"))
+            continue
+        options = {k: v for k, v in entry.items() if k not in ("metric", "as")}
+        try:
+            cls = registry.get(METRIC_KIND, entry["metric"], f"{path}.metric")
+        except PluginNotFound as exc:
+            problems.extend(exc.problems)
+            continue
+        parsed, more = parse_options(cls.Options, options, path)
+        problems.extend(more)
+        if parsed is not None:
+            specs.append(MetricSpec(str(entry.get("as", cls.name)), cls(parsed)))
+    labels = [s.label for s in specs]
+    for label in {x for x in labels if labels.count(x) > 1}:
+        problems.append(("metrics", f"two metrics labelled {label!r}; give one of them as: <label>"))
+    return specs
+
+
+def _report(report, problems) -> dict:
+    if report is None:
+        return {}
+    if not isinstance(report, dict):
+        problems.append(("report", f"expected a mapping with {', '.join(REPORT_KEYS)}, got {report!r}"))
+        return {}
+    for key in report:
+        if key not in REPORT_KEYS:
+            problems.append((f"report.{key}", f"unknown key; accepted: {', '.join(REPORT_KEYS)}"))
+    for key in REPORT_KEYS:
+        value = report.get(key, [])
+        if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
+            problems.append((f"report.{key}", f"expected a list of mappings, got {value!r}"))
+    for n, spec in enumerate(report.get("orders", []) if isinstance(report.get("orders"), list) else []):
+        for key in ("x", "y"):
+            if isinstance(spec, dict) and key not in spec:
+                problems.append((f"report.orders[{n}].{key}", "missing; orders need x (e.g. domain.h) and y"))
+    for n, spec in enumerate(report.get("plots", []) if isinstance(report.get("plots"), list) else []):
+        for key in ("x", "y"):
+            if isinstance(spec, dict) and key not in spec:
+                problems.append((f"report.plots[{n}].{key}", "missing; plots need x and y columns"))
+    return report
+
+
+def load_study(path) -> Study:
+    """Read and validate a study file; raises ConfigError listing every problem with its key."""
+    path = Path(path)
+    raw = read_source(path)
+    problems = [(key, f"unknown key; accepted: {', '.join(STUDY_KEYS)}") for key in raw if key not in STUDY_KEYS]
+    if "base" not in raw:
+        problems.append(("base", "missing: a study needs a base run configuration (a mapping or a path); "
+                                 "for a single run use schemelab run"))
+        raise ConfigError(problems)
+    base = raw["base"]
+    if isinstance(base, str):
+        base = read_source(path.parent / base)
+    elif not isinstance(base, dict):
+        problems.append(("base", f"expected a mapping or a path to a YAML file, got {base!r}"))
+        base = {}
+    base = copy.deepcopy(base)
+    job = base.pop("job", "run")
+    if job not in jobs.JOBS:
+        problems.append(("base.job", f"unknown job {job!r}; accepted: {', '.join(jobs.JOBS)}"))
+    points = _sweep_points(raw.get("sweep"), problems)
+    case_overrides = _case_overrides(raw.get("cases"), problems)
+    metrics = _metrics(raw.get("metrics"), problems)
+    report = _report(raw.get("report"), problems)
+    if problems:
+        raise ConfigError(problems)
+
+    cases, keys = [], []
+    for (name, overrides), point in itertools.product(case_overrides, points):
+        parameters = {**overrides, **point}
+        keys += [k for k in parameters if k not in keys]
+        config = copy.deepcopy(base)
+        error, resolved = None, None
+        try:
+            for key, value in parameters.items():
+                set_path(config, key, copy.deepcopy(value))
+            resolved = jobs.JOBS[job].resolve(config, path.parent)
+        except SchemelabError as exc:
+            error = str(exc)
+        case_id = f"{slug(name, parameters)}-{digest(resolved if resolved is not None else config)}"
+        cases.append(Case(case_id, name, parameters, resolved if resolved is not None else config, job, error))
+    ids = [c.case_id for c in cases]
+    duplicates = sorted({i for i in ids if ids.count(i) > 1})
+    if duplicates:
+        raise ConfigError(("sweep", f"cases {', '.join(duplicates)} have the same resolved configuration; "
+                                    "remove the repeated values"))
+    description = str(raw.get("description", "")) or header_comment(path.read_text())
+    return Study(path, str(raw.get("title", path.stem)), description, cases, keys, metrics, report, raw)

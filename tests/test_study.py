@@ -1,0 +1,145 @@
+"""Study runner: sweeps, skipping finished cases, failures, Dask, and the pictures of schemelab plot."""
+
+import csv
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import yaml
+from PIL import Image
+
+from schemelab.errors import ConfigError
+from schemelab.study import load_study, run_study
+from tests.conftest import blocks_1d
+
+BASE = blocks_1d([(-0.5, -0.1, 1.0, 1.0), (0.1, 0.3, 1.0, -1.0)], h=0.02, tau=0.01, t_end=0.2, output_every=0.05)
+SWEEP = {"product": {"scheme.congestion_projection.plugin": ["neighbour-qp", "isotonic-1d"],
+                     "domain.h": [0.02, 0.01]}}
+METRICS = ["conservation", {"metric": "sticky-blocks", "as": "exact", "times": [0.2]}, "max-density",
+           {"metric": "reference-distance", "reference": {"domain.h": 0.01,
+                                                          "scheme.congestion_projection.plugin": "isotonic-1d"}}]
+
+
+def write_study(tmp_path, **changes):
+    (tmp_path / "base.yaml").write_text(yaml.safe_dump(BASE))
+    study = {"base": "base.yaml", "sweep": SWEEP, "metrics": METRICS,
+             "report": {"plots": [{"x": "domain.h", "y": "exact.l1_density@0.2",
+                                   "group": "scheme.congestion_projection.plugin", "logx": True}]}, **changes}
+    path = tmp_path / "study.yaml"
+    path.write_text("# a 2 x 2 sweep for the tests\n" + yaml.safe_dump(study))
+    return path
+
+
+def study_cli(*args):
+    return subprocess.run([sys.executable, "-m", "schemelab.cli", "study", *args], capture_output=True, text=True,
+                          check=False)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+NUMBERS = ("conservation.mass_drift", "exact.l1_density@0.2", "exact.l1_momentum@0.2", "max-density.max",
+           "reference-distance.l1@0.2", "reference-distance.w2@0.2")
+
+
+def test_sweep_runs_in_parallel_then_skips_finished_cases(tmp_path):
+    path, out = write_study(tmp_path), tmp_path / "out"
+    done = study_cli(str(path), "-o", str(out), "--jobs", "2", "-q")
+    assert done.returncode == 0, done.stderr
+    rows = read_csv(out / "results.csv")
+    assert len(rows) == 4 and {r["status"] for r in rows} == {"completed"}
+    for row in rows:
+        assert all(row[column] != "" for column in NUMBERS), row
+        assert float(row["max-density.max"]) <= 1 + 1e-9
+    finest = [r for r in rows if r["domain.h"] == "0.01" and r["scheme.congestion_projection.plugin"] == "isotonic-1d"]
+    assert float(finest[0]["reference-distance.l1@0.2"]) == 0.0
+    assert (out / "report.md").read_text().count("| neighbour-qp |") == 2
+    assert (out / "plots" / "plot-1.png").is_file()
+
+    again = study_cli(str(path), "-o", str(out), "-q")
+    assert again.returncode == 0 and "4 already finished (skipped), 0 to run" in again.stdout
+    assert read_csv(out / "results.csv") == rows
+
+    shutil.rmtree(out / "cases" / rows[1]["case"])
+    third = study_cli(str(path), "-o", str(out), "-q")
+    assert third.returncode == 0 and "3 already finished (skipped), 1 to run" in third.stdout
+    after = read_csv(out / "results.csv")
+    for a, b in zip(rows, after):
+        assert a["case"] == b["case"] and all(a[c] == b[c] for c in NUMBERS)
+
+
+def test_a_failing_case_is_recorded_and_the_others_complete(tmp_path):
+    sweep = {"product": {"scheme.congestion_projection.plugin": ["neighbour-qp", "no-such-projector"],
+                         "domain.h": [0.02]}}
+    path, out = write_study(tmp_path, sweep=sweep, metrics=["conservation"], report={}), tmp_path / "out"
+    done = study_cli(str(path), "-o", str(out), "-q")
+    assert done.returncode == 3
+    rows = {r["scheme.congestion_projection.plugin"]: r for r in read_csv(out / "results.csv")}
+    assert rows["neighbour-qp"]["status"] == "completed"
+    assert rows["no-such-projector"]["status"] == "failed"
+    assert "unknown congestion_projection plugin 'no-such-projector'" in rows["no-such-projector"]["error"]
+    assert "registered: " in rows["no-such-projector"]["error"]
+    assert "Failed cases" in (out / "report.md").read_text()
+
+
+def test_dask_local_cluster_gives_the_same_results(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    path = write_study(tmp_path)
+    local = run_study(path, tmp_path / "local", jobs=1, progress=False, log=lambda *a: None)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as c:
+        remote = run_study(path, tmp_path / "dask", dask_scheduler=c.scheduler_address, progress=False,
+                           log=lambda *a: None)
+    assert local.ok and remote.ok
+    by_case = {r["case"]: r for r in remote.rows}
+    assert sorted(by_case) == sorted(r["case"] for r in local.rows)
+    for row in local.rows:
+        for column in NUMBERS:
+            assert row[column] == by_case[row["case"]][column], column
+
+
+def test_study_file_errors_name_the_key(tmp_path):
+    with pytest.raises(ConfigError, match=r"sweep\.product\.domain\.h: expected a non-empty list"):
+        load_study(write_study(tmp_path, sweep={"product": {"domain.h": 0.1}}))
+    with pytest.raises(ConfigError, match=r"metrics\[0\]\.metric: unknown metric plugin 'nope'; registered: "):
+        load_study(write_study(tmp_path, metrics=["nope"]))
+    with pytest.raises(ConfigError, match=r"metrics\[0\]\.bogus: unknown option"):
+        load_study(write_study(tmp_path, metrics=[{"metric": "sticky-blocks", "bogus": 1}]))
+    with pytest.raises(ConfigError, match=r"sweep\.zip: lists of different lengths"):
+        load_study(write_study(tmp_path, sweep={"zip": {"domain.h": [0.1, 0.2], "time.tau": [0.1]}}))
+    with pytest.raises(ConfigError, match=r"colour: unknown key; accepted"):
+        load_study(write_study(tmp_path, colour="red"))
+
+
+def _check_image(path):
+    with Image.open(path) as image:
+        image.verify()
+    with Image.open(path) as image:
+        pixels = np.asarray(image.convert("L"), dtype=float)
+        assert pixels.std() > 5, f"{path} looks blank"
+        if path.suffix == ".gif":
+            assert image.n_frames > 1
+
+
+@pytest.mark.parametrize("dim", [1, 2])
+def test_plot_writes_valid_non_blank_pictures_and_an_animation(tmp_path, dim):
+    import schemelab
+
+    if dim == 1:
+        config = BASE
+    else:
+        config = {"domain": {"lower": [-1.0, -1.0], "upper": [1.0, 1.0], "h": 0.1},
+                  "time": {"tau": 0.05, "t_end": 0.3, "output_every": 0.05},
+                  "initial": [{"shape": "box", "lower": [-0.6, -0.3], "upper": [-0.1, 0.3], "density": 1.0,
+                               "velocity": [1.0, 0.0]},
+                              {"shape": "disc", "center": [0.4, 0.0], "radius": 0.3, "density": 0.8,
+                               "velocity": [-1.0, 0.0]}]}
+    schemelab.run(config, tmp_path / "run")
+    done = subprocess.run([sys.executable, "-m", "schemelab.cli", "plot", str(tmp_path / "run")],
+                          capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stderr
+    for name in ("density.png", "diagnostics.png", "density.gif"):
+        _check_image(tmp_path / "run" / name)
