@@ -267,6 +267,8 @@ def load_config(source, overrides=(), registry: Registry | None = None) -> RunCo
     """Read, override and validate a run configuration; raises ConfigError listing every problem."""
     registry = registry or get_registry()
     raw = apply_overrides(read_source(source), overrides)
+    # an empty section is an absent one (so a study can remove one); an empty model name is an error
+    raw = {key: value for key, value in raw.items() if value is not None or key == "model"}
     check = _Checker()
     model_name = raw.get("model", DEFAULT_MODEL)
     try:

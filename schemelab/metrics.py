@@ -59,6 +59,11 @@ class CaseOutputs:
         return (np.array([s.t for s in states]), np.stack([s.density for s in states]),
                 np.stack([s.momentum for s in states]))
 
+    @cached_property
+    def pressure(self) -> np.ndarray:
+        """The impulse pressure π of each output's last projection, (n, size)."""
+        return np.stack([s.pressure for s in read_fields(self.directory, self.grid)])
+
     def at(self, t: float):
         """``(density, momentum)`` at the output time closest to t (which must be an output time)."""
         times, density, momentum = self.fields

@@ -64,7 +64,7 @@ class EntropicOTProjection(CongestionProjection):
         epsilon: float = option(0.1, "entropic regularisation ε, in units of h²", positive)
         method: Literal["convolutional", "pot"] = option(
             "convolutional", "convolutional: separable log-domain kernel on the grid; pot: POT on occupied cells")
-        tolerance: float = option(1e-10, "largest marginal violation accepted (density units)", positive)
+        tolerance: float = option(1e-9, "largest marginal violation accepted (density units)", positive)
         max_iterations: int = option(100_000, "Sinkhorn iterations before giving up", positive)
         pot_rings: int = option(6, "method pot: target cells within this many rings of the occupied ones", positive)
         max_entries: int = option(20_000_000, "largest dense cost matrix for method pot", positive)
@@ -77,7 +77,7 @@ class EntropicOTProjection(CongestionProjection):
         grid = self.grid
         info = {"max_density": float(density.max(initial=0)), "iterations": 0, "residual": 0.0,
                 "status": "skipped", "kernel_radius": 0}
-        if not (density > 1 + OVER_TOL).any():
+        if not (density > 1 + max(OVER_TOL, self.options.tolerance)).any():  # what the last projection left
             return Plan.identity(density, grid.dim, info)
         where = f"congestion projection (entropic-ot, {self.options.method}) at step {ctx.step} (t = {ctx.t:g})"
         if density.sum() > grid.size * (1 + OVER_TOL):

@@ -91,11 +91,11 @@ class Isotonic1DProjection(CongestionProjection):
         if total > upper - lower + CAPACITY_TOL * h:
             raise InfeasibleProjection(f"congestion projection (isotonic-1d) at step {ctx.step} (t = {ctx.t:g}): "
                                        f"mass {total:.12g} does not fit in the domain of length {upper - lower:g}")
-        knots = np.concatenate([[0.0], np.cumsum(density[density > 0] * h)])
+        knots = np.unique(np.concatenate([[0.0], np.cumsum(density[density > 0] * h)]))  # dust: no width in m
         tol_f, tol_m = F_TOL * (upper - lower), M_TOL * total
         for iteration in range(1, self.options.max_iterations + 1):
             p = pieces_of(density, lower, h, knots)
-            free = isotonic_regression(p.mean, weights=np.maximum(p.mass, 1e-300)).x  # dust adds no mass to m
+            free = isotonic_regression(p.mean, weights=p.mass).x
             level = np.clip(free, lower, upper - total)
             run_start = np.concatenate([[True], level[1:] != level[:-1]])
             run_id = np.cumsum(run_start) - 1

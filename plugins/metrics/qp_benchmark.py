@@ -20,14 +20,17 @@ class QPBenchmark(Metric):
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
         solved = [r for r in rows if r["status"] == "solved"]
-        return {
+        iterations = [float(r["iterations"]) for r in solved if float(r["iterations"]) >= 0]  # -1: not reported
+        values = {
             "sgm_time": shifted_geometric_mean([float(r["time"]) for r in rows], SHIFT),
             "problems": len(rows),
             "failed": len(rows) - len(solved),
-            "mean_iterations": float(np.mean([float(r["iterations"]) for r in solved])) if solved else 0.0,
             "max_gap": max((float(r["gap"]) for r in solved), default=0.0),
             "max_violation": max((float(r["violation"]) for r in solved), default=0.0),
         }
+        if iterations:
+            values["mean_iterations"] = float(np.mean(iterations))
+        return values
 
 
 @hookimpl

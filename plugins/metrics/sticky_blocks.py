@@ -7,16 +7,18 @@ import numpy as np
 from schemelab import hookimpl
 from schemelab.exact import sticky_blocks, sticky_blocks_fields
 from schemelab.metrics import Metric, MetricError, time_label
-from schemelab.options import option
+from schemelab.options import option, positive
 
 
 class StickyBlocks(Metric):
     name = "sticky-blocks"
-    summary = "L1 errors of density and momentum ρu against the sticky-block solution, momentum error"
+    summary = ("L1 errors of density and momentum ρu against the sticky-block solution at given times, momentum "
+               "error, and the outputs where the density is not exact (the collision windows)")
 
     @dataclass
     class Options:
         times: list[float] = option([-1.0], "output times to compare at (-1: the last output)")
+        window_tol: float = option(1e-9, "an output whose L1 density error exceeds this is not exact", positive)
 
     def compute(self, case, reference):
         grid, patches = case.grid, case.config["initial"]
@@ -31,6 +33,13 @@ class StickyBlocks(Metric):
             exact_density, exact_momentum = sticky_blocks_fields(grid, blocks, t)
             values[f"l1_density@{time_label(t)}"] = float(np.abs(density - exact_density).sum() * grid.h)
             values[f"l1_momentum@{time_label(t)}"] = float(np.abs(momentum - exact_momentum).sum() * grid.h)
+        _, all_density, _ = case.fields
+        errors = np.array([np.abs(d - sticky_blocks_fields(grid, blocks, t)[0]).sum() * grid.h
+                           for t, d in zip(times_out, all_density)])
+        inexact = np.flatnonzero(errors > self.options.window_tol)
+        values["inexact_outputs"] = int(inexact.size)
+        values["first_inexact_t"] = float(times_out[inexact[0]]) if inexact.size else -1.0
+        values["last_inexact_t"] = float(times_out[inexact[-1]]) if inexact.size else -1.0
         exact_p = sum((hi - lo) * v for lo, hi, v in blocks)
         values["momentum_error"] = float(np.abs(case.diagnostics["momentum_x"] - exact_p).max())
         values["collisions"] = len(sticky_blocks(blocks, float(times_out[-1]))[1])

@@ -1,4 +1,4 @@
-"""What a study case does: a run (the default) or a QP benchmark.
+"""What a study case does: a run (the default), a QP benchmark or a congestion-projector benchmark.
 
 Each job resolves a case's configuration in the study process (validation, defaults, the id
 comes from the result) and executes it in a worker, writing into the case's directory and
@@ -62,12 +62,7 @@ class QPBenchmarkJob:
 
         problems = [(key, f"unknown key of a qp-benchmark job; accepted: {', '.join(cls.KEYS)}")
                     for key in config if key not in cls.KEYS]
-        source = config.get("source")
-        if not isinstance(source, str):
-            problems.append(("source", f"expected the path of a run configuration, got {source!r}"))
-        overrides = config.get("set", [])
-        if not isinstance(overrides, list) or not all(isinstance(o, str) for o in overrides):
-            problems.append(("set", f"expected a list of key.path=value strings, got {overrides!r}"))
+        source, overrides = _source_keys(config, problems)
         for key in ("backend", "reference"):
             message = qp.check_backend(config.get(key, "clarabel"))
             if message:
@@ -87,20 +82,78 @@ class QPBenchmarkJob:
 
     @staticmethod
     def execute(config: dict, directory: Path) -> None:
-        import csv
-
         from .. import qp_benchmark
 
         problems = qp_benchmark.capture(config["source"], max_problems=config["max_problems"])
         reference = [row["objective"] for row in qp_benchmark.solve_all(problems, config["reference"])]
-        rows = qp_benchmark.solve_all(problems, config["backend"], reference)
-        with open(directory / "problems.csv", "w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-            writer.writeheader()
-            writer.writerows(rows)
+        _write_csv(directory / "problems.csv", qp_benchmark.solve_all(problems, config["backend"], reference))
 
 
-JOBS = {"run": RunJob, "qp-benchmark": QPBenchmarkJob}
+class ProjectorBenchmarkJob:
+    """Capture the over-congested ρ̃ of a run (``source`` with ``set``), project each with ``projector``.
+
+    Keys: ``source``, ``set``, ``projector`` (a congestion_projection entry: plugin and options),
+    ``max_densities`` (default 10, evenly spread over the run's congested steps).
+    """
+
+    KEYS = ("source", "set", "projector", "max_densities")
+
+    @classmethod
+    def resolve(cls, config: dict, base_dir: Path) -> dict:
+        from ..config import load_config
+        from ..registry import get_registry
+        from ..scheme import parse_step_entry
+
+        problems = [(key, f"unknown key of a projector-benchmark job; accepted: {', '.join(cls.KEYS)}")
+                    for key in config if key not in cls.KEYS]
+        source, overrides = _source_keys(config, problems)
+        max_densities = config.get("max_densities", 10)
+        if not isinstance(max_densities, int) or max_densities < 1:
+            problems.append(("max_densities", f"expected a positive integer, got {max_densities!r}"))
+        if problems:
+            raise ConfigError(problems)
+        path = (base_dir / source).resolve()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            run = load_config(path, overrides)
+        _, _, entry, problems = parse_step_entry("congestion_projection", config.get("projector"), run.grid,
+                                                 get_registry(), "projector")
+        if problems:
+            raise ConfigError(problems)
+        return {"job": "projector-benchmark", "source": run.resolved, "source_path": str(path), "set": overrides,
+                "projector": entry, "max_densities": max_densities}
+
+    @staticmethod
+    def execute(config: dict, directory: Path) -> None:
+        from .. import projector_benchmark
+
+        grid, tau, captured = projector_benchmark.capture(config["source"], max_densities=config["max_densities"])
+        if not captured:
+            raise SchemelabError("the source run has no over-congested density to project")
+        rows = projector_benchmark.measure(grid, tau, captured, config["projector"])
+        _write_csv(directory / "projections.csv", rows)
+
+
+def _source_keys(config, problems):
+    source = config.get("source")
+    if not isinstance(source, str):
+        problems.append(("source", f"expected the path of a run configuration, got {source!r}"))
+    overrides = config.get("set", [])
+    if not isinstance(overrides, list) or not all(isinstance(o, str) for o in overrides):
+        problems.append(("set", f"expected a list of key.path=value strings, got {overrides!r}"))
+    return source, overrides
+
+
+def _write_csv(path: Path, rows: list[dict]) -> None:
+    import csv
+
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+JOBS = {"run": RunJob, "qp-benchmark": QPBenchmarkJob, "projector-benchmark": ProjectorBenchmarkJob}
 
 
 def execute_case(job: str, config: dict, directory: str) -> dict:

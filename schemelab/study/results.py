@@ -15,7 +15,7 @@ from ..errors import SchemelabError
 from ..metrics import CaseOutputs
 from ..output import write_atomic
 from .jobs import CASE_FILE
-from .spec import Case, MetricSpec, Study, digest
+from .spec import Case, MetricSpec, Study, digest, matches
 
 RESULTS = "results.csv"
 FIXED_COLUMNS = ("case", "name", "status", "error", "wall_time")
@@ -30,20 +30,8 @@ def outcome_of(output: Path, case: Case) -> dict | None:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
-def _matches(case: Case, selector) -> bool:
-    if isinstance(selector, str):
-        return case.name == selector
-    return all(key in case.parameters and _same(case.parameters[key], value) for key, value in selector.items())
-
-
-def _same(a, b) -> bool:
-    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
-        return abs(a - b) <= 1e-12 * max(1.0, abs(a), abs(b))
-    return a == b
-
-
 def find_reference(study: Study, selector) -> Case:
-    found = [c for c in study.cases if _matches(c, selector)]
+    found = [c for c in study.cases if matches(c, selector)]
     if len(found) != 1:
         names = ", ".join(c.case_id for c in found) or "none"
         raise SchemelabError(f"reference {selector!r} matches {len(found)} cases ({names}); it must match one")

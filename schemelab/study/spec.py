@@ -2,11 +2,14 @@
 
     title: ...                       # optional; the header comment is the description
     base: run-config.yaml            # or an inline mapping; paths are relative to the study file
-    cases:                           # optional: named sets of overrides
+    cases:                           # optional: named sets of overrides ...
       - {name: coarse, domain.h: 0.02}
+    # ... or named groups of them, combined as a product (the group names become columns):
+    # cases: {projector: [{name: qp}, ...], blocks: [{name: two, initial: [...]}, ...]}
     sweep:                           # optional: product and/or zip over dotted keys
       product: {scheme.congestion_projection.plugin: [neighbour-qp, exact-ot]}
       zip: {domain.h: [0.02, 0.01], time.tau: [0.02, 0.01]}
+    exclude: [{projector: isotonic-1d, source: example2}]   # optional: combinations to leave out
     metrics: [conservation, {metric: sticky-blocks, as: exact, times: [0.3]}]
     report: {tables: [...], orders: [...], plots: [...]}
 
@@ -34,7 +37,7 @@ from ..options import parse_options
 from ..registry import METRIC_KIND, get_registry
 from . import jobs
 
-STUDY_KEYS = ("title", "description", "base", "cases", "sweep", "metrics", "report")
+STUDY_KEYS = ("title", "description", "base", "cases", "sweep", "exclude", "metrics", "report")
 REPORT_KEYS = ("tables", "orders", "plots")
 
 
@@ -42,7 +45,7 @@ REPORT_KEYS = ("tables", "orders", "plots")
 class Case:
     case_id: str
     name: str
-    parameters: dict  # dotted key -> value, as the study gives them
+    parameters: dict  # the case's columns: dotted key -> value, or group -> case name for grouped cases
     config: dict  # the configuration to run (base with the overrides applied)
     job: str
     error: str | None = None  # the configuration does not validate: the case fails without running
@@ -64,6 +67,19 @@ class Study:
     metrics: list[MetricSpec]
     report: dict = field(default_factory=dict)
     raw: dict = field(default_factory=dict)
+
+
+def matches(case: Case, selector) -> bool:
+    """A case name, or a mapping of parameter values (numbers compared to 1e-12) the case has."""
+    if isinstance(selector, str):
+        return case.name == selector
+    return all(key in case.parameters and _same(case.parameters[key], value) for key, value in selector.items())
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
+        return abs(a - b) <= 1e-12 * max(1.0, abs(a), abs(b))
+    return a == b
 
 
 def header_comment(text: str) -> str:
@@ -116,20 +132,32 @@ def _sweep_points(sweep, problems) -> list[dict]:
     return [{k: v for part in combo for k, v in part.items()} for combo in itertools.product(*axes)] or [{}]
 
 
-def _case_overrides(cases, problems) -> list[tuple[str, dict]]:
-    if cases is None:
-        return [("", {})]
+def _case_list(cases, path, problems) -> list[tuple[str, dict]]:
     if not isinstance(cases, list) or not cases:
-        problems.append(("cases", f"expected a non-empty list of mappings, got {cases!r}"))
-        return [("", {})]
+        problems.append((path, f"expected a non-empty list of mappings, got {cases!r}"))
+        return []
     out = []
     for n, case in enumerate(cases):
         if not isinstance(case, dict):
-            problems.append((f"cases[{n}]", f"expected a mapping of dotted keys (and name), got {case!r}"))
+            problems.append((f"{path}[{n}]", f"expected a mapping of dotted keys (and name), got {case!r}"))
             continue
-        overrides = {k: v for k, v in case.items() if k != "name"}
-        out.append((str(case.get("name", "")), overrides))
+        out.append((str(case.get("name", n)), {k: v for k, v in case.items() if k != "name"}))
     return out
+
+
+def _case_overrides(cases, problems) -> list[tuple[str, dict, dict]]:
+    """``(name, labels, overrides)`` per case: a list of cases, or named groups of them combined as a product."""
+    if cases is None:
+        return [("", {}, {})]
+    if isinstance(cases, dict):
+        groups = {group: _case_list(entries, f"cases.{group}", problems) for group, entries in cases.items()}
+        out = []
+        for combo in itertools.product(*groups.values()):
+            labels = {group: name for group, (name, _) in zip(groups, combo)}
+            overrides = {k: v for _, entry in combo for k, v in entry.items()}
+            out.append(("/".join(labels.values()), labels, overrides))
+        return out or [("", {}, {})]
+    return [(name, {}, overrides) for name, overrides in _case_list(cases, "cases", problems)] or [("", {}, {})]
 
 
 def _metrics(entries, problems) -> list[MetricSpec]:
@@ -207,24 +235,31 @@ def load_study(path) -> Study:
         problems.append(("base.job", f"unknown job {job!r}; accepted: {', '.join(jobs.JOBS)}"))
     points = _sweep_points(raw.get("sweep"), problems)
     case_overrides = _case_overrides(raw.get("cases"), problems)
+    exclude = raw.get("exclude", [])
+    if not isinstance(exclude, list) or not all(isinstance(e, dict) for e in exclude):
+        problems.append(("exclude", f"expected a list of mappings of parameter values, got {exclude!r}"))
+        exclude = []
     metrics = _metrics(raw.get("metrics"), problems)
     report = _report(raw.get("report"), problems)
     if problems:
         raise ConfigError(problems)
 
     cases, keys = [], []
-    for (name, overrides), point in itertools.product(case_overrides, points):
-        parameters = {**overrides, **point}
+    for (name, labels, overrides), point in itertools.product(case_overrides, points):
+        changes = {**overrides, **point}
+        parameters = {**labels, **point} if labels else changes
         keys += [k for k in parameters if k not in keys]
         config = copy.deepcopy(base)
         error, resolved = None, None
         try:
-            for key, value in parameters.items():
+            for key, value in changes.items():
                 set_path(config, key, copy.deepcopy(value))
             resolved = jobs.JOBS[job].resolve(config, path.parent)
         except SchemelabError as exc:
             error = str(exc)
-        case_id = f"{slug(name, parameters)}-{digest(resolved if resolved is not None else config)}"
+        case_id = f"{slug(name, point)}-{digest(resolved if resolved is not None else config)}"
+        if any(matches(Case(case_id, name, parameters, config, job), e) for e in exclude):
+            continue
         cases.append(Case(case_id, name, parameters, resolved if resolved is not None else config, job, error))
     ids = [c.case_id for c in cases]
     duplicates = sorted({i for i in ids if ids.count(i) > 1})

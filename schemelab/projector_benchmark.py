@@ -1,0 +1,93 @@
+"""Step 3 as a benchmark: capture the over-congested densities ρ̃ a run hands to its congestion
+projection, apply another projector to each, and measure the plan it returns.
+
+Measures per density: W2 cost of the plan Σ ζ_ij h^d |d_ij|² (d: the plan's displacements, the
+exact sub-cell ones for isotonic-1d), the largest density after, the centre-of-mass shift
+|Σ ζ d| / Σ ζ (zero for the exact continuous projection away from walls), the mass-weighted
+distribution of |d| (median, 90th percentile, largest, in cells), the mass moved and wall time.
+Used by the study job ``projector-benchmark`` (studies/projector-comparison.yaml).
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+
+import numpy as np
+
+from .errors import SchemelabError
+from .neighbour_plan import OVER_TOL
+from .registry import get_registry
+from .scheme import parse_step_entry
+from .steps import StepContext
+
+KIND = "congestion_projection"
+
+
+def capture(config, overrides=(), max_densities: int = 10):
+    """Run ``config``; return its grid, τ and the over-congested ρ̃ of (evenly chosen) steps."""
+    import schemelab
+
+    from .config import load_config
+
+    cfg = load_config(config, overrides)
+    cls = cfg.model_settings.variants[KIND][0]
+    captured = []
+    original = cls.project
+
+    def recording(self, density, ctx):
+        if density.max() > 1 + OVER_TOL:
+            captured.append((ctx.step, ctx.t, density.copy()))
+        return original(self, density, ctx)
+
+    cls.project = recording
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            schemelab.run(config, overrides=overrides, progress=False)
+    finally:
+        cls.project = original
+    if len(captured) > max_densities:
+        captured = [captured[k] for k in np.linspace(0, len(captured) - 1, max_densities).round().astype(int)]
+    return cfg.grid, cfg.tau, captured
+
+
+def weighted_quantile(values, weights, q):
+    order = np.argsort(values)
+    cumulative = np.cumsum(weights[order])
+    return float(values[order][min(np.searchsorted(cumulative, q * cumulative[-1]), values.size - 1)])
+
+
+def measure(grid, tau, captured, entry: dict) -> list[dict]:
+    """Apply the projector ``entry`` ({plugin, options...}) to each captured density."""
+    cls, options, _, problems = parse_step_entry(KIND, entry, grid, get_registry(), "projector")
+    if problems:
+        from .errors import ConfigError
+
+        raise ConfigError(problems)
+    projector = cls(options, grid)
+    rows = []
+    for n, (step, t, density) in enumerate(captured):
+        row = {"density": n, "step": step, "t": t, "max_tilde": float(density.max()), "status": "ok",
+               "cost": np.nan, "max_density": np.nan, "com_shift": np.nan, "disp_median": np.nan,
+               "disp_p90": np.nan, "disp_max": np.nan, "moved_mass": np.nan}
+        start = time.perf_counter()
+        try:
+            plan = projector.project(density, StepContext(step, t, tau))
+        except SchemelabError as exc:
+            row.update(status=f"failed: {exc}", time=time.perf_counter() - start)
+            rows.append(row)
+            continue
+        row["time"] = time.perf_counter() - start
+        length = np.linalg.norm(plan.displacement, axis=1)
+        moved = length > 1e-12 * grid.h
+        row.update(cost=float(np.sum(plan.mass * length**2) * grid.cell_volume),
+                   max_density=float(plan.second_marginal(grid.size).max()),
+                   com_shift=float(np.linalg.norm(plan.mean_displacement()) / grid.h),
+                   moved_mass=float(plan.mass[moved].sum() * grid.cell_volume))
+        if moved.any():
+            row.update(disp_median=weighted_quantile(length[moved] / grid.h, plan.mass[moved], 0.5),
+                       disp_p90=weighted_quantile(length[moved] / grid.h, plan.mass[moved], 0.9),
+                       disp_max=float(length[moved].max() / grid.h))
+        rows.append(row)
+    return rows

@@ -1,0 +1,61 @@
+"""The study metrics against closed forms: Poisson at impact, L1 and W2 between grids, sticky blocks."""
+
+import numpy as np
+import pytest
+from schemelab_plugins.metrics.impact_pressure import poisson_on_boxes
+from schemelab_plugins.metrics.reference_distance import l1_between, w2_1d
+
+from schemelab.exact import sticky_blocks
+from schemelab.grid import Grid
+from schemelab.initial import box_fraction
+
+
+def test_poisson_1d_is_the_hat():
+    grid = Grid([-1.0], [1.0], 0.02)
+    p, _ = poisson_on_boxes(grid, [(np.array([-0.4]), np.array([0.0])), (np.array([0.0]), np.array([0.2]))],
+                            0.0, None, 2.0)
+    x = grid.flat_centres[:, 0]
+    peak = 2.0 * 0.4 * 0.2 / 0.6  # w L1 L2 / (L1 + L2)
+    hat = np.where(x < 0, peak * (x + 0.4) / 0.4, peak * (0.2 - x) / 0.2)
+    np.testing.assert_allclose(p, np.where((x > -0.4) & (x < 0.2), hat, 0.0), atol=1e-14)  # FV exact for linear p
+
+
+def test_poisson_2d_matches_the_fourier_series():
+    """Two squares at contact form the rectangle (-L, L) x (-H, H); a sine series solves it exactly."""
+    L, H, w, h = 0.5, 0.25, 2.0, 0.01
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], h)
+    boxes = [(np.array([-L, -H]), np.array([0.0, H])), (np.array([0.0, -H]), np.array([L, H]))]
+    p, cells = poisson_on_boxes(grid, boxes, 0.0, (-H, H), w)
+    x, y = grid.flat_centres[cells].T
+    n = np.arange(1, 400)[:, None]
+    mu = n * np.pi / (2 * H)
+    b = (1 - np.cos(mu * 2 * H)) / (mu * H)  # sine coefficients of 1 on (0, 2H)
+    a = mu * (L - np.abs(x))  # sinh(a)/cosh(μL) without overflow
+    ratio = np.exp(a - mu * L) * (1 - np.exp(-2 * a)) / (1 + np.exp(-2 * mu * L))
+    series = np.sum(w * b * ratio / (2 * mu) * np.sin(mu * (y + H)), axis=0)
+    # second order in h away from the singular line; the peak converges at O(h log h)
+    assert np.abs(p[cells] - series).max() < 0.02 * series.max()
+    assert np.linalg.norm(p[cells] - series) < 0.01 * np.linalg.norm(series)
+
+
+def test_l1_and_w2_between_different_grids():
+    coarse, fine = Grid([0.0], [2.0], 0.1), Grid([0.0], [2.0], 0.05)
+    a = box_fraction(coarse, [0.2], [0.7])
+    b = box_fraction(fine, [0.2], [0.75])
+    assert l1_between(coarse, a, fine, b) == pytest.approx(0.05, abs=1e-14)
+    shifted = box_fraction(fine, [0.3], [0.8])
+    assert w2_1d(coarse, a, fine, shifted) == pytest.approx(0.1, abs=1e-14)  # a translation by 0.1
+    grid2 = Grid([0.0, 0.0], [1.0, 1.0], 0.1)
+    a2 = box_fraction(grid2, [0.2, 0.2], [0.5, 0.6])
+    b2 = box_fraction(Grid([0.0, 0.0], [1.0, 1.0], 0.05), [0.2, 0.2], [0.5, 0.65])
+    assert l1_between(grid2, a2, Grid([0.0, 0.0], [1.0, 1.0], 0.05), b2) == pytest.approx(0.3 * 0.05, abs=1e-14)
+
+
+def test_sticky_blocks_cluster_dynamics():
+    blocks = [(-0.7, -0.5, 2.0), (-0.3, -0.1, 1.0), (0.1, 0.3, -1.0)]
+    clusters, collisions = sticky_blocks(blocks, 1.0)
+    assert len(clusters) == 1 and clusters[0].velocity == pytest.approx(0.4 / 0.6, rel=1e-14)
+    # blocks 2 and 3 meet first (gap 0.2 closing at 2) and stop; block 1 closes the gap 0.1 at speed 2
+    assert collisions == pytest.approx([0.1, 0.15], rel=1e-12)
+    centre = (-0.6 - 0.2 + 0.2) * 0.2 / 0.6  # the centre of mass moves at P/M = 2/3
+    assert clusters[0].lower == pytest.approx(centre + 2 / 3 - 0.3, rel=1e-12)
