@@ -69,3 +69,24 @@ def test_jko_options_are_checked():
     with pytest.raises(ConfigError) as info:
         schemelab.load_config(config)
     assert {p for p, _ in info.value.problems} >= {"jko.cost"}
+
+
+@pytest.mark.parametrize("velocity", [[1.0, 0.0], [0.6, 0.8]])
+def test_modified_cost_in_2d_moves_at_u_with_4_neighbours_and_faster_with_8(velocity):
+    """Without congestion each source solves its own QP: the flux to neighbour k is τρ(U·k)₊/(h|k|²), so
+    the centre of mass moves at Σ_k (U·k)₊ k/|k|²: exactly U over the 4 edge neighbours, but
+    (2, 0) for U = (1, 0) over the 8 (each diagonal adds (½, ±½)): the paper's neighbourhood with
+    the cost (13) is not a consistent transport scheme in 2D."""
+    U = np.array(velocity)
+    expected = {4: U, 8: sum(max(U @ k, 0.0) * k / (k @ k) for k in
+                             np.array([[1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [1, -1], [-1, 1], [-1, -1]]))}
+    for neighbourhood in (4, 8):
+        config = jko("modified", tau=0.005, dim=2, neighbourhood=neighbourhood, t_end=0.1)
+        config["jko"]["velocity"] = velocity
+        config["domain"].update(lower=[-1.0, -1.0], upper=[1.0, 1.0])  # far walls: no flux is blocked
+        config["initial"][0].update(lower=[-0.2, -0.2], upper=[0.0, 0.0])
+        result = schemelab.run(config)
+        centres = result.grid.flat_centres
+        com = [d.reshape(-1) @ centres / d.sum() for d in (result.density[0], result.density[-1])]
+        speed = (com[1] - com[0]) / result.times[-1]
+        np.testing.assert_allclose(speed, expected[neighbourhood], atol=1e-6)
