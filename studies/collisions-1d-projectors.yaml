@@ -4,8 +4,6 @@
 # cluster moving at 0.4 / 0.6. Remark 4 in numbers: the discrete projections between cell
 # centres (neighbour-lp, exact-ot) move the centre of mass at each collision and lose the
 # cluster's momentum; the exact continuous projection (isotonic-1d, lagrangian-1d) keeps it.
-# entropic-ot is left out: about 7 s per projection on these densities (projector-comparison),
-# i.e. most of an hour for the ~400 congested steps of one run.
 title: "1D block collisions with every projector"
 base: collisions-1d-three-blocks.yaml
 cases:
@@ -13,6 +11,8 @@ cases:
     - {name: neighbour-qp, scheme.congestion_projection.plugin: neighbour-qp}
     - {name: neighbour-lp, scheme.congestion_projection.plugin: neighbour-lp}
     - {name: exact-ot, scheme.congestion_projection.plugin: exact-ot}
+    - {name: entropic-ot-0.3, scheme.congestion_projection: {plugin: entropic-ot, epsilon: 0.3}}
+    - {name: entropic-ot-0.1, scheme.congestion_projection: {plugin: entropic-ot, epsilon: 0.1}}
     - {name: isotonic-1d, scheme.congestion_projection.plugin: isotonic-1d}
     - {name: lagrangian-1d, model: lagrangian-1d, scheme: null, lagrangian: {elements: 20000}}
   blocks:

@@ -21,9 +21,7 @@ cases:
     - {name: entropic-ot-0.3, projector: {plugin: entropic-ot, epsilon: 0.3}}
     - {name: entropic-ot-0.1, projector: {plugin: entropic-ot, epsilon: 0.1}}
     - {name: isotonic-1d, projector: {plugin: isotonic-1d}}
-exclude:
-  - {source: example2-coarse, projector: isotonic-1d}       # 1D only
-  - {source: example2-coarse, projector: entropic-ot-0.1}   # minutes per projection on the 67 x 67 grid
+exclude: [{source: example2-coarse, projector: isotonic-1d}]   # 1D only
 metrics: [projector-benchmark]
 report:
   tables:

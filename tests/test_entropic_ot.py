@@ -40,7 +40,7 @@ def test_entropic_cost_tends_to_the_exact_cost(method):
     for eps in (1.0, 0.3, 0.1, 0.03):
         plan = projector("entropic-ot", grid, epsilon=eps, method=method).project(rho, CTX)
         np.testing.assert_allclose(plan.first_marginal(grid.size), rho, rtol=1e-12)
-        assert plan.second_marginal(grid.size).max() <= 1 + 1e-9  # the tolerance
+        assert plan.second_marginal(grid.size).max() <= 1 + 1e-8  # the tolerance
         gaps.append(abs(cost(plan, grid) - exact))
     assert all(a > b for a, b in zip(gaps, gaps[1:])), gaps
     assert gaps[-1] < 1e-6 * exact
@@ -52,8 +52,8 @@ def test_convolutional_and_pot_agree(instance):
     plans = {m: projector("entropic-ot", grid, epsilon=0.3, method=m).project(rho, CTX)
              for m in ("convolutional", "pot")}
     costs = {m: cost(p, grid) for m, p in plans.items()}
-    # both stop at marginal violations ≤ 1e-9; the cost moves by about that times the largest cost
-    assert abs(costs["convolutional"] - costs["pot"]) < 1e-8 * costs["pot"], costs
+    # both stop at marginal violations ≤ 1e-8; the cost moves by about that times the largest cost
+    assert abs(costs["convolutional"] - costs["pot"]) < 1e-7 * costs["pot"], costs
     np.testing.assert_allclose(plans["convolutional"].second_marginal(grid.size),
                                plans["pot"].second_marginal(grid.size), atol=1e-8)
 
@@ -61,4 +61,4 @@ def test_convolutional_and_pot_agree(instance):
 def test_non_convergence_is_an_error_with_the_numbers():
     grid, rho = band_1d()
     with pytest.raises(SolverError, match=r"marginals off by .* after \d+ iterations"):
-        projector("entropic-ot", grid, epsilon=0.1, max_iterations=20).project(rho, CTX)
+        projector("entropic-ot", grid, epsilon=0.1, max_iterations=3).project(rho, CTX)

@@ -2,13 +2,15 @@
 
     min_γ  Σ γ_ij |x_i - x_j|²/h² + ε Σ γ_ij (log γ_ij - 1)   s.t.  Σ_j γ_ij = ρ̃_i,  Σ_i γ_ij ≤ 1
 
-(density units, costs and ``epsilon`` in units of h²). Its dual is maximised by alternating
-exact maximisations (Sinkhorn with a capped marginal, Peyré 2015 / Chizat et al. 2018):
-
-    φ_i = ε log ρ̃_i - ε LSE_j((ψ_j - C_ij)/ε),   ψ_j = min(0, -ε LSE_i((φ_i - C_ij)/ε))
-
-(ψ ≤ 0 is the KL proximal step of the cap; -ψ is the capacity potential, the analogue of
-exact-ot's w). As ε → 0 the cost tends to exact-ot's (tested). The regularised plan is not
+(density units, costs and ``epsilon`` in units of h²). Its dual, with γ_ij = exp((φ_i + ψ_j - C_ij)/ε)
+and ψ ≤ 0 (the cap), is maximised in φ exactly, φ_i = ε log ρ̃_i - ε LSE_j((ψ_j - C_ij)/ε), leaving
+the concave semi-dual S(ψ) = Σ ρ̃_i φ_i(ψ) + Σ ψ_j with ∇S = 1 - Σ_i γ_ij. ``solver: lbfgs``
+maximises S by L-BFGS-B (bounds ψ ≤ 0); ``sinkhorn`` alternates the exact maximisations
+(Sinkhorn with a capped marginal, Peyré 2015 / Chizat et al. 2018: ψ_j = min(0, -ε LSE_i((φ_i -
+C_ij)/ε)), the KL proximal step of the cap), which is very slow on saturated regions: the dual
+crosses a saturated chain of L cells in about (L/√ε)² sweeps (measured: no convergence in 10^5
+iterations on the merged blocks of a 1D collision, where L-BFGS-B needs 60 to 500). -ψ is the
+capacity potential, the analogue of exact-ot's w. As ε → 0 the cost tends to exact-ot's (tested). The regularised plan is not
 sparse: every cell spreads a little (variance ≈ ε h²/2 per step), congested or not.
 
 Methods, same problem:
@@ -29,6 +31,7 @@ from typing import Literal
 
 import numpy as np
 import ot
+from scipy.optimize import minimize
 from scipy.special import logsumexp
 
 from schemelab import hookimpl
@@ -56,7 +59,7 @@ def log_convolve(values: np.ndarray, axis: int, epsilon: float, radius: int) -> 
 
 class EntropicOTProjection(CongestionProjection):
     name = "entropic-ot"
-    summary = "entropic W2 projection on {ρ ≤ 1}: Sinkhorn with a capped marginal (convolutional or POT)"
+    summary = "entropic W2 projection on {ρ ≤ 1}: semi-dual L-BFGS-B or Sinkhorn with a capped marginal, or POT"
     diagnostics = ("max_density", "iterations", "residual", "status", "kernel_radius")
 
     @dataclass
@@ -64,8 +67,11 @@ class EntropicOTProjection(CongestionProjection):
         epsilon: float = option(0.1, "entropic regularisation ε, in units of h²", positive)
         method: Literal["convolutional", "pot"] = option(
             "convolutional", "convolutional: separable log-domain kernel on the grid; pot: POT on occupied cells")
-        tolerance: float = option(1e-9, "largest marginal violation accepted (density units)", positive)
-        max_iterations: int = option(100_000, "Sinkhorn iterations before giving up", positive)
+        solver: Literal["lbfgs", "sinkhorn"] = option(
+            "lbfgs", "convolutional: L-BFGS-B on the semi-dual (then Sinkhorn if needed) or Sinkhorn alone")
+        tolerance: float = option(1e-8, "largest violation of the capacity marginal accepted (density units)",
+                                  positive)
+        max_iterations: int = option(20_000, "L-BFGS-B or Sinkhorn iterations before giving up", positive)
         pot_rings: int = option(6, "method pot: target cells within this many rings of the occupied ones", positive)
         max_entries: int = option(20_000_000, "largest dense cost matrix for method pot", positive)
 
@@ -95,7 +101,7 @@ class EntropicOTProjection(CongestionProjection):
         return Plan(source, target, mass, centres[target] - centres[source], pressure, info)
 
     def _convolutional(self, density, where):
-        """Sinkhorn with ε-scaling on a stencil of radius R, R doubled until the plan vanishes at its edge.
+        """The dual on a stencil of radius R, R doubled until the plan vanishes at its edge.
 
         The kernel alone cannot set R: the potentials move mass as far as the projection needs
         (several cells), where exp(-|δ|²/ε) is tiny. R starts at max(4, 2 × the kernel radius).
@@ -107,7 +113,7 @@ class EntropicOTProjection(CongestionProjection):
         psi = np.zeros(grid.shape)
         total = 0
         while True:
-            phi, psi, iterations, residual = self._sinkhorn(log_a, psi, radius, density, where)
+            phi, psi, iterations, residual = self._solve_dual(log_a, psi, radius, density, where)
             total += iterations
             source, target, mass, edge = self._stencil_plan(phi.reshape(-1), psi.reshape(-1), density, radius)
             if edge <= PLAN_FLOOR or 2 * radius + 1 >= 2 * max(grid.shape):
@@ -116,35 +122,79 @@ class EntropicOTProjection(CongestionProjection):
         return source, target, mass, psi.reshape(-1), {"iterations": total, "residual": residual,
                                                        "kernel_radius": radius}
 
-    def _sinkhorn(self, log_a, psi, radius, density, where):
+    def _solve_dual(self, log_a, psi, radius, density, where):
+        """Maximise the semi-dual over ψ ≤ 0 with ε-scaling; returns φ (rows exact), ψ, iterations, residual.
+
+        The residual is the columns' violation: max(Σ_i γ_ij - 1)₊, and |Σ_i γ_ij - 1| where ψ_j < 0
+        (complementary slackness).
+        """
         grid, eps_final = self.grid, self.options.epsilon
-        target_density = density.reshape(grid.shape)
+        shape, budget = grid.shape, self.options.max_iterations
         schedule = [eps_final * 2.0**k for k in range(int(np.ceil(np.log2(max(1.0, 1.0 / eps_final)))), 0, -1)]
-        schedule.append(eps_final)  # ε-scaling from 1 (in h²) down, warm-started: Sinkhorn is slow at small ε
+        schedule.append(eps_final)  # from ε = 1 (in h²) down, each stage warm-starting the next
 
         def lse(values, eps):  # LSE_j (values_j - |i - j|²/ε) on the stencil, axis by axis
             for axis in range(grid.dim):
                 values = log_convolve(values, axis, eps, radius)
             return values
 
+        def rows_then_columns(psi, eps):
+            phi = eps * log_a - eps * lse(psi / eps, eps)
+            return phi, np.exp(psi / eps + lse(phi / eps, eps))
+
+        def violation(psi, column):
+            return float(max((column - 1).max(), np.abs(column - 1)[psi < 0].max(initial=0.0)))
+
         iterations, residual = 0, np.inf
         for stage, eps in enumerate(schedule):
             final = stage == len(schedule) - 1
-            tolerance = self.options.tolerance if final else 1e-4 * target_density.max()
-            for _ in range(self.options.max_iterations - iterations if final else 2000):
-                iterations += 1
-                phi = eps * log_a - eps * lse(psi / eps, eps)
-                psi = np.minimum(0.0, -eps * lse(phi / eps, eps))
-                if iterations % 10 == 0:
-                    # with ψ just updated the columns satisfy the cap exactly; the rows are what is off
-                    row = np.exp(phi / eps + lse(psi / eps, eps))
-                    residual = float(np.abs(row - target_density).max())
-                    if not np.isfinite(residual):
-                        raise SolverError(f"{where}: non-finite potentials after {iterations} iterations (ε = {eps})")
-                    if residual <= tolerance:
-                        break
-        phi = eps_final * log_a - eps_final * lse(psi / eps_final, eps_final)  # rows exact, columns within residual
+            tolerance = self.options.tolerance if final else 1e-5
+            limit = budget if final else iterations + 2000
+            if self.options.solver == "lbfgs":
+                psi, used = self._lbfgs(psi, eps, tolerance, lse, log_a, density.reshape(shape), limit - iterations)
+                iterations += used
+            phi, column = rows_then_columns(psi, eps)
+            residual = violation(psi, column)
+            while residual > tolerance and iterations < limit:  # Sinkhorn: the solver, or a polish after L-BFGS-B
+                for _ in range(10):
+                    phi = eps * log_a - eps * lse(psi / eps, eps)
+                    psi = np.minimum(0.0, -eps * lse(phi / eps, eps))
+                iterations += 10
+                phi, column = rows_then_columns(psi, eps)
+                residual = violation(psi, column)
+                if not np.isfinite(residual):
+                    raise SolverError(f"{where}: non-finite potentials after {iterations} iterations (ε = {eps})")
         return phi, psi, iterations, residual
+
+    @staticmethod
+    def _lbfgs(psi, eps, tolerance, lse, log_a, a, budget):
+        """L-BFGS-B on -S(ψ), S(ψ) = Σ_i ρ̃_i φ_i(ψ) + Σ_j ψ_j (φ eliminated), bounds ψ ≤ 0; ∇S = 1 - columns.
+
+        S is evaluated relative to the starting point (so that its changes, tiny near the optimum,
+        are not lost to round-off in the line search), and restarted from the new point when the
+        line search stalls before the columns are within ``tolerance``.
+        """
+        occupied = np.isfinite(log_a)
+        used = 0
+        for _ in range(8):
+            reference, reference_lse = psi.copy(), lse(psi / eps, eps)
+
+            def objective(x):
+                p = x.reshape(psi.shape)
+                row_lse = lse(p / eps, eps)
+                phi = eps * log_a - eps * row_lse
+                value = eps * np.sum(a[occupied] * (reference_lse[occupied] - row_lse[occupied])) + np.sum(p - reference)
+                column = np.exp(p / eps + lse(phi / eps, eps))
+                return -value, (column - 1.0).ravel()
+
+            result = minimize(objective, psi.ravel(), jac=True, method="L-BFGS-B",
+                              bounds=[(None, 0.0)] * psi.size,
+                              options={"maxiter": max(1, budget - used), "maxcor": 20, "gtol": tolerance,
+                                       "ftol": 1e-15})
+            psi, used = result.x.reshape(psi.shape), used + result.nit
+            if (result.status == 0 and "PROJECTED GRADIENT" in str(result.message)) or used >= budget:
+                break
+        return np.minimum(psi, 0.0), used
 
     def _stencil_plan(self, phi, psi, density, radius):
         """γ_ij = exp((φ_i + ψ_j - |i - j|²)/ε) for occupied i, j within ``radius`` (per axis).
