@@ -64,6 +64,16 @@ class CaseOutputs:
         """The impulse pressure π of each output's last projection, (n, size)."""
         return np.stack([s.pressure for s in read_fields(self.directory, self.grid)])
 
+    def table(self, name: str, job: str) -> list[dict]:
+        """The rows of a benchmark job's CSV output (problems.csv, projections.csv) as strings."""
+        import csv
+
+        path = self.directory / name
+        if not path.is_file():
+            raise MetricError(f"this metric needs a case of job {job} ({name})")
+        with open(path, newline="") as f:
+            return list(csv.DictReader(f))
+
     def at(self, t: float):
         """``(density, momentum)`` at the output time closest to t (which must be an output time)."""
         times, density, momentum = self.fields

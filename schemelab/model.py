@@ -34,6 +34,16 @@ class Model:
         return section, []
 
     @classmethod
+    def options_section(cls, raw: dict, key: str, options_cls) -> tuple[object, list[tuple[str, str]]]:
+        """The section ``key`` read into the declared options dataclass (see :mod:`schemelab.options`)."""
+        from .options import parse_options
+
+        section, problems = cls.section(raw, key, "options")
+        if problems:
+            return None, problems
+        return parse_options(options_cls, section, key)
+
+    @classmethod
     def parse(cls, raw: dict, grid: Grid, registry) -> tuple[object, dict, list[tuple[str, str]]]:
         """Validate the model's sections: returns ``(settings, resolved sections, problems)``."""
         return None, {}, []

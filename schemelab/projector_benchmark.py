@@ -15,7 +15,8 @@ import warnings
 
 import numpy as np
 
-from .errors import SchemelabError
+from .capture import evenly, run_quietly
+from .errors import ConfigError, SchemelabError
 from .neighbour_plan import OVER_TOL
 from .registry import get_registry
 from .scheme import parse_step_entry
@@ -26,11 +27,12 @@ KIND = "congestion_projection"
 
 def capture(config, overrides=(), max_densities: int = 10):
     """Run ``config``; return its grid, τ and the over-congested ρ̃ of (evenly chosen) steps."""
-    import schemelab
 
     from .config import load_config
 
-    cfg = load_config(config, overrides)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        cfg = load_config(config, overrides)
     cls = cfg.model_settings.variants[KIND][0]
     captured = []
     original = cls.project
@@ -42,14 +44,10 @@ def capture(config, overrides=(), max_densities: int = 10):
 
     cls.project = recording
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            schemelab.run(config, overrides=overrides, progress=False)
+        run_quietly(config, overrides)
     finally:
         cls.project = original
-    if len(captured) > max_densities:
-        captured = [captured[k] for k in np.linspace(0, len(captured) - 1, max_densities).round().astype(int)]
-    return cfg.grid, cfg.tau, captured
+    return cfg.grid, cfg.tau, evenly(captured, max_densities)
 
 
 def weighted_quantile(values, weights, q):
@@ -62,8 +60,6 @@ def measure(grid, tau, captured, entry: dict) -> list[dict]:
     """Apply the projector ``entry`` ({plugin, options...}) to each captured density."""
     cls, options, _, problems = parse_step_entry(KIND, entry, grid, get_registry(), "projector")
     if problems:
-        from .errors import ConfigError
-
         raise ConfigError(problems)
     projector = cls(options, grid)
     rows = []

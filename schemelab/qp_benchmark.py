@@ -7,13 +7,13 @@ Used by the study job ``qp-benchmark`` (studies/qp-backends.yaml) and benchmarks
 from __future__ import annotations
 
 import time
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
 
 from . import qp
+from .capture import evenly, run_quietly
 from .errors import SolverError
 
 SHIFT = 1e-3  # seconds: the shift of qpbenchmark's shifted geometric mean of solve times
@@ -41,8 +41,6 @@ class Problem:
 
 def capture(config, overrides=(), max_problems: int | None = None) -> list[Problem]:
     """Run ``config`` and keep every QP its steps solve (evenly thinned to ``max_problems``)."""
-    import schemelab
-
     problems: list[Problem] = []
     original = qp.solve_qp
 
@@ -53,14 +51,10 @@ def capture(config, overrides=(), max_problems: int | None = None) -> list[Probl
 
     qp.solve_qp = recording
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            schemelab.run(config, overrides=overrides, progress=False)
+        run_quietly(config, overrides)
     finally:
         qp.solve_qp = original
-    if max_problems and len(problems) > max_problems:
-        problems = [problems[k] for k in np.linspace(0, len(problems) - 1, max_problems).round().astype(int)]
-    return problems
+    return evenly(problems, max_problems)
 
 
 def solve_all(problems: list[Problem], backend: str, reference: list[float] | None = None) -> list[dict]:

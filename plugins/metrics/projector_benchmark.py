@@ -1,11 +1,9 @@
 """Metric ``projector-benchmark``: summary of a ``projector-benchmark`` job's projections.csv."""
 
-import csv
-
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.metrics import Metric, MetricError
+from schemelab.metrics import Metric
 
 
 class ProjectorBenchmark(Metric):
@@ -14,11 +12,7 @@ class ProjectorBenchmark(Metric):
                "wall time and failures over the captured densities")
 
     def compute(self, case, reference):
-        path = case.directory / "projections.csv"
-        if not path.is_file():
-            raise MetricError("projector-benchmark needs a case of job projector-benchmark (projections.csv)")
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
+        rows = case.table("projections.csv", "projector-benchmark")
         ok = [r for r in rows if r["status"] == "ok"]
 
         def column(key, reduce):

@@ -1,11 +1,9 @@
 """Metric ``qp-benchmark``: summary of a ``qp-benchmark`` job's problems.csv (qpbenchmark's measures)."""
 
-import csv
-
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.metrics import Metric, MetricError
+from schemelab.metrics import Metric
 from schemelab.qp_benchmark import SHIFT, shifted_geometric_mean
 
 
@@ -14,11 +12,7 @@ class QPBenchmark(Metric):
     summary = "shifted geometric mean of solve times (1 ms shift), failures, worst objective gap and violation"
 
     def compute(self, case, reference):
-        path = case.directory / "problems.csv"
-        if not path.is_file():
-            raise MetricError("qp-benchmark needs a case of job qp-benchmark (problems.csv)")
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
+        rows = case.table("problems.csv", "qp-benchmark")
         solved = [r for r in rows if r["status"] == "solved"]
         iterations = [float(r["iterations"]) for r in solved if float(r["iterations"]) >= 0]  # -1: not reported
         values = {

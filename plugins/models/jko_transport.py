@@ -25,7 +25,7 @@ from schemelab.errors import SolverError
 from schemelab.grid import State
 from schemelab.model import Model
 from schemelab.neighbour_plan import CAPACITY_TOL
-from schemelab.options import option, parse_options
+from schemelab.options import option
 
 
 @dataclass
@@ -45,10 +45,7 @@ class JKOTransport(Model):
 
     @classmethod
     def parse(cls, raw, grid, registry):
-        section, problems = cls.section(raw, "jko", "options")
-        if problems:
-            return None, {}, problems
-        options, problems = parse_options(JKOOptions, section, "jko")
+        options, problems = cls.options_section(raw, "jko", JKOOptions)
         if options is not None and len(options.velocity) != grid.dim:
             problems.append(("jko.velocity", f"got {len(options.velocity)} components; the domain is {grid.dim}D"))
         if problems:

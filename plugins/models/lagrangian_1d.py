@@ -29,7 +29,7 @@ from scipy.optimize import isotonic_regression
 from schemelab import hookimpl
 from schemelab.grid import State
 from schemelab.model import Model
-from schemelab.options import in_open_interval, option, parse_options, positive
+from schemelab.options import in_open_interval, option, positive
 
 
 @dataclass
@@ -71,10 +71,7 @@ class Lagrangian1D(Model):
 
     @classmethod
     def parse(cls, raw, grid, registry):
-        section, problems = cls.section(raw, "lagrangian", "options")
-        if problems:
-            return None, {}, problems
-        options, problems = parse_options(LagrangianOptions, section, "lagrangian")
+        options, problems = cls.options_section(raw, "lagrangian", LagrangianOptions)
         if grid.dim != 1:
             problems.append(("model", f"lagrangian-1d needs a 1D domain (this one is {grid.dim}D); use model: grid"))
         patches = raw.get("initial") if isinstance(raw.get("initial"), list) else []

@@ -58,27 +58,17 @@ class QPBenchmarkJob:
     @classmethod
     def resolve(cls, config: dict, base_dir: Path) -> dict:
         from .. import qp
-        from ..config import load_config
 
-        problems = [(key, f"unknown key of a qp-benchmark job; accepted: {', '.join(cls.KEYS)}")
-                    for key in config if key not in cls.KEYS]
-        source, overrides = _source_keys(config, problems)
-        for key in ("backend", "reference"):
-            message = qp.check_backend(config.get(key, "clarabel"))
-            if message:
-                problems.append((key, message))
-        max_problems = config.get("max_problems", 20)
-        if not isinstance(max_problems, int) or max_problems < 1:
-            problems.append(("max_problems", f"expected a positive integer, got {max_problems!r}"))
-        if problems:
-            raise ConfigError(problems)
-        path = (base_dir / source).resolve()
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            run_config = load_config(path, overrides).resolved
-        return {"job": "qp-benchmark", "source": run_config, "source_path": str(path), "set": overrides,
-                "backend": config["backend"] if "backend" in config else "piqp",
-                "reference": config.get("reference", "clarabel"), "max_problems": max_problems}
+        def more(problems):
+            for key in ("backend", "reference"):
+                message = qp.check_backend(config.get(key, "clarabel"))
+                if message:
+                    problems.append((key, message))
+
+        run, path, overrides, count = _resolve_source(cls, config, base_dir, "max_problems", 20, more)
+        return {"job": "qp-benchmark", "source": run.resolved, "source_path": path, "set": overrides,
+                "backend": config.get("backend", "piqp"), "reference": config.get("reference", "clarabel"),
+                "max_problems": count}
 
     @staticmethod
     def execute(config: dict, directory: Path) -> None:
@@ -100,28 +90,16 @@ class ProjectorBenchmarkJob:
 
     @classmethod
     def resolve(cls, config: dict, base_dir: Path) -> dict:
-        from ..config import load_config
         from ..registry import get_registry
         from ..scheme import parse_step_entry
 
-        problems = [(key, f"unknown key of a projector-benchmark job; accepted: {', '.join(cls.KEYS)}")
-                    for key in config if key not in cls.KEYS]
-        source, overrides = _source_keys(config, problems)
-        max_densities = config.get("max_densities", 10)
-        if not isinstance(max_densities, int) or max_densities < 1:
-            problems.append(("max_densities", f"expected a positive integer, got {max_densities!r}"))
-        if problems:
-            raise ConfigError(problems)
-        path = (base_dir / source).resolve()
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            run = load_config(path, overrides)
+        run, path, overrides, count = _resolve_source(cls, config, base_dir, "max_densities", 10)
         _, _, entry, problems = parse_step_entry("congestion_projection", config.get("projector"), run.grid,
                                                  get_registry(), "projector")
         if problems:
             raise ConfigError(problems)
-        return {"job": "projector-benchmark", "source": run.resolved, "source_path": str(path), "set": overrides,
-                "projector": entry, "max_densities": max_densities}
+        return {"job": "projector-benchmark", "source": run.resolved, "source_path": path, "set": overrides,
+                "projector": entry, "max_densities": count}
 
     @staticmethod
     def execute(config: dict, directory: Path) -> None:
@@ -134,14 +112,30 @@ class ProjectorBenchmarkJob:
         _write_csv(directory / "projections.csv", rows)
 
 
-def _source_keys(config, problems):
+def _resolve_source(job, config: dict, base_dir: Path, count_key: str, default: int, more=None):
+    """Check a benchmark job's keys; load its source run: ``(RunConfig, path, overrides, count)``."""
+    from ..config import load_config
+
+    name = next(key for key, value in JOBS.items() if value is job)
+    problems = [(key, f"unknown key of a {name} job; accepted: {', '.join(job.KEYS)}")
+                for key in config if key not in job.KEYS]
     source = config.get("source")
     if not isinstance(source, str):
         problems.append(("source", f"expected the path of a run configuration, got {source!r}"))
     overrides = config.get("set", [])
     if not isinstance(overrides, list) or not all(isinstance(o, str) for o in overrides):
         problems.append(("set", f"expected a list of key.path=value strings, got {overrides!r}"))
-    return source, overrides
+    count = config.get(count_key, default)
+    if not isinstance(count, int) or isinstance(count, bool) or count < 1:
+        problems.append((count_key, f"expected a positive integer, got {count!r}"))
+    if more:
+        more(problems)
+    if problems:
+        raise ConfigError(problems)
+    path = (base_dir / source).resolve()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return load_config(path, overrides), str(path), overrides, count
 
 
 def _write_csv(path: Path, rows: list[dict]) -> None:
