@@ -143,3 +143,28 @@ def test_plot_writes_valid_non_blank_pictures_and_an_animation(tmp_path, dim):
     assert done.returncode == 0, done.stderr
     for name in ("density.png", "diagnostics.png", "density.gif"):
         _check_image(tmp_path / "run" / name)
+
+
+def test_ctrl_c_keeps_the_finished_cases(tmp_path):
+    import signal
+    import time
+
+    sweep = {"product": {"time.tau": [0.002, 0.0025, 0.004, 0.005, 0.008], "domain.h": [0.01]}}
+    path, out = write_study(tmp_path, sweep=sweep, metrics=["conservation"], report={}), tmp_path / "out"
+    process = subprocess.Popen([sys.executable, "-m", "schemelab.cli", "study", str(path), "-o", str(out), "-q"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and process.poll() is None:
+        if (out / "results.csv").is_file() and len(read_csv(out / "results.csv")) >= 1:
+            break
+        time.sleep(0.05)
+    assert process.poll() is None, "the study ended before it could be interrupted; make its cases longer"
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=60)
+    assert process.returncode == 130, stderr
+    finished = read_csv(out / "results.csv")
+    assert 1 <= len(finished) < 5 and {r["status"] for r in finished} == {"completed"}
+    again = study_cli(str(path), "-o", str(out), "-q")
+    assert again.returncode == 0
+    assert f"{len(finished)} already finished (skipped), {5 - len(finished)} to run" in again.stdout
+    assert {r["case"] for r in finished} <= {r["case"] for r in read_csv(out / "results.csv")}

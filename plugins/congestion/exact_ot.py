@@ -38,7 +38,7 @@ DUAL_TOL = 1e-9  # relative to h²: a certificate violation below this is round-
 class ExactOTProjection(CongestionProjection):
     name = "exact-ot"
     summary = "exact discrete W2 projection on {ρ ≤ 1} between cell centres (POT's emd), on a certified region"
-    diagnostics = ("max_density", "region_cells", "target_cells", "rounds", "status")
+    diagnostics = ("max_density", "region_cells", "target_cells", "rounds", "residual", "status")
 
     @dataclass
     class Options:
@@ -49,7 +49,7 @@ class ExactOTProjection(CongestionProjection):
     def project(self, density, ctx):
         grid = self.grid
         info = {"max_density": float(density.max(initial=0)), "region_cells": 0, "target_cells": 0, "rounds": 0,
-                "status": "skipped"}
+                "residual": 0.0, "status": "skipped"}
         over = density > 1 + OVER_TOL
         if not over.any():
             return Plan.identity(density, grid.dim, info)
@@ -99,6 +99,10 @@ class ExactOTProjection(CongestionProjection):
                        - ot.dist(centres[occupied_fixed], centres[targets])) if occupied_fixed.size else np.zeros((0, 1))
             must_move = (reduced.max(axis=1, initial=-np.inf) > tol) | (w_fixed > nearest_out[occupied_fixed] + tol)
             if not grow_targets and not must_move.any():
+                # the largest violation of the dual certificate, in units of h² (≤ DUAL_TOL)
+                info["residual"] = max(0.0, float((u - nearest_out[sources]).max(initial=0.0)),
+                                       float(reduced.max(initial=0.0)),
+                                       float((w_fixed - nearest_out[occupied_fixed]).max(initial=0.0))) / grid.h**2
                 break
             if grow_targets:
                 targets = grid.neighbourhood(targets)
