@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import ot
+import scipy.sparse as sp
 from scipy.spatial import cKDTree
 
 from schemelab import hookimpl
@@ -38,18 +39,75 @@ DUAL_TOL = 1e-9  # relative to h²: a certificate violation below this is round-
 class ExactOTProjection(CongestionProjection):
     name = "exact-ot"
     summary = "exact discrete W2 projection on {ρ ≤ 1} between cell centres (POT's emd), on a certified region"
-    diagnostics = ("max_density", "region_cells", "target_cells", "rounds", "residual", "status")
+    diagnostics = ("max_density", "region_cells", "target_cells", "rounds", "arcs", "residual", "status")
 
     @dataclass
     class Options:
         margin: int = option(2, "rings of target cells around the source region to start with", positive)
-        max_cells: int = option(20000, "largest target region before giving up (the cost matrix is dense on it)",
-                                positive)
+        max_cells: int = option(50000, "largest target region before giving up", positive)
+        arc_radius: int = option(2, "arcs tried first: pairs at most this many cells apart (more join as "
+                                    "their reduced cost requires)", positive)
+
+    def _emd_on_arcs(self, source_x, target_x, mass, spare, capacity, where):
+        """emd on a sparse set of arcs, grown by column generation until no pair of S × T prices out.
+
+        Arcs start as the pairs within ``arc_radius`` cells (doubled while they cannot carry the excess),
+        plus the dummy source to every target.
+        Every arc costs |x_i - x_j|²/h² + 1: the shift (constant over the balanced problem's plans)
+        keeps staying arcs and dummy arcs out of the sparse matrix's zeros. After each solve the
+        reduced costs of all pairs of S × T are checked (in chunks); violated pairs join the arcs.
+        Returns the plan's real entries, the potentials u (sources) and w ≥ 0 (targets) in length²,
+        and the number of arcs.
+        """
+        h = self.grid.h
+        n_s, n_t = len(source_x), len(target_x)
+        tree, radius = cKDTree(target_x), self.options.arc_radius
+        extent = float(np.ptp(np.vstack([source_x, target_x]), axis=0).max()) / h + 1
+
+        def arcs_within(radius):
+            pairs = tree.query_ball_point(source_x, r=(radius + 0.5) * h)
+            return (np.repeat(np.arange(n_s), [len(p) for p in pairs]),
+                    np.concatenate([np.asarray(p, dtype=int) for p in pairs]))
+
+        i, j = arcs_within(radius)
+        chunk = max(1, 2_000_000 // max(n_t, 1))
+        while True:
+            cost = np.sum((source_x[i] - target_x[j]) ** 2, axis=1) / h**2 + 1.0
+            M = sp.coo_matrix((np.concatenate([cost, np.ones(n_t)]),
+                               (np.concatenate([i, np.full(n_t, n_s)]), np.concatenate([j, np.arange(n_t)]))),
+                              shape=(n_s + 1, n_t))
+            plan, log = ot.emd(np.append(mass, spare), capacity, M, numItermax=10_000_000, log=True,
+                               check_marginals=False)
+            if log["result_code"] == 0 and radius < extent:  # the local arcs cannot carry the excess
+                radius *= 2
+                i, j = arcs_within(radius)
+                continue
+            if log["result_code"] != 1:
+                raise SolverError(f"{where} on {n_s} x {n_t} cells, {i.size} arcs: POT emd status "
+                                  f"{log['result_code']} ({log['warning']})")
+            alpha, beta = log["u"], log["v"] - 1.0  # beta: the potentials of the unshifted problem
+            new_i, new_j = [], []
+            for start in range(0, n_s, chunk):
+                block = slice(start, min(start + chunk, n_s))
+                reduced = (alpha[block, None] + beta[None, :]
+                           - ot.dist(source_x[block], target_x) / h**2)
+                bi, bj = np.nonzero(reduced > DUAL_TOL)
+                new_i.append(bi + start)
+                new_j.append(bj)
+            new_i, new_j = np.concatenate(new_i), np.concatenate(new_j)
+            if not new_i.size:
+                break
+            i, j = np.concatenate([i, new_i]), np.concatenate([j, new_j])
+        plan = sp.coo_matrix(plan)
+        real = (plan.row < n_s) & (plan.data > 0)
+        u = (alpha[:-1] - alpha[-1]) * h**2
+        w = np.maximum(-alpha[-1] - beta, 0.0) * h**2
+        return plan.row[real], plan.col[real], plan.data[real], u, w, int(i.size)
 
     def project(self, density, ctx):
         grid = self.grid
         info = {"max_density": float(density.max(initial=0)), "region_cells": 0, "target_cells": 0, "rounds": 0,
-                "residual": 0.0, "status": "skipped"}
+                "arcs": 0, "residual": 0.0, "status": "skipped"}
         over = density > 1 + OVER_TOL
         if not over.any():
             return Plan.identity(density, grid.dim, info)
@@ -78,15 +136,9 @@ class ExactOTProjection(CongestionProjection):
             if targets.size > self.options.max_cells:
                 raise SolverError(f"{where}: the certified region needs more than {self.options.max_cells} target "
                                   f"cells (congestion.max_cells)")
-            cost = ot.dist(centres[sources], centres[targets]) / grid.h**2
-            a = np.append(density[sources], spare)
-            M = np.vstack([cost, np.zeros(targets.size)])
-            plan, log = ot.emd(a, capacity, M, numItermax=10_000_000, log=True, check_marginals=False)
-            if log["result_code"] != 1:
-                raise SolverError(f"{where} on {sources.size} x {targets.size} cells: POT emd status "
-                                  f"{log['result_code']} ({log['warning']})")
-            u = (log["u"][:-1] - log["u"][-1]) * grid.h**2
-            w = np.maximum(-log["u"][-1] - log["v"], 0.0) * grid.h**2
+            rows, cols, mass, u, w, arcs = self._emd_on_arcs(centres[sources], centres[targets], density[sources],
+                                                             spare, capacity, where)
+            info["arcs"] = arcs
             outside = np.setdiff1d(np.arange(grid.size), targets, assume_unique=True)
             occupied_fixed = fixed[density[fixed] > 0]
             checked = np.concatenate([sources, occupied_fixed])
@@ -107,9 +159,6 @@ class ExactOTProjection(CongestionProjection):
             if grow_targets:
                 targets = grid.neighbourhood(targets)
             sources = attached_zone(labels, np.union1d(sources, occupied_fixed[must_move]))
-        moved = plan[:-1]
-        rows, cols = np.nonzero(moved > 0)
-        mass = moved[rows, cols]
         src, tgt = sources[rows], targets[cols]
         stay_cells = np.setdiff1d(np.flatnonzero(density > 0), sources, assume_unique=True)
         source = np.concatenate([src, stay_cells])
