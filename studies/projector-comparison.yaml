@@ -1,7 +1,6 @@
 # Step 3 alone, on the over-congested densities that actually occur: 10 transported densities
 # ρ̃ captured from Example 2 (2D, coarse and at the paper's h = 0.3) and from the 1D three-block
-# collision, each
-# projected by every congestion projector. Same inputs for every projector, so the W2 cost of
+# collision, each projected by every congestion projector. Same inputs for every projector, so the W2 cost of
 # the plans, the largest density after, the centre-of-mass shift (in cells), the mass-weighted
 # displacement distribution (median, 90th percentile, largest, in cells) and the wall time
 # compare directly. isotonic-1d is the exact continuous projection (1D only); exact-ot the exact

@@ -4,6 +4,11 @@ The mass ρ_i h^d of cell i is translated rigidly by τṽ_i; the translated cel
 overlaps at most 2^d cells, and its mass and momentum ρ_i ṽ_i h^d are split among
 them in proportion to the overlapped volume (the ℓ² projection of the pushed-forward
 density on piecewise-constant functions). Exact when τṽ_i/h is an integer.
+
+Repeated splitting leaves tails that decay geometrically (densities of 1e-200 after a few
+dozen steps of Example 2), physically nothing but weights of 1e-200 in Step 1's QP, which
+defeat interior-point back-ends. Cells left below ``DUST`` are emptied and their mass is
+counted in ``mass_removed`` with the mass that left the domain.
 """
 
 import itertools
@@ -19,6 +24,7 @@ from schemelab.steps import Transport, TransportResult
 
 SNAP = 1e-10  # sub-cell shifts within SNAP (in cells) of an integer are round-off: snapped
 ROUND_OFF_OUTFLOW = 1e-12  # outflow below this fraction of the mass is dust or round-off: removed in any mode
+DUST = 1e-14  # a cell left with a density below this (round-off next to ρ ≤ 1) is emptied
 
 
 class LagrangianTransport(Transport):
@@ -70,6 +76,10 @@ class LagrangianTransport(Transport):
             [np.bincount(flat, weights=moved * carried[source, k], minlength=grid.size) for k in range(grid.dim)],
             axis=1,
         )
+        dust = (new_density > 0) & (new_density < DUST)
+        removed += new_density[dust].sum() * grid.cell_volume
+        new_density[dust] = 0.0
+        new_momentum[dust] = 0.0
         return TransportResult(new_density, new_momentum, {"mass_removed": removed})
 
 

@@ -63,7 +63,7 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool) -
             try:
                 ref_outputs = CaseOutputs(case_dir(output, reference), reference.parameters) if reference else None
                 entry = {"key": key, "values": spec.metric.compute(outputs, ref_outputs), "error": None}
-            except (SchemelabError, FileNotFoundError, KeyError) as exc:
+            except Exception as exc:  # noqa: BLE001 - a metric that cannot apply is that case's note, not a crash
                 entry = {"key": key, "values": {}, "error": f"{type(exc).__name__}: {exc}"}
             cache[spec.label] = entry
             changed = True

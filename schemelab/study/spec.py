@@ -225,7 +225,10 @@ def load_study(path) -> Study:
         raise ConfigError(problems)
     base = raw["base"]
     if isinstance(base, str):
-        base = read_source(path.parent / base)
+        try:
+            base = read_source(path.parent / base)
+        except ConfigError as exc:
+            raise ConfigError([("base", message) for _, message in exc.problems]) from None
     elif not isinstance(base, dict):
         problems.append(("base", f"expected a mapping or a path to a YAML file, got {base!r}"))
         base = {}
@@ -248,6 +251,8 @@ def load_study(path) -> Study:
     for (name, labels, overrides), point in itertools.product(case_overrides, points):
         changes = {**overrides, **point}
         parameters = {**labels, **point} if labels else changes
+        if any(matches(Case("", name, parameters, {}, job), e) for e in exclude):
+            continue
         keys += [k for k in parameters if k not in keys]
         config = copy.deepcopy(base)
         error, resolved = None, None
@@ -258,8 +263,6 @@ def load_study(path) -> Study:
         except SchemelabError as exc:
             error = str(exc)
         case_id = f"{slug(name, point)}-{digest(resolved if resolved is not None else config)}"
-        if any(matches(Case(case_id, name, parameters, config, job), e) for e in exclude):
-            continue
         cases.append(Case(case_id, name, parameters, resolved if resolved is not None else config, job, error))
     ids = [c.case_id for c in cases]
     duplicates = sorted({i for i in ids if ids.count(i) > 1})
