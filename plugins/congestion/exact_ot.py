@@ -95,9 +95,10 @@ class ExactOTProjection(CongestionProjection):
                 new_i.append(bi + start)
                 new_j.append(bj)
             new_i, new_j = np.concatenate(new_i), np.concatenate(new_j)
-            if not new_i.size:
+            fresh = ~np.isin(new_i * n_t + new_j, i * n_t + j)  # arcs already in price out only by round-off
+            if not fresh.any():
                 break
-            i, j = np.concatenate([i, new_i]), np.concatenate([j, new_j])
+            i, j = np.concatenate([i, new_i[fresh]]), np.concatenate([j, new_j[fresh]])
         plan = sp.coo_matrix(plan)
         real = (plan.row < n_s) & (plan.data > 0)
         u = (alpha[:-1] - alpha[-1]) * h**2
@@ -126,6 +127,7 @@ class ExactOTProjection(CongestionProjection):
             fixed = np.setdiff1d(targets, sources, assume_unique=True)
             capacity = np.ones(targets.size)
             capacity[np.searchsorted(targets, fixed)] -= density[fixed]
+            capacity = np.maximum(capacity, 0.0)  # a kept cell at 1 + round-off (below OVER_TOL) has no room
             spare = capacity.sum() - density[sources].sum()
             if spare < 0:
                 grown = grid.neighbourhood(targets)
