@@ -218,11 +218,12 @@ def load_study(path) -> Study:
     """Read and validate a study file; raises ConfigError listing every problem with its key."""
     path = Path(path)
     raw = read_source(path)
-    problems = [(key, f"unknown key; accepted: {', '.join(STUDY_KEYS)}") for key in raw if key not in STUDY_KEYS]
     if "base" not in raw:
-        problems.append(("base", "missing: a study needs a base run configuration (a mapping or a path); "
-                                 "for a single run use schemelab run"))
-        raise ConfigError(problems)
+        looks_like_a_run = "domain" in raw or "initial" in raw
+        raise ConfigError(("base", "missing: a study needs a base run configuration (a mapping or a path)"
+                           + ("; this file is a run configuration: run it with schemelab run, or write a study "
+                              "with base: " + path.name if looks_like_a_run else "")))
+    problems = [(key, f"unknown key; accepted: {', '.join(STUDY_KEYS)}") for key in raw if key not in STUDY_KEYS]
     base = raw["base"]
     if isinstance(base, str):
         try:
