@@ -77,7 +77,10 @@ def measure(grid, tau, captured, entry: dict) -> list[dict]:
         row["time"] = time.perf_counter() - start
         length = np.linalg.norm(plan.displacement, axis=1)
         moved = length > 1e-12 * grid.h
-        row.update(cost=float(np.sum(plan.mass * length**2) * grid.cell_volume),
+        # the plan's cost with its per-entry mean displacements; a projector that knows the exact
+        # (sub-cell) W2 cost reports it as info["w2_cost"] (isotonic-1d), which is larger (Jensen)
+        plan_cost = float(np.sum(plan.mass * length**2) * grid.cell_volume)
+        row.update(cost=float(plan.info.get("w2_cost", plan_cost)),
                    max_density=float(plan.second_marginal(grid.size).max()),
                    com_shift=float(np.linalg.norm(plan.mean_displacement()) / grid.h),
                    moved_mass=float(plan.mass[moved].sum() * grid.cell_volume))

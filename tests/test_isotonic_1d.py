@@ -50,6 +50,10 @@ def test_isotonic_1d_is_the_continuous_projection(seed, wall):
     assert abs(cost - cost_ref) < 1e-8 * cost_ref
     plan = proj.project(rho, CTX)
     assert plan.info["status"] == "converged"
+    # the exact ∫|Y - X|² dm it reports, against the midpoint rule on 4e5 elements, whose error at the
+    # jumps of f (the empty cells, the pool ends) is about (mass / n) × jump², 1e-9 to 6e-8 here
+    # (measured 2.5e-7 to 4e-6 relative)
+    assert abs(plan.info["w2_cost"] - cost_ref) < 1e-5 * cost_ref
     np.testing.assert_allclose(plan.first_marginal(grid.size), rho, atol=1e-13)
     assert plan.second_marginal(grid.size).max() <= 1 + 1e-12
     if wall:

@@ -77,7 +77,7 @@ class Isotonic1DProjection(CongestionProjection):
     name = "isotonic-1d"
     summary = "exact continuous 1D W2 projection on {ρ ≤ 1}: quantile function, isotonic regression of X(m) - m"
     dimensions = (1,)
-    diagnostics = ("max_density", "pools", "iterations", "residual", "status")
+    diagnostics = ("max_density", "pools", "iterations", "residual", "w2_cost", "status")
 
     @dataclass
     class Options:
@@ -133,7 +133,7 @@ class Isotonic1DProjection(CongestionProjection):
     def project(self, density, ctx):
         grid = self.grid
         info = {"max_density": float(density.max(initial=0)), "pools": 0, "iterations": 0, "residual": 0.0,
-                "status": "skipped"}
+                "w2_cost": 0.0, "status": "skipped"}
         if not (density > 1 + OVER_TOL).any():
             return Plan.identity(density, 1, info)
         p, level, kept, found = self.solve(density, ctx)
@@ -143,6 +143,8 @@ class Isotonic1DProjection(CongestionProjection):
         g1 = np.where(kept, p.end_value, level)
         y0 = p.start + g0
         y1 = p.start + p.mass + g1
+        d0, d1 = g0 - p.f0, g1 - p.end_value  # Y - X at both ends, linear in between
+        info["w2_cost"] = float(np.sum(p.mass * (d0**2 + d0 * d1 + d1**2) / 3))  # exact ∫|Y - X|² dm
         # cut every piece where Y crosses a cell edge (X crosses none: a piece lies in one cell)
         edges = lower + h * np.arange(grid.size + 1)
         k0 = np.searchsorted(edges, y0, side="right")
