@@ -174,19 +174,24 @@ class EntropicOTProjection(CongestionProjection):
         are not lost to round-off in the line search), and restarted from the new point when the
         line search stalls before the columns are within ``tolerance``.
         """
-        occupied = np.isfinite(log_a)
-        used = 0
-        for _ in range(8):
-            reference, reference_lse = psi.copy(), lse(psi / eps, eps)
+        occupied, shape = np.isfinite(log_a), psi.shape
+
+        def centred_at(reference):
+            reference_lse = lse(reference / eps, eps)
 
             def objective(x):
-                p = x.reshape(psi.shape)
+                p = x.reshape(shape)
                 row_lse = lse(p / eps, eps)
                 phi = eps * log_a - eps * row_lse
                 value = eps * np.sum(a[occupied] * (reference_lse[occupied] - row_lse[occupied])) + np.sum(p - reference)
                 column = np.exp(p / eps + lse(phi / eps, eps))
                 return -value, (column - 1.0).ravel()
 
+            return objective
+
+        used = 0
+        for _ in range(8):
+            objective = centred_at(psi.copy())
             result = minimize(objective, psi.ravel(), jac=True, method="L-BFGS-B",
                               bounds=[(None, 0.0)] * psi.size,
                               options={"maxiter": max(1, budget - used), "maxcor": 20, "gtol": tolerance,
