@@ -132,7 +132,7 @@ def _feasible(problem: NeighbourProblem) -> bool:
 def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, solve: NeighbourSolver,
                           region_mode: str = "auto", flux_tol: float = 1e-11, what: str = "projection") -> Plan:
     """The discrete projection of ``density`` as a :class:`Plan` (see the module docstring)."""
-    info = {"region_cells": 0, "rounds": 0, "iterations": 0, "max_density": float(density.max(initial=0))}
+    info = {"region_cells": 0, "rounds": 0, "iterations": 0, "residual": 0.0, "max_density": float(density.max(initial=0))}
     over = density > 1 + OVER_TOL
     if not over.any():
         return Plan.identity(density, grid.dim, info)
@@ -207,7 +207,8 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     if worst > 1 + CAPACITY_TOL:
         raise SolverError(where(f": the {solution.backend} plan leaves density {worst:.12g} > 1 + "
                                 f"{CAPACITY_TOL:g} (status {solution.status})"))
-    info.update(region_cells=int(problem.sources.size), backend=solution.backend, status=solution.status)
+    info.update(region_cells=int(problem.sources.size), backend=solution.backend, status=solution.status,
+                residual=max(float(worst) - 1.0, 0.0))
     moving = fluxes > 0
     stay_cells = np.flatnonzero(occupied)
     stay = density[stay_cells] - out[stay_cells]
@@ -226,7 +227,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
 class NeighbourProjection(CongestionProjection):
     """Base of the neighbour-restricted projectors; a subclass supplies the cost through :meth:`solve`."""
 
-    diagnostics = ("max_density", "region_cells", "rounds", "iterations", "backend", "status")
+    diagnostics = ("max_density", "region_cells", "rounds", "iterations", "residual", "backend", "status")
 
     @dataclass
     class Options:
