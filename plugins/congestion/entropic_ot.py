@@ -11,11 +11,12 @@ C_ij)/ε)), the KL proximal step of the cap), which is very slow on saturated re
 crosses a saturated chain of L cells in about (L/√ε)² sweeps (measured: no convergence in 10^5
 iterations on the merged blocks of a 1D collision, where L-BFGS-B needs 60 to 500). -ψ is the
 capacity potential, the analogue of exact-ot's w. As ε → 0 the cost tends to exact-ot's (tested). The regularised plan is not
-sparse: every cell spreads a little (variance ≈ ε h²/2 per step), congested or not.
+sparse: in each projection every occupied cell spreads a little (variance ≈ ε h²/2), congested or not.
 
 Methods, same problem:
 - ``convolutional``: the Gaussian kernel exp(-|x_i - x_j|²/(εh²)) is separable, so each LSE is a
-  sequence of 1D log-domain convolutions along the axes of the whole grid, on a stencil of R cells
+  sequence of 1D log-domain convolutions along the axes of the occupied cells' bounding box grown
+  by R (no mass can go farther), on a stencil of R cells
   per axis: O(N R d) per iteration, log-stabilised, ε-scaling from ε = 1 down. R is doubled until
   the plan on the stencil's edge is below 1e-15 of its row (the reported ``kernel_radius``).
 - ``pot``: POT's ``ot.partial.entropic_partial_wasserstein`` (log domain, Bregman projections),
@@ -107,13 +108,19 @@ class EntropicOTProjection(CongestionProjection):
         (several cells), where exp(-|δ|²/ε) is tiny. R starts at max(4, 2 × the kernel radius).
         """
         grid, eps = self.grid, self.options.epsilon
-        log_a = np.log(np.where(density > 0, density, 1.0)).reshape(grid.shape)
-        log_a[density.reshape(grid.shape) == 0] = -np.inf
+        a = density.reshape(grid.shape)
+        log_a = np.full(grid.shape, -np.inf)
+        log_a[a > 0] = np.log(a[a > 0])
+        occupied = grid.flat_index[density > 0]
         radius = max(4, 2 * self.kernel_radius(eps))
-        psi = np.zeros(grid.shape)
+        phi, psi = np.full(grid.shape, -np.inf), np.zeros(grid.shape)
         total = 0
         while True:
-            phi, psi, iterations, residual = self._solve_dual(log_a, psi, radius, density, where)
+            # only the occupied cells' bounding box grown by R can receive mass: solve there
+            lo = np.maximum(occupied.min(axis=0) - radius, 0)
+            hi = np.minimum(occupied.max(axis=0) + radius + 1, grid.shape)
+            box = tuple(slice(l, u) for l, u in zip(lo, hi))
+            phi[box], psi[box], iterations, residual = self._solve_dual(log_a[box], psi[box], radius, a[box], where)
             total += iterations
             source, target, mass, edge = self._stencil_plan(phi.reshape(-1), psi.reshape(-1), density, radius)
             if edge <= PLAN_FLOOR or 2 * radius + 1 >= 2 * max(grid.shape):
@@ -122,19 +129,18 @@ class EntropicOTProjection(CongestionProjection):
         return source, target, mass, psi.reshape(-1), {"iterations": total, "residual": residual,
                                                        "kernel_radius": radius}
 
-    def _solve_dual(self, log_a, psi, radius, density, where):
+    def _solve_dual(self, log_a, psi, radius, a, where):
         """Maximise the semi-dual over ψ ≤ 0 with ε-scaling; returns φ (rows exact), ψ, iterations, residual.
 
         The residual is the columns' violation: max(Σ_i γ_ij - 1)₊, and |Σ_i γ_ij - 1| where ψ_j < 0
         (complementary slackness).
         """
-        grid, eps_final = self.grid, self.options.epsilon
-        shape, budget = grid.shape, self.options.max_iterations
+        eps_final, shape, budget = self.options.epsilon, log_a.shape, self.options.max_iterations
         schedule = [eps_final * 2.0**k for k in range(int(np.ceil(np.log2(max(1.0, 1.0 / eps_final)))), 0, -1)]
         schedule.append(eps_final)  # from ε = 1 (in h²) down, each stage warm-starting the next
 
         def lse(values, eps):  # LSE_j (values_j - |i - j|²/ε) on the stencil, axis by axis
-            for axis in range(grid.dim):
+            for axis in range(len(shape)):
                 values = log_convolve(values, axis, eps, radius)
             return values
 
@@ -151,7 +157,7 @@ class EntropicOTProjection(CongestionProjection):
             tolerance = self.options.tolerance if final else 1e-5
             limit = budget if final else iterations + 2000
             if self.options.solver == "lbfgs":
-                psi, used = self._lbfgs(psi, eps, tolerance, lse, log_a, density.reshape(shape), limit - iterations)
+                psi, used = self._lbfgs(psi, eps, tolerance, lse, log_a, a, limit - iterations)
                 iterations += used
             phi, column = rows_then_columns(psi, eps)
             residual = violation(psi, column)

@@ -14,6 +14,7 @@ T, and (2) w_k - w_j ≤ |x_k - x_j|² for every occupied non-source k in T and 
 w_k ≤ |x_k - y|² for y outside T. Violations of (1) grow T, of (2) add k to S; repeat.
 """
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -76,8 +77,10 @@ class ExactOTProjection(CongestionProjection):
             M = sp.coo_matrix((np.concatenate([cost, np.ones(n_t)]),
                                (np.concatenate([i, np.full(n_t, n_s)]), np.concatenate([j, np.arange(n_t)]))),
                               shape=(n_s + 1, n_t))
-            plan, log = ot.emd(np.append(mass, spare), capacity, M, numItermax=10_000_000, log=True,
-                               check_marginals=False)
+            with warnings.catch_warnings():  # an infeasible arc set is handled below, not a warning
+                warnings.simplefilter("ignore")
+                plan, log = ot.emd(np.append(mass, spare), capacity, M, numItermax=10_000_000, log=True,
+                                   check_marginals=False)
             if log["result_code"] == 0 and radius < extent:  # the local arcs cannot carry the excess
                 radius *= 2
                 i, j = arcs_within(radius)
