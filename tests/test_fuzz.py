@@ -51,7 +51,8 @@ def valid_configs(draw):
     scheme = {
         "velocity_projection": {"plugin": velocity},
         "transport": {"plugin": "lagrangian", "outflow": "remove"},
-        "congestion_projection": {"plugin": draw(st.sampled_from(["neighbour-qp", "neighbour-lp"]))},
+        "congestion_projection": {"plugin": draw(st.sampled_from(
+            ["neighbour-qp", "neighbour-lp", "exact-ot"] + (["isotonic-1d"] if dim == 1 else [])))},
         "reconstruction": {"plugin": draw(st.sampled_from(["momentum", "averaged"]))},
     }
     return {"domain": {"lower": lower, "upper": upper, "h": h},
@@ -69,7 +70,8 @@ def test_valid_runs_keep_their_invariants(config):
     assert result.density.min() >= 0
     assert np.abs(d["mass"] + removed - d["mass"][0]).max() <= 1e-12 * d["mass"][0]
     assert d["max_density"].max() <= 1 + 1e-9
-    if not (d["congestion_projection_region_cells"] > 0).any() and removed[-1] == 0:
+    projected = [d[key] > 0 for key in ("congestion_projection_region_cells", "congestion_projection_pools") if key in d]
+    if not np.any(projected) and removed[-1] == 0:
         # no projection happened: Steps 1-2 conserve momentum (Step 1 to its QP accuracy)
         scale = d["mass"][0] * 3.0
         for axis in "xy"[: result.grid.dim]:
