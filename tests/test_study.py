@@ -58,7 +58,11 @@ def test_sweep_runs_in_parallel_then_skips_finished_cases(tmp_path):
     finest = [r for r in rows if r["domain.h"] == "0.01" and r["scheme.congestion_projection.plugin"] == "isotonic-1d"]
     assert float(finest[0]["reference-distance.l1@0.2"]) == 0.0
     assert (out / "report.md").read_text().count("| neighbour-qp |") == 2
-    assert (out / "plots" / "plot-1.png").is_file()
+    (out / "plots" / "plot-1.png").unlink()
+    replot = subprocess.run([sys.executable, "-m", "schemelab.cli", "plot", str(out)], capture_output=True, text=True,
+                            check=False)
+    assert replot.returncode == 0, replot.stderr
+    _check_image(out / "plots" / "plot-1.png")  # schemelab plot redraws a study's plots from results.csv
 
     again = study_cli(str(path), "-o", str(out), "-q")
     assert again.returncode == 0 and "4 already finished (skipped), 0 to run" in again.stdout
