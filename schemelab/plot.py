@@ -14,11 +14,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-import yaml
 from matplotlib.animation import FuncAnimation, PillowWriter
 
 from .grid import Grid
-from .output import read_diagnostics, read_fields
 
 MAX_FRAMES = 200
 MAX_SNAPSHOTS = 12
@@ -139,15 +137,12 @@ def animate_density(grid: Grid, times, density, path, fps: int = 10) -> Path:
 
 def plot_run(directory) -> list[Path]:
     """density.png, diagnostics.png and density.gif for the run in ``directory``."""
-    directory = Path(directory)
-    domain = yaml.safe_load((directory / "config.yaml").read_text())["domain"]
-    grid = Grid(domain["lower"], domain["upper"], domain["h"])
-    states = read_fields(directory, grid)
-    times = np.array([s.t for s in states])
-    density = np.stack([grid.unflatten(s.density) for s in states])
-    momentum = np.stack([grid.unflatten(s.momentum) for s in states])
-    rows = read_diagnostics(directory)
-    diagnostics = {key: np.array([row[key] for row in rows]) for key in rows[0]}
-    return [plot_snapshots(grid, times, density, momentum, directory / "density.png"),
-            plot_diagnostics(diagnostics, directory / "diagnostics.png"),
-            animate_density(grid, times, density, directory / "density.gif")]
+    from .metrics import CaseOutputs
+
+    run = CaseOutputs(Path(directory))
+    grid, (times, density, momentum) = run.grid, run.fields
+    density = density.reshape((len(times), *grid.shape))
+    momentum = momentum.reshape((len(times), *grid.shape, grid.dim))
+    return [plot_snapshots(grid, times, density, momentum, run.directory / "density.png"),
+            plot_diagnostics(run.diagnostics, run.directory / "diagnostics.png"),
+            animate_density(grid, times, density, run.directory / "density.gif")]

@@ -85,20 +85,19 @@ def run_study(study_path, output, jobs: int = 1, dask_scheduler: str | None = No
     (output / "cases").mkdir(parents=True, exist_ok=True)
     shutil.copyfile(study.path, output / STUDY_COPY)
     todo: list[Case] = []
+    skipped = 0
     for case in study.cases:
-        outcome = outcome_of(output, case)
-        if outcome is not None and outcome["status"] == "completed":
+        if (outcome_of(output, case) or {}).get("status") == "completed":
+            skipped += 1
             continue
+        directory = case_dir(output, case)
+        if directory.exists():  # a failed or interrupted attempt: start that case afresh
+            shutil.rmtree(directory)
         if case.error is not None:  # invalid configuration: failed without running
-            directory = case_dir(output, case)
-            directory.mkdir(parents=True, exist_ok=True)
+            directory.mkdir(parents=True)
             write_atomic(directory / CASE_FILE, json.dumps({"status": "failed", "error": case.error, "wall_time": 0.0}))
             continue
-        stale = case_dir(output, case)
-        if stale.exists():  # a failed or interrupted attempt: start that case afresh
-            shutil.rmtree(stale)
         todo.append(case)
-    skipped = sum(1 for c in study.cases if (outcome_of(output, c) or {}).get("status") == "completed")
     log(f"study {study.title}: {len(study.cases)} cases, {skipped} already finished (skipped), "
         f"{len(todo)} to run" + (f" on {dask_scheduler}" if dask_scheduler else f" with {jobs} job(s)"))
     runner = _dask(todo, output, dask_scheduler) if dask_scheduler else _local(todo, output, jobs)

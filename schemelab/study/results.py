@@ -7,6 +7,7 @@ configuration and of the reference case, so a re-run computes only what changed.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 from pathlib import Path
@@ -76,8 +77,6 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool) -
 
 
 def _cache_key(spec: MetricSpec, reference: Case | None) -> str:
-    import dataclasses
-
     return digest({"metric": spec.metric.name, "options": dataclasses.asdict(spec.metric.options),
                    "reference": reference.case_id if reference else None})
 
