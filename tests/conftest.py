@@ -1,9 +1,19 @@
+import os
 import warnings
 
 import numpy as np
 import pytest
+from hypothesis import settings
 
 from schemelab.grid import Grid
+
+
+# The default test run is deterministic: hypothesis draws the same examples on every machine and
+# keeps no example database (a failure found once would otherwise be replayed on that machine only).
+# SCHEMELAB_HYPOTHESIS_PROFILE=explore draws new examples on each run and remembers failures.
+settings.register_profile("deterministic", derandomize=True, database=None, print_blob=True)
+settings.register_profile("explore", derandomize=False, print_blob=True)
+settings.load_profile(os.environ.get("SCHEMELAB_HYPOTHESIS_PROFILE", "deterministic"))
 
 
 def blocks_1d(blocks, h=0.01, tau=0.01, t_end=0.3, output_every=None, scheme=None, lower=-1.0, upper=1.0):

@@ -1,5 +1,7 @@
 """Each step on random inputs: the invariants the paper states for it, and agreement between variants."""
 
+import os
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -13,6 +15,7 @@ from schemelab_plugins.velocity.pairwise_qp import PairwiseQPVelocityProjection
 from schemelab.grid import Grid
 from schemelab.steps import StepContext
 
+FACTOR = int(os.environ.get("SCHEMELAB_FUZZ_FACTOR", "1"))
 CTX = StepContext(step=1, t=0.0, tau=0.05)
 
 
@@ -72,7 +75,7 @@ def test_feasible_velocity_is_returned_bit_for_bit():
     assert result.info["rounds"] == 0 and np.array_equal(result.velocity, velocity)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40 * FACTOR, deadline=None)
 @given(seed=st.integers(0, 2**32 - 1), c=st.floats(0.05, 0.6), fill=st.floats(0.2, 1.0))
 def test_isotonic_equals_all_pairs_qp(seed, c, fill):
     rng = np.random.default_rng(seed)
@@ -80,7 +83,10 @@ def test_isotonic_equals_all_pairs_qp(seed, c, fill):
     density, velocity = random_state(rng, grid, fill=fill, vmax=3.0)
     exact = IsotonicVelocityProjection(IsotonicVelocityProjection.Options(c=c), grid).project(density, velocity, CTX)
     qp = PairwiseQPVelocityProjection(qp_options(c=c, pairs="all"), grid).project(density, velocity, CTX)
-    np.testing.assert_allclose(qp.velocity, exact.velocity, atol=1e-6 * (1 + np.abs(velocity).max()))
+    # The polished QP solution satisfies the KKT conditions to round-off (its certificate is checked),
+    # and the QP is strictly convex: it is the isotonic solution up to the round-off of the refinement.
+    assert qp.info["polished"] == qp.info["rounds"]
+    np.testing.assert_allclose(qp.velocity, exact.velocity, atol=1e-10 * (1 + np.abs(velocity).max()))
 
 
 @pytest.mark.parametrize("dim", [1, 2, 3])

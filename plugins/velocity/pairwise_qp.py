@@ -11,6 +11,12 @@ the restricted optimum is the all-pairs optimum (the radius is enlarged and the
 QP solved again until it is). The QP splits over the connected components of the
 pair graph; only components with a violated constraint are solved, the others
 keep their velocity exactly.
+
+With ``polish: true`` (default) the back-end's solution is refined on its active set and
+kept only with a KKT certificate (:func:`schemelab.qp.polish_diagonal_qp`): interior-point
+back-ends stop at a duality gap, which leaves the velocities only within about the
+square root of it (2e-5 for piqp at a 1e-10 gap on the degenerate all-pairs QP); the
+polished solution is the optimum to round-off.
 """
 
 from dataclasses import dataclass
@@ -33,7 +39,7 @@ VERIFY_TOL = 1e-7  # relative violation a back-end's solution may keep
 class PairwiseQPVelocityProjection(VelocityProjection):
     name = "pairwise-qp"
     summary = "Step 1 as a sparse QP over pairs of occupied cells (all, neighbours or auto)"
-    diagnostics = ("pairs", "solved_cells", "rounds", "iterations", "max_violation", "backend")
+    diagnostics = ("pairs", "solved_cells", "rounds", "iterations", "max_violation", "backend", "polished")
 
     @dataclass
     class Options:
@@ -42,6 +48,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
             "auto", "constrained pairs: auto (exact, by radius), neighbours (3^d - 1 cells) or all")
         backend: str | list[str] = option(["piqp", "clarabel", "osqp"],
                                           "QP back-end or fallback chain, tried in order", qp.check_backend)
+        polish: bool = option(True, "refine the back-end's solution on its active set, kept with a KKT certificate")
 
     def _pairs(self, x: np.ndarray, radius: float):
         if self.options.pairs == "all":
@@ -68,7 +75,8 @@ class PairwiseQPVelocityProjection(VelocityProjection):
 
     def project(self, density, velocity, ctx):
         occupied = np.flatnonzero(density > 0)
-        info = {"pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0, "backend": ""}
+        info = {"pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0, "backend": "",
+                "polished": 0}
         if occupied.size < 2:
             return VelocityResult(velocity.copy(), info)
         x, v, rho = self.grid.flat_centres[occupied], velocity[occupied], density[occupied]
@@ -136,10 +144,14 @@ class PairwiseQPVelocityProjection(VelocityProjection):
             raise SolverError(f"velocity projection at step {ctx.step} (t = {ctx.t:g}) on {cells.size} cells "
                               f"and {i.size} pairs: {exc}") from None
         info["backend"] = solution.backend
+        delta = solution.x
+        if self.options.polish:
+            delta, polished = qp.polish_diagonal_qp(P.diagonal(), G, h, delta, solution.z, scale=bound.max())
+            info["polished"] += int(polished)  # rounds whose solution carries a KKT certificate
         info["solved_cells"] = int(cells.size)
         info["iterations"] += max(solution.iterations, 0)
         result = v.copy()
-        result[cells] += solution.x.reshape(cells.size, d)
+        result[cells] += delta.reshape(cells.size, d)
         return result
 
 
