@@ -88,19 +88,27 @@ def test_momentum_change_is_the_projection_centre_of_mass_shift():
         np.testing.assert_allclose(jumps[~removed], predicted[~removed], atol=1e-9)
 
 
-@pytest.mark.parametrize("tau,expected_ratio,tolerance", [(0.01, 0.0, 1e-3), (0.005, 1.0, 0.03)])
-def test_unequal_blocks_momentum_as_measured(tau, expected_ratio, tolerance):
-    """τ|v|/h = 1: the neighbour plan moves both blocks back a whole cell, the centre of mass shifts by
-    h/3 and all the momentum is lost (measured P_end/P_0 = 4e-4). τ|v|/h = 1/2: every displacement fits
-    in one cell and the merged block moves at 0.3396 instead of 1/3 (measured P_end/P_0 = 1.019)."""
+@pytest.mark.parametrize("tau", [
+    pytest.param(0.01, marks=pytest.mark.xfail(strict=True, reason=(
+        "known defect of the neighbour projection (issue 14): at τ|v|/h = 1 the plan moves both blocks back a "
+        "whole cell, the centre of mass shifts by h/3 and all the momentum is lost (measured P_end/P_0 = 4e-4)"))),
+    0.005,
+])
+def test_unequal_blocks_keep_their_momentum(tau):
+    """The exact sticky collision conserves momentum: P_end/P_0 = 1 and the merged block moves at 1/3.
+
+    τ|v|/h = 1/2: every displacement fits in one cell; the merged block moves at 0.3396 (measured
+    P_end/P_0 = 1.019): the momentum error is mass × the plan's centre-of-mass shift / τ on the few
+    collision steps (see the test above). The 3 % bound is the paper's projection's known error at this
+    resolution with margin; a projection that keeps the centre of mass (issue 14) must meet 1e-10."""
     result = unequal_blocks(tau)
     d = result.diagnostics
-    assert d["momentum_x"][-1] / d["momentum_x"][0] == pytest.approx(expected_ratio, abs=tolerance)
+    assert d["momentum_x"][-1] / d["momentum_x"][0] == pytest.approx(1.0, abs=0.03)
     x = result.grid.axes[0]
     centre = (result.density * x).sum(axis=1) / result.density.sum(axis=1)
     late = result.times >= 0.3
     speed = np.polyfit(result.times[late], centre[late], 1)[0]
-    assert speed == pytest.approx(expected_ratio / 3, abs=tolerance)
+    assert speed == pytest.approx(1 / 3, abs=0.03 / 3)
 
 
 def test_two_squares_head_on_2d():

@@ -33,15 +33,18 @@ def plan_cost(plan):
 @pytest.mark.parametrize("dim", [1, 2])
 def test_exact_ot_equals_the_dense_lp(seed, dim):
     rng = np.random.default_rng(seed)
-    grid = Grid([0.0] * dim, [1.0] * dim, 1 / (24 if dim == 1 else 8))
-    density = np.where(rng.random(grid.size) < 0.6, rng.uniform(0.2, 1.0, grid.size), 0.0)
-    hot = rng.choice(grid.size, size=3, replace=False)
+    grid = Grid([0.0] * dim, [1.0] * dim, 1 / (24 if dim == 1 else 14))
+    # mass in the middle half of the box only, so that a region smaller than the grid can be certified
+    middle = np.flatnonzero(np.all(np.abs(grid.flat_centres - 0.5) < 0.25, axis=1))
+    density = np.zeros(grid.size)
+    density[middle] = np.where(rng.random(middle.size) < 0.6, rng.uniform(0.2, 1.0, middle.size), 0.0)
+    hot = rng.choice(middle, size=3, replace=False)
     density[hot] = rng.uniform(1.2, 2.0, 3)
     plan = ExactOTProjection(grid=grid).project(density, CTX)
     np.testing.assert_allclose(plan.first_marginal(grid.size), density, atol=1e-12)
     assert plan.second_marginal(grid.size).max() <= 1 + 1e-9
     assert plan_cost(plan) == pytest.approx(dense_lp_cost(grid, density), abs=1e-9, rel=1e-9)
-    assert plan.info["target_cells"] < grid.size or dim == 2  # restricted, yet optimal
+    assert plan.info["target_cells"] < grid.size  # restricted, yet optimal
 
 
 def test_exact_ot_resolves_the_symmetric_collision_exactly():

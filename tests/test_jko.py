@@ -52,7 +52,11 @@ def test_jko_2d_runs_and_keeps_mass(cost, neighbourhood):
     result = schemelab.run(jko(cost, tau=0.02, dim=2, neighbourhood=neighbourhood, t_end=0.1))
     d = result.diagnostics
     assert np.abs(d["mass"] - d["mass"][0]).max() <= 1e-13
-    assert result.density.min() >= 0
+    # the back-end's flux keeps every cell's outflow within its mass to the back-end's tolerance (1e-10),
+    # before the model rescales it (the model raises on a density below -1e-9 and clips
+    # round-off)
+    assert d["jko_stay_violation"].max() <= 1e-8
+    assert (d["jko_moved_mass"][1:].min() > 0) == (cost == "modified")  # the straight cost locks (Remark 4)
 
 
 def test_jko_with_congestion_keeps_rho_below_one():

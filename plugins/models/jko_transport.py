@@ -62,7 +62,7 @@ class JKOTransport(Model):
         self.velocity = np.array(settings.velocity)
 
     def diagnostic_columns(self):
-        return ["jko_moved_mass", "jko_backend"]
+        return ["jko_moved_mass", "jko_backend", "jko_stay_violation"]
 
     def versions(self):
         return qp.backend_versions(["qpsolvers"] + ([self.settings.backend] if isinstance(self.settings.backend, str)
@@ -100,15 +100,20 @@ class JKOTransport(Model):
             flux = scale * solution.x
         flux = np.where(flux > 1e-13, flux, 0.0)
         out = np.bincount(src, weights=flux, minlength=grid.size)
-        flux *= np.minimum(1.0, density[src] / np.maximum(out[src], 1e-300))  # stay mass ≥ 0 exactly
+        # the back-end's outflow may exceed a cell's mass by its tolerance: scaled so that stay mass ≥ 0
+        stay_violation = float(np.max(out[sources] - density[sources], initial=0.0))  # in density units
+        flux *= np.minimum(1.0, density[src] / np.maximum(out[src], 1e-300))
         out = np.bincount(src, weights=flux, minlength=grid.size)
         new_density = density - out + np.bincount(tgt, weights=flux, minlength=grid.size)
+        if new_density.min() < -CAPACITY_TOL:
+            raise SolverError(f"JKO step {ctx.step}: density {new_density.min():.3g} < 0 after the solve")
         if self.settings.congestion and new_density.max() > 1 + CAPACITY_TOL:
             raise SolverError(f"JKO step {ctx.step}: density {new_density.max():.12g} > 1 after the solve")
         momentum = np.stack([np.bincount(tgt, weights=flux * displacement[:, k] / tau, minlength=grid.size)
                              for k in range(grid.dim)], axis=1)
-        info = {"jko_moved_mass": float(flux.sum() * grid.cell_volume), "jko_backend": solution.backend}
-        return State(ctx.t + tau, np.maximum(new_density, 0.0), momentum), info
+        info = {"jko_moved_mass": float(flux.sum() * grid.cell_volume), "jko_backend": solution.backend,
+                "jko_stay_violation": stay_violation}
+        return State(ctx.t + tau, np.maximum(new_density, 0.0), momentum), info  # round-off below 0 only
 
 
 @hookimpl
