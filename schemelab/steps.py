@@ -40,6 +40,9 @@ class StepVariant:
     summary: ClassVar[str] = ""
     dimensions: ClassVar[tuple[int, ...]] = (1, 2, 3)
     diagnostics: ClassVar[tuple[str, ...]] = ()
+    #: False for a variant that switches its step off (``none``): its result need not satisfy the
+    #: step's constraint (the cone M^c for Step 1, ρ ≤ 1 for Step 3); contract tests read it.
+    enforces_constraint: ClassVar[bool] = True
 
     @dataclass
     class Options:

@@ -6,6 +6,7 @@ from schemelab.steps import CongestionProjection, Plan
 
 class NoCongestionProjection(CongestionProjection):
     name = "none"
+    enforces_constraint = False
     summary = "identity plan: no maximal density constraint"
 
     def project(self, density, ctx):

@@ -6,6 +6,7 @@ from schemelab.steps import VelocityProjection, VelocityResult
 
 class NoVelocityProjection(VelocityProjection):
     name = "none"
+    enforces_constraint = False
     summary = "identity: no non-crossing constraint"
 
     def project(self, density, velocity, ctx):
