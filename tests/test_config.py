@@ -16,7 +16,7 @@ def test_defaults_fill_every_scheme_entry():
     cfg = load_config({k: v for k, v in BASE.items() if k != "scheme"})
     scheme = cfg.resolved["scheme"]
     assert scheme["velocity_projection"] == {"plugin": "pairwise-qp", "c": 0.1, "pairs": "auto",
-                                             "backend": ["piqp", "clarabel", "osqp"]}
+                                             "backend": ["piqp", "clarabel", "osqp"], "polish": True}
     assert scheme["transport"]["plugin"] == "lagrangian"
     assert scheme["congestion_projection"]["plugin"] == "neighbour-qp"
     assert scheme["reconstruction"] == {"plugin": "momentum", "restitution": 0.0}
