@@ -8,21 +8,26 @@ from __future__ import annotations
 
 import copy
 import math
+import os
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-from .errors import ConfigError, PluginNotFound
+from .errors import ConfigError, PluginNotFound, did_you_mean
 from .grid import Grid
 from .initial import box_fraction, disc_fraction
 from .registry import MODEL_KIND, Registry, get_registry
+from .yamlio import load_yaml, read_yaml_file
 
 DEFAULT_MODEL = "grid"
 COMMON_SECTIONS = ("model", "domain", "time", "initial")
 DENSITY_TOL = 1e-12  # patches are averaged exactly; sums may exceed 1 by round-off only
+MIN_PATCH_DENSITY = 1e-12  # a patch below it is round-off: the transport empties cells under 1e-14
+#: Largest number of time steps and of grid cells a run accepts (environment variables raise them).
+MAX_STEPS = int(os.environ.get("SCHEMELAB_MAX_STEPS", 10_000_000))
+MAX_CELLS = int(os.environ.get("SCHEMELAB_MAX_CELLS", 10_000_000))
 
 
 @dataclass
@@ -46,12 +51,7 @@ def read_source(source) -> dict:
     if isinstance(source, dict):
         return copy.deepcopy(source)
     path = Path(source)
-    if not path.is_file():
-        raise ConfigError(("", f"configuration file {str(path)!r} does not exist"))
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise ConfigError(("", f"{path} is not valid YAML: {exc}")) from None
+    data = read_yaml_file(path, "configuration file")
     if not isinstance(data, dict):
         raise ConfigError(("", f"{path} must hold a mapping of sections, got {type(data).__name__}"))
     return data
@@ -63,7 +63,7 @@ def apply_overrides(raw: dict, overrides) -> dict:
         if "=" not in item:
             raise ConfigError(("--set", f"{item!r} is not of the form key.path=value"))
         key, text = item.split("=", 1)
-        set_path(raw, key.strip(), yaml.safe_load(text))
+        set_path(raw, key.strip(), load_yaml(text, f"--set {key.strip()}"))
     return raw
 
 
@@ -110,7 +110,8 @@ class _Checker:
             return self.fail(path, f"expected a mapping with keys {', '.join(accepted)}, got {value!r}")
         for key in value:
             if key not in accepted:
-                self.fail(f"{path}.{key}" if path else key, f"unknown key; accepted: {', '.join(accepted)}")
+                self.fail(f"{path}.{key}" if path else key,
+                          f"unknown key{did_you_mean(key, accepted)}; accepted: {', '.join(accepted)}")
         return value
 
     def number(self, section, key, path, default=None, positive=False, lo=None, hi=None):
@@ -161,10 +162,14 @@ def _parse_domain(raw, check: _Checker) -> Grid | None:
         return None
     if np.any(upper <= lower):
         return check.fail("domain.upper", f"got {upper.tolist()}; must exceed lower {lower.tolist()}")
-    counts = (upper - lower) / h
+    with np.errstate(over="ignore"):
+        counts = (upper - lower) / h
     cells = np.ceil(counts - 1e-9)
-    if np.any(cells > 1e8):
-        return check.fail("domain.h", f"got {h}; the grid would have {cells.astype(int).tolist()} cells")
+    total = float(np.prod(cells))
+    if not np.all(np.isfinite(cells)) or total > MAX_CELLS:
+        shape = " x ".join(f"{c:.3g}" for c in cells)
+        return check.fail("domain.h", f"got {h}; the grid would have {shape} = {total:.3g} cells, more than the "
+                                      f"limit {MAX_CELLS:.3g} (SCHEMELAB_MAX_CELLS raises it)")
     if np.any(cells != np.rint(counts)) or np.any(np.abs(counts - cells) > 1e-9 * cells):
         # A whole number of cells, the box enlarged symmetrically (the paper's Ω = [-40, 40]², h = 0.3).
         centre = 0.5 * (lower + upper)
@@ -184,7 +189,13 @@ def _parse_time(raw, check: _Checker):
     t_end = check.number(section, "t_end", "time", positive=True)
     if tau is None or t_end is None:
         return None
-    n_steps = max(1, math.ceil(t_end / tau - 1e-9))
+    with np.errstate(over="ignore"):
+        ratio = np.float64(t_end) / np.float64(tau)
+    if not np.isfinite(ratio) or ratio > MAX_STEPS:
+        check.fail("time.tau", f"got {tau:g}; t_end / tau = {ratio:.3g} steps, more than the limit {MAX_STEPS:.3g} "
+                               "(SCHEMELAB_MAX_STEPS raises it)")
+        return None
+    n_steps = max(1, math.ceil(ratio - 1e-9))
     if abs(n_steps * tau - t_end) > 1e-9 * t_end:
         warnings.warn(f"time.t_end = {t_end} is not a multiple of tau = {tau}; running {n_steps} steps "
                       f"to t = {n_steps * tau:g}", stacklevel=3)
@@ -192,14 +203,33 @@ def _parse_time(raw, check: _Checker):
     output_every = check.number(section, "output_every", "time", default=default_every, positive=True)
     if output_every is None:
         return None
-    stride = max(1, round(output_every / tau))
+    with np.errstate(over="ignore"):
+        per_output = np.float64(output_every) / np.float64(tau)
+    if not per_output < 2**53:
+        check.fail("time.output_every", f"got {output_every:g}; output_every / tau = {per_output:.3g} steps; "
+                                        f"at most t_end = {n_steps * tau:g} is useful")
+        return None
+    stride = max(1, round(float(per_output)))
     if abs(stride * tau - output_every) > 1e-9 * output_every:
         warnings.warn(f"time.output_every = {output_every} is not a multiple of tau = {tau}; "
                       f"writing every {stride} steps ({stride * tau:g})", stacklevel=3)
     return tau, n_steps * tau, n_steps, stride, {"tau": tau, "t_end": n_steps * tau, "output_every": stride * tau}
 
 
-def _parse_initial(raw, grid: Grid, check: _Checker):
+def _stand_in_grid(raw) -> Grid | None:
+    """A unit grid of the configuration's dimension, to check the other sections of a configuration
+    whose domain is invalid (every problem is reported at once); None when the dimension is unknown."""
+    section = raw.get("domain") if isinstance(raw.get("domain"), dict) else {}
+    for key in ("lower", "upper"):
+        value = section.get(key)
+        if isinstance(value, list) and 1 <= len(value) <= 3:
+            return Grid(np.zeros(len(value)), np.ones(len(value)), 0.5)
+    return None
+
+
+def _parse_initial(raw, grid: Grid, check: _Checker, on_grid: bool = True):
+    """The initial patches, averaged on ``grid``; with ``on_grid`` False (a stand-in grid, the domain
+    being invalid) only their keys and values are checked."""
     patches = raw.get("initial")
     if not isinstance(patches, list) or not patches:
         check.fail("initial", f"expected a non-empty list of patches, got {patches!r}")
@@ -214,11 +244,11 @@ def _parse_initial(raw, grid: Grid, check: _Checker):
             continue
         shape = patch.get("shape")
         if shape not in ("box", "disc"):
-            check.fail(f"{path}.shape", f"got {shape!r}; accepted: box, disc")
+            check.fail(f"{path}.shape", f"got {shape!r}{did_you_mean(shape, ('box', 'disc'))}; accepted: box, disc")
             continue
         geometry = ("lower", "upper") if shape == "box" else ("center", "radius")
         check.mapping(patch, path, ("shape", *geometry, "density", "velocity"))
-        rho = check.number(patch, "density", path, positive=True, hi=1.0)
+        rho = check.number(patch, "density", path, lo=MIN_PATCH_DENSITY, hi=1.0)
         velocity = check.vector(patch, "velocity", path, grid.dim, default=np.zeros(grid.dim))
         if shape == "box":
             lo = check.vector(patch, "lower", path, grid.dim)
@@ -228,8 +258,8 @@ def _parse_initial(raw, grid: Grid, check: _Checker):
             if np.any(hi <= lo):
                 check.fail(f"{path}.upper", f"got {hi.tolist()}; must exceed lower {lo.tolist()}")
                 continue
-            outside = np.any(lo < grid.lower - 1e-12) or np.any(hi > grid.upper + 1e-12)
-            fraction = None if outside else box_fraction(grid, lo, hi)
+            outside = on_grid and (np.any(lo < grid.lower - 1e-12) or np.any(hi > grid.upper + 1e-12))
+            fraction = None if outside or not on_grid else box_fraction(grid, lo, hi)
             geometry_values = {"lower": lo.tolist(), "upper": hi.tolist()}
             bounds = (lo, hi)
         else:
@@ -241,19 +271,23 @@ def _parse_initial(raw, grid: Grid, check: _Checker):
             if centre is None or radius is None:
                 continue
             bounds = (centre - radius, centre + radius)
-            outside = np.any(bounds[0] < grid.lower - 1e-12) or np.any(bounds[1] > grid.upper + 1e-12)
-            fraction = None if outside else disc_fraction(grid, centre, radius)
+            outside = on_grid and (np.any(bounds[0] < grid.lower - 1e-12) or np.any(bounds[1] > grid.upper + 1e-12))
+            fraction = None if outside or not on_grid else disc_fraction(grid, centre, radius)
             geometry_values = {"center": centre.tolist(), "radius": radius}
         if outside:
             check.fail(path, f"patch spans {bounds[0].tolist()} to {bounds[1].tolist()}, outside the domain "
                        f"{grid.lower.tolist()} to {grid.upper.tolist()}")
             continue
-        if rho is None or velocity is None:
+        if rho is None or velocity is None or not on_grid:
+            continue
+        if not fraction.any():
+            check.fail(path, f"patch has zero mass on this grid (it covers no part of any cell of size "
+                             f"{grid.h:g}); enlarge it or refine domain.h")
             continue
         density += rho * fraction
         momentum += (rho * fraction)[:, None] * velocity[None, :]
         resolved.append({"shape": shape, **geometry_values, "density": rho, "velocity": velocity.tolist()})
-    if check.problems:
+    if check.problems or not on_grid:
         return None
     if density.max() > 1 + DENSITY_TOL:
         worst = int(np.argmax(density))
@@ -279,13 +313,16 @@ def load_config(source, overrides=(), registry: Registry | None = None) -> RunCo
     accepted = COMMON_SECTIONS + (model_cls.sections if model_cls else ())
     for key in raw:
         if key not in accepted and model_cls is not None:
-            check.fail(key, f"unknown section; accepted: {', '.join(accepted)}")
+            check.fail(key, f"unknown section{did_you_mean(key, accepted)}; accepted: {', '.join(accepted)}")
     grid = _parse_domain(raw, check)
     timing = _parse_time(raw, check)
-    initial = _parse_initial(raw, grid, check) if grid is not None else None
+    checked_on = grid if grid is not None else _stand_in_grid(raw)
+    initial = None
+    if checked_on is not None:
+        initial = _parse_initial(raw, checked_on, check, on_grid=grid is not None)
     settings, model_sections = None, {}
-    if model_cls is not None and grid is not None:
-        settings, model_sections, problems = model_cls.parse(raw, grid, registry)
+    if model_cls is not None and checked_on is not None:
+        settings, model_sections, problems = model_cls.parse(raw, checked_on, registry)
         check.problems.extend(problems)
     if check.problems:
         raise ConfigError(check.problems)

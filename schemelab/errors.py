@@ -2,6 +2,22 @@
 
 from __future__ import annotations
 
+import difflib
+
+MAX_MESSAGE = 300  # characters of one problem's message; longer ones (a quoted huge value) are cut
+
+
+def did_you_mean(word, choices) -> str:
+    """`` (did you mean 'x'?)`` for the closest of ``choices`` to a misspelt ``word``, or ''."""
+    if not isinstance(word, str):
+        return ""
+    close = difflib.get_close_matches(word, [str(c) for c in choices], n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _cut(message: str) -> str:
+    return message if len(message) <= MAX_MESSAGE else message[: MAX_MESSAGE - 12] + " …[cut]"
+
 
 class SchemelabError(Exception):
     """Base class of the errors schemelab raises on purpose."""
@@ -13,7 +29,7 @@ class ConfigError(SchemelabError, ValueError):
     def __init__(self, problems: list[tuple[str, str]] | tuple[str, str]):
         if isinstance(problems, tuple):
             problems = [problems]
-        self.problems = list(problems)
+        self.problems = [(path, _cut(str(msg))) for path, msg in problems]
         super().__init__("; ".join(f"{path}: {msg}" if path else msg for path, msg in self.problems))
 
 

@@ -13,6 +13,8 @@ import types
 import typing
 from typing import Any, Literal
 
+from .errors import did_you_mean
+
 
 def option(default: Any, doc: str, check=None):
     """A dataclass field with a documentation line and an optional value check."""
@@ -68,7 +70,7 @@ def parse_options(options_cls, values: dict, path: str):
     for key in values:
         if key not in fields:
             accepted = ", ".join(sorted(fields)) or "no options"
-            problems.append((f"{path}.{key}", f"unknown option; accepted: {accepted}"))
+            problems.append((f"{path}.{key}", f"unknown option{did_you_mean(key, fields)}; accepted: {accepted}"))
     kwargs = {}
     for name, f in fields.items():
         if name not in values:

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import pluggy
 
 from . import hookspecs
-from .errors import DuplicatePluginError, PluginNotFound
+from .errors import DuplicatePluginError, PluginNotFound, did_you_mean
 from .steps import STEP_KINDS, StepVariant
 
 MODEL_KIND = "model"
@@ -57,7 +57,8 @@ class Registry:
         except (KeyError, TypeError):  # TypeError: a name that is not a string (a list, a mapping)
             known = ", ".join(self.names(kind)) or "none"
             raise PluginNotFound(
-                (path or kind, f"unknown {kind} plugin {name!r}; registered: {known}")
+                (path or kind, f"unknown {kind} plugin {name!r}{did_you_mean(name, self.names(kind))}; "
+                               f"registered: {known}")
             ) from None
 
     def provider(self, kind: str, name: str) -> str:

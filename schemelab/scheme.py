@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import qp
-from .errors import PluginNotFound
+from .errors import PluginNotFound, did_you_mean
 from .grid import Grid, State
 from .model import Model
 from .options import parse_options
@@ -76,7 +76,8 @@ class SplitScheme(Model):
         variants, resolved = {}, {}
         for key in section:
             if key not in STEP_KINDS:
-                problems.append((f"scheme.{key}", f"unknown step; accepted: {', '.join(STEP_ORDER)}"))
+                problems.append((f"scheme.{key}",
+                                 f"unknown step{did_you_mean(key, STEP_ORDER)}; accepted: {', '.join(STEP_ORDER)}"))
         for kind in STEP_ORDER:
             variant, options, entry, errs = parse_step_entry(kind, section.get(kind), grid, registry, f"scheme.{kind}")
             problems += errs
