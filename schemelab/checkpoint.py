@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import os
+import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from .errors import ConfigError
-from .grid import State
+from .grid import Grid, State
+from .output import DamagedOutput
 
 NAME = "checkpoint.npz"
 
@@ -36,14 +38,28 @@ def save(directory, checkpoint: Checkpoint) -> None:
     os.replace(tmp, path)
 
 
-def load(directory) -> Checkpoint:
+def load(directory, grid: Grid | None = None) -> Checkpoint:
+    """The checkpoint of the run in ``directory``, checked to be whole (and to fit ``grid``).
+
+    A truncated or corrupt file is a :class:`~schemelab.output.DamagedOutput` naming it: np.load of
+    a cut zip archive fails on its directory or on a member's CRC, and a missing key or a field of
+    the wrong shape is reported the same way.
+    """
     path = Path(directory) / NAME
     if not path.is_file():
         raise ConfigError(("--resume", f"no checkpoint in {directory}; run without --resume to start afresh"))
-    with np.load(path) as data:
-        pressure = data["pressure"] if data["pressure"].size else None
-        state = State(float(data["t"]), data["density"].copy(), data["momentum"].copy(),
-                      None if pressure is None else pressure.copy())
-        first = dict(zip(data["first_keys"].tolist(), data["first_values"].tolist()))
-        model_state = {key[6:]: data[key].copy() for key in data.files if key.startswith("model_")}
-        return Checkpoint(int(data["step"]), state, int(data["n_outputs"]), first, model_state)
+    try:
+        with np.load(path) as data:
+            pressure = data["pressure"] if data["pressure"].size else None
+            state = State(float(data["t"]), data["density"].copy(), data["momentum"].copy(),
+                          None if pressure is None else pressure.copy())
+            first = dict(zip(data["first_keys"].tolist(), data["first_values"].tolist()))
+            model_state = {key[6:]: data[key].copy() for key in data.files if key.startswith("model_")}
+            loaded = Checkpoint(int(data["step"]), state, int(data["n_outputs"]), first, model_state)
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as exc:
+        raise DamagedOutput(f"{path} is damaged ({type(exc).__name__}: {exc}); it cannot be continued from: "
+                            "start the run afresh with --overwrite") from None
+    if grid is not None and (state.density.shape != (grid.size,) or state.momentum.shape != (grid.size, grid.dim)):
+        raise DamagedOutput(f"{path} holds fields of {state.density.size} cells where the grid has {grid.size}; "
+                            "start the run afresh with --overwrite")
+    return loaded

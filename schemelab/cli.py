@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 import warnings
 
@@ -14,7 +15,8 @@ def _run(args) -> int:
     from .runner import run
 
     result = run(args.config, args.output, overrides=args.set, progress=None if not args.quiet else False,
-                 checkpoint_every=args.checkpoint_every, resume=args.resume)
+                 checkpoint_every=args.checkpoint_every, resume=args.resume, overwrite=args.overwrite,
+                 command_line=["schemelab", *sys.argv[1:]] if args.argv is None else ["schemelab", *args.argv])
     s = result.summary
     picture = plot_density(result, result.output_dir / "density.png") if not args.no_plot else None
     print(f"{s['steps']} steps in {s['wall_time']:.2f} s; mass drift {s['largest_mass_drift']:.2e}, "
@@ -84,8 +86,17 @@ def _plugins(args) -> int:
     return 0
 
 
+def _version() -> str:
+    from importlib import metadata
+
+    return metadata.version("schemelab")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="schemelab", description=__doc__)
+    parser.add_argument("--version", action="version", version=f"schemelab {_version()}")
+    parser.add_argument("-v", "--verbose", action="count", default=0,
+                        help="log what schemelab does (-v: progress of runs and studies, -vv: debugging)")
     sub = parser.add_subparsers(dest="command", required=True)
     run_p = sub.add_parser("run", help="run a configuration (YAML)")
     run_p.add_argument("config", help="YAML run configuration")
@@ -96,6 +107,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="steps between checkpoints (default: every output, at least every 200 steps)")
     run_p.add_argument("--resume", action="store_true",
                        help="continue the run in the output directory from its last checkpoint")
+    run_p.add_argument("--overwrite", action="store_true",
+                       help="replace the run already in the output directory (its files and pictures)")
     run_p.add_argument("--no-plot", action="store_true", help="do not write density.png")
     run_p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     run_p.set_defaults(func=_run)
@@ -117,6 +130,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
+    args.argv = argv
+    logging.basicConfig(format="%(levelname)s %(name)s: %(message)s",
+                        level=(logging.WARNING, logging.INFO, logging.DEBUG)[min(args.verbose, 2)])
+    from .runner import Terminated
+
     with warnings.catch_warnings():
         warnings.simplefilter("always")
         warnings.formatwarning = lambda message, category, *rest: f"warning: {message}\n"
@@ -125,6 +143,9 @@ def main(argv=None) -> int:
         except SchemelabError as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2 if isinstance(exc, ValueError) else 1
+        except Terminated:
+            print("terminated: outputs written so far are kept", file=sys.stderr)
+            return 143
         except KeyboardInterrupt:
             print("interrupted: outputs written so far are kept", file=sys.stderr)
             return 130

@@ -7,8 +7,18 @@ Nothing already written is lost when a run is interrupted:
 - fields.nc (netCDF classic, 64-bit offsets) is appended one output time at a time along its
   unlimited ``t`` dimension and synced. Each record's ``t`` is written last, so a record cut short
   by a crash has ``t`` = NaN (its fill value), and :meth:`RunWriter.reopen` drops it; the records
-  before it are intact, since appending never rewrites them;
+  before it are intact, since appending never rewrites them. Each record also carries the CRC-32
+  of its fields (``record_crc32``), so that a file truncated or altered afterwards is detected
+  (netCDF reads the missing bytes of a truncated file as zeros, without an error);
 - config.yaml, summary.json and the checkpoint are written to a temporary name and renamed.
+
+Resuming verifies what it continues from (:func:`verified_rows`, :func:`read_fields` with
+``verify``): a torn or missing diagnostics row, a damaged or missing field record is a
+:class:`DamagedOutput` naming the file, never a silently wrong record.
+
+fields.nc follows the CF conventions (CF-1.8): every variable has ``long_name`` and ``units``
+(the scheme's quantities are nondimensional: ``units = "1"``); the global attributes give the
+schemelab version and the resolved configuration.
 """
 
 from __future__ import annotations
@@ -17,17 +27,29 @@ import csv
 import io
 import json
 import os
+import zlib
 from pathlib import Path
 
-import netCDF4
 import numpy as np
 import yaml
 
+from .errors import SchemelabError
 from .grid import Grid, State
 
 AXIS_NAMES = ("x", "y", "z")
 FIELDS = "fields.nc"
 DIAGNOSTICS = "diagnostics.csv"
+
+
+class DamagedOutput(SchemelabError, ValueError):
+    """A run's output file is truncated, torn or altered: it cannot be continued from."""
+
+
+def _record_crc(*arrays: np.ndarray) -> float:
+    crc = 0
+    for array in arrays:
+        crc = zlib.crc32(np.ascontiguousarray(array, dtype="f8").tobytes(), crc)
+    return float(crc)
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -36,26 +58,43 @@ def write_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def _create_fields(path: Path, grid: Grid) -> netCDF4.Dataset:
+def _describe(variable, long_name: str, units: str = "1", **more) -> None:
+    variable.long_name = long_name
+    variable.units = units
+    for key, value in more.items():
+        setattr(variable, key, value)
+
+
+def _create_fields(path: Path, grid: Grid, attributes: dict | None = None):
+    import netCDF4
+
     ds = netCDF4.Dataset(path, "w", format="NETCDF3_64BIT_OFFSET")
     ds.createDimension("t", None)
-    ds.createVariable("t", "f8", ("t",), fill_value=np.nan)
+    _describe(ds.createVariable("t", "f8", ("t",), fill_value=np.nan), "time (nondimensional)", axis="T")
     axes = AXIS_NAMES[: grid.dim]
     for name, coords in zip(axes, grid.axes):
         ds.createDimension(name, coords.size)
-        ds.createVariable(name, "f8", (name,))[:] = coords
+        coordinate = ds.createVariable(name, "f8", (name,))
+        coordinate[:] = coords
+        _describe(coordinate, f"cell centre {name}", axis=name.upper())
     ds.createDimension("component", grid.dim)
     ds.createDimension("name_length", 1)
     component = ds.createVariable("component", "S1", ("component", "name_length"))
     component[:] = netCDF4.stringtochar(np.array(axes, dtype="S1"))
     component._Encoding = "utf-8"
+    component.long_name = "momentum component"
     spatial = ("t",) + axes[::-1]  # density(t, y, x)
-    ds.createVariable("density", "f8", spatial).long_name = "density rho"
-    ds.createVariable("momentum", "f8", spatial + ("component",)).long_name = "momentum rho u"
-    pressure = ds.createVariable("pressure", "f8", spatial)
-    pressure.long_name = "impulse pressure pi of the last congestion projection (r = Id + grad pi)"
-    pressure.units = "length^2"
+    _describe(ds.createVariable("density", "f8", spatial), "density rho, in units of the maximal density")
+    _describe(ds.createVariable("momentum", "f8", spatial + ("component",)), "momentum rho u")
+    _describe(ds.createVariable("pressure", "f8", spatial),
+              "impulse pressure pi of the last congestion projection (r = Id + grad pi), length^2")
+    _describe(ds.createVariable("record_crc32", "f8", ("t",)), "CRC-32 of the record's density, momentum and "
+              "pressure, to detect a damaged file")
+    ds.Conventions = "CF-1.8"
+    ds.title = "schemelab run: fields at the output times"
     ds.h = grid.h
+    for key, value in (attributes or {}).items():
+        setattr(ds, key, value)
     return ds
 
 
@@ -71,15 +110,38 @@ def _from_file_layout(grid: Grid, values: np.ndarray) -> np.ndarray:
     return shaped.reshape((grid.size,) + values.shape[grid.dim:])
 
 
-def read_fields(directory, grid: Grid) -> list[State]:
-    """The complete output records of fields.nc, as states (a record cut short by a crash is skipped)."""
-    with netCDF4.Dataset(Path(directory) / FIELDS) as ds:
+def _damaged(name: str, what: str) -> DamagedOutput:
+    return DamagedOutput(f"{name} {what}; it cannot be continued from: start the run afresh with --overwrite "
+                         "(or restore the file)")
+
+
+def read_fields(directory, grid: Grid, verify: int | None = None) -> list[State]:
+    """The complete output records of fields.nc, as states (a record cut short by a crash is skipped).
+
+    ``verify``: the number of records that must be there and intact (their CRC-32 and time), as a
+    checkpoint expects; a missing or damaged one raises :class:`DamagedOutput`. Only those are read.
+    """
+    import netCDF4
+
+    path = Path(directory) / FIELDS
+    try:
+        ds = netCDF4.Dataset(path)
+    except OSError as exc:
+        raise _damaged(str(path), f"cannot be read ({exc})") from None
+    with ds:
         times = np.ma.filled(ds["t"][:], np.nan)
+        checked = "record_crc32" in ds.variables
+        crcs = np.ma.filled(ds["record_crc32"][:], np.nan) if checked else None
+        if verify is not None and not np.all(np.isfinite(times[:verify])) or (verify or 0) > times.size:
+            raise _damaged(str(path), f"holds {int(np.isfinite(times).sum())} complete records where the checkpoint "
+                                      f"expects {verify}")
         states = []
-        for k in np.flatnonzero(np.isfinite(times)):
-            states.append(State(float(times[k]), _from_file_layout(grid, np.asarray(ds["density"][k])),
-                                _from_file_layout(grid, np.asarray(ds["momentum"][k])),
-                                _from_file_layout(grid, np.asarray(ds["pressure"][k]))))
+        for k in np.flatnonzero(np.isfinite(times))[:verify]:
+            layers = [np.asarray(ds[name][k]) for name in ("density", "momentum", "pressure")]
+            if checked and verify is not None and _record_crc(*layers) != crcs[k]:
+                raise _damaged(str(path), f"record {k} (t = {times[k]:g}) does not match its checksum: the file "
+                                          "was truncated or altered")
+            states.append(State(float(times[k]), *(_from_file_layout(grid, layer) for layer in layers)))
     return states
 
 
@@ -95,10 +157,42 @@ def read_diagnostics(directory) -> list[dict]:
         return [{key: parse(value) for key, value in row.items()} for row in csv.DictReader(f)]
 
 
+def verified_rows(directory, last_step: int) -> list[dict]:
+    """diagnostics.csv rows of steps 0 to ``last_step``, as written, checked to be all there and whole.
+
+    Only the file's last line may be torn (a row cut short by a kill, after the checkpoint).
+    """
+    path = Path(directory) / DIAGNOSTICS
+    if not path.is_file():
+        raise _damaged(str(path), "is missing")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    whole = [None not in row.values() and None not in row for row in rows]
+    if not all(whole[:-1]):
+        bad = whole.index(False)
+        raise _damaged(str(path), f"has a torn row (line {bad + 2}) before its last line")
+    kept = []
+    for row in rows[: len(rows) - (not whole[-1] if rows else 0)]:
+        try:
+            step = int(row["step"])
+        except (TypeError, ValueError):
+            raise _damaged(str(path), f"has a row whose step is {row.get('step')!r}") from None
+        if step <= last_step:
+            kept.append(row)
+    steps = [int(row["step"]) for row in kept]
+    if steps != list(range(last_step + 1)):
+        missing = sorted(set(range(last_step + 1)) - set(steps))
+        raise _damaged(str(path), f"holds steps {steps[0] if steps else '-'}..{steps[-1] if steps else '-'} with "
+                                  f"{len(missing)} missing or repeated where the checkpoint is at step {last_step}"
+                                  + (f" (first missing: {missing[0]})" if missing else ""))
+    return kept
+
+
 class RunWriter:
     """Writes one run's outputs into ``directory`` as the run goes."""
 
-    def __init__(self, directory, grid: Grid, columns: list[str], _fields=None, _append=False):
+    def __init__(self, directory, grid: Grid, columns: list[str], attributes: dict | None = None, _fields=None,
+                 _append=False):
         self.directory = Path(directory)
         self.directory.mkdir(parents=True, exist_ok=True)
         self.grid = grid
@@ -107,7 +201,7 @@ class RunWriter:
         self._csv_fd = os.open(self.directory / DIAGNOSTICS, flags, 0o644)
         if not _append:
             self._write_line(dict(zip(columns, columns)))
-        self._fields = _fields if _fields is not None else _create_fields(self.directory / FIELDS, grid)
+        self._fields = _fields if _fields is not None else _create_fields(self.directory / FIELDS, grid, attributes)
 
     def _write_line(self, row: dict) -> None:
         line = io.StringIO()
@@ -115,30 +209,32 @@ class RunWriter:
         os.write(self._csv_fd, line.getvalue().encode())
 
     @classmethod
-    def reopen(cls, directory, grid: Grid, columns: list[str], last_step: int, n_outputs: int) -> RunWriter:
+    def reopen(cls, directory, grid: Grid, columns: list[str], last_step: int, n_outputs: int,
+               attributes: dict | None = None) -> RunWriter:
         """Continue the outputs of an interrupted run from a checkpoint taken after ``last_step``.
 
         Rows after ``last_step`` and output records beyond the first ``n_outputs`` were written after
-        the checkpoint: they are dropped (both files are rewritten under a temporary name first).
+        the checkpoint: they are dropped (both files are rewritten under a temporary name first). The
+        rows and records the checkpoint needs are verified first (:class:`DamagedOutput`).
         """
+        import netCDF4
+
         directory = Path(directory)
-        with open(directory / DIAGNOSTICS, newline="") as f:
-            rows = [row for row in csv.DictReader(f)  # kept as written; a torn last line has missing fields
-                    if None not in row.values() and int(row["step"]) <= last_step]
+        rows = verified_rows(directory, last_step)
+        states = read_fields(directory, grid, verify=n_outputs)
         tmp = directory / (DIAGNOSTICS + ".tmp")
         with open(tmp, "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
             writer.writeheader()
             writer.writerows(rows)
         os.replace(tmp, directory / DIAGNOSTICS)
-        states = read_fields(directory, grid)[:n_outputs]
         tmp = directory / (FIELDS + ".tmp")
-        ds = _create_fields(tmp, grid)
+        ds = _create_fields(tmp, grid, attributes)
         for state in states:
             _append(ds, grid, state)
         ds.close()
         os.replace(tmp, directory / FIELDS)
-        return cls(directory, grid, columns, netCDF4.Dataset(directory / FIELDS, "a"), _append=True)
+        return cls(directory, grid, columns, _fields=netCDF4.Dataset(directory / FIELDS, "a"), _append=True)
 
     def write_fields(self, state: State) -> None:
         _append(self._fields, self.grid, state)
@@ -161,8 +257,9 @@ class RunWriter:
 
 def _append(ds: netCDF4.Dataset, grid: Grid, state: State) -> None:
     k = ds.dimensions["t"].size
-    ds["density"][k] = _to_file_layout(grid, state.density)
-    ds["momentum"][k] = _to_file_layout(grid, state.momentum)
     pressure = state.pressure if state.pressure is not None else np.zeros(grid.size)
-    ds["pressure"][k] = _to_file_layout(grid, pressure)
+    layers = [_to_file_layout(grid, values) for values in (state.density, state.momentum, pressure)]
+    for name, layer in zip(("density", "momentum", "pressure"), layers):
+        ds[name][k] = layer
+    ds["record_crc32"][k] = _record_crc(*layers)
     ds["t"][k] = state.t  # last: a record without its time was cut short

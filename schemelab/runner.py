@@ -2,22 +2,27 @@
 
 from __future__ import annotations
 
+import contextlib
+import logging
+import signal
+import threading
 import time
 from dataclasses import dataclass, field
-from importlib import metadata
 from pathlib import Path
 
 import numpy as np
-import yaml
-from tqdm import tqdm
 
-from . import checkpoint
+from . import checkpoint, rundir
 from .config import RunConfig, load_config
 from .errors import ConfigError, StepError
 from .grid import Grid, State
 from .output import RunWriter, read_diagnostics, read_fields
+from .provenance import package_versions, provenance
 from .registry import get_registry
 from .steps import StepContext
+from .yamlio import read_yaml_file
+
+log = logging.getLogger(__name__)
 
 STEP_TIMES = ("time_velocity_projection", "time_transport", "time_congestion_projection", "time_reconstruction")
 
@@ -55,8 +60,35 @@ class Result:
     output_dir: Path | None = None
     final_state: State | None = field(default=None, repr=False)
 
+    def __repr__(self) -> str:
+        return (f"Result(status={self.summary.get('status')!r}, steps={self.summary.get('steps')}, "
+                f"grid={self.grid.shape}, times={self.times.shape}, density={self.density.shape}, "
+                f"momentum={self.momentum.shape}, output_dir={str(self.output_dir) if self.output_dir else None!r})")
+
 
 RESUMABLE_SECTIONS = ("model", "domain", "initial")  # must match to continue a run from a checkpoint
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, handled as Ctrl-C: the run stops as ``interrupted`` with its outputs flushed."""
+
+
+@contextlib.contextmanager
+def sigterm_as_interrupt():
+    """Within the block, SIGTERM raises :class:`Terminated` (in the main thread only, where Python
+    delivers signals); the previous handler is restored afterwards."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum, frame):
+        raise Terminated(f"terminated by signal {signum}")
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def default_checkpoint_every(n_steps: int, output_stride: int) -> int:
@@ -67,133 +99,221 @@ def default_checkpoint_every(n_steps: int, output_stride: int) -> int:
 def _check_resumable(directory: Path, resolved: dict, tau: float) -> None:
     if not (directory / "config.yaml").is_file():
         raise ConfigError(("--resume", f"no run to resume in {directory}; run without --resume to start afresh"))
-    previous = yaml.safe_load((directory / "config.yaml").read_text())
+    previous = read_yaml_file(directory / "config.yaml", "the run's config.yaml")
+    if not isinstance(previous, dict) or not isinstance(previous.get("time"), dict):
+        raise ConfigError(("--resume", f"{directory / 'config.yaml'} is not a run configuration; start afresh "
+                                       "with --overwrite"))
     changed = [key for key in RESUMABLE_SECTIONS if previous.get(key) != resolved.get(key)]
-    if previous["time"]["tau"] != tau:
+    if previous["time"].get("tau") != tau:
         changed.append("time.tau")
     if changed:
         raise ConfigError([(key, f"differs from the run in {directory}; a run can only be resumed with the same "
                                  f"{', '.join(RESUMABLE_SECTIONS)} and time.tau") for key in changed])
 
 
+def _fields_bytes(cfg: RunConfig) -> float:
+    """Size of fields.nc at the end of the run: density, momentum, pressure and time per output."""
+    outputs = cfg.n_steps // cfg.output_stride + 2
+    return outputs * cfg.grid.size * (cfg.grid.dim + 2) * 8.0
+
+
 def run(config, output_dir=None, overrides=(), progress: bool | None = None,
-        checkpoint_every: int | None = None, resume: bool = False) -> Result:
+        checkpoint_every: int | None = None, resume: bool = False, overwrite: bool = False,
+        command_line: list[str] | None = None) -> Result:
     """Run a configuration (a dict, or a path to a YAML file) and return its :class:`Result`.
 
-    ``output_dir``: where to write config.yaml, diagnostics.csv, fields.nc, summary.json and
-    checkpoint.npz (nothing is written when None). ``overrides``: ``key.path=value`` strings.
-    ``progress``: show a progress bar (default: only on a terminal). ``checkpoint_every``: steps
-    between checkpoints (default: every output, at least every 200 steps). ``resume``: continue
-    the run in ``output_dir`` from its last checkpoint; the scheme and t_end may have changed
-    (to change a back-end after a failure, or to run further), not the grid, the initial data or τ.
+    Parameters
+    ----------
+    config : dict or path
+        The run configuration (see the README's configuration reference).
+    output_dir : path, optional
+        Where to write config.yaml, diagnostics.csv, fields.nc, summary.json and checkpoint.npz
+        (nothing is written when None). A directory that already holds a run is refused unless
+        ``overwrite`` or ``resume``; a directory in use by another run is refused.
+    overrides : sequence of str
+        ``key.path=value`` strings, values read as YAML.
+    progress : bool, optional
+        Show a progress bar (default: only on a terminal).
+    checkpoint_every : int, optional
+        Steps between checkpoints (default: every output, at least every 200 steps).
+    resume : bool
+        Continue the run in ``output_dir`` from its last checkpoint, after verifying it and the
+        outputs written before it; the scheme and t_end may have changed (to change a back-end after
+        a failure, or to run further), not the grid, the initial data or τ.
+    overwrite : bool
+        Remove the run already in ``output_dir`` (its pictures included) and start afresh.
+    command_line : list of str, optional
+        Recorded in config.yaml (default: ``sys.argv``).
+
+    Returns
+    -------
+    Result
+        Fields at the output times, per-step diagnostics, the resolved configuration and the summary.
+        Whatever ends the run early (a step error, any other exception, Ctrl-C or SIGTERM) is recorded
+        in summary.json (``failed`` with the error, or ``interrupted``) and raised again.
     """
     registry = get_registry()
     cfg: RunConfig = load_config(config, overrides, registry)
-    grid = cfg.grid
-    model = cfg.model_cls(grid, cfg.tau, cfg.model_settings, registry)
-    columns = base_columns(grid.dim) + model.diagnostic_columns()
-    resolved = dict(cfg.resolved)
-    resolved["versions"] = {"schemelab": metadata.version("schemelab"), "numpy": np.__version__,
-                            **model.versions()}
-    every = checkpoint_every or default_checkpoint_every(cfg.n_steps, cfg.output_stride)
-    directory = Path(output_dir) if output_dir is not None else None
-    if resume and directory is None:
+    if resume and output_dir is None:
         raise ConfigError(("--resume", "needs the output directory of the run to continue"))
-
-    if resume:
-        _check_resumable(directory, resolved, cfg.tau)
-        start = checkpoint.load(directory)
-        model.restore(start.model_state)
-        writer = RunWriter.reopen(directory, grid, columns, start.step, start.n_outputs)
-        state, first, first_step = start.state, start.first, start.step + 1
-        rows = [row for row in read_diagnostics(directory) if row["step"] <= start.step]
-        outputs = start.n_outputs
-    else:
-        model.start(resolved)
-        writer = RunWriter(directory, grid, columns) if directory is not None else None
-        state = State(0.0, cfg.density.copy(), cfg.momentum.copy())
-        first, first_step, rows, outputs = state_diagnostics(grid, state), 1, [], 0
-    snapshots: list[State] = []  # kept in memory only when nothing is written
-    if writer:
-        writer.write_config(resolved)
-
-    def record(step: int, info: dict):
-        row = {column: 0 for column in columns}
-        row.update(state_diagnostics(grid, state), step=step, **info)
-        row["mass_drift"] = abs(row["mass"] - first["mass"]) / first["mass"]
-        row["momentum_drift"] = float(np.linalg.norm(
-            [row[f"momentum_{a}"] - first[f"momentum_{a}"] for a in "xyz"[: grid.dim]]))
-        rows.append(row)
-        if writer:
-            writer.write_row(row)
-
-    def snapshot():
-        nonlocal outputs
-        outputs += 1
-        if writer:
-            writer.write_fields(state)
-        else:
-            snapshots.append(state.copy())
-
-    def save_checkpoint(step: int):
-        if writer:
-            checkpoint.save(directory, checkpoint.Checkpoint(step, state, outputs, first, model.internal_state()))
-
-    started = time.perf_counter()
-    status, error, n = "completed", None, first_step - 1
-    try:
+    if resume and overwrite:
+        raise ConfigError(("--overwrite", "and --resume exclude each other: continue the run or replace it"))
+    model = cfg.model_cls(cfg.grid, cfg.tau, cfg.model_settings, registry)
+    resolved = dict(cfg.resolved)
+    resolved["versions"] = {**package_versions(), **model.versions()}
+    resolved["provenance"] = provenance(overrides, command_line)
+    if output_dir is None:
+        return _Controller(cfg, model, resolved, None, checkpoint_every).run(progress, resume=False)
+    directory = Path(output_dir)
+    with rundir.claim(directory, "resume" if resume else "overwrite" if overwrite else "new"):
         if not resume:
-            record(0, {})
-            snapshot()
-            save_checkpoint(0)
-        bar = tqdm(total=cfg.n_steps, initial=first_step - 1, disable=(None if progress is None else not progress),
-                   unit="step", desc=f"schemelab {cfg.resolved['model']}", leave=False)
-        with bar:
-            for n in range(first_step, cfg.n_steps + 1):
-                ctx = StepContext(step=n, t=state.t, tau=cfg.tau)
-                state, info = model.step(state, ctx)
-                state.t = n * cfg.tau  # no accumulated round-off in t
-                record(n, info)
-                if n % cfg.output_stride == 0 or n == cfg.n_steps:
-                    snapshot()
-                if n % every == 0 or n == cfg.n_steps:
-                    save_checkpoint(n)
-                bar.update()
-                bar.set_postfix(t=f"{state.t:.4g}", max_rho=f"{state.density.max():.4f}", refresh=False)
-    except StepError as exc:
-        status, error = "failed", str(exc)
-        if writer:
-            last = checkpoint.load(directory).step
-            exc.args = (f"{exc}; outputs up to step {last} are in {directory}: change the configuration and "
-                        f"continue with --resume",)
-            error = str(exc)
-        raise
-    except KeyboardInterrupt:
-        status, error = "interrupted", f"interrupted at step {n}"
-        raise
-    finally:
-        diagnostics = {key: np.array([row.get(key, 0) for row in rows]) for key in columns}
+            rundir.check_room(directory, _fields_bytes(cfg), "fields.nc")
+        return _Controller(cfg, model, resolved, directory, checkpoint_every).run(progress, resume)
+
+
+class _Controller:
+    """The time loop of one run: steps the model, records each step, writes outputs and checkpoints."""
+
+    def __init__(self, cfg: RunConfig, model, resolved: dict, directory: Path | None, checkpoint_every):
+        self.cfg, self.model, self.resolved, self.directory = cfg, model, resolved, directory
+        self.grid = cfg.grid
+        self.columns = base_columns(self.grid.dim) + model.diagnostic_columns()
+        self.every = checkpoint_every or default_checkpoint_every(cfg.n_steps, cfg.output_stride)
+        self.writer: RunWriter | None = None
+        self.rows: list[dict] = []
+        self.snapshots: list[State] = []  # kept in memory only when nothing is written
+        self.outputs = 0
+
+    def _attributes(self) -> dict:
+        from .yamlio import dump_yaml
+
+        return {"source": f"schemelab {self.resolved['versions']['schemelab']}",
+                "schemelab_version": self.resolved["versions"]["schemelab"],
+                "schemelab_config": dump_yaml({k: v for k, v in self.resolved.items() if k != "versions"})}
+
+    def _start(self, resume: bool) -> int:
+        """Set up the state, the writer and the rows; returns the first step to compute."""
+        cfg, directory = self.cfg, self.directory
+        if resume:
+            _check_resumable(directory, self.resolved, cfg.tau)
+            start = checkpoint.load(directory, self.grid)
+            if start.step > cfg.n_steps:
+                raise ConfigError(("time.t_end", f"got {cfg.t_end:g}, before the run's time t = {start.state.t:g} "
+                                                 f"(step {start.step}); resume with a later t_end, or start afresh "
+                                                 "with --overwrite"))
+            self.model.restore(start.model_state)
+            self.writer = RunWriter.reopen(directory, self.grid, self.columns, start.step, start.n_outputs,
+                                           self._attributes())
+            self.state, self.first, self.outputs = start.state, start.first, start.n_outputs
+            self.rows = [row for row in read_diagnostics(directory) if row["step"] <= start.step]
+            log.info("resuming %s from step %d (t = %g)", directory, start.step, start.state.t)
+            self.writer.write_config(self.resolved)
+            return start.step + 1
+        self.model.start(self.resolved)
+        self.state = State(0.0, cfg.density.copy(), cfg.momentum.copy())
+        self.first = state_diagnostics(self.grid, self.state)
+        if directory is not None:
+            self.writer = RunWriter(directory, self.grid, self.columns, self._attributes())
+            self.writer.write_config(self.resolved)
+        self.record(0, {})
+        self.snapshot()
+        self.save_checkpoint(0)
+        return 1
+
+    def record(self, step: int, info: dict) -> None:
+        row = {column: 0 for column in self.columns}
+        row.update(state_diagnostics(self.grid, self.state), step=step, **info)
+        row["mass_drift"] = abs(row["mass"] - self.first["mass"]) / self.first["mass"]
+        row["momentum_drift"] = float(np.linalg.norm(
+            [row[f"momentum_{a}"] - self.first[f"momentum_{a}"] for a in "xyz"[: self.grid.dim]]))
+        self.rows.append(row)
+        if self.writer:
+            self.writer.write_row(row)
+
+    def snapshot(self) -> None:
+        self.outputs += 1
+        if self.writer:
+            self.writer.write_fields(self.state)
+        else:
+            self.snapshots.append(self.state.copy())
+
+    def save_checkpoint(self, step: int) -> None:
+        if self.writer:
+            checkpoint.save(self.directory, checkpoint.Checkpoint(step, self.state, self.outputs, self.first,
+                                                                  self.model.internal_state()))
+
+    def run(self, progress, resume: bool) -> Result:
+        cfg = self.cfg
+        started = time.perf_counter()
+        status, error, n = "completed", None, 0
+        try:
+            with sigterm_as_interrupt():
+                first_step = self._start(resume)
+                n = first_step - 1
+                bar = _progress_bar(cfg, first_step, progress)
+                with bar:
+                    for n in range(first_step, cfg.n_steps + 1):
+                        state, info = self.model.step(self.state, StepContext(step=n, t=self.state.t, tau=cfg.tau))
+                        state.t = n * cfg.tau  # no accumulated round-off in t
+                        self.state = state
+                        self.record(n, info)
+                        if n % cfg.output_stride == 0 or n == cfg.n_steps:
+                            self.snapshot()
+                        if n % self.every == 0 or n == cfg.n_steps:
+                            self.save_checkpoint(n)
+                        bar.update()
+                        bar.set_postfix(t=f"{state.t:.4g}", max_rho=f"{state.density.max():.4f}", refresh=False)
+        except KeyboardInterrupt as exc:
+            status, error = "interrupted", f"interrupted at step {n}" + (f" ({exc})" if str(exc) else "")
+            raise
+        except StepError as exc:
+            status, error = "failed", str(exc)
+            if self.writer and (self.directory / checkpoint.NAME).is_file():
+                last = checkpoint.load(self.directory, self.grid).step
+                exc.args = (f"{exc}; outputs up to step {last} are in {self.directory}: change the configuration "
+                            f"and continue with --resume",)
+                error = str(exc)
+            raise
+        except BaseException as exc:  # any other failure, a plugin's bug or a MemoryError included
+            status, error = "failed", f"{type(exc).__name__} at step {n}: {exc}"
+            raise
+        finally:
+            summary = self._finish(status, error, time.perf_counter() - started)
+        return self._result(summary)
+
+    def _finish(self, status: str, error: str | None, wall_time: float) -> dict:
+        diagnostics = {key: np.array([row.get(key, 0) for row in self.rows]) for key in self.columns}
+        self.diagnostics = diagnostics
         summary = {
             "status": status,
             "error": error,
-            "wall_time": time.perf_counter() - started,
-            "steps": len(rows) - 1,
-            "final": {key: value for key, value in rows[-1].items()} if rows else {},
+            "wall_time": wall_time,
+            "steps": max(len(self.rows) - 1, 0),
+            "final": dict(self.rows[-1]) if self.rows else {},
             "largest_mass_drift": float(diagnostics["mass_drift"].max(initial=0.0)),
             "largest_momentum_drift": float(diagnostics["momentum_drift"].max(initial=0.0)),
             "largest_max_density": float(diagnostics["max_density"].max(initial=0.0)),
         }
-        if writer:
-            writer.write_summary(summary)
-            writer.close()
+        if self.writer:  # none when a resume failed its checks: the interrupted run's summary stays
+            self.writer.write_summary(summary)
+            self.writer.close()
+        return summary
 
-    if writer:
-        snapshots = read_fields(directory, grid)
+    def _result(self, summary: dict) -> Result:
+        grid = self.grid
+        snapshots = read_fields(self.directory, grid) if self.writer else self.snapshots
 
-    def stack(name):
-        return np.stack([grid.unflatten(getattr(s, name)) for s in snapshots])
+        def stack(name):
+            return np.stack([grid.unflatten(getattr(s, name)) for s in snapshots])
 
-    pressure = np.stack([grid.unflatten(s.pressure if s.pressure is not None else np.zeros(grid.size))
-                         for s in snapshots])
-    return Result(grid, np.array([s.t for s in snapshots]), stack("density"), stack("momentum"), pressure,
-                  diagnostics, resolved, summary, directory, state)
+        pressure = np.stack([grid.unflatten(s.pressure if s.pressure is not None else np.zeros(grid.size))
+                             for s in snapshots])
+        return Result(grid, np.array([s.t for s in snapshots]), stack("density"), stack("momentum"), pressure,
+                      self.diagnostics, self.resolved, summary, self.directory, self.state)
+
+
+def _progress_bar(cfg: RunConfig, first_step: int, progress):
+    from tqdm import tqdm
+
+    return tqdm(total=cfg.n_steps, initial=first_step - 1, disable=(None if progress is None else not progress),
+                unit="step", desc=f"schemelab {cfg.resolved['model']}", leave=False)

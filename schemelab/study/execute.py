@@ -18,6 +18,8 @@ from pathlib import Path
 from tqdm import tqdm
 
 from ..output import write_atomic
+from ..rundir import claim
+from ..runner import sigterm_as_interrupt
 from .jobs import CASE_FILE, execute_case
 from .report import write_report
 from .results import case_dir, outcome_of, result_rows, write_results
@@ -39,20 +41,57 @@ class StudyResult:
         return self.failed == 0
 
 
+def _end_with_parent(parent: int) -> None:
+    """Worker initializer: the worker ends when the study process does, however it ends.
+
+    On Linux the kernel sends SIGTERM to the worker when its parent dies (PR_SET_PDEATHSIG), even
+    by SIGKILL; elsewhere a daemon thread polls the parent's pid. SIGTERM stops the case's run as
+    ``interrupted``, with its outputs flushed.
+    """
+    import ctypes
+    import os
+    import signal
+    import threading
+    import time
+
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent:  # the parent died before the call above took effect
+        os.kill(os.getpid(), signal.SIGTERM)
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os.kill(os.getpid(), signal.SIGTERM)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
 def _local(cases, output, jobs):
     """Yield ``(case, outcome)`` as cases finish, in ``jobs`` processes (in this one for jobs = 1)."""
+    import os
+
     if jobs == 1:
         for case in cases:
             yield case, execute_case(case.job, case.config, str(case_dir(output, case)))
         return
-    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn"))
+    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn"),
+                               initializer=_end_with_parent, initargs=(os.getpid(),))
+    finished = False
     try:
         pending = {pool.submit(execute_case, c.job, c.config, str(case_dir(output, c))): c for c in cases}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for future in done:
                 yield pending.pop(future), future.result()
+        finished = True
     finally:
+        if not finished:  # interrupted (Ctrl-C, SIGTERM) or failed: the running cases stop too
+            for process in list((pool._processes or {}).values()):
+                process.terminate()
         pool.shutdown(wait=True, cancel_futures=True)
 
 
@@ -63,7 +102,14 @@ def _dask(cases, output, address):
         from ..errors import ConfigError
 
         raise ConfigError(("--dask-scheduler", "needs the distributed package: pip install 'schemelab[dask]'")) from None
-    client = Client(address)
+    from ..errors import ConfigError
+
+    try:  # waits distributed.comm.timeouts.connect (Dask's configuration, 30 s by default)
+        client = Client(address)
+    except (OSError, TimeoutError, ValueError, TypeError) as exc:
+        detail = " ".join(str(exc).split()) or type(exc).__name__
+        raise ConfigError(("--dask-scheduler", f"cannot reach the scheduler at {address!r}: {detail[:200]}; "
+                                               "check the address (tcp://host:port) and that it runs")) from None
     futures = {}
     try:
         for case in cases:
@@ -82,6 +128,11 @@ def run_study(study_path, output, jobs: int = 1, dask_scheduler: str | None = No
     """Run every case of the study that has no completed outcome in ``output``; write the report."""
     study: Study = load_study(study_path)
     output = Path(output)
+    with claim(output, "study"), sigterm_as_interrupt():
+        return _run_claimed(study, output, jobs, dask_scheduler, progress, log)
+
+
+def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log) -> StudyResult:
     (output / "cases").mkdir(parents=True, exist_ok=True)
     shutil.copyfile(study.path, output / STUDY_COPY)
     todo: list[Case] = []

@@ -40,7 +40,7 @@ class RunJob:
 
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            result = run(config, directory, progress=False)
+            result = run(config, directory, progress=False, overwrite=True)
         if result.summary["status"] != "completed":
             raise SchemelabError(result.summary["error"])
 
