@@ -11,13 +11,14 @@ from .errors import SchemelabError
 
 
 def _run(args) -> int:
-    from .plot import plot_density
     from .runner import run
 
     result = run(args.config, args.output, overrides=args.set, progress=None if not args.quiet else False,
                  checkpoint_every=args.checkpoint_every, resume=args.resume, overwrite=args.overwrite,
                  command_line=["schemelab", *sys.argv[1:]] if args.argv is None else ["schemelab", *args.argv])
     s = result.summary
+    if not args.no_plot:
+        from .plot import plot_density
     picture = plot_density(result, result.output_dir / "density.png") if not args.no_plot else None
     print(f"{s['steps']} steps in {s['wall_time']:.2f} s; mass drift {s['largest_mass_drift']:.2e}, "
           f"momentum drift {s['largest_momentum_drift']:.2e}, max density {s['largest_max_density']:.12g}")

@@ -12,6 +12,9 @@ verified to 1e-9 after every solve).
 
 from __future__ import annotations
 
+import contextlib
+import os
+import sys
 import time
 import warnings
 from dataclasses import dataclass
@@ -32,22 +35,31 @@ HIGH_ACCURACY: dict[str, dict] = {
     "osqp": {"eps_abs": 1e-11, "eps_rel": 1e-11, "polishing": True, "max_iter": 100000},
     "clarabel": {"tol_gap_abs": 1e-11, "tol_gap_rel": 1e-11, "tol_feas": 1e-11},
     "scs": {"eps_abs": 1e-10, "eps_rel": 1e-10, "max_iters": 100000},
-    "highs": {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10},
+    "highs": {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10, "output_flag": False},
 }
 CVXPY_SOLVER = ("CLARABEL", {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10})
 
 
+#: qpsolvers' sparse back-ends and the module each needs (found without importing it).
+QPSOLVERS_SPARSE = {"clarabel": "clarabel", "cvxopt": "cvxopt", "gurobi": "gurobipy", "highs": "highspy",
+                    "kvxopt": "kvxopt", "mosek": "mosek", "osqp": "osqp", "piqp": "piqp", "proxqp": "proxsuite",
+                    "qpalm": "qpalm", "scs": "scs"}
+
+
 def available_backends() -> list[str]:
-    """Installed back-ends: qpsolvers' sparse solvers, then cvxpy (which calls Clarabel)."""
-    import qpsolvers
+    """Installed back-ends: qpsolvers' sparse solvers whose package is installed, then cvxpy.
 
-    names = list(qpsolvers.sparse_solvers)
-    try:
-        import cvxpy  # noqa: F401
+    Found with :func:`importlib.util.find_spec`, so that validating a configuration or listing the
+    plugins does not import the solvers (qpsolvers imports every installed one, about 1 s).
+    """
+    from importlib.util import find_spec
 
+    if find_spec("qpsolvers") is None:
+        names = []
+    else:
+        names = [name for name, module in QPSOLVERS_SPARSE.items() if find_spec(module) is not None]
+    if find_spec("cvxpy") is not None:
         names.append(CVXPY)
-    except ImportError:
-        pass
     return names
 
 
@@ -101,11 +113,32 @@ def _status_of(solution) -> tuple[str, int]:
     return str(status), iterations
 
 
+@contextlib.contextmanager
+def _quiet_stdout():
+    """Discard what compiled back-ends print on file descriptor 1 (HiGHS prints its banner from C when
+    its first solver object is made, whatever the options say)."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # stdout replaced by an object without a descriptor
+        yield
+        return
+    sys.stdout.flush()
+    saved = os.dup(fd)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, fd)
+        yield
+    finally:
+        os.dup2(saved, fd)
+        os.close(saved)
+        os.close(devnull)
+
+
 def _solve_qpsolvers(P, q, G, h, lb, backend):
     import qpsolvers
 
     problem = qpsolvers.Problem(P, q, G, h, lb=lb)
-    with warnings.catch_warnings():
+    with warnings.catch_warnings(), _quiet_stdout():
         warnings.simplefilter("ignore")
         solution = qpsolvers.solve_problem(problem, solver=backend, **HIGH_ACCURACY.get(backend, {}))
     status, iterations = _status_of(solution)

@@ -31,7 +31,6 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-import ot
 from scipy.optimize import minimize
 from scipy.special import logsumexp
 
@@ -226,6 +225,8 @@ class EntropicOTProjection(CongestionProjection):
 
     def _pot(self, density, where):
         """All occupied cells to all cells within ``pot_rings`` of them (dense): POT's log-domain solver."""
+        import ot  # imported where used: loading POT takes 0.6 s
+
         grid, eps = self.grid, self.options.epsilon
         sources = np.flatnonzero(density > 0)
         targets = sources

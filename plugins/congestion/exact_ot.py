@@ -18,7 +18,6 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-import ot
 import scipy.sparse as sp
 from scipy.spatial import cKDTree
 
@@ -60,6 +59,8 @@ class ExactOTProjection(CongestionProjection):
         Returns the plan's real entries, the potentials u (sources) and w ≥ 0 (targets) in length²,
         and the number of arcs.
         """
+        import ot  # imported where used: loading POT takes 0.6 s
+
         h = self.grid.h
         n_s, n_t = len(source_x), len(target_x)
         tree, radius = cKDTree(target_x), self.options.arc_radius
@@ -109,6 +110,8 @@ class ExactOTProjection(CongestionProjection):
         return plan.row[real], plan.col[real], plan.data[real], u, w, int(i.size)
 
     def project(self, density, ctx):
+        import ot  # imported where used: loading POT takes 0.6 s
+
         grid = self.grid
         info = {"max_density": float(density.max(initial=0)), "region_cells": 0, "target_cells": 0, "rounds": 0,
                 "arcs": 0, "residual": 0.0, "status": "skipped"}

@@ -10,7 +10,6 @@ Both densities are normalised to unit mass for W2 (dust removed at the walls is 
 from dataclasses import dataclass
 
 import numpy as np
-import ot
 
 from schemelab import hookimpl
 from schemelab.metrics import Metric, MetricError, time_label
@@ -76,6 +75,8 @@ class ReferenceDistance(Metric):
         return self.options.reference
 
     def compute(self, case, reference):
+        import ot  # imported where used: loading POT takes 0.6 s
+
         t = float(case.fields[0][-1]) if self.options.time < 0 else self.options.time
         rho, _ = case.at(t)
         rho_ref, _ = reference.at(t)
