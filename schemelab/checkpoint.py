@@ -49,7 +49,7 @@ def load(directory, grid: Grid | None = None) -> Checkpoint:
     if not path.is_file():
         raise ConfigError(("--resume", f"no checkpoint in {directory}; run without --resume to start afresh"))
     try:
-        with np.load(path) as data:
+        with open(path, "rb") as file, np.load(file) as data:
             pressure = data["pressure"] if data["pressure"].size else None
             state = State(float(data["t"]), data["density"].copy(), data["momentum"].copy(),
                           None if pressure is None else pressure.copy())

@@ -138,7 +138,7 @@ def main(argv=None) -> int:
 
     with warnings.catch_warnings():
         warnings.simplefilter("always")
-        warnings.formatwarning = lambda message, category, *rest: f"warning: {message}\n"
+        warnings.showwarning = lambda message, *rest, **kw: print(f"warning: {message}", file=sys.stderr)
         try:
             return args.func(args)
         except SchemelabError as exc:

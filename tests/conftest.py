@@ -1,5 +1,6 @@
 import os
 import warnings
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -42,3 +43,27 @@ def _no_warning_noise():
 @pytest.fixture
 def rng():
     return np.random.default_rng(20151103)
+
+
+@dataclass
+class CliOutcome:
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+@pytest.fixture
+def cli(capsys):
+    """``cli(*args)``: the ``schemelab`` command run in this process (no interpreter start-up per call)."""
+    from schemelab.cli import main
+
+    def call(*args) -> CliOutcome:
+        capsys.readouterr()
+        try:
+            code = main([str(a) for a in args])
+        except SystemExit as exc:  # argparse: --version, usage errors
+            code = exc.code
+        captured = capsys.readouterr()
+        return CliOutcome(code, captured.out, captured.err)
+
+    return call

@@ -2,8 +2,6 @@
 
 import csv
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -15,13 +13,9 @@ import schemelab
 STUDY = "studies/quickstart-collision-1d.yaml"
 
 
-def schemelab_cli(*args):
-    return subprocess.run([sys.executable, "-m", "schemelab.cli", *args], capture_output=True, text=True)
-
-
-def test_run_writes_every_output(tmp_path):
+def test_run_writes_every_output(tmp_path, cli):
     out = tmp_path / "run"
-    done = schemelab_cli("run", STUDY, "-o", str(out), "--set", "time.t_end=0.15")
+    done = cli("run", STUDY, "-o", str(out), "--set", "time.t_end=0.15")
     assert done.returncode == 0, done.stderr
     config = yaml.safe_load((out / "config.yaml").read_text())
     assert config["time"]["t_end"] == pytest.approx(0.15)
@@ -73,21 +67,21 @@ def test_fields_nc_layout_in_2d(tmp_path):
         (["--set", "domain"], "key.path=value"),
     ],
 )
-def test_bad_input_is_one_line_without_traceback(tmp_path, args, words):
-    done = schemelab_cli("run", STUDY, "-o", str(tmp_path / "x"), *args)
+def test_bad_input_is_one_line_without_traceback(tmp_path, cli, args, words):
+    done = cli("run", STUDY, "-o", str(tmp_path / "x"), *args)
     assert done.returncode == 2
     lines = [line for line in done.stderr.splitlines() if not line.startswith("warning:")]
     assert len(lines) == 1 and lines[0].startswith("error: ") and words in lines[0]
     assert "Traceback" not in done.stderr
 
 
-def test_missing_file_is_reported(tmp_path):
-    done = schemelab_cli("run", str(tmp_path / "none.yaml"), "-o", str(tmp_path / "x"))
+def test_missing_file_is_reported(tmp_path, cli):
+    done = cli("run", str(tmp_path / "none.yaml"), "-o", str(tmp_path / "x"))
     assert done.returncode == 2 and "does not exist" in done.stderr
 
 
-def test_scheme_failure_is_one_line_with_step_and_time(tmp_path):
-    done = schemelab_cli("run", STUDY, "-o", str(tmp_path / "x"), "--set", "initial.0.velocity=[-10.0]",
+def test_scheme_failure_is_one_line_with_step_and_time(tmp_path, cli):
+    done = cli("run", STUDY, "-o", str(tmp_path / "x"), "--set", "initial.0.velocity=[-10.0]",
                          "--set", "time.t_end=0.1")
     assert done.returncode == 1
     assert "leaves the domain" in done.stderr and "step" in done.stderr and "Traceback" not in done.stderr

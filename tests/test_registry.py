@@ -100,9 +100,10 @@ def test_duplicate_name_names_both_providers(third_party):
     assert "damping_plugin" in message and "other_plugin" in message
 
 
-def test_plugins_command_lists_every_variant():
-    out = subprocess.run([sys.executable, "-m", "schemelab.cli", "plugins"], capture_output=True, text=True,
-                         check=True).stdout
+def test_plugins_command_lists_every_variant(cli):
+    done = cli("plugins")
+    assert done.returncode == 0
+    out = done.stdout
     for name in ("pairwise-qp", "isotonic", "lagrangian", "neighbour-qp", "neighbour-lp", "exact-ot", "momentum",
                  "averaged", "grid"):
         assert f"  {name}" in out

@@ -42,10 +42,10 @@ def test_sigkill_then_resume_is_bit_for_bit(tmp_path, config):
     path = tmp_path / "config.yaml"
     path.write_text(yaml.safe_dump(config))
     reference, killed = tmp_path / "reference", tmp_path / "killed"
-    subprocess.run(cli("run", str(path), "-o", str(reference), "-q", "--no-plot"), check=True, capture_output=True)
+    schemelab.run(path, reference)
     n_rows = len(read_rows(reference))
 
-    rng = np.random.default_rng()
+    rng = np.random.default_rng(len(config["initial"]))  # the kill lands anywhere; seeded, to replay a failure
     kill_after = int(rng.integers(5, n_rows - 5))
     process = subprocess.Popen(cli("run", str(path), "-o", str(killed), "-q", "--no-plot", "--checkpoint-every", "7"),
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
