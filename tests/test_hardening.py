@@ -78,8 +78,10 @@ def test_sigterm_is_an_interruption_with_outputs_flushed(tmp_path):
     summary = summary_of(out)
     assert summary["status"] == "interrupted" and summary["steps"] >= 29
     assert not (out / LOCK).exists()
-    resumed = schemelab.run(config, out, resume=True, overrides=["time.t_end=0.1", "scheme.transport.outflow=remove"])
-    assert resumed.summary["status"] == "completed" and resumed.summary["steps"] == 100
+    steps = summary["steps"] + 20  # the interrupted run may be anywhere past step 29
+    resumed = schemelab.run(config, out, resume=True,
+                            overrides=[f"time.t_end={steps * 0.001!r}", "scheme.transport.outflow=remove"])
+    assert resumed.summary["status"] == "completed" and resumed.summary["steps"] == steps
 
 
 def test_repr_of_a_result_is_short():
@@ -275,6 +277,7 @@ def test_every_problem_at_once_with_an_invalid_domain():
 
 def test_unreachable_dask_scheduler_is_one_line(tmp_path, cli):
     import dask
+    import distributed  # noqa: F401 - its configuration defaults must exist before dask.config.set
 
     study = tmp_path / "study.yaml"
     study.write_text(yaml.safe_dump({"title": "t", "base": str(write_config(tmp_path)), "cases": [{"time.tau": 0.005}]}))
