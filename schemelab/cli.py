@@ -59,7 +59,8 @@ def _plot(args) -> int:
     elif (directory / "fields.nc").is_file():
         from .plot import plot_run
 
-        paths = plot_run(directory)
+        paths = plot_run(directory, wanted=args.times, gif=not args.no_gif, mp4=args.mp4,
+                         pressure_window=args.pressure_window)
     else:
         raise ConfigError(("directory", f"{directory} holds neither a run (fields.nc) nor a study (results.csv)"))
     print("wrote " + (", ".join(str(p) for p in paths) if paths else "nothing (the study's report has no plots)"))
@@ -85,6 +86,21 @@ def _plugins(args) -> int:
                     print(f"      {option} = {value!r} ({type_name}): {doc}")
     print("QP/LP back-ends installed: " + ", ".join(qp.available_backends()) + " (LPs also: highs via scipy)")
     return 0
+
+
+def _numbers(option: str, least: int, most: int | None = None):
+    """An argparse type: comma-separated numbers (``0,1,2.5``), between ``least`` and ``most`` of them."""
+    def parse(text: str) -> list[float]:
+        try:
+            values = [float(item) for item in text.split(",") if item.strip()]
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a comma-separated list of numbers") from None
+        if len(values) < least or (most is not None and len(values) > most):
+            count = f"{least}" if most == least else f"at least {least}"
+            raise argparse.ArgumentTypeError(f"{text!r}: expected {count} numbers")
+        return values
+
+    return parse
 
 
 def _version() -> str:
@@ -121,8 +137,15 @@ def build_parser() -> argparse.ArgumentParser:
                          help="run the cases on this Dask distributed scheduler (e.g. tcp://host:8786)")
     study_p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     study_p.set_defaults(func=_study)
-    plot_p = sub.add_parser("plot", help="pictures of a run (snapshots, diagnostics, GIF) or a study's plots")
+    plot_p = sub.add_parser("plot", help="pictures of a run (snapshots, pressure, diagnostics, GIF) or a study's plots")
     plot_p.add_argument("directory", help="a run's or a study's output directory")
+    plot_p.add_argument("--times", type=_numbers("--times", 1), metavar="T0,T1,...",
+                        help="snapshot times (the nearest outputs), e.g. the paper's 0,1,2,5,10,12 "
+                             "(default: at most 12 outputs evenly spread)")
+    plot_p.add_argument("--pressure-window", type=_numbers("--pressure-window", 2, 2), metavar="T0,T1",
+                        help="sum the impulse pressure over the outputs in [T0, T1] (default: the whole run)")
+    plot_p.add_argument("--no-gif", action="store_true", help="do not write density.gif")
+    plot_p.add_argument("--mp4", action="store_true", help="also write density.mp4 (ffmpeg from imageio-ffmpeg)")
     plot_p.set_defaults(func=_plot)
     plugins_p = sub.add_parser("plugins", help="list registered variants, their options and the back-ends")
     plugins_p.set_defaults(func=_plugins)

@@ -8,7 +8,7 @@ cases:
   example:
     - {name: example1, initial: [{shape: disc, center: [-31.0, 0.0], radius: 5.0, density: 0.2, velocity: [10.0, 0.0]},
                                  {shape: disc, center: [0.0, 0.0], radius: 25.0, density: 0.2}],
-       time: {tau: 0.06, t_end: 12.0, output_every: 1.2}}
+       time: {tau: 0.06, t_end: 12.0, output_every: 0.06}}
     - {name: example2}
   projector:
     - {name: neighbour-qp}
@@ -20,6 +20,9 @@ report:
       columns: [example, projector, conservation.mass_drift, conservation.momentum_drift, conservation.mass_removed,
                 max-density.max, kinetic-energy.ratio, wall-time.per_step, wall-time.congestion_projection,
                 wall-time.velocity_projection]
+  snapshots:   # the paper's snapshot times (Section 3.2): Example 1 at 0, 1, 2, 5, 10, 12; Example 2 from 0 and 1 on
+    - {times: [0, 1, 2, 5, 10, 12], where: {example: example1}}
+    - {times: [0, 0.3, 0.6, 0.9, 1.2, 1.5], where: {example: example2}}
   plots:
     - {x: projector, y: wall-time.per_step, group: example, kind: bar, logy: true, title: "wall time per step (s)",
        file: time-per-step.png}

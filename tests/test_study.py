@@ -129,7 +129,7 @@ def _check_image(path):
 
 
 @pytest.mark.parametrize("dim", [1, 2])
-def test_plot_writes_valid_non_blank_pictures_and_an_animation(tmp_path, dim):
+def test_plot_writes_valid_non_blank_pictures_and_an_animation(tmp_path, dim, cli):
     import schemelab
 
     if dim == 1:
@@ -142,11 +142,46 @@ def test_plot_writes_valid_non_blank_pictures_and_an_animation(tmp_path, dim):
                               {"shape": "disc", "center": [0.4, 0.0], "radius": 0.3, "density": 0.8,
                                "velocity": [-1.0, 0.0]}]}
     schemelab.run(config, tmp_path / "run")
-    done = subprocess.run([sys.executable, "-m", "schemelab.cli", "plot", str(tmp_path / "run")],
-                          capture_output=True, text=True, check=False)
+    done = cli("plot", tmp_path / "run", "--times", "0,0.1,0.3", "--mp4", "--pressure-window", "0.1,0.3")
     assert done.returncode == 0, done.stderr
-    for name in ("density.png", "diagnostics.png", "density.gif"):
+    for name in ("density.png", "pressure.png", "diagnostics.png", "density.gif"):
         _check_image(tmp_path / "run" / name)
+    video = (tmp_path / "run" / "density.mp4").read_bytes()
+    assert video[4:8] == b"ftyp" and len(video) > 2000
+    (tmp_path / "run" / "density.gif").unlink()
+    assert cli("plot", tmp_path / "run", "--no-gif").returncode == 0
+    assert not (tmp_path / "run" / "density.gif").exists()
+    bad = cli("plot", tmp_path / "run", "--times", "0,x")
+    assert bad.returncode == 2 and "not a comma-separated list of numbers" in bad.stderr
+
+
+def test_snapshot_times_are_the_nearest_outputs():
+    from schemelab.plot import choose_outputs
+
+    times = np.arange(0, 12.01, 0.06)
+    chosen = choose_outputs(times, [0, 1, 2, 5, 10, 12])
+    np.testing.assert_allclose(times[chosen], [0, 1.02, 1.98, 4.98, 10.02, 12.0], atol=1e-9)
+    with pytest.warns(UserWarning, match="no output near t = 30"):
+        choose_outputs(times, [30])
+
+
+def test_an_overshoot_shows_in_red(tmp_path):
+    from schemelab.grid import Grid
+    from schemelab.plot import plot_snapshots
+
+    grid = Grid([0.0, 0.0], [1.0, 1.0], 0.05)
+    density = np.full((1, *grid.shape), 0.5)
+    momentum = np.zeros((1, *grid.shape, 2))
+
+    def red_pixels(path):
+        with Image.open(path) as image:
+            rgb = np.asarray(image.convert("RGB"), dtype=int)
+        return int(np.sum((rgb[..., 0] > 200) & (rgb[..., 1] < 60) & (rgb[..., 2] < 60)))
+
+    plot_snapshots(grid, [0.0], density, momentum, tmp_path / "ok.png")
+    density[0, 5:10, 5:10] = 1 + 1e-6
+    plot_snapshots(grid, [0.0], density, momentum, tmp_path / "over.png")
+    assert red_pixels(tmp_path / "over.png") > red_pixels(tmp_path / "ok.png") + 500
 
 
 def test_ctrl_c_keeps_the_finished_cases(tmp_path):

@@ -7,7 +7,10 @@
   the case matching ``to`` (e.g. solve times relative to piqp);
 - ``orders``: ``{x, y, group}``: per group, the observed order log(y_k/y_k+1)/log(x_k/x_k+1)
   between successive values of x (refinement studies);
-- ``plots``: ``{x, y, group, kind: line | bar, logx, logy, title, file}``; y may be a list.
+- ``plots``: ``{x, y, group, kind: line | bar, logx, logy, title, file}``; y may be a list;
+- ``snapshots``: ``{times, where}``: the density (and velocity) of every completed case matching
+  ``where`` (``{parameter: value}``; all cases without it) at the outputs nearest to ``times``, e.g.
+  the paper's snapshot times, as ``snapshots/<case>.png``.
 """
 
 from __future__ import annotations
@@ -115,12 +118,39 @@ def plot(rows: list[dict], spec: dict, path: Path) -> Path:
     return path
 
 
+def _matches(row: dict, where: dict) -> bool:
+    return all(str(row.get(k)) == str(v) or row.get(k) == v for k, v in where.items())
+
+
+def snapshot_pictures(completed: list[dict], spec: dict, output: Path) -> list[tuple[str, Path]]:
+    """``report.snapshots``: each matching case's density at the outputs nearest to ``spec['times']``."""
+    from ..metrics import CaseOutputs
+    from ..plot import plot_snapshots
+
+    pictures = []
+    for row in (r for r in completed if _matches(r, spec.get("where") or {})):
+        case = CaseOutputs(output / "cases" / row["case"])
+        if not (case.directory / "fields.nc").is_file():
+            continue  # a benchmark job: no fields
+        grid, (times, density, momentum) = case.grid, case.fields
+        label = row.get("name") or row["case"]
+        path = output / "snapshots" / f"{row['case']}.png"
+        path.parent.mkdir(exist_ok=True)
+        plot_snapshots(grid, times, density.reshape((len(times), *grid.shape)),
+                       momentum.reshape((len(times), *grid.shape, grid.dim)), path, spec.get("times"),
+                       title=f"{label}: density")
+        pictures.append((f"density of {label}", path))
+    return pictures
+
+
 def plot_all(rows: list[dict], report: dict, output: Path) -> list[tuple[str, Path]]:
     pictures = []
     completed = [r for r in rows if r.get("status") == "completed"]
     for n, spec in enumerate(report.get("plots", [])):
         path = output / "plots" / spec.get("file", f"plot-{n + 1}.png")
         pictures.append((spec.get("title", f"{spec['y']} vs {spec['x']}"), plot(completed, spec, path)))
+    for spec in report.get("snapshots", []):
+        pictures += snapshot_pictures(completed, spec, output)
     return pictures
 
 

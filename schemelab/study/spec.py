@@ -38,7 +38,7 @@ from ..registry import METRIC_KIND, get_registry
 from . import jobs
 
 STUDY_KEYS = ("title", "description", "base", "cases", "sweep", "exclude", "metrics", "report")
-REPORT_KEYS = ("tables", "orders", "plots")
+REPORT_KEYS = ("tables", "orders", "plots", "snapshots")
 
 
 @dataclass
@@ -207,6 +207,10 @@ def _report(report, problems) -> dict:
         for key in ("x", "y"):
             if isinstance(spec, dict) and key not in spec:
                 problems.append((f"report.orders[{n}].{key}", "missing; orders need x (e.g. domain.h) and y"))
+    for n, spec in enumerate(report.get("snapshots", []) if isinstance(report.get("snapshots"), list) else []):
+        times = spec.get("times") if isinstance(spec, dict) else None
+        if not (isinstance(times, list) and times and all(isinstance(t, (int, float)) for t in times)):
+            problems.append((f"report.snapshots[{n}].times", f"expected a list of times, got {times!r}"))
     for n, spec in enumerate(report.get("plots", []) if isinstance(report.get("plots"), list) else []):
         for key in ("x", "y"):
             if isinstance(spec, dict) and key not in spec:
