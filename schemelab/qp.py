@@ -13,6 +13,7 @@ verified to 1e-9 after every solve).
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
 import sys
 import time
@@ -24,6 +25,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from .errors import SolverError
+
+log = logging.getLogger(__name__)
 
 CVXPY = "cvxpy"
 SCIPY_HIGHS = "highs"
@@ -190,6 +193,8 @@ def _run_chain(backends, solve_one, what: str) -> QPSolution:
             ok, x, z, status, iterations = False, None, None, f"raised {type(exc).__name__}: {exc}", -1
         elapsed = time.perf_counter() - start
         attempts.append(f"{name}: {status}")
+        if not ok:
+            log.info("%s: back-end %s failed (%s) after %.3g s", what, name, status, elapsed)
         if ok:
             return QPSolution(np.asarray(x, dtype=float), None if z is None else np.asarray(z, dtype=float),
                               name, status, iterations, elapsed, attempts)

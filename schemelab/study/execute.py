@@ -8,6 +8,7 @@ runs only the cases without a completed outcome (missing, failed or interrupted 
 from __future__ import annotations
 
 import json
+import logging
 import multiprocessing
 import shutil
 import sys
@@ -157,6 +158,8 @@ def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log
         with bar:
             for case, outcome in runner:
                 bar.update()
+                logging.getLogger(__name__).info("case %s: %s in %.3g s", case.case_id, outcome["status"],
+                                                 outcome["wall_time"])
                 if outcome["status"] != "completed":
                     tqdm.write(f"case {case.case_id} failed: {outcome['error'].splitlines()[0]}", file=sys.stderr)
                 write_results(study, output, result_rows(study, output, with_reference=False))
