@@ -167,6 +167,10 @@ def main(argv=None) -> int:
         except SchemelabError as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2 if isinstance(exc, ValueError) else 1
+        except (OSError, MemoryError) as exc:  # the disk, the file system or the memory, not a bug: one line
+            print(f"error: {type(exc).__name__}: {exc or 'out of memory'} (summary.json of a run says where it "
+                  "stopped)", file=sys.stderr)
+            return 1
         except Terminated:
             print("terminated: outputs written so far are kept", file=sys.stderr)
             return 143
