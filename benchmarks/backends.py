@@ -15,8 +15,9 @@ import argparse
 
 import numpy as np
 
-from schemelab import qp
-from schemelab.qp_benchmark import capture, shifted_geometric_mean, solve_all
+from schemelab import backends
+from schemelab.capture import shifted_geometric_mean
+from schemelab_plugins.jobs.qp_benchmark import capture, solve_all
 
 
 def main():
@@ -28,7 +29,7 @@ def main():
     args = parser.parse_args()
     problems = capture(args.config, args.set, args.max_problems)
     reference = [row["objective"] for row in solve_all(problems, "clarabel")]
-    backends = args.backends or qp.available_backends()
+    backends = args.backends or backends.available_backends()
     results = {backend: solve_all(problems, backend, reference) for backend in backends}
     base = shifted_geometric_mean([r["time"] for r in results.get("piqp", results[backends[0]])])
     print(f"{len(problems)} problems captured from {args.config} ({' '.join(args.set)})")

@@ -68,23 +68,33 @@ def _plot(args) -> int:
 
 
 def _plugins(args) -> int:
-    from . import qp
+    from . import backends
+    from .config import DEFAULT_MODEL
     from .options import describe_options
     from .registry import METRIC_KIND, MODEL_KIND, get_registry
-    from .scheme import DEFAULT_VARIANTS
+    from .steps import STEP_KINDS
 
     registry = get_registry()
-    for kind in (MODEL_KIND, *DEFAULT_VARIANTS, METRIC_KIND):
+    defaults: dict[str, set] = {}  # kind -> the variants some model uses by default
+    for model in registry.names(MODEL_KIND):
+        for kind, name in registry.get(MODEL_KIND, model).default_variants.items():
+            defaults.setdefault(kind, set()).add(name)
+    for kind in (MODEL_KIND, *STEP_KINDS, METRIC_KIND):
         print(f"{kind}:")
         for name in registry.names(kind):
             cls = registry.get(kind, name)
-            default = " (default)" if DEFAULT_VARIANTS.get(kind) == name else ""
+            default = " (default)" if name in defaults.get(kind, ()) or (kind, name) == (MODEL_KIND, DEFAULT_MODEL) else ""
             dims = "" if kind in (MODEL_KIND, METRIC_KIND) else f" [{', '.join(f'{d}D' for d in cls.dimensions)}]"
             print(f"  {name}{default}{dims}: {cls.summary}  <- {registry.provider(kind, name)}")
             if kind != MODEL_KIND:
                 for option, type_name, value, doc in describe_options(cls.Options):
                     print(f"      {option} = {value!r} ({type_name}): {doc}")
-    print("QP/LP back-ends installed: " + ", ".join(qp.available_backends()) + " (LPs also: highs via scipy)")
+    print("QP back-ends installed: " + ", ".join(backends.available_backends("qp")))
+    print("LP back-ends installed: " + ", ".join(backends.available_backends("lp")))
+    for name, backend in backends.REGISTRY.items():
+        reason = backend.unavailable()
+        print(f"  {name} [{', '.join(k.upper() for k in backend.solves)}]: {backend.summary}"
+              + (f" (unavailable: {reason})" if reason else ""))
     return 0
 
 

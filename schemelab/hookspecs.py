@@ -1,4 +1,4 @@
-"""Hook specifications: how a package adds step variants, models and study metrics to schemelab.
+"""Hook specifications: how a package adds step variants, models, study metrics and study jobs to schemelab.
 
 A plugin is a module exposed through an entry point in the group ``schemelab``
 (``[project.entry-points.schemelab]`` in its pyproject.toml) that implements one
@@ -41,4 +41,13 @@ def schemelab_register_metrics(register):
 
     :param register: call ``register(cls)`` once per metric; ``cls`` subclasses
         :class:`schemelab.metrics.Metric` and sets ``name``.
+    """
+
+
+@hookspec
+def schemelab_register_jobs(register):
+    """Register study jobs (what a case does: a run, a benchmark; ``base.job`` in a study file).
+
+    :param register: call ``register(cls)`` once per job; ``cls`` subclasses
+        :class:`schemelab.study.jobs.Job` and sets ``name``.
     """

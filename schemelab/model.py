@@ -23,6 +23,8 @@ class Model:
     name: ClassVar[str]
     summary: ClassVar[str] = ""
     sections: ClassVar[tuple[str, ...]] = ()
+    #: step kind -> the variant a configuration gets when it names none (models built from steps)
+    default_variants: ClassVar[dict[str, str]] = {}
 
     @staticmethod
     def section(raw: dict, key: str, expected: str) -> tuple[object, list[tuple[str, str]]]:
@@ -62,6 +64,11 @@ class Model:
 
     def restore(self, arrays: dict) -> None:
         """Take back :meth:`internal_state` from a checkpoint (a resumed run)."""
+
+    def timing_columns(self) -> list[str]:
+        """Per-step wall-time columns (``time_<part>``) this model reports, placed after the state's
+        columns in diagnostics.csv; a model reports only the parts it has."""
+        return []
 
     def diagnostic_columns(self) -> list[str]:
         """Extra per-step diagnostics columns this model reports (beyond the runner's)."""

@@ -16,6 +16,7 @@ from .steps import STEP_KINDS, StepVariant
 
 MODEL_KIND = "model"
 METRIC_KIND = "metric"
+JOB_KIND = "job"
 
 
 def get_plugin_manager() -> pluggy.PluginManager:
@@ -35,7 +36,7 @@ class Entry:
 
 @dataclass
 class Registry:
-    """Registered plugins by kind (the four step kinds, ``model`` and ``metric``) and name."""
+    """Registered plugins by kind (the four step kinds, ``model``, ``metric`` and ``job``) and name."""
 
     entries: dict[str, dict[str, Entry]] = field(default_factory=dict)
 
@@ -91,6 +92,10 @@ def build_registry(pm: pluggy.PluginManager | None = None) -> Registry:
     def check_step(cls, provider):
         if not (isinstance(cls, type) and issubclass(cls, StepVariant) and cls.kind in STEP_KINDS):
             raise TypeError(f"{provider} registered {cls!r}, which is not a step variant class")
+        missing = sorted(getattr(cls, "__abstractmethods__", ()))
+        if missing:
+            raise TypeError(f"{provider} registered {cls.__name__}, which does not implement "
+                            f"{', '.join(missing)} (see schemelab.steps.{STEP_KINDS[cls.kind].__name__})")
         return cls.kind
 
     def check_model(cls, provider):
@@ -107,9 +112,17 @@ def build_registry(pm: pluggy.PluginManager | None = None) -> Registry:
             raise TypeError(f"{provider} registered {cls!r}, which is not a Metric subclass")
         return METRIC_KIND
 
+    def check_job(cls, provider):
+        from .study.jobs import Job
+
+        if not (isinstance(cls, type) and issubclass(cls, Job)):
+            raise TypeError(f"{provider} registered {cls!r}, which is not a study Job subclass")
+        return JOB_KIND
+
     collect(pm.hook.schemelab_register_steps, check_step)
     collect(pm.hook.schemelab_register_models, check_model)
     collect(pm.hook.schemelab_register_metrics, check_metric)
+    collect(pm.hook.schemelab_register_jobs, check_job)
     return registry
 
 

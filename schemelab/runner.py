@@ -24,13 +24,11 @@ from .yamlio import read_yaml_file
 
 log = logging.getLogger(__name__)
 
-STEP_TIMES = ("time_velocity_projection", "time_transport", "time_congestion_projection", "time_reconstruction")
-
-
-def base_columns(dim: int) -> list[str]:
+def columns_of(dim: int, model) -> list[str]:
+    """diagnostics.csv's columns: the state's, the model's timings, the drifts, the model's own."""
     momentum = [f"momentum_{axis}" for axis in "xyz"[:dim]]
-    return ["step", "t", "mass", *momentum, "kinetic_energy", "max_density", "active_cells", *STEP_TIMES,
-            "mass_drift", "momentum_drift"]
+    return (["step", "t", "mass", *momentum, "kinetic_energy", "max_density", "active_cells",
+             *model.timing_columns(), "mass_drift", "momentum_drift", *model.diagnostic_columns()])
 
 
 def state_diagnostics(grid: Grid, state: State) -> dict:
@@ -119,7 +117,7 @@ def _fields_bytes(cfg: RunConfig) -> float:
 
 def run(config, output_dir=None, overrides=(), progress: bool | None = None,
         checkpoint_every: int | None = None, resume: bool = False, overwrite: bool = False,
-        command_line: list[str] | None = None) -> Result:
+        command_line: list[str] | None = None, observer=None) -> Result:
     """Run a configuration (a dict, or a path to a YAML file) and return its :class:`Result`.
 
     Parameters
@@ -144,6 +142,9 @@ def run(config, output_dir=None, overrides=(), progress: bool | None = None,
         Remove the run already in ``output_dir`` (its pictures included) and start afresh.
     command_line : list of str, optional
         Recorded in config.yaml (default: ``sys.argv``).
+    observer : schemelab.steps.Observer, optional
+        Told of the problems the steps pose (each over-congested ρ̃, each QP and LP), e.g. to capture
+        them for a benchmark; it is put in every step's :class:`~schemelab.steps.StepContext`.
 
     Returns
     -------
@@ -163,21 +164,23 @@ def run(config, output_dir=None, overrides=(), progress: bool | None = None,
     resolved["versions"] = {**package_versions(), **model.versions()}
     resolved["provenance"] = provenance(overrides, command_line)
     if output_dir is None:
-        return _Controller(cfg, model, resolved, None, checkpoint_every).run(progress, resume=False)
+        return _Controller(cfg, model, resolved, None, checkpoint_every, observer).run(progress, resume=False)
     directory = Path(output_dir)
     with rundir.claim(directory, "resume" if resume else "overwrite" if overwrite else "new"):
         if not resume:
             rundir.check_room(directory, _fields_bytes(cfg), "fields.nc")
-        return _Controller(cfg, model, resolved, directory, checkpoint_every).run(progress, resume)
+        return _Controller(cfg, model, resolved, directory, checkpoint_every, observer).run(progress, resume)
 
 
 class _Controller:
     """The time loop of one run: steps the model, records each step, writes outputs and checkpoints."""
 
-    def __init__(self, cfg: RunConfig, model, resolved: dict, directory: Path | None, checkpoint_every):
+    def __init__(self, cfg: RunConfig, model, resolved: dict, directory: Path | None, checkpoint_every,
+                 observer=None):
         self.cfg, self.model, self.resolved, self.directory = cfg, model, resolved, directory
+        self.observer = observer
         self.grid = cfg.grid
-        self.columns = base_columns(self.grid.dim) + model.diagnostic_columns()
+        self.columns = columns_of(self.grid.dim, model)
         self.every = checkpoint_every or default_checkpoint_every(cfg.n_steps, cfg.output_stride)
         self.writer: RunWriter | None = None
         self.rows: list[dict] = []
@@ -253,7 +256,8 @@ class _Controller:
                 bar = _progress_bar(cfg, first_step, progress)
                 with bar:
                     for n in range(first_step, cfg.n_steps + 1):
-                        state, info = self.model.step(self.state, StepContext(step=n, t=self.state.t, tau=cfg.tau))
+                        ctx = StepContext(step=n, t=self.state.t, tau=cfg.tau, observer=self.observer)
+                        state, info = self.model.step(self.state, ctx)
                         state.t = n * cfg.tau  # no accumulated round-off in t
                         self.state = state
                         self.record(n, info)

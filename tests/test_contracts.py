@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.optimize import isotonic_regression
 
-from schemelab import qp
+from schemelab import backends
 from schemelab.grid import Grid
 from schemelab.registry import get_registry
 from schemelab.steps import StepContext
@@ -124,10 +124,8 @@ def test_reconstruction_contract(name, dim, restitution):
 
 # --- back-ends: every installed solver on problems with an exact solution ----------------------------------
 
-QP_BACKENDS = qp.available_backends()
-LP_BACKENDS = [qp.SCIPY_HIGHS, *QP_BACKENDS]
-LP_XFAIL = {"proxqp": "proxqp (proxsuite 0.8) reports PRIMAL_INFEASIBLE on this feasible LP: with P = 0 its "
-                      "proximal method does not converge; do not use it for the LP variants"}
+QP_BACKENDS = backends.available_backends("qp")
+LP_BACKENDS = backends.available_backends("lp")
 
 
 def isotonic_qp(n=40, seed=5):
@@ -147,18 +145,20 @@ def test_every_backend_solves_a_qp_with_a_known_solution(backend):
     import scipy.sparse as sp
 
     d, q, G, h, exact = isotonic_qp()
-    solution = qp.solve_qp(sp.diags(d), q, G, h, backends=backend)
+    solution = backends.solve_qp(sp.diags(d), q, G, h, backends=backend)
     assert solution.backend == backend
     np.testing.assert_allclose(solution.x, exact, atol=1e-5)
+    assert solution.primal_residual <= 1e-7
+    if solution.z is not None:  # every back-end reports multipliers: the KKT residuals are measured
+        assert solution.dual_residual <= 1e-5 and solution.duality_gap <= 1e-5
     shifted = -q / d  # in δ = x - a: min ½ δᵀDδ s.t. G δ ≤ -G a
-    delta, certified = qp.polish_diagonal_qp(d, G, h - G @ shifted, solution.x - shifted, solution.z, scale=1.0)
+    delta, certified = backends.polish_diagonal_qp(d, G, h - G @ shifted, solution.x - shifted, solution.z, scale=1.0)
     if solution.z is not None:
         assert certified
         np.testing.assert_allclose(delta + shifted, exact, atol=1e-12)
 
 
-@pytest.mark.parametrize("backend", [pytest.param(b, marks=pytest.mark.xfail(strict=True, reason=LP_XFAIL[b]))
-                                     if b in LP_XFAIL else b for b in LP_BACKENDS])
+@pytest.mark.parametrize("backend", LP_BACKENDS)
 def test_every_backend_solves_an_lp_with_a_known_solution(backend):
     """min cᵀx, 0 ≤ x ≤ 1, Σx ≥ k with distinct costs: x = 1 on the k cheapest entries."""
     import scipy.sparse as sp
@@ -168,7 +168,17 @@ def test_every_backend_solves_an_lp_with_a_known_solution(backend):
     c = rng.permutation(n) + 1.0
     G = sp.vstack([sp.identity(n), -np.ones((1, n))])
     h = np.concatenate([np.ones(n), [-k]])
-    solution = qp.solve_lp(c, G, h, lb=np.zeros(n), backends=backend)
+    solution = backends.solve_lp(c, G, h, lb=np.zeros(n), backends=backend)
     exact = (c <= k).astype(float)
     np.testing.assert_allclose(solution.x, exact, atol=1e-6)
     assert c @ solution.x == pytest.approx(k * (k + 1) / 2, rel=1e-8)
+    assert solution.primal_residual <= 1e-7
+
+
+def test_backends_declare_what_they_solve():
+    """proxqp (proxsuite 0.8) reported PRIMAL_INFEASIBLE on the feasible LP above (its proximal method needs
+    P ≠ 0): it is declared a QP back-end, and an LP variant refuses it with a one-line reason."""
+    assert "does not solve LPs" in backends.check_backend("proxqp", kind="lp")
+    assert "did you mean 'piqp'" in backends.check_backend("pqip")
+    assert backends.check_backend(["piqp", "clarabel"]) is None
+    assert backends.SCIPY_HIGHS in LP_BACKENDS and backends.SCIPY_HIGHS not in QP_BACKENDS

@@ -7,9 +7,9 @@ import pytest
 import xarray as xr
 
 import schemelab
-from schemelab import qp
+from schemelab import backends
 from schemelab.errors import SolverError
-from schemelab.scheme import SplitScheme
+from schemelab_plugins.models.grid import SplitScheme
 from tests.conftest import blocks_1d
 
 FAIL_AT = 13  # the symmetric collision's projections start at step 11
@@ -18,21 +18,29 @@ FAIL_AT = 13  # the symmetric collision's projections start at step 11
 @pytest.fixture
 def failing_backends(monkeypatch):
     """Make the named qpsolvers back-ends fail (as a status, not an exception) at step FAIL_AT."""
+    import dataclasses
+
+    from schemelab.backends.base import RawResult
+
     current = {"step": 0}
     failing = set()
-    original_step, original_solve = SplitScheme.step, qp._solve_qpsolvers
+    original_step = SplitScheme.step
 
     def step(self, state, ctx):
         current["step"] = ctx.step
         return original_step(self, state, ctx)
 
-    def solve(P, q, G, h, lb, backend):
-        if backend in failing and current["step"] == FAIL_AT:
-            return False, None, None, "injected failure", -1
-        return original_solve(P, q, G, h, lb, backend)
+    def failing_at_step(name, original):
+        def solve(problem, tolerances):
+            if name in failing and current["step"] == FAIL_AT:
+                return RawResult(False, None, None, None, "injected failure")
+            return original(problem, tolerances)
+        return solve
 
     monkeypatch.setattr(SplitScheme, "step", step)
-    monkeypatch.setattr(qp, "_solve_qpsolvers", solve)
+    for name, backend in list(backends.REGISTRY.items()):
+        monkeypatch.setitem(backends.REGISTRY, name,
+                            dataclasses.replace(backend, solve=failing_at_step(name, backend.solve)))
     return failing
 
 

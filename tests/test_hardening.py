@@ -44,7 +44,7 @@ def one_error_line(outcome):
 
 @pytest.mark.parametrize("exception,step", [(RuntimeError("a plugin's bug"), 5), (MemoryError(), 1)])
 def test_any_exception_is_recorded_as_failed(tmp_path, monkeypatch, exception, step):
-    from schemelab.scheme import SplitScheme
+    from schemelab_plugins.models.grid import SplitScheme
 
     real = SplitScheme.step
 

@@ -40,7 +40,7 @@ def test_isotonic_1d_is_the_continuous_projection(seed, wall):
     if wall:
         rho[:3] = 1.6  # piled against the left wall
     proj = projector("isotonic-1d", grid)
-    p, level, kept, found = proj.solve(rho, CTX)
+    p, level, kept, found = proj._pools(rho, CTX, "test")
     m, f, g_ref, total = fine_reference(grid, rho)
     k = np.searchsorted(p.start, m, "right") - 1
     g = np.where(kept[k], p.f0[k] + p.slope[k] * (m - p.start[k]), level[k])

@@ -24,12 +24,13 @@ from schemelab.steps import VelocityProjection, VelocityResult
 class Damping(VelocityProjection):
     name = "{name}"
     summary = "multiplies the velocity by a factor"
+    enforces_constraint = False  # not a projection on M^c: the template does not check momentum
 
     @dataclass
     class Options:
         factor: float = option(0.5, "the factor")
 
-    def project(self, density, velocity, ctx):
+    def solve(self, density, velocity, ctx):
         return VelocityResult(self.options.factor * velocity)
 
 

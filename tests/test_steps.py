@@ -122,7 +122,7 @@ def over_congested(rng, grid):
 
 
 @pytest.mark.parametrize("projector,backend", [(NeighbourQPProjection, "clarabel"), (NeighbourQPProjection, "piqp"),
-                                               (NeighbourLPProjection, "highs")])
+                                               (NeighbourLPProjection, "scipy-highs")])
 def test_congestion_plan_marginals(rng, projector, backend):
     grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
     density = over_congested(rng, grid)
@@ -166,7 +166,7 @@ def test_projection_skipped_when_admissible():
     grid = Grid([0.0], [1.0], 0.1)
     density = np.linspace(0, 1, 10)
     plan = NeighbourQPProjection(grid=grid).project(density, CTX)
-    assert np.all(plan.source == plan.target) and plan.info["rounds"] == 0
+    assert np.all(plan.source == plan.target) and plan.info["status"] == "skipped"
 
 
 @pytest.mark.parametrize("projector", [NeighbourQPProjection, NeighbourLPProjection])

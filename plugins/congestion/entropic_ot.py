@@ -36,7 +36,6 @@ from scipy.special import logsumexp
 
 from schemelab import hookimpl
 from schemelab.errors import InfeasibleProjection, SolverError
-from schemelab.neighbour_plan import OVER_TOL
 from schemelab.options import option, positive
 from schemelab.steps import CongestionProjection, Plan
 
@@ -79,14 +78,21 @@ class EntropicOTProjection(CongestionProjection):
         """Cells beyond which the kernel alone is below exp(-69) ≈ 1e-30."""
         return int(np.ceil(np.sqrt(KERNEL_FLOOR * epsilon)))
 
-    def project(self, density, ctx):
+    @property
+    def capacity_tolerance(self) -> float:
+        return max(self.CAPACITY_TOL, self.options.tolerance)
+
+    @property
+    def admissible_tolerance(self) -> float:  # what the last projection left
+        return max(self.OVER_TOL, self.options.tolerance)
+
+    def where(self, ctx):
+        return ctx.where(f"congestion projection (entropic-ot, {self.options.method})")
+
+    def solve(self, density, ctx, where):
         grid = self.grid
-        info = {"max_density": float(density.max(initial=0)), "iterations": 0, "residual": 0.0,
-                "status": "skipped", "kernel_radius": 0}
-        if not (density > 1 + max(OVER_TOL, self.options.tolerance)).any():  # what the last projection left
-            return Plan.identity(density, grid.dim, info)
-        where = f"congestion projection (entropic-ot, {self.options.method}) at step {ctx.step} (t = {ctx.t:g})"
-        if density.sum() > grid.size * (1 + OVER_TOL):
+        info = {"iterations": 0, "residual": 0.0, "kernel_radius": 0}
+        if density.sum() > grid.size * (1 + self.OVER_TOL):
             raise InfeasibleProjection(f"{where}: the domain cannot hold the mass; enlarge the domain")
         solve = self._convolutional if self.options.method == "convolutional" else self._pot
         source, target, mass, potential, found = solve(density, where)

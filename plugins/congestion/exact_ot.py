@@ -23,8 +23,7 @@ from scipy.spatial import cKDTree
 
 from schemelab import hookimpl
 from schemelab.errors import InfeasibleProjection, SolverError
-from schemelab.neighbour_plan import (
-    CAPACITY_TOL,
+from schemelab_plugins.congestion._neighbour import (
     OVER_TOL,
     SAT_TOL,
     attached_zone,
@@ -109,16 +108,12 @@ class ExactOTProjection(CongestionProjection):
         w = np.maximum(-alpha[-1] - beta, 0.0) * h**2
         return plan.row[real], plan.col[real], plan.data[real], u, w, int(i.size)
 
-    def project(self, density, ctx):
+    def solve(self, density, ctx, where):
         import ot  # imported where used: loading POT takes 0.6 s
 
         grid = self.grid
-        info = {"max_density": float(density.max(initial=0)), "region_cells": 0, "target_cells": 0, "rounds": 0,
-                "arcs": 0, "residual": 0.0, "status": "skipped"}
+        info = {"region_cells": 0, "target_cells": 0, "rounds": 0, "arcs": 0, "residual": 0.0}
         over = density > 1 + OVER_TOL
-        if not over.any():
-            return Plan.identity(density, grid.dim, info)
-        where = f"congestion projection (exact-ot) at step {ctx.step} (t = {ctx.t:g})"
         labels = saturated_components(grid, (density >= 1 - SAT_TOL) | over)
 
         sources = attached_zone(labels, np.flatnonzero(over))
@@ -173,9 +168,6 @@ class ExactOTProjection(CongestionProjection):
         target = np.concatenate([tgt, stay_cells])
         masses = np.concatenate([mass, density[stay_cells]])
         displacement = np.concatenate([centres[tgt] - centres[src], np.zeros((stay_cells.size, grid.dim))])
-        projected = np.bincount(target, weights=masses, minlength=grid.size)
-        if projected.max() > 1 + CAPACITY_TOL:
-            raise SolverError(f"{where}: the emd plan leaves density {projected.max():.12g}")
         pressure = np.zeros(grid.size)
         pressure[targets] = w / 2
         info.update(region_cells=int(sources.size), target_cells=int(targets.size), status="optimal")

@@ -25,7 +25,6 @@ from scipy.optimize import isotonic_regression
 
 from schemelab import hookimpl
 from schemelab.errors import InfeasibleProjection, SolverError
-from schemelab.neighbour_plan import CAPACITY_TOL, OVER_TOL
 from schemelab.options import option, positive
 from schemelab.steps import CongestionProjection, Plan
 
@@ -83,14 +82,14 @@ class Isotonic1DProjection(CongestionProjection):
     class Options:
         max_iterations: int = option(60, "rounds of PAVA and pool-end refinement before giving up", positive)
 
-    def solve(self, density: np.ndarray, ctx):
+    def _pools(self, density: np.ndarray, ctx, where: str):
         """The refined pieces, the level g at both ends of each piece, and the diagnostics."""
         grid = self.grid
         lower, upper, h = float(grid.lower[0]), float(grid.upper[0]), grid.h
         total = density.sum() * h
-        if total > upper - lower + CAPACITY_TOL * h:
-            raise InfeasibleProjection(f"congestion projection (isotonic-1d) at step {ctx.step} (t = {ctx.t:g}): "
-                                       f"mass {total:.12g} does not fit in the domain of length {upper - lower:g}")
+        if total > upper - lower + self.CAPACITY_TOL * h:
+            raise InfeasibleProjection(f"{where}: mass {total:.12g} does not fit in the domain of length "
+                                       f"{upper - lower:g}")
         knots = np.unique(np.concatenate([[0.0], np.cumsum(density[density > 0] * h)]))  # dust: no width in m
         tol_f, tol_m = F_TOL * (upper - lower), M_TOL * total
         for iteration in range(1, self.options.max_iterations + 1):
@@ -126,17 +125,13 @@ class Isotonic1DProjection(CongestionProjection):
             if new_knots.size == knots.size:
                 break
             knots = new_knots
-        raise SolverError(f"congestion projection (isotonic-1d) at step {ctx.step} (t = {ctx.t:g}): pool ends not "
-                          f"matched after {iteration} iterations (|f - g| = {residual:.3g} at an end); "
+        raise SolverError(f"{where}: pool ends not matched after {iteration} iterations (|f - g| = {residual:.3g} at an end); "
                           f"raise congestion.max_iterations")
 
-    def project(self, density, ctx):
+    def solve(self, density, ctx, where):
         grid = self.grid
-        info = {"max_density": float(density.max(initial=0)), "pools": 0, "iterations": 0, "residual": 0.0,
-                "w2_cost": 0.0, "status": "skipped"}
-        if not (density > 1 + OVER_TOL).any():
-            return Plan.identity(density, 1, info)
-        p, level, kept, found = self.solve(density, ctx)
+        info = {"pools": 0, "iterations": 0, "residual": 0.0, "w2_cost": 0.0}
+        p, level, kept, found = self._pools(density, ctx, where)
         info.update(found, status="converged")
         lower, h = float(grid.lower[0]), grid.h
         g0 = np.where(kept, p.f0, level)
@@ -176,10 +171,6 @@ class Isotonic1DProjection(CongestionProjection):
         source, target = np.concatenate([source, lost]), np.concatenate([target, lost])
         mass = np.concatenate([mass, density[lost]])
         displacement = np.concatenate([displacement, np.zeros(lost.size)])
-        projected = np.bincount(target, weights=mass, minlength=grid.size)
-        if projected.max() > 1 + CAPACITY_TOL:
-            raise SolverError(f"congestion projection (isotonic-1d) at step {ctx.step}: density "
-                              f"{projected.max():.12g} after the projection")
         return Plan(source, target, mass, displacement[:, None], self.pressure(p, level, kept, y0, y1), info)
 
     def pressure(self, p: Pieces, level, kept, y0, y1):

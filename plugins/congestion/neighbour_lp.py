@@ -3,23 +3,20 @@
 The natural discretisation of the W2 projection, which the paper shows to lock the
 JKO transport scheme for τ|U| < h/2 (numerical diffusion makes a move to a
 neighbour cost more than it gains). Kept as the Remark 4 ablation. Solved on the
-certified region of :mod:`schemelab.neighbour_plan`.
+certified region of :mod:`schemelab_plugins.congestion._neighbour`.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
 
-from schemelab import hookimpl, qp
-from schemelab.neighbour_plan import NeighbourProjection
+from schemelab import backends, hookimpl
+from schemelab_plugins.congestion._neighbour import NeighbourProjection
 from schemelab.options import option
 
 
 def _check_lp_backend(value):
-    names = [value] if isinstance(value, str) else value
-    if all(name == qp.SCIPY_HIGHS for name in names):
-        return None
-    return qp.check_backend([n for n in names if n != qp.SCIPY_HIGHS])
+    return backends.check_backend(value, kind="lp")
 
 
 class NeighbourLPProjection(NeighbourProjection):
@@ -29,14 +26,14 @@ class NeighbourLPProjection(NeighbourProjection):
     @dataclass
     class Options(NeighbourProjection.Options):
         backend: str | list[str] = option(
-            "highs", "LP back-end or fallback chain: highs (scipy's HiGHS), cvxpy or a qpsolvers name",
-            _check_lp_backend)
+            backends.SCIPY_HIGHS, "LP back-end or fallback chain: scipy-highs (scipy's linprog), highs (HiGHS "
+            "through qpsolvers), cvxpy or another qpsolvers name that solves LPs", _check_lp_backend)
 
-    def solve(self, problem):
+    def solve_restricted(self, problem, ctx):
         sigma = problem.flux_scale  # fluxes in units of the largest excess (see NeighbourProblem)
         cost = np.sum(problem.edge_offset**2, axis=1).astype(float)
-        solution = qp.solve_lp(cost, problem.G, problem.h / sigma, lb=np.zeros(cost.size),
-                               backends=self.options.backend, what="congestion projection LP")
+        solution = backends.solve_lp(cost, problem.G, problem.h / sigma, lb=np.zeros(cost.size),
+                               backends=self.options.backend, what="congestion projection LP", ctx=ctx)
         multipliers = None if solution.z is None else solution.z[problem.n_stay_rows:]
         return sigma * solution.x, multipliers, solution
 

@@ -2,7 +2,7 @@
 
 Remark 4: with this cost the optimal flux to the downwind neighbour of the JKO
 transport problem is τUρ_i/h, the upwind scheme. Solved on the certified region of
-:mod:`schemelab.neighbour_plan`; the capacity multipliers give the impulse
+:mod:`schemelab_plugins.congestion._neighbour`; the capacity multipliers give the impulse
 pressure π = p/2 (in length², r = Id + ∇π).
 """
 
@@ -11,9 +11,9 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from schemelab import hookimpl, qp
+from schemelab import backends, hookimpl
 from schemelab.errors import SolverError
-from schemelab.neighbour_plan import NeighbourProjection
+from schemelab_plugins.congestion._neighbour import NeighbourProjection
 from schemelab.options import option
 
 
@@ -24,9 +24,9 @@ class NeighbourQPProjection(NeighbourProjection):
     @dataclass
     class Options(NeighbourProjection.Options):
         backend: str | list[str] = option(["piqp", "clarabel", "osqp"],
-                                          "QP back-end or fallback chain, tried in order", qp.check_backend)
+                                          "QP back-end or fallback chain, tried in order", backends.check_backend)
 
-    def solve(self, problem):
+    def solve_restricted(self, problem, ctx):
         # Unknown y = ζ / (σ sqrt(ρ̃_i)), σ the problem's flux scale: the cost (|offset|²/ρ̃_i) ζ² (in units
         # of h²) becomes σ² |offset|² y², nearly empty sources put no 1/ρ̃ into the Hessian, and y = O(1).
         sigma = problem.flux_scale
@@ -36,9 +36,9 @@ class NeighbourQPProjection(NeighbourProjection):
         h = problem.h / sigma
 
         def solve(columns):
-            solution = qp.solve_qp(sp.diags(2 * offset2[columns]), np.zeros(columns.size), G[:, columns],
+            solution = backends.solve_qp(sp.diags(2 * offset2[columns]), np.zeros(columns.size), G[:, columns],
                                    h, lb=np.zeros(columns.size), backends=self.options.backend,
-                                   what="congestion projection QP")
+                                   what="congestion projection QP", ctx=ctx)
             y = np.zeros(scale.size)
             y[columns] = solution.x
             return y, solution

@@ -9,7 +9,7 @@ class NoCongestionProjection(CongestionProjection):
     enforces_constraint = False
     summary = "identity plan: no maximal density constraint"
 
-    def project(self, density, ctx):
+    def solve(self, density, ctx, where):
         return Plan.identity(density, self.grid.dim)
 
 

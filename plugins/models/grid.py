@@ -1,7 +1,117 @@
-"""The grid model: the four-step scheme of schemelab.scheme, registered like any model."""
+"""model: grid, the time-splitting scheme (11) as a fixed sequence of four plugin steps.
 
-from schemelab import hookimpl
-from schemelab.scheme import SplitScheme
+    1. ṽ = P_{M^c}(v)               velocity projection on the non-crossing cone (12)
+    2. ρ̃, Ẽ = (Id + τṽ)#(ρ, ρṽ)    transport (Remark 3)
+    3. ζ = plan of P^{W2}_K(ρ̃)       congestion projection, K = {ρ ≤ 1} (13)
+    4. ρ, E from ζ                    reconstruction (Step 4 of Section 3.1)
+
+Each entry of the ``scheme`` section names a registered plugin and its options; the
+defaults are the paper's variants (:attr:`SplitScheme.default_variants`). The steps are found
+through the registry, as a third-party variant is.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from schemelab import backends, hookimpl
+from schemelab.errors import did_you_mean
+from schemelab.grid import State
+from schemelab.model import Model
+from schemelab.steps import STEP_KINDS, StepContext, StepVariant
+from schemelab.variants import parse_variant_entry
+
+#: The variant each step uses when the configuration does not name one.
+DEFAULT_VARIANTS = {
+    "velocity_projection": "pairwise-qp",
+    "transport": "lagrangian",
+    "congestion_projection": "neighbour-qp",
+    "reconstruction": "momentum",
+}
+STEP_ORDER = tuple(DEFAULT_VARIANTS)
+
+
+@dataclass
+class SchemeSettings:
+    variants: dict[str, tuple[type[StepVariant], object]]  # kind -> (class, options)
+
+
+class SplitScheme(Model):
+    """The Maury-Preux scheme (11) on a uniform grid, Section 3.1."""
+
+    name = "grid"
+    summary = "the four-step time-splitting scheme (11) on a uniform 1D/2D/3D grid"
+    sections = ("scheme",)
+    default_variants = DEFAULT_VARIANTS
+
+    @classmethod
+    def parse(cls, raw, grid, registry):
+        section, problems = cls.section(raw, "scheme", "the four steps")
+        if problems:
+            return None, {}, problems
+        variants, resolved = {}, {}
+        for key in section:
+            if key not in STEP_KINDS:
+                problems.append((f"scheme.{key}",
+                                 f"unknown step{did_you_mean(key, STEP_ORDER)}; accepted: {', '.join(STEP_ORDER)}"))
+        for kind in STEP_ORDER:
+            variant, options, entry, errs = parse_variant_entry(kind, section.get(kind), grid, registry,
+                                                                f"scheme.{kind}", DEFAULT_VARIANTS[kind])
+            problems += errs
+            if variant is not None:
+                variants[kind] = (variant, options)
+                resolved[kind] = entry
+        return SchemeSettings(variants), {"scheme": resolved}, problems
+
+    def __init__(self, grid, tau, settings: SchemeSettings, registry):
+        super().__init__(grid, tau, settings, registry)
+        self.steps = {kind: variant(options, grid) for kind, (variant, options) in settings.variants.items()}
+
+    def timing_columns(self):
+        return [f"time_{kind}" for kind in STEP_ORDER]
+
+    def diagnostic_columns(self):
+        columns = ["projection_com_shift"]
+        for kind in STEP_ORDER:
+            columns += [f"{kind}_{key}" for key in self.steps[kind].diagnostics]
+        return columns
+
+    def versions(self):
+        names = set()
+        for step in self.steps.values():
+            backend = getattr(step.options, "backend", None)
+            if backend is not None:
+                names.update([backend] if isinstance(backend, str) else backend)
+        return backends.backend_versions(sorted(names | {"qpsolvers"}))
+
+    def step(self, state: State, ctx: StepContext):
+        steps, timings, info = self.steps, {}, {}
+
+        start = time.perf_counter()
+        projected = steps["velocity_projection"].project(state.density, state.velocity(), ctx)
+        timings["velocity_projection"] = time.perf_counter() - start
+
+        start = time.perf_counter()
+        moved = steps["transport"].transport(state.density, projected.velocity, ctx)
+        timings["transport"] = time.perf_counter() - start
+
+        start = time.perf_counter()
+        plan = steps["congestion_projection"].project(moved.density, ctx)  # reports ρ̃ to ctx.observer
+        timings["congestion_projection"] = time.perf_counter() - start
+
+        start = time.perf_counter()
+        rebuilt = steps["reconstruction"].reconstruct(moved.density, moved.momentum, plan, ctx)
+        timings["reconstruction"] = time.perf_counter() - start
+
+        info["projection_com_shift"] = float(np.linalg.norm(plan.mean_displacement()))
+        for kind, result_info in zip(STEP_ORDER, (projected.info, moved.info, plan.info, rebuilt.info)):
+            for key in steps[kind].diagnostics:
+                info[f"{kind}_{key}"] = result_info.get(key, 0)
+        info.update({f"time_{kind}": seconds for kind, seconds in timings.items()})
+        return State(ctx.t + ctx.tau, rebuilt.density, rebuilt.momentum, plan.pressure), info
 
 
 @hookimpl

@@ -20,11 +20,11 @@ from typing import Literal
 import numpy as np
 import scipy.sparse as sp
 
-from schemelab import hookimpl, qp
+from schemelab import backends, hookimpl
 from schemelab.errors import SolverError
 from schemelab.grid import State
 from schemelab.model import Model
-from schemelab.neighbour_plan import CAPACITY_TOL
+from schemelab_plugins.congestion._neighbour import CAPACITY_TOL, assemble
 from schemelab.options import option
 
 
@@ -35,7 +35,7 @@ class JKOOptions:
     neighbourhood: Literal[4, 8] = option(8, "4: cells sharing an edge; 8: also a vertex (in 1D both: 2 cells)")
     congestion: bool = option(False, "add the constraint ρ ≤ 1 (crowd motion model (7))")
     backend: str | list[str] = option(["piqp", "clarabel", "osqp"], "QP back-end or fallback chain",
-                                      qp.check_backend)
+                                      backends.check_backend)
 
 
 class JKOTransport(Model):
@@ -65,38 +65,28 @@ class JKOTransport(Model):
         return ["jko_moved_mass", "jko_backend", "jko_stay_violation"]
 
     def versions(self):
-        return qp.backend_versions(["qpsolvers"] + ([self.settings.backend] if isinstance(self.settings.backend, str)
+        return backends.backend_versions(["qpsolvers"] + ([self.settings.backend] if isinstance(self.settings.backend, str)
                                                    else list(self.settings.backend)))
 
     def step(self, state: State, ctx):
         grid, tau = self.grid, self.tau
         density = state.density
-        sources = np.flatnonzero(density > 0)
-        src, tgt, off = grid.neighbours(sources, self.offsets)
+        problem = assemble(grid, density, np.flatnonzero(density > 0), self.offsets, self.settings.congestion)
+        sources, src, tgt, off = problem.sources, problem.edge_source, problem.edge_target, problem.edge_offset
         displacement = off * grid.h
         m = src.size
         # in units of h²: gain -τ U·Δx ζ (×2, the JKO weight 1/(2τ) moved to the cost) plus the cost
         gain = -2 * tau * displacement @ self.velocity / grid.h**2
         offset2 = np.sum(off**2, axis=1).astype(float)
-        stay_row = np.searchsorted(sources, src)
-        rows = [sp.csr_matrix((np.ones(m), (stay_row, np.arange(m))), shape=(sources.size, m))]
-        bounds = [density[sources]]
-        if self.settings.congestion:
-            cells = grid.neighbourhood(sources)
-            cap = sp.csr_matrix((np.concatenate([np.ones(m), -np.ones(m)]),
-                                 (np.concatenate([np.searchsorted(cells, tgt), np.searchsorted(cells, src)]),
-                                  np.concatenate([np.arange(m), np.arange(m)]))), shape=(cells.size, m))
-            rows.append(cap)
-            bounds.append(1.0 - density[cells])
-        G, h = sp.vstack(rows).tocsr(), np.concatenate(bounds)
+        G, h = problem.G, problem.h
         if self.settings.cost == "straight":
-            solution = qp.solve_lp(gain + offset2, G, h, lb=np.zeros(m), backends=qp.SCIPY_HIGHS,
-                                   what="JKO transport LP")
+            solution = backends.solve_lp(gain + offset2, G, h, lb=np.zeros(m), backends=backends.SCIPY_HIGHS,
+                                   what="JKO transport LP", ctx=ctx)
             flux = solution.x
         else:  # in y = ζ / sqrt(ρ_i), so that nearly empty cells put no 1/ρ into the Hessian
             scale = np.sqrt(density[src])
-            solution = qp.solve_qp(sp.diags(2 * offset2), gain * scale, G @ sp.diags(scale), h, lb=np.zeros(m),
-                                   backends=self.settings.backend, what="JKO transport QP")
+            solution = backends.solve_qp(sp.diags(2 * offset2), gain * scale, G @ sp.diags(scale), h, lb=np.zeros(m),
+                                   backends=self.settings.backend, what="JKO transport QP", ctx=ctx)
             flux = scale * solution.x
         flux = np.where(flux > 1e-13, flux, 0.0)
         out = np.bincount(src, weights=flux, minlength=grid.size)

@@ -8,7 +8,7 @@ between the mass that moves and the mass that stays differs.
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.reconstruct import RestitutionOptions, carry_momentum
+from schemelab_plugins.reconstruction._carry import RestitutionOptions, carry_momentum
 from schemelab.steps import Reconstruction
 
 

@@ -8,7 +8,7 @@ collision law u⁺ = u⁻ - (1 + e) P_N(u⁻) of the paper's conclusion; e = 0 i
 """
 
 from schemelab import hookimpl
-from schemelab.reconstruct import RestitutionOptions, carry_momentum
+from schemelab_plugins.reconstruction._carry import RestitutionOptions, carry_momentum
 from schemelab.steps import Reconstruction
 
 

@@ -26,7 +26,7 @@ class IsotonicVelocityProjection(VelocityProjection):
     class Options:
         c: float = option(0.1, "minimal relative distance kept between particles, in (0, 1)", in_open_interval(0, 1))
 
-    def project(self, density, velocity, ctx):
+    def solve(self, density, velocity, ctx):
         occupied = np.flatnonzero(density > 0)
         x = self.grid.flat_centres[occupied, 0]
         slope = (1 - self.options.c) / ctx.tau

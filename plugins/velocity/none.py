@@ -9,7 +9,7 @@ class NoVelocityProjection(VelocityProjection):
     enforces_constraint = False
     summary = "identity: no non-crossing constraint"
 
-    def project(self, density, velocity, ctx):
+    def solve(self, density, velocity, ctx):
         return VelocityResult(velocity.copy())
 
 

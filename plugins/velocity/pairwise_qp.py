@@ -13,7 +13,7 @@ pair graph; only components with a violated constraint are solved, the others
 keep their velocity exactly.
 
 With ``polish: true`` (default) the back-end's solution is refined on its active set and
-kept only with a KKT certificate (:func:`schemelab.qp.polish_diagonal_qp`): interior-point
+kept only with a KKT certificate (:func:`schemelab.backends.polish_diagonal_qp`): interior-point
 back-ends stop at a duality gap, which leaves the velocities only within about the
 square root of it (2e-5 for piqp at a 1e-10 gap on the degenerate all-pairs QP); the
 polished solution is the optimum to round-off.
@@ -27,13 +27,12 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from schemelab import hookimpl, qp
+from schemelab import backends, hookimpl
 from schemelab.errors import SolverError
 from schemelab.options import in_open_interval, option
 from schemelab.steps import VelocityProjection, VelocityResult
 
 VIOLATION_TOL = 1e-10  # relative to (1 - c)|x_i - x_j|/τ: below it a constraint counts as satisfied
-VERIFY_TOL = 1e-7  # relative violation a back-end's solution may keep
 
 
 class PairwiseQPVelocityProjection(VelocityProjection):
@@ -47,7 +46,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         pairs: Literal["auto", "neighbours", "all"] = option(
             "auto", "constrained pairs: auto (exact, by radius), neighbours (3^d - 1 cells) or all")
         backend: str | list[str] = option(["piqp", "clarabel", "osqp"],
-                                          "QP back-end or fallback chain, tried in order", qp.check_backend)
+                                          "QP back-end or fallback chain, tried in order", backends.check_backend)
         polish: bool = option(True, "refine the back-end's solution on its active set, kept with a KKT certificate")
 
     def _pairs(self, x: np.ndarray, radius: float):
@@ -73,7 +72,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         """Relative violation of each pair's constraint (<= 0 when satisfied)."""
         return (-np.einsum("kd,kd->k", v[i] - v[j], normal) - bound) / bound
 
-    def project(self, density, velocity, ctx):
+    def solve(self, density, velocity, ctx):
         occupied = np.flatnonzero(density > 0)
         info = {"pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0, "backend": "",
                 "polished": 0}
@@ -96,10 +95,10 @@ class PairwiseQPVelocityProjection(VelocityProjection):
             info["rounds"] += 1
             violation = float(max(self._violation(result, i, j, normal, bound).max(), 0.0))
             info["max_violation"] = violation
-            if violation > VERIFY_TOL:
+            if violation > self.VERIFY_TOL:
                 raise SolverError(
                     f"velocity projection at step {ctx.step} (t = {ctx.t:g}): the {self.options.backend} solution "
-                    f"violates the non-crossing constraints by {violation:.2e} (relative) > {VERIFY_TOL:g}")
+                    f"violates the non-crossing constraints by {violation:.2e} (relative) > {self.VERIFY_TOL:g}")
             if self.options.pairs != "auto":
                 break
             needed = self._velocity_radius(result, ctx.tau) * (1 + 1e-9)
@@ -107,7 +106,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
                 break  # every pair farther apart is satisfied: the all-pairs optimum
             radius = needed
             i, j, normal, bound = self._constraints(x, radius, slope)
-            if self._violation(result, i, j, normal, bound).max() <= VERIFY_TOL:
+            if self._violation(result, i, j, normal, bound).max() <= self.VERIFY_TOL:
                 info["pairs"] = int(i.size)
                 break  # feasible for the enlarged set and optimal for a relaxation of it
         projected = velocity.copy()
@@ -138,15 +137,15 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         h = bound + np.einsum("kd,kd->k", v[i] - v[j], normal)
         P = sp.diags(np.repeat(2 * rho[cells], d))
         try:
-            solution = qp.solve_qp(P, np.zeros(cells.size * d), G, h, backends=self.options.backend,
-                                   what="QP")
+            solution = backends.solve_qp(P, np.zeros(cells.size * d), G, h, backends=self.options.backend,
+                                   what="velocity projection QP", ctx=ctx)
         except SolverError as exc:
             raise SolverError(f"velocity projection at step {ctx.step} (t = {ctx.t:g}) on {cells.size} cells "
                               f"and {i.size} pairs: {exc}") from None
         info["backend"] = solution.backend
         delta = solution.x
         if self.options.polish:
-            delta, polished = qp.polish_diagonal_qp(P.diagonal(), G, h, delta, solution.z, scale=bound.max())
+            delta, polished = backends.polish_diagonal_qp(P.diagonal(), G, h, delta, solution.z, scale=bound.max())
             info["polished"] += int(polished)  # rounds whose solution carries a KKT certificate
         info["solved_cells"] = int(cells.size)
         info["iterations"] += max(solution.iterations, 0)

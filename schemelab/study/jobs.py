@@ -1,19 +1,22 @@
-"""What a study case does: a run (the default), a QP benchmark or a congestion-projector benchmark.
+"""What a study case does: a job, found in the registry like any plugin (hook ``schemelab_register_jobs``).
 
-Each job resolves a case's configuration in the study process (validation, defaults, the id
-comes from the result) and executes it in a worker, writing into the case's directory and
-returning ``{"status", "error", "wall_time"}``. A failure of any kind is returned, not raised:
-one failed case must not stop the others.
+A :class:`Job` resolves a case's configuration in the study process (validation, defaults; the
+case id comes from the result) and executes it in a worker, writing into the case's directory.
+:func:`execute_case` returns ``{"status", "error", "wall_time"}``: a failure of any kind is
+returned, not raised, since one failed case must not stop the others. The built-in jobs are
+``run`` (the default), ``qp-benchmark`` and ``projector-benchmark`` (plugins/jobs/).
 """
 
 from __future__ import annotations
 
+import abc
 import json
 import time
 import traceback
 import warnings
 from importlib import metadata
 from pathlib import Path
+from typing import ClassVar
 
 import yaml
 
@@ -21,104 +24,35 @@ from ..errors import ConfigError, SchemelabError
 from ..output import write_atomic
 
 CASE_FILE = "case.json"  # the outcome of a case; its presence with status completed means done
+DEFAULT_JOB = "run"
 
 
-class RunJob:
-    """A schemelab run of the case's configuration."""
+class Job(abc.ABC):
+    """A kind of study case. ``name`` is what ``base.job`` says; ``writes_config``: whether
+    :meth:`execute` writes the case's config.yaml itself (a run does, with its versions)."""
 
-    @staticmethod
-    def resolve(config: dict, base_dir: Path) -> dict:
-        from ..config import load_config
-
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            return load_config(config).resolved
-
-    @staticmethod
-    def execute(config: dict, directory: Path) -> None:
-        from ..runner import run
-
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            result = run(config, directory, progress=False, overwrite=True)
-        if result.summary["status"] != "completed":
-            raise SchemelabError(result.summary["error"])
-
-
-class QPBenchmarkJob:
-    """Capture the QPs of a run (``source`` with ``set`` overrides), solve them with ``backend``.
-
-    Keys: ``source`` (a run configuration, path relative to the study file), ``set`` (overrides),
-    ``backend``, ``reference`` (the high-accuracy back-end the objective gaps are measured
-    against, default clarabel), ``max_problems`` (default 20, evenly spread over the run).
-    """
-
-    KEYS = ("source", "set", "backend", "reference", "max_problems")
+    name: ClassVar[str]
+    summary: ClassVar[str] = ""
+    writes_config: ClassVar[bool] = False
 
     @classmethod
+    @abc.abstractmethod
     def resolve(cls, config: dict, base_dir: Path) -> dict:
-        from .. import qp
-
-        def more(problems):
-            for key in ("backend", "reference"):
-                message = qp.check_backend(config.get(key, "clarabel"))
-                if message:
-                    problems.append((key, message))
-
-        run, path, overrides, count = _resolve_source(cls, config, base_dir, "max_problems", 20, more)
-        return {"job": "qp-benchmark", "source": run.resolved, "source_path": path, "set": overrides,
-                "backend": config.get("backend", "piqp"), "reference": config.get("reference", "clarabel"),
-                "max_problems": count}
-
-    @staticmethod
-    def execute(config: dict, directory: Path) -> None:
-        from .. import qp_benchmark
-
-        problems = qp_benchmark.capture(config["source"], max_problems=config["max_problems"])
-        reference = [row["objective"] for row in qp_benchmark.solve_all(problems, config["reference"])]
-        _write_csv(directory / "problems.csv", qp_benchmark.solve_all(problems, config["backend"], reference))
-
-
-class ProjectorBenchmarkJob:
-    """Capture the over-congested ρ̃ of a run (``source`` with ``set``), project each with ``projector``.
-
-    Keys: ``source``, ``set``, ``projector`` (a congestion_projection entry: plugin and options),
-    ``max_densities`` (default 10, evenly spread over the run's congested steps).
-    """
-
-    KEYS = ("source", "set", "projector", "max_densities")
+        """The case's configuration with every default filled in; raises ConfigError on a bad one."""
 
     @classmethod
-    def resolve(cls, config: dict, base_dir: Path) -> dict:
-        from ..registry import get_registry
-        from ..scheme import parse_step_entry
-
-        run, path, overrides, count = _resolve_source(cls, config, base_dir, "max_densities", 10)
-        _, _, entry, problems = parse_step_entry("congestion_projection", config.get("projector"), run.grid,
-                                                 get_registry(), "projector")
-        if problems:
-            raise ConfigError(problems)
-        return {"job": "projector-benchmark", "source": run.resolved, "source_path": path, "set": overrides,
-                "projector": entry, "max_densities": count}
-
-    @staticmethod
-    def execute(config: dict, directory: Path) -> None:
-        from .. import projector_benchmark
-
-        grid, tau, captured = projector_benchmark.capture(config["source"], max_densities=config["max_densities"])
-        if not captured:
-            raise SchemelabError("the source run has no over-congested density to project")
-        rows = projector_benchmark.measure(grid, tau, captured, config["projector"])
-        _write_csv(directory / "projections.csv", rows)
+    @abc.abstractmethod
+    def execute(cls, config: dict, directory: Path) -> None:
+        """Do the case's work, writing its outputs into ``directory``; raise on failure."""
 
 
-def _resolve_source(job, config: dict, base_dir: Path, count_key: str, default: int, more=None):
+def resolve_source(job: type[Job], keys: tuple[str, ...], config: dict, base_dir: Path, count_key: str,
+                   default: int, more=None):
     """Check a benchmark job's keys; load its source run: ``(RunConfig, path, overrides, count)``."""
     from ..config import load_config
 
-    name = next(key for key, value in JOBS.items() if value is job)
-    problems = [(key, f"unknown key of a {name} job; accepted: {', '.join(job.KEYS)}")
-                for key in config if key not in job.KEYS]
+    problems = [(key, f"unknown key of a {job.name} job; accepted: {', '.join(keys)}")
+                for key in config if key not in keys]
     source = config.get("source")
     if not isinstance(source, str):
         problems.append(("source", f"expected the path of a run configuration, got {source!r}"))
@@ -138,7 +72,7 @@ def _resolve_source(job, config: dict, base_dir: Path, count_key: str, default: 
         return load_config(path, overrides), str(path), overrides, count
 
 
-def _write_csv(path: Path, rows: list[dict]) -> None:
+def write_csv(path: Path, rows: list[dict]) -> None:
     import csv
 
     with open(path, "w", newline="") as f:
@@ -147,7 +81,10 @@ def _write_csv(path: Path, rows: list[dict]) -> None:
         writer.writerows(rows)
 
 
-JOBS = {"run": RunJob, "qp-benchmark": QPBenchmarkJob, "projector-benchmark": ProjectorBenchmarkJob}
+def job_class(name: str) -> type[Job]:
+    from ..registry import JOB_KIND, get_registry
+
+    return get_registry().get(JOB_KIND, name, "base.job")
 
 
 def execute_case(job: str, config: dict, directory: str) -> dict:
@@ -157,10 +94,11 @@ def execute_case(job: str, config: dict, directory: str) -> dict:
     start = time.perf_counter()
     status, error = "completed", None
     try:
-        if job != "run":  # a run writes its own config.yaml with the versions
+        cls = job_class(job)
+        if not cls.writes_config:
             versions = {"schemelab": metadata.version("schemelab")}
             (directory / "config.yaml").write_text(yaml.safe_dump({**config, "versions": versions}, sort_keys=False))
-        JOBS[job].execute(config, directory)
+        cls.execute(config, directory)
     except SchemelabError as exc:
         status, error = "failed", str(exc)
     except Exception as exc:  # noqa: BLE001 - a crash in one case is that case's failure, reported in full

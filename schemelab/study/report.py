@@ -19,10 +19,6 @@ import math
 from datetime import datetime, timezone
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 
 REPORT = "report.md"
 
@@ -85,6 +81,8 @@ def orders_rows(rows: list[dict], spec: dict) -> tuple[list[dict], list[str]]:
 
 
 def plot(rows: list[dict], spec: dict, path: Path) -> Path:
+    from ..plot import plt  # matplotlib (Agg), imported when a plot is drawn
+
     x, ys, group_keys = spec["x"], _as_list(spec["y"]), _as_list(spec.get("group"))
     fig, ax = plt.subplots(figsize=(7, 4.5), layout="constrained")
     if spec.get("kind", "line") == "bar":

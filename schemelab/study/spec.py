@@ -34,7 +34,7 @@ from ..config import read_source, set_path
 from ..errors import ConfigError, PluginNotFound, SchemelabError
 from ..metrics import Metric
 from ..options import parse_options
-from ..registry import METRIC_KIND, get_registry
+from ..registry import JOB_KIND, METRIC_KIND, get_registry
 from . import jobs
 
 STUDY_KEYS = ("title", "description", "base", "cases", "sweep", "exclude", "metrics", "report")
@@ -238,9 +238,12 @@ def load_study(path) -> Study:
         problems.append(("base", f"expected a mapping or a path to a YAML file, got {base!r}"))
         base = {}
     base = copy.deepcopy(base)
-    job = base.pop("job", "run")
-    if job not in jobs.JOBS:
-        problems.append(("base.job", f"unknown job {job!r}; accepted: {', '.join(jobs.JOBS)}"))
+    job = base.pop("job", jobs.DEFAULT_JOB)
+    job_cls = None
+    try:
+        job_cls = get_registry().get(JOB_KIND, job, "base.job")
+    except PluginNotFound as exc:
+        problems.extend(exc.problems)
     points = _sweep_points(raw.get("sweep"), problems)
     case_overrides = _case_overrides(raw.get("cases"), problems)
     exclude = raw.get("exclude", [])
@@ -264,7 +267,7 @@ def load_study(path) -> Study:
         try:
             for key, value in changes.items():
                 set_path(config, key, copy.deepcopy(value))
-            resolved = jobs.JOBS[job].resolve(config, path.parent)
+            resolved = job_cls.resolve(config, path.parent)
         except SchemelabError as exc:
             error = str(exc)
         case_id = f"{slug(name, point)}-{digest(resolved if resolved is not None else config)}"

@@ -1,5 +1,9 @@
 """Neighbour-restricted discrete projection on K = {ρ ≤ 1} (Step 3 of Section 3.1), on a certified region.
 
+Private module of the congestion plugins (neighbour-qp, neighbour-lp, exact-ot) and of the
+jko-transport model: the region certificate, the assembly of the flux constraints and the base
+class of the neighbour projectors.
+
 Unknowns are the fluxes ζ_ij ≥ 0 from an occupied cell i to each of its 3^d - 1
 neighbours j; the mass that stays, ζ_ii = ρ̃_i - Σ_{j≠i} ζ_ij ≥ 0, is eliminated
 (an explicit zero-cost stay variable makes the QP singular). Constraints:
@@ -23,6 +27,7 @@ feasible, and after each solve absorbs every cell of N(R) that ended saturated
 
 from __future__ import annotations
 
+import abc
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
@@ -31,15 +36,15 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
-from . import qp
-from .errors import InfeasibleProjection, SolverError
-from .grid import Grid
-from .options import option, positive
-from .steps import CongestionProjection, Plan, StepContext
+from schemelab import backends
+from schemelab.errors import InfeasibleProjection, SolverError
+from schemelab.grid import Grid
+from schemelab.options import option, positive
+from schemelab.steps import CongestionProjection, Plan, StepContext
 
-OVER_TOL = 1e-10  # ρ̃ above 1 + OVER_TOL is over-congested (below, round-off of the transport's sums)
-SAT_TOL = 1e-7  # ρ within SAT_TOL of 1 may carry pressure: treated as saturated
-CAPACITY_TOL = 1e-9  # verified bound on the projected density: ρ ≤ 1 + CAPACITY_TOL
+OVER_TOL = CongestionProjection.OVER_TOL
+SAT_TOL = CongestionProjection.SAT_TOL
+CAPACITY_TOL = CongestionProjection.CAPACITY_TOL
 MAX_FAILED_GROWTHS = 3  # rings added after back-end failures before feasibility is tested
 
 
@@ -70,8 +75,8 @@ class NeighbourProblem:
         return float(max(self.density[self.cells].max() - 1.0, OVER_TOL))
 
 
-#: solve(problem) -> (fluxes, capacity multipliers or None, QPSolution)
-NeighbourSolver = Callable[[NeighbourProblem], tuple[np.ndarray, np.ndarray | None, qp.QPSolution]]
+#: solve(problem, ctx) -> (fluxes, capacity multipliers or None, QPSolution)
+NeighbourSolver = Callable[[NeighbourProblem, StepContext], tuple[np.ndarray, np.ndarray | None, backends.QPSolution]]
 
 
 def saturated_components(grid: Grid, saturated: np.ndarray) -> np.ndarray:
@@ -97,21 +102,25 @@ def attached_zone(labels: np.ndarray, cells: np.ndarray) -> np.ndarray:
     return np.union1d(cells, np.flatnonzero(np.isin(labels, touched)))
 
 
-def assemble(grid: Grid, density: np.ndarray, region: np.ndarray) -> NeighbourProblem:
-    """Assemble the restricted problem for the source region ``region`` (sorted flat cells)."""
+def assemble(grid: Grid, density: np.ndarray, region: np.ndarray, offsets: np.ndarray | None = None,
+             capacity: bool = True) -> NeighbourProblem:
+    """Assemble the restricted problem for the source region ``region`` (sorted flat cells).
+
+    ``offsets``: the neighbours a flux may go to (default the 3^d - 1 neighbourhood);
+    ``capacity``: with the capacity rows ρ_j ≤ 1 (without, only the stay rows: the JKO transport).
+    """
     sources = region[density[region] > 0]
-    cells = grid.neighbourhood(region)
-    src, tgt, off = grid.neighbours(sources)
+    cells = grid.neighbourhood(region) if capacity else np.zeros(0, int)
+    src, tgt, off = grid.neighbours(sources, offsets)
     m = src.size
-    stay_row = np.searchsorted(sources, src)
-    cap_in = sources.size + np.searchsorted(cells, tgt)
-    cap_out = sources.size + np.searchsorted(cells, src)
     edge = np.arange(m)
-    G = sp.csr_matrix(
-        (np.concatenate([np.ones(m), np.ones(m), -np.ones(m)]),
-         (np.concatenate([stay_row, cap_in, cap_out]), np.concatenate([edge, edge, edge]))),
-        shape=(sources.size + cells.size, m),
-    )
+    rows = [np.searchsorted(sources, src)]
+    values = [np.ones(m)]
+    if capacity:
+        rows += [sources.size + np.searchsorted(cells, tgt), sources.size + np.searchsorted(cells, src)]
+        values += [np.ones(m), -np.ones(m)]
+    G = sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.tile(edge, len(rows)))),
+                      shape=(sources.size + cells.size, m))
     h = np.concatenate([density[sources], 1.0 - density[cells]])
     return NeighbourProblem(sources, cells, src, tgt, off, density, G, h)
 
@@ -122,20 +131,19 @@ def _feasible(problem: NeighbourProblem) -> bool:
     Posed in the same flux units as the cost solvers see (see ``flux_scale``).
     """
     try:
-        qp.solve_lp(np.zeros(problem.edge_source.size), problem.G, problem.h / problem.flux_scale,
-                    lb=np.zeros(problem.edge_source.size), backends=qp.SCIPY_HIGHS)
+        backends.solve_lp(np.zeros(problem.edge_source.size), problem.G, problem.h / problem.flux_scale,
+                    lb=np.zeros(problem.edge_source.size), backends=backends.SCIPY_HIGHS)
         return True
     except SolverError:
         return False
 
 
 def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, solve: NeighbourSolver,
-                          region_mode: str = "auto", flux_tol: float = 1e-11, what: str = "projection") -> Plan:
-    """The discrete projection of ``density`` as a :class:`Plan` (see the module docstring)."""
-    info = {"region_cells": 0, "rounds": 0, "iterations": 0, "residual": 0.0, "max_density": float(density.max(initial=0))}
+                          region_mode: str = "auto", flux_tol: float = 1e-11, where: str = "projection") -> Plan:
+    """The discrete projection of an over-congested ``density`` as a :class:`Plan` (see the module
+    docstring); the caller (:class:`CongestionProjection`) verifies it."""
+    info = {"region_cells": 0, "rounds": 0, "iterations": 0, "residual": 0.0}
     over = density > 1 + OVER_TOL
-    if not over.any():
-        return Plan.identity(density, grid.dim, info)
     occupied = density > 0
     saturated = (density >= 1 - SAT_TOL) | over
     labels = saturated_components(grid, saturated)
@@ -143,10 +151,9 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     def with_attached_zone(cells: np.ndarray) -> np.ndarray:
         return attached_zone(labels, cells)
 
-    def where(extra=""):
+    def context(extra=""):
         excess = (density[over] - 1).sum() * grid.cell_volume
-        return (f"{what} at step {ctx.step} (t = {ctx.t:g}): max ρ̃ = {density.max():.6g}, excess mass "
-                f"{excess:.4g}{extra}")
+        return f"{where}: max ρ̃ = {density.max():.6g}, excess mass {excess:.4g}{extra}"
 
     if region_mode == "full":
         region = np.flatnonzero(occupied)
@@ -156,7 +163,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     def grow(region):
         bigger = with_attached_zone(grid.neighbourhood(region))
         if bigger.size == region.size:
-            raise InfeasibleProjection(where(
+            raise InfeasibleProjection(context(
                 "; the mass cannot be redistributed moving at most one cell per step inside the domain "
                 "(is the congested zone against the domain boundary?); enlarge the domain or reduce time.tau"))
         return bigger
@@ -169,7 +176,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
             region = grow(region)
             continue
         try:
-            fluxes, multipliers, solution = solve(problem)
+            fluxes, multipliers, solution = solve(problem, ctx)
         except SolverError as exc:
             # A barely feasible region (capacity matched exactly) defeats interior-point back-ends:
             # a larger region gives them slack and is certified the same way.
@@ -181,7 +188,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
                 except InfeasibleProjection:
                     pass
             if _feasible(problem):
-                raise SolverError(where(f" on {problem.sources.size} cells: {exc}")) from None
+                raise SolverError(context(f" on {problem.sources.size} cells: {exc}")) from None
             region = grow(region)
             continue
         info["iterations"] += max(solution.iterations, 0)
@@ -204,9 +211,6 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
         region = with_attached_zone(np.union1d(region, newly_saturated))
 
     worst = projected.max()
-    if worst > 1 + CAPACITY_TOL:
-        raise SolverError(where(f": the {solution.backend} plan leaves density {worst:.12g} > 1 + "
-                                f"{CAPACITY_TOL:g} (status {solution.status})"))
     info.update(region_cells=int(problem.sources.size), backend=solution.backend, status=solution.status,
                 residual=max(float(worst) - 1.0, 0.0))
     moving = fluxes > 0
@@ -225,7 +229,8 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
 
 
 class NeighbourProjection(CongestionProjection):
-    """Base of the neighbour-restricted projectors; a subclass supplies the cost through :meth:`solve`."""
+    """Base of the neighbour-restricted projectors; a subclass supplies the cost through
+    :meth:`solve_restricted`."""
 
     diagnostics = ("max_density", "region_cells", "rounds", "iterations", "residual", "backend", "status")
 
@@ -235,10 +240,10 @@ class NeighbourProjection(CongestionProjection):
             "auto", "auto: the certified region around the congestion; full: every occupied cell")
         flux_tol: float = option(1e-11, "fluxes below this (density units) are solver noise and dropped", positive)
 
-    def solve(self, problem: NeighbourProblem):
+    @abc.abstractmethod
+    def solve_restricted(self, problem: NeighbourProblem, ctx: StepContext):
         """Return (fluxes, capacity multipliers or None, QPSolution) for the restricted problem."""
-        raise NotImplementedError
 
-    def project(self, density, ctx):
-        return project_on_neighbours(self.grid, density, ctx, self.solve, self.options.region,
-                                     self.options.flux_tol, what=f"congestion projection ({self.name})")
+    def solve(self, density, ctx, where):
+        return project_on_neighbours(self.grid, density, ctx, self.solve_restricted, self.options.region,
+                                     self.options.flux_tol, where=where)

@@ -1,11 +1,14 @@
-"""Step 3 as a benchmark: capture the over-congested densities ρ̃ a run hands to its congestion
-projection, apply another projector to each, and measure the plan it returns.
+"""Job ``projector-benchmark``: Step 3 as a benchmark. Capture the over-congested densities ρ̃ a run
+hands to its congestion projection, apply another projector to each, and measure the plan it returns.
 
 Measures per density: W2 cost of the plan Σ ζ_ij h^d |d_ij|² (d: the plan's displacements, the
 exact sub-cell ones for isotonic-1d), the largest density after, the centre-of-mass shift
 |Σ ζ d| / Σ ζ (zero for the exact continuous projection away from walls), the mass-weighted
 distribution of |d| (median, 90th percentile, largest, in cells), the mass moved and wall time.
-Used by the study job ``projector-benchmark`` (studies/projector-comparison.yaml).
+Used by studies/projector-comparison.yaml. Keys: ``source``, ``set``, ``projector`` (a
+congestion_projection entry: plugin and options), ``max_densities`` (default 10, evenly spread
+over the run's congested steps). The densities are captured through an
+:class:`~schemelab.steps.Observer`, which Step 3 tells of every over-congested ρ̃.
 """
 
 from __future__ import annotations
@@ -15,39 +18,36 @@ import warnings
 
 import numpy as np
 
-from .capture import evenly, run_quietly
-from .errors import ConfigError, SchemelabError
-from .neighbour_plan import OVER_TOL
-from .registry import get_registry
-from .scheme import parse_step_entry
-from .steps import StepContext
+from schemelab import hookimpl
+from schemelab.capture import evenly, run_observed
+from schemelab.errors import ConfigError, SchemelabError
+from schemelab.registry import get_registry
+from schemelab.steps import Observer, StepContext
+from schemelab.study.jobs import Job, resolve_source, write_csv
+from schemelab.variants import parse_variant_entry
 
 KIND = "congestion_projection"
+KEYS = ("source", "set", "projector", "max_densities")
+
+
+class _DensityRecorder(Observer):
+    def __init__(self):
+        self.captured = []
+
+    def congestion_input(self, density, ctx):
+        self.captured.append((ctx.step, ctx.t, density.copy()))
 
 
 def capture(config, overrides=(), max_densities: int = 10):
     """Run ``config``; return its grid, τ and the over-congested ρ̃ of (evenly chosen) steps."""
-
-    from .config import load_config
+    from schemelab.config import load_config
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         cfg = load_config(config, overrides)
-    cls = cfg.model_settings.variants[KIND][0]
-    captured = []
-    original = cls.project
-
-    def recording(self, density, ctx):
-        if density.max() > 1 + OVER_TOL:
-            captured.append((ctx.step, ctx.t, density.copy()))
-        return original(self, density, ctx)
-
-    cls.project = recording
-    try:
-        run_quietly(config, overrides)
-    finally:
-        cls.project = original
-    return cfg.grid, cfg.tau, evenly(captured, max_densities)
+    recorder = _DensityRecorder()
+    run_observed(config, overrides, recorder)
+    return cfg.grid, cfg.tau, evenly(recorder.captured, max_densities)
 
 
 def weighted_quantile(values, weights, q):
@@ -58,7 +58,7 @@ def weighted_quantile(values, weights, q):
 
 def measure(grid, tau, captured, entry: dict) -> list[dict]:
     """Apply the projector ``entry`` ({plugin, options...}) to each captured density."""
-    cls, options, _, problems = parse_step_entry(KIND, entry, grid, get_registry(), "projector")
+    cls, options, _, problems = parse_variant_entry(KIND, entry, grid, get_registry(), "projector", "neighbour-qp")
     if problems:
         raise ConfigError(problems)
     projector = cls(options, grid)
@@ -69,7 +69,7 @@ def measure(grid, tau, captured, entry: dict) -> list[dict]:
                "disp_p90": np.nan, "disp_max": np.nan, "moved_mass": np.nan}
         start = time.perf_counter()
         try:
-            plan = projector.project(density, StepContext(step, t, tau))
+            plan = projector.project(density, StepContext(step, t, tau))  # no observer: nothing recorded
         except SchemelabError as exc:
             row.update(status=f"failed: {exc}", time=time.perf_counter() - start)
             rows.append(row)
@@ -90,3 +90,32 @@ def measure(grid, tau, captured, entry: dict) -> list[dict]:
                        disp_max=float(length[moved].max() / grid.h))
         rows.append(row)
     return rows
+
+
+class ProjectorBenchmarkJob(Job):
+    """Capture the over-congested ρ̃ of a run (``source`` with ``set``), project each with ``projector``."""
+
+    name = "projector-benchmark"
+    summary = "the over-congested densities of a source run projected by a congestion projector"
+
+    @classmethod
+    def resolve(cls, config, base_dir):
+        run, path, overrides, count = resolve_source(cls, KEYS, config, base_dir, "max_densities", 10)
+        _, _, entry, problems = parse_variant_entry(KIND, config.get("projector"), run.grid, get_registry(),
+                                                    "projector", "neighbour-qp")
+        if problems:
+            raise ConfigError(problems)
+        return {"job": cls.name, "source": run.resolved, "source_path": path, "set": overrides,
+                "projector": entry, "max_densities": count}
+
+    @classmethod
+    def execute(cls, config, directory):
+        grid, tau, captured = capture(config["source"], max_densities=config["max_densities"])
+        if not captured:
+            raise SchemelabError("the source run has no over-congested density to project")
+        write_csv(directory / "projections.csv", measure(grid, tau, captured, config["projector"]))
+
+
+@hookimpl
+def schemelab_register_jobs(register):
+    register(ProjectorBenchmarkJob)

@@ -1,4 +1,4 @@
-"""Step 4's formula, shared by the reconstruction variants."""
+"""Step 4's formula, shared by the reconstruction variants (a private module of the reconstruction plugins)."""
 
 from __future__ import annotations
 
@@ -6,9 +6,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .grid import Grid, velocity_of
-from .options import in_closed_interval, option
-from .steps import Plan, ReconstructionResult
+from schemelab.grid import Grid, velocity_of
+from schemelab.options import in_closed_interval, option
+from schemelab.steps import Plan, ReconstructionResult
 
 
 @dataclass
