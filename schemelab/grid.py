@@ -105,6 +105,7 @@ class State:
     density: np.ndarray  # (size,)
     momentum: np.ndarray  # (size, d)
     pressure: np.ndarray | None = None  # impulse pressure of the last congestion projection
+    extra: dict = field(default_factory=dict)  # a model's own output arrays (Model.output_variables)
 
     def velocity(self) -> np.ndarray:
         """v = E / rho on occupied cells, 0 elsewhere."""
@@ -112,7 +113,8 @@ class State:
 
     def copy(self) -> State:
         pressure = None if self.pressure is None else self.pressure.copy()
-        return State(self.t, self.density.copy(), self.momentum.copy(), pressure)
+        return State(self.t, self.density.copy(), self.momentum.copy(), pressure,
+                     {key: np.array(value, copy=True) for key, value in self.extra.items()})
 
 
 def velocity_of(density: np.ndarray, momentum: np.ndarray) -> np.ndarray:

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from typing import ClassVar
 
+import numpy as np
+
 from .grid import Grid, State
 from .steps import StepContext
 
@@ -77,6 +79,16 @@ class Model:
     def step(self, state: State, ctx: StepContext) -> tuple[State, dict]:
         """Advance ``state`` by one time step; returns the new state and its diagnostics."""
         raise NotImplementedError
+
+    def output_variables(self) -> dict[str, tuple[tuple[str, int], ...]]:
+        """Arrays of the model's own written at every output besides the grid fields (a particle model's
+        positions and velocities): name -> its dimensions after ``t``, as ``(dimension name, size)``
+        pairs. They go to fields.nc and come back in :attr:`schemelab.runner.Result.outputs`."""
+        return {}
+
+    def outputs(self, state: State) -> dict[str, np.ndarray]:
+        """The arrays declared by :meth:`output_variables`, for the state about to be written."""
+        return {}
 
     def versions(self) -> dict[str, str]:
         """Versions of the libraries this configured model uses (written to config.yaml)."""

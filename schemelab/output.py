@@ -65,7 +65,8 @@ def _describe(variable, long_name: str, units: str = "1", **more) -> None:
         setattr(variable, key, value)
 
 
-def _create_fields(path: Path, grid: Grid, attributes: dict | None = None):
+def _create_fields(path: Path, grid: Grid, attributes: dict | None = None, extra: dict | None = None):
+    """A new fields.nc; ``extra``: a model's own variables, name -> ((dimension, size), ...) after t."""
     import netCDF4
 
     ds = netCDF4.Dataset(path, "w", format="NETCDF3_64BIT_OFFSET")
@@ -90,6 +91,15 @@ def _create_fields(path: Path, grid: Grid, attributes: dict | None = None):
               "impulse pressure pi of the last congestion projection (r = Id + grad pi), length^2")
     _describe(ds.createVariable("record_crc32", "f8", ("t",)), "CRC-32 of the record's density, momentum and "
               "pressure, to detect a damaged file")
+    for name, dims in (extra or {}).items():
+        for dim, size in dims:
+            if dim not in ds.dimensions:
+                ds.createDimension(dim, size)
+            elif ds.dimensions[dim].size != size:
+                raise ValueError(f"output variable {name}: dimension {dim} has size {ds.dimensions[dim].size}, "
+                                 f"not {size}")
+        _describe(ds.createVariable(name, "f8", ("t",) + tuple(dim for dim, _ in dims)),
+                  f"{name} (the model's own output)")
     ds.Conventions = "CF-1.8"
     ds.title = "schemelab run: fields at the output times"
     ds.h = grid.h
@@ -108,6 +118,15 @@ def _from_file_layout(grid: Grid, values: np.ndarray) -> np.ndarray:
     """(nz, ny, nx, ...) as a flat (size, ...) field."""
     shaped = np.transpose(values, tuple(range(grid.dim))[::-1] + tuple(range(grid.dim, values.ndim)))
     return shaped.reshape((grid.size,) + values.shape[grid.dim:])
+
+
+GRID_VARIABLES = ("t", "x", "y", "z", "component", "density", "momentum", "pressure", "record_crc32")
+
+
+def _extra_names(ds) -> list[str]:
+    """A model's own record variables in fields.nc, in the order they were defined."""
+    return [name for name, variable in ds.variables.items()
+            if name not in GRID_VARIABLES and variable.dimensions[:1] == ("t",)]
 
 
 def _damaged(name: str, what: str) -> DamagedOutput:
@@ -132,16 +151,18 @@ def read_fields(directory, grid: Grid, verify: int | None = None) -> list[State]
         times = np.ma.filled(ds["t"][:], np.nan)
         checked = "record_crc32" in ds.variables
         crcs = np.ma.filled(ds["record_crc32"][:], np.nan) if checked else None
+        extra = _extra_names(ds)
         if verify is not None and not np.all(np.isfinite(times[:verify])) or (verify or 0) > times.size:
             raise _damaged(str(path), f"holds {int(np.isfinite(times).sum())} complete records where the checkpoint "
                                       f"expects {verify}")
         states = []
         for k in np.flatnonzero(np.isfinite(times))[:verify]:
             layers = [np.asarray(ds[name][k]) for name in ("density", "momentum", "pressure")]
-            if checked and verify is not None and _record_crc(*layers) != crcs[k]:
+            own = {name: np.asarray(ds[name][k]) for name in extra}
+            if checked and verify is not None and _record_crc(*layers, *own.values()) != crcs[k]:
                 raise _damaged(str(path), f"record {k} (t = {times[k]:g}) does not match its checksum: the file "
                                           "was truncated or altered")
-            states.append(State(float(times[k]), *(_from_file_layout(grid, layer) for layer in layers)))
+            states.append(State(float(times[k]), *(_from_file_layout(grid, layer) for layer in layers), own))
     return states
 
 
@@ -191,8 +212,8 @@ def verified_rows(directory, last_step: int) -> list[dict]:
 class RunWriter:
     """Writes one run's outputs into ``directory`` as the run goes."""
 
-    def __init__(self, directory, grid: Grid, columns: list[str], attributes: dict | None = None, _fields=None,
-                 _append=False):
+    def __init__(self, directory, grid: Grid, columns: list[str], attributes: dict | None = None,
+                 extra: dict | None = None, _fields=None, _append=False):
         self.directory = Path(directory)
         self.directory.mkdir(parents=True, exist_ok=True)
         self.grid = grid
@@ -201,7 +222,8 @@ class RunWriter:
         self._csv_fd = os.open(self.directory / DIAGNOSTICS, flags, 0o644)
         if not _append:
             self._write_line(dict(zip(columns, columns)))
-        self._fields = _fields if _fields is not None else _create_fields(self.directory / FIELDS, grid, attributes)
+        self._fields = (_fields if _fields is not None
+                        else _create_fields(self.directory / FIELDS, grid, attributes, extra))
 
     def _write_line(self, row: dict) -> None:
         line = io.StringIO()
@@ -210,7 +232,7 @@ class RunWriter:
 
     @classmethod
     def reopen(cls, directory, grid: Grid, columns: list[str], last_step: int, n_outputs: int,
-               attributes: dict | None = None) -> RunWriter:
+               attributes: dict | None = None, extra: dict | None = None) -> RunWriter:
         """Continue the outputs of an interrupted run from a checkpoint taken after ``last_step``.
 
         Rows after ``last_step`` and output records beyond the first ``n_outputs`` were written after
@@ -229,7 +251,7 @@ class RunWriter:
             writer.writerows(rows)
         os.replace(tmp, directory / DIAGNOSTICS)
         tmp = directory / (FIELDS + ".tmp")
-        ds = _create_fields(tmp, grid, attributes)
+        ds = _create_fields(tmp, grid, attributes, extra)
         for state in states:
             _append(ds, grid, state)
         ds.close()
@@ -261,5 +283,8 @@ def _append(ds: netCDF4.Dataset, grid: Grid, state: State) -> None:
     layers = [_to_file_layout(grid, values) for values in (state.density, state.momentum, pressure)]
     for name, layer in zip(("density", "momentum", "pressure"), layers):
         ds[name][k] = layer
-    ds["record_crc32"][k] = _record_crc(*layers)
+    own = {name: np.asarray(state.extra[name], dtype="f8") for name in _extra_names(ds)}
+    for name, values in own.items():
+        ds[name][k] = values
+    ds["record_crc32"][k] = _record_crc(*layers, *own.values())
     ds["t"][k] = state.t  # last: a record without its time was cut short

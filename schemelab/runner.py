@@ -20,7 +20,7 @@ from .output import RunWriter, read_diagnostics, read_fields
 from .provenance import package_versions, provenance
 from .registry import get_registry
 from .steps import StepContext
-from .yamlio import read_yaml_file
+from .resume import resume_from
 
 log = logging.getLogger(__name__)
 
@@ -57,14 +57,20 @@ class Result:
     summary: dict
     output_dir: Path | None = None
     final_state: State | None = field(default=None, repr=False)
+    outputs: dict[str, np.ndarray] = field(default_factory=dict, repr=False)  # the model's own, (n_out, ...)
+
+    def __getattr__(self, name: str):
+        """A model's own output by name (``result.positions`` of a particle model)."""
+        outputs = self.__dict__.get("outputs", {})
+        if name in outputs:
+            return outputs[name]
+        raise AttributeError(f"{type(self).__name__} has no attribute {name!r}"
+                             + (f"; the model's outputs are {', '.join(outputs)}" if outputs else ""))
 
     def __repr__(self) -> str:
         return (f"Result(status={self.summary.get('status')!r}, steps={self.summary.get('steps')}, "
                 f"grid={self.grid.shape}, times={self.times.shape}, density={self.density.shape}, "
                 f"momentum={self.momentum.shape}, output_dir={str(self.output_dir) if self.output_dir else None!r})")
-
-
-RESUMABLE_SECTIONS = ("model", "domain", "initial")  # must match to continue a run from a checkpoint
 
 
 class Terminated(KeyboardInterrupt):
@@ -92,21 +98,6 @@ def sigterm_as_interrupt():
 def default_checkpoint_every(n_steps: int, output_stride: int) -> int:
     """At every output, and at least every 200 steps."""
     return max(1, min(output_stride, 200, n_steps))
-
-
-def _check_resumable(directory: Path, resolved: dict, tau: float) -> None:
-    if not (directory / "config.yaml").is_file():
-        raise ConfigError(("--resume", f"no run to resume in {directory}; run without --resume to start afresh"))
-    previous = read_yaml_file(directory / "config.yaml", "the run's config.yaml")
-    if not isinstance(previous, dict) or not isinstance(previous.get("time"), dict):
-        raise ConfigError(("--resume", f"{directory / 'config.yaml'} is not a run configuration; start afresh "
-                                       "with --overwrite"))
-    changed = [key for key in RESUMABLE_SECTIONS if previous.get(key) != resolved.get(key)]
-    if previous["time"].get("tau") != tau:
-        changed.append("time.tau")
-    if changed:
-        raise ConfigError([(key, f"differs from the run in {directory}; a run can only be resumed with the same "
-                                 f"{', '.join(RESUMABLE_SECTIONS)} and time.tau") for key in changed])
 
 
 def _fields_bytes(cfg: RunConfig) -> float:
@@ -198,15 +189,10 @@ class _Controller:
         """Set up the state, the writer and the rows; returns the first step to compute."""
         cfg, directory = self.cfg, self.directory
         if resume:
-            _check_resumable(directory, self.resolved, cfg.tau)
-            start = checkpoint.load(directory, self.grid)
-            if start.step > cfg.n_steps:
-                raise ConfigError(("time.t_end", f"got {cfg.t_end:g}, before the run's time t = {start.state.t:g} "
-                                                 f"(step {start.step}); resume with a later t_end, or start afresh "
-                                                 "with --overwrite"))
+            start = resume_from(directory, self.resolved, cfg, self.grid)
             self.model.restore(start.model_state)
             self.writer = RunWriter.reopen(directory, self.grid, self.columns, start.step, start.n_outputs,
-                                           self._attributes())
+                                           self._attributes(), self.model.output_variables())
             self.state, self.first, self.outputs = start.state, start.first, start.n_outputs
             self.rows = [row for row in read_diagnostics(directory) if row["step"] <= start.step]
             log.info("resuming %s from step %d (t = %g)", directory, start.step, start.state.t)
@@ -216,7 +202,8 @@ class _Controller:
         self.state = State(0.0, cfg.density.copy(), cfg.momentum.copy())
         self.first = state_diagnostics(self.grid, self.state)
         if directory is not None:
-            self.writer = RunWriter(directory, self.grid, self.columns, self._attributes())
+            self.writer = RunWriter(directory, self.grid, self.columns, self._attributes(),
+                                    self.model.output_variables())
             self.writer.write_config(self.resolved)
         self.record(0, {})
         self.snapshot()
@@ -234,6 +221,7 @@ class _Controller:
             self.writer.write_row(row)
 
     def snapshot(self) -> None:
+        self.state.extra = self.model.outputs(self.state)
         self.outputs += 1
         if self.writer:
             self.writer.write_fields(self.state)
@@ -312,8 +300,9 @@ class _Controller:
 
         pressure = np.stack([grid.unflatten(s.pressure if s.pressure is not None else np.zeros(grid.size))
                              for s in snapshots])
+        own = {name: np.stack([s.extra[name] for s in snapshots]) for name in self.model.output_variables()}
         return Result(grid, np.array([s.t for s in snapshots]), stack("density"), stack("momentum"), pressure,
-                      self.diagnostics, self.resolved, summary, self.directory, self.state)
+                      self.diagnostics, self.resolved, summary, self.directory, self.state, own)
 
 
 def _progress_bar(cfg: RunConfig, first_step: int, progress):

@@ -1,0 +1,184 @@
+"""The shape of the lab: a core that names no variant, templates that verify what variants return, a
+model's own outputs, observers instead of monkey-patching, the README's plugin from one file."""
+
+import re
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import schemelab
+from schemelab.errors import SolverError
+from schemelab.model import Model
+from schemelab.registry import JOB_KIND, MODEL_KIND, get_registry
+from schemelab.steps import STEP_KINDS, Observer, Plan, StepContext
+from tests.conftest import blocks_1d
+
+ROOT = Path(__file__).resolve().parent.parent
+CORE = sorted((ROOT / "schemelab").rglob("*.py"))
+
+
+def test_the_core_names_no_variant():
+    """No step variant's name appears as a string in the core's code (docstrings and comments aside)."""
+    registry = get_registry()
+    # "none" and "momentum" are also the words of the state itself (a field, an absent value)
+    names = {name for kind in STEP_KINDS for name in registry.names(kind)} - {"none", "momentum"}
+    for path in CORE:
+        code = re.sub(r'"""[\s\S]*?"""', "", path.read_text())
+        code = "\n".join(line.split("#")[0] for line in code.splitlines())
+        for name in names:
+            assert f'"{name}"' not in code and f"'{name}'" not in code, f"{path.name} names {name}"
+
+
+def test_jobs_are_plugins():
+    assert get_registry().names(JOB_KIND) == ["projector-benchmark", "qp-benchmark", "run"]
+    for name in get_registry().names(JOB_KIND):
+        assert get_registry().provider(JOB_KIND, name).startswith("schemelab (entry point")
+
+
+# --- the README's congestion projector, from one file ----------------------------------------------------
+
+
+def readme_plugin_source() -> str:
+    text = (ROOT / "README.md").read_text()
+    return re.search(r"```python\n(# my_package/push_right.py\n[\s\S]*?)```", text).group(1)
+
+
+@pytest.fixture
+def push_right(tmp_path, monkeypatch):
+    """The README's plugin as a package with its own entry point (as a user installs one)."""
+    (tmp_path / "push_right_plugin.py").write_text(readme_plugin_source())
+    info = tmp_path / "push_right_plugin-0.1.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: push-right-plugin\nVersion: 0.1\n")
+    (info / "entry_points.txt").write_text("[schemelab]\npush-right = push_right_plugin\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    get_registry(refresh=True)
+    yield get_registry().get("congestion_projection", "push-right")
+    monkeypatch.undo()
+    get_registry(refresh=True)
+
+
+def test_the_readme_projector_runs_and_is_verified(push_right):
+    config = blocks_1d([(-0.5, -0.3, 1.0, 1.0), (-0.3, -0.1, 1.0, 0.0)], t_end=0.05, tau=0.01,
+                       scheme={"congestion_projection": {"plugin": "push-right"},
+                               "velocity_projection": "none"})
+    result = schemelab.run(config)
+    d = result.diagnostics
+    assert d["max_density"].max() <= 1 + 1e-12 and d["congestion_projection_moved"][1:].max() > 0
+    assert np.abs(d["mass"] - d["mass"][0]).max() <= 1e-13
+
+
+def test_the_template_refuses_a_plan_that_loses_mass(push_right):
+    class Leaky(push_right):
+        name = "leaky"
+
+        def solve(self, density, ctx, where):
+            plan = super().solve(density, ctx, where)
+            plan.mass = plan.mass * 0.99
+            return plan
+
+    grid = schemelab.grid.Grid([0.0], [1.0], 0.1)
+    density = np.full(grid.size, 0.5)
+    density[3] = 1.4
+    with pytest.raises(SolverError, match=r"congestion projection \(leaky\) at step 7 \(t = 0.35\): the plan's "
+                                          r"first marginal is off"):
+        Leaky(grid=grid).project(density, StepContext(7, 0.35, 0.05))
+    assert Leaky(grid=grid).project(np.full(grid.size, 0.5), StepContext(7, 0.35, 0.05)).info["status"] == "skipped"
+
+
+# --- a model's own outputs ---------------------------------------------------------------------------------
+
+
+class Drifters(Model):
+    """Points drifting at a constant velocity over a density that does not change (a test model)."""
+
+    name = "drifters"
+    summary = "test: points at constant velocity"
+
+    def start(self, resolved):
+        self.x = np.linspace(self.grid.lower, self.grid.upper, 5)[1:-1]
+
+    def internal_state(self):
+        return {"x": self.x}
+
+    def restore(self, arrays):
+        self.x = arrays["x"]
+
+    def diagnostic_columns(self):
+        return ["points_mean_x"]
+
+    def output_variables(self):
+        return {"positions": (("particle", 3), ("component", self.grid.dim))}
+
+    def outputs(self, state):
+        return {"positions": self.x.copy()}
+
+    def step(self, state, ctx):
+        self.x = self.x + ctx.tau * 0.5
+        return schemelab.grid.State(ctx.t + ctx.tau, state.density, state.momentum), {"points_mean_x": self.x.mean()}
+
+
+@pytest.fixture
+def drifters():
+    registry = get_registry()
+    registry.add(MODEL_KIND, Drifters, "tests")
+    yield
+    del registry.entries[MODEL_KIND]["drifters"]
+
+
+def test_a_model_declares_its_columns_and_outputs(drifters, tmp_path):
+    import xarray as xr
+
+    config = {**blocks_1d([(-0.5, -0.1, 0.5, 0.0)], t_end=0.2, tau=0.01, output_every=0.05), "model": "drifters"}
+    config.pop("scheme")
+    result = schemelab.run(config, tmp_path / "run")
+    assert result.positions.shape == (5, 3, 1)
+    np.testing.assert_allclose(result.positions[-1] - result.positions[0], 0.1, atol=1e-12)
+    assert not any(key.startswith("time_") for key in result.diagnostics)  # no grid-scheme timing columns
+    assert "points_mean_x" in result.diagnostics
+    with xr.open_dataset(tmp_path / "run" / "fields.nc") as fields:
+        assert fields["positions"].dims == ("t", "particle", "component")
+        np.testing.assert_array_equal(fields["positions"].values, result.positions)
+    resumed = schemelab.run(config, tmp_path / "run", overrides=["time.t_end=0.3"], resume=True)
+    straight = schemelab.run({**config, "time": {**config["time"], "t_end": 0.3}})
+    np.testing.assert_array_equal(resumed.positions, straight.positions)
+    with pytest.raises(AttributeError, match="the model's outputs are positions"):
+        resumed.velocities
+
+
+# --- observers -------------------------------------------------------------------------------------------
+
+
+def test_an_observer_sees_every_congested_density_and_every_qp():
+    class Counter(Observer):
+        def __init__(self):
+            self.densities, self.qps = [], []
+
+        def congestion_input(self, density, ctx):
+            self.densities.append(ctx.step)
+
+        def qp(self, what, problem, ctx):
+            self.qps.append((ctx.step, what, problem["P"] is None))
+
+    counter = Counter()
+    config = blocks_1d([(-0.6, -0.2, 1.0, 1.0), (0.1, 0.3, 1.0, -1.0)], h=0.01, tau=0.005, t_end=0.3)
+    result = schemelab.run(config, observer=counter)
+    status = result.diagnostics["congestion_projection_status"]
+    solved = [int(s) for s, st in zip(result.diagnostics["step"], status) if str(st) not in ("skipped", "0")]
+    assert counter.densities == solved and solved
+    assert {step for step, what, _ in counter.qps if what == "congestion projection QP"} == set(solved)
+    assert any(what == "velocity projection QP" for _, what, _ in counter.qps)
+
+
+def test_backend_solutions_carry_residuals():
+    import scipy.sparse as sp
+
+    from schemelab import backends
+
+    solution = backends.solve_qp(sp.identity(2), np.array([-1.0, -1.0]), sp.csr_matrix([[1.0, 1.0]]),
+                                 np.array([1.0]), backends="clarabel")
+    np.testing.assert_allclose(solution.x, [0.5, 0.5], atol=1e-8)
+    assert solution.primal_residual <= 1e-9 and solution.dual_residual <= 1e-8 and solution.duality_gap <= 1e-8
+    assert textwrap.dedent(backends.REGISTRY["scipy-highs"].summary).startswith("scipy's linprog")
