@@ -29,9 +29,9 @@ def main():
     args = parser.parse_args()
     problems = capture(args.config, args.set, args.max_problems)
     reference = [row["objective"] for row in solve_all(problems, "clarabel")]
-    backends = args.backends or backends.available_backends()
-    results = {backend: solve_all(problems, backend, reference) for backend in backends}
-    base = shifted_geometric_mean([r["time"] for r in results.get("piqp", results[backends[0]])])
+    names = args.backends or backends.available_backends("qp")
+    results = {name: solve_all(problems, name, reference) for name in names}
+    base = shifted_geometric_mean([r["time"] for r in results.get("piqp", results[names[0]])])
     print(f"{len(problems)} problems captured from {args.config} ({' '.join(args.set)})")
     print(f"{'back-end':>10} {'sgm time':>10} {'ratio':>7} {'failed':>7} {'max gap':>10} {'max viol':>10}")
     for backend, rows in results.items():

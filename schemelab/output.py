@@ -277,7 +277,8 @@ class RunWriter:
             self._fields.close()
 
 
-def _append(ds: netCDF4.Dataset, grid: Grid, state: State) -> None:
+def _append(ds, grid: Grid, state: State) -> None:
+    """Append ``state`` as the next record of the open fields.nc ``ds``."""
     k = ds.dimensions["t"].size
     pressure = state.pressure if state.pressure is not None else np.zeros(grid.size)
     layers = [_to_file_layout(grid, values) for values in (state.density, state.momentum, pressure)]

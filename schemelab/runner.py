@@ -19,10 +19,11 @@ from .grid import Grid, State
 from .output import RunWriter, read_diagnostics, read_fields
 from .provenance import package_versions, provenance
 from .registry import get_registry
-from .steps import StepContext
 from .resume import resume_from
+from .steps import StepContext
 
 log = logging.getLogger(__name__)
+
 
 def columns_of(dim: int, model) -> list[str]:
     """diagnostics.csv's columns: the state's, the model's timings, the drifts, the model's own."""

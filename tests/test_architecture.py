@@ -12,7 +12,7 @@ import schemelab
 from schemelab.errors import SolverError
 from schemelab.model import Model
 from schemelab.registry import JOB_KIND, MODEL_KIND, get_registry
-from schemelab.steps import STEP_KINDS, Observer, Plan, StepContext
+from schemelab.steps import STEP_KINDS, Observer, StepContext
 from tests.conftest import blocks_1d
 
 ROOT = Path(__file__).resolve().parent.parent
