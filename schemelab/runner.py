@@ -78,20 +78,38 @@ class Terminated(KeyboardInterrupt):
     """SIGTERM, handled as Ctrl-C: the run stops as ``interrupted`` with its outputs flushed."""
 
 
+class TerminationRequest:
+    """Set by the SIGTERM handler of :func:`sigterm_as_interrupt`; :meth:`check` raises at a safe point."""
+
+    def __init__(self):
+        self.signal: int | None = None
+
+    def check(self) -> None:
+        if self.signal is not None:
+            raise Terminated(f"terminated by signal {self.signal}")
+
+
 @contextlib.contextmanager
 def sigterm_as_interrupt():
     """Within the block, SIGTERM raises :class:`Terminated` (in the main thread only, where Python
-    delivers signals); the previous handler is restored afterwards."""
+    delivers signals); the previous handler is restored afterwards.
+
+    An exception raised by a signal handler is lost when it lands in a finaliser (``__del__``, a
+    weakref callback: "Exception ignored in ..."), so the handler also records the request, and the
+    time loop checks it after every step (:meth:`TerminationRequest.check`).
+    """
+    request = TerminationRequest()
     if threading.current_thread() is not threading.main_thread():
-        yield
+        yield request
         return
 
     def handler(signum, frame):
+        request.signal = signum
         raise Terminated(f"terminated by signal {signum}")
 
     previous = signal.signal(signal.SIGTERM, handler)
     try:
-        yield
+        yield request
     finally:
         signal.signal(signal.SIGTERM, previous)
 
@@ -239,7 +257,7 @@ class _Controller:
         started = time.perf_counter()
         status, error, n = "completed", None, 0
         try:
-            with sigterm_as_interrupt():
+            with sigterm_as_interrupt() as termination:
                 first_step = self._start(resume)
                 n = first_step - 1
                 bar = _progress_bar(cfg, first_step, progress)
@@ -256,6 +274,7 @@ class _Controller:
                             self.save_checkpoint(n)
                         bar.update()
                         bar.set_postfix(t=f"{state.t:.4g}", max_rho=f"{state.density.max():.4f}", refresh=False)
+                        termination.check()
         except KeyboardInterrupt as exc:
             status, error = "interrupted", f"interrupted at step {n}" + (f" ({exc})" if str(exc) else "")
             raise

@@ -349,4 +349,4 @@ def test_a_killed_study_takes_its_workers_with_it(tmp_path):
     gone, alive = psutil.wait_procs(workers, timeout=15)
     assert not alive
     for summary in (tmp_path / "s" / "cases").glob("*/summary.json"):
-        assert json.loads(summary.read_text())["status"] == "interrupted"
+        assert json.loads(summary.read_text())["status"] == "interrupted", summary.read_text()[:300]

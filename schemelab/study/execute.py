@@ -129,11 +129,11 @@ def run_study(study_path, output, jobs: int = 1, dask_scheduler: str | None = No
     """Run every case of the study that has no completed outcome in ``output``; write the report."""
     study: Study = load_study(study_path)
     output = Path(output)
-    with claim(output, "study"), sigterm_as_interrupt():
-        return _run_claimed(study, output, jobs, dask_scheduler, progress, log)
+    with claim(output, "study"), sigterm_as_interrupt() as termination:
+        return _run_claimed(study, output, jobs, dask_scheduler, progress, log, termination)
 
 
-def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log) -> StudyResult:
+def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log, termination) -> StudyResult:
     (output / "cases").mkdir(parents=True, exist_ok=True)
     shutil.copyfile(study.path, output / STUDY_COPY)
     todo: list[Case] = []
@@ -163,6 +163,7 @@ def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log
                 if outcome["status"] != "completed":
                     tqdm.write(f"case {case.case_id} failed: {outcome['error'].splitlines()[0]}", file=sys.stderr)
                 write_results(study, output, result_rows(study, output, with_reference=False))
+                termination.check()
     finally:
         rows = result_rows(study, output)
         write_results(study, output, rows)
