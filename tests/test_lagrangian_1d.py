@@ -82,3 +82,54 @@ def test_bad_lagrangian_configurations_name_the_key():
     cfg["initial"] = [{"shape": "box", "lower": [0, 0], "upper": [0.5, 0.5], "density": 1.0}]
     with pytest.raises(ConfigError, match="1D domain"):
         schemelab.run(cfg)
+
+
+# --- restitution: Newton's law on the colliding cluster -----------------------------------------------------
+
+ISSUE_BLOCKS = [(-0.6, -0.1, 1.0), (0.1, 0.3, -1.0)]  # the issue's unequal blocks: V = 3/7
+
+
+def final_elements(blocks, restitution, tmp_path, t_end=0.3):
+    cfg = config(blocks, elements=10_000, tau=0.0025, t_end=t_end)
+    cfg["domain"] = {"lower": [-2.0], "upper": [2.0], "h": 0.01}
+    cfg["time"]["output_every"] = 0.05
+    cfg["lagrangian"]["restitution"] = restitution
+    result = schemelab.run(cfg, tmp_path / f"e{restitution}")
+    with np.load(tmp_path / f"e{restitution}" / "checkpoint.npz") as data:
+        return result, data["model_mass"], data["model_v"]
+
+
+@pytest.mark.parametrize("restitution", [0.0, 0.25, 0.5, 0.75, 1.0])
+def test_restitution_gives_the_rigid_law(restitution, tmp_path):
+    """v_A' = V - e(v_A - V), v_B' = V - e(v_B - V) for every element of each block, to the model's round-off
+    (PAVA's running means: measured 1.6e-10 at 10^4 elements); the collision takes one step for e > 0, and
+    for e = 1 the kinetic energy is kept."""
+    result, mass, v = final_elements(ISSUE_BLOCKS, restitution, tmp_path)
+    length_a, length_b = 0.5, 0.2
+    V = (length_a * 1.0 - length_b * 1.0) / (length_a + length_b)
+    n_a = round(10_000 * length_a / (length_a + length_b))
+    np.testing.assert_allclose(v[:n_a], V - restitution * (1.0 - V), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(v[n_a:], V - restitution * (-1.0 - V), rtol=0, atol=1e-9)
+    d = result.diagnostics
+    # momentum: exact but for the round-off of PAVA's running means (~1e-14 per element, as in the tests above;
+    # measured 1.1e-10 at 10^4 elements over 120 steps, with or without restitution)
+    assert np.abs(d["momentum_x"] - d["momentum_x"][0]).max() <= 2e-14 * 10_000
+    if restitution == 1.0:
+        assert 0.5 * np.sum(mass * v**2) == pytest.approx(0.5 * (length_a + length_b), rel=1e-9)
+    assert np.count_nonzero(d["lagrangian_collided"]) == (1 if restitution > 0 else 0)
+
+
+def test_restitution_zero_is_todays_inelastic_model_bit_for_bit(tmp_path):
+    with_key, _, v_key = final_elements(ISSUE_BLOCKS, 0.0, tmp_path)
+    plain = schemelab.run(config(ISSUE_BLOCKS, elements=10_000, tau=0.0025, t_end=0.3)
+                          | {"domain": {"lower": [-2.0], "upper": [2.0], "h": 0.01}}, overrides=["time.output_every=0.05"])
+    assert np.array_equal(with_key.density, plain.density) and np.array_equal(with_key.momentum, plain.momentum)
+
+
+def test_restitution_against_a_wall(tmp_path):
+    cfg = config([(0.5, 0.9, 1.0)], elements=2000, tau=0.005, t_end=0.3)
+    cfg["lagrangian"]["restitution"] = 0.5
+    result = schemelab.run(cfg, tmp_path / "wall")
+    with np.load(tmp_path / "wall" / "checkpoint.npz") as data:
+        np.testing.assert_allclose(data["model_v"], -0.5, rtol=0, atol=1e-9)
+    assert np.count_nonzero(result.diagnostics["lagrangian_collided"]) == 1

@@ -11,6 +11,20 @@ mass coordinate of the centre M_k = Σ_{j<k} μ_j + μ_k/2), each with one veloc
    (μ_k + μ_{k+1})/2 apart (one unit of length per unit of mass) and inside the walls;
 4. Step 4: v = (Y - X)/τ, each element's whole displacement over the step.
 
+Restitution (``lagrangian.restitution`` = e > 0): a collision is a cluster of consecutive elements
+that Step 1 or Step 3 pooled together in this step and whose velocities at the start of the step
+differ (or that Step 3 pressed against a wall). Its elements leave the step with Newton's law for
+rigid bodies, v⁺ = V - e(v - V), V = Σμv/Σμ the cluster's velocity (V = 0 against a wall): the
+impulse of the perfectly inelastic collision, V - v, multiplied by 1 + e. It is applied once: on
+the next step the cluster's parts separate (e > 0), so no step pools them again. Momentum is
+conserved exactly (ΣμV - eΣμ(v - V) = Σμv), and for e = 1 the kinetic energy too
+(Σμ(2V - v)² = Σμv²), to round-off; positions are the step's inelastic ones (in contact at its
+end), an O(τ|v|) shift. Several bodies meeting in one step share one V (a simultaneous impact):
+a sequence of binary collisions is resolved only when the time step separates them (the elastic
+instability of the paper's conclusion). With e = 0 nothing changes: Step 4's v = (Y - X)/τ, which
+in the step containing a contact is the mean velocity over the step (free flight then sticking),
+and the next step's pooling gives V.
+
 Both regressions keep the weighted mean of each pool, so the momentum Σμv and the centre of mass
 are conserved to round-off at every step (walls apart). Fields on the ``domain`` grid are cell
 averages of the elements seen as segments of length ℓ_k ≥ μ_k centred at X_k (their own density
@@ -29,7 +43,10 @@ from scipy.optimize import isotonic_regression
 from schemelab import hookimpl
 from schemelab.grid import State
 from schemelab.model import Model
-from schemelab.options import in_open_interval, option, positive
+from schemelab.options import in_closed_interval, in_open_interval, option, positive
+
+
+SPREAD_TOL = 1e-10  # relative velocity spread below which a pooled cluster is one body, not a collision
 
 
 @dataclass
@@ -38,6 +55,8 @@ class LagrangianOptions:
                            positive)
     c: float = option(0.1, "minimal relative distance kept between elements in Step 1, in (0, 1)",
                       in_open_interval(0, 1))
+    restitution: float = option(0.0, "restitution coefficient e in [0, 1]: colliding clusters leave with "
+                                     "V - e(v - V) (Newton's law)", in_closed_interval(0.0, 1.0))
 
 
 @dataclass
@@ -103,7 +122,7 @@ class Lagrangian1D(Model):
 
     def diagnostic_columns(self):
         return ["lagrangian_elements", "lagrangian_pooled_velocity", "lagrangian_pooled_position",
-                "lagrangian_com"]
+                "lagrangian_com", "lagrangian_collided"]
 
     def step(self, state, ctx):
         e, tau, c = self.elements, self.tau, self.settings.c
@@ -120,10 +139,36 @@ class Lagrangian1D(Model):
         spacing = np.diff(y) / ((e.mass[1:] + e.mass[:-1]) / 2)
         room = np.minimum(np.append(spacing, np.inf), np.insert(spacing, 0, np.inf))
         length = np.maximum(e.mass, np.minimum(e.length, e.mass * room))
-        self.elements = Elements(e.mass, y, (y - e.x) / tau, length)
+        velocity, collided = (y - e.x) / tau, 0
+        if self.settings.restitution > 0:
+            at_wall = moved & ((g <= lower) | (g >= upper - total))
+            velocity, collided = self._restitution(e, velocity, w_iso != w, w_iso, moved, g, at_wall)
+        self.elements = Elements(e.mass, y, velocity, length)
         info = {"lagrangian_elements": e.mass.size, "lagrangian_pooled_velocity": int((w_iso != w).sum()),
-                "lagrangian_pooled_position": int(moved.sum()), "lagrangian_com": float(e.mass @ y / total)}
+                "lagrangian_pooled_position": int(moved.sum()), "lagrangian_com": float(e.mass @ y / total),
+                "lagrangian_collided": collided}
         return self.state(ctx.t + tau), info
+
+    def _restitution(self, e: Elements, velocity, pooled, w_iso, moved, g, at_wall):
+        """v⁺ = V - e(v - V) on every colliding cluster (see the module docstring); returns the new
+        velocities and the number of elements that collided."""
+        linked = ((pooled[1:] & pooled[:-1] & (w_iso[1:] == w_iso[:-1]))
+                  | (moved[1:] & moved[:-1] & (g[1:] == g[:-1])))
+        cluster = np.concatenate([[0], np.cumsum(~linked)])
+        starts = np.flatnonzero(np.concatenate([[True], ~linked]))
+        mass = np.bincount(cluster, weights=e.mass)
+        V = np.bincount(cluster, weights=e.mass * e.v) / mass
+        wall = np.bincount(cluster, weights=at_wall) > 0
+        V[wall] = 0.0
+        # a cluster collides when its velocities differ beyond round-off (PAVA also pools elements of one
+        # block moving together, whose x - m differ by round-off only) or when it moves into a wall
+        noise = SPREAD_TOL * max(float(np.abs(e.v).max(initial=0.0)), np.finfo(float).tiny)
+        spread = np.maximum.reduceat(e.v, starts) - np.minimum.reduceat(e.v, starts) > noise
+        into_wall = wall & (np.maximum.reduceat(np.abs(e.v), starts) > noise)
+        hit = (spread | into_wall)[cluster] & (pooled | moved)
+        restitution = self.settings.restitution
+        V_k = V[cluster]
+        return np.where(hit, V_k - restitution * (e.v - V_k), velocity), int(hit.sum())
 
     def state(self, t: float) -> State:
         """Cell averages of density and momentum on the grid."""
