@@ -11,7 +11,7 @@ neighbours j; the mass that stays, ζ_ii = ρ̃_i - Σ_{j≠i} ζ_ij ≥ 0, is e
     Σ_{j≠i} ζ_ij ≤ ρ̃_i                                     (stay ≥ 0)
     ρ_j = ρ̃_j - Σ_{k≠j} ζ_jk + Σ_{i≠j} ζ_ij ≤ 1             (capacity)
 
-The cost (a :class:`NeighbourCost`) is the paper's (13) or Remark 4's straight cost.
+The cost, the paper's (13) or Remark 4's straight cost, is a subclass's :meth:`NeighbourProjection.solve_restricted`.
 
 Region. The problem is solved only over a region R of source cells, fluxes leaving
 R to R ∪ N(R), capacities on R ∪ N(R). With p_j ≥ 0 the capacity multipliers, a
@@ -72,7 +72,7 @@ class NeighbourProblem:
         Back-ends' tolerances are absolute; without this a problem with an excess of 1e-6 is
         "solved" at a duality gap larger than its whole objective.
         """
-        return float(max(self.density[self.cells].max() - 1.0, OVER_TOL))
+        return float(max(self.density[self.cells].max(initial=1.0) - 1.0, OVER_TOL))
 
 
 #: solve(problem, ctx) -> (fluxes, capacity multipliers or None, QPSolution)
@@ -132,7 +132,7 @@ def _feasible(problem: NeighbourProblem) -> bool:
     """
     try:
         backends.solve_lp(np.zeros(problem.edge_source.size), problem.G, problem.h / problem.flux_scale,
-                    lb=np.zeros(problem.edge_source.size), backends=backends.SCIPY_HIGHS)
+                          lb=np.zeros(problem.edge_source.size), backends=backends.SCIPY_HIGHS)
         return True
     except SolverError:
         return False

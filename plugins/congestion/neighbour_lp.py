@@ -33,7 +33,7 @@ class NeighbourLPProjection(NeighbourProjection):
         sigma = problem.flux_scale  # fluxes in units of the largest excess (see NeighbourProblem)
         cost = np.sum(problem.edge_offset**2, axis=1).astype(float)
         solution = backends.solve_lp(cost, problem.G, problem.h / sigma, lb=np.zeros(cost.size),
-                               backends=self.options.backend, what="congestion projection LP", ctx=ctx)
+                                     backends=self.options.backend, what="congestion projection LP", ctx=ctx)
         multipliers = None if solution.z is None else solution.z[problem.n_stay_rows:]
         return sigma * solution.x, multipliers, solution
 

@@ -37,8 +37,8 @@ class NeighbourQPProjection(NeighbourProjection):
 
         def solve(columns):
             solution = backends.solve_qp(sp.diags(2 * offset2[columns]), np.zeros(columns.size), G[:, columns],
-                                   h, lb=np.zeros(columns.size), backends=self.options.backend,
-                                   what="congestion projection QP", ctx=ctx)
+                                         h, lb=np.zeros(columns.size), backends=self.options.backend,
+                                         what="congestion projection QP", ctx=ctx)
             y = np.zeros(scale.size)
             y[columns] = solution.x
             return y, solution

@@ -65,8 +65,8 @@ class JKOTransport(Model):
         return ["jko_moved_mass", "jko_backend", "jko_stay_violation"]
 
     def versions(self):
-        return backends.backend_versions(["qpsolvers"] + ([self.settings.backend] if isinstance(self.settings.backend, str)
-                                                   else list(self.settings.backend)))
+        chain = self.settings.backend
+        return backends.backend_versions(["qpsolvers", *([chain] if isinstance(chain, str) else chain)])
 
     def step(self, state: State, ctx):
         grid, tau = self.grid, self.tau
@@ -81,12 +81,13 @@ class JKOTransport(Model):
         G, h = problem.G, problem.h
         if self.settings.cost == "straight":
             solution = backends.solve_lp(gain + offset2, G, h, lb=np.zeros(m), backends=backends.SCIPY_HIGHS,
-                                   what="JKO transport LP", ctx=ctx)
+                                         what="JKO transport LP", ctx=ctx)
             flux = solution.x
         else:  # in y = ζ / sqrt(ρ_i), so that nearly empty cells put no 1/ρ into the Hessian
             scale = np.sqrt(density[src])
-            solution = backends.solve_qp(sp.diags(2 * offset2), gain * scale, G @ sp.diags(scale), h, lb=np.zeros(m),
-                                   backends=self.settings.backend, what="JKO transport QP", ctx=ctx)
+            solution = backends.solve_qp(sp.diags(2 * offset2), gain * scale, G @ sp.diags(scale), h,
+                                         lb=np.zeros(m), backends=self.settings.backend, what="JKO transport QP",
+                                         ctx=ctx)
             flux = scale * solution.x
         flux = np.where(flux > 1e-13, flux, 0.0)
         out = np.bincount(src, weights=flux, minlength=grid.size)

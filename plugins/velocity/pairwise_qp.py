@@ -138,7 +138,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         P = sp.diags(np.repeat(2 * rho[cells], d))
         try:
             solution = backends.solve_qp(P, np.zeros(cells.size * d), G, h, backends=self.options.backend,
-                                   what="velocity projection QP", ctx=ctx)
+                                         what="velocity projection QP", ctx=ctx)
         except SolverError as exc:
             raise SolverError(f"velocity projection at step {ctx.step} (t = {ctx.t:g}) on {cells.size} cells "
                               f"and {i.size} pairs: {exc}") from None
