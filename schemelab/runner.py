@@ -79,25 +79,37 @@ class Terminated(KeyboardInterrupt):
 
 
 class TerminationRequest:
-    """Set by the SIGTERM handler of :func:`sigterm_as_interrupt`; :meth:`check` raises at a safe point."""
+    """Set by the signal handlers of :func:`sigterm_as_interrupt`; :meth:`check` raises at a safe point."""
 
     def __init__(self):
         self.signal: int | None = None
 
     def check(self) -> None:
-        if self.signal is not None:
+        if self.signal == signal.SIGTERM:
             raise Terminated(f"terminated by signal {self.signal}")
+        if self.signal is not None:
+            raise KeyboardInterrupt
+
+
+_active: TerminationRequest | None = None  # the request of the outermost block in this process
 
 
 @contextlib.contextmanager
 def sigterm_as_interrupt():
-    """Within the block, SIGTERM raises :class:`Terminated` (in the main thread only, where Python
-    delivers signals); the previous handler is restored afterwards.
+    """Within the block, SIGTERM raises :class:`Terminated` and Ctrl-C (SIGINT) KeyboardInterrupt (in
+    the main thread only, where Python delivers signals); the previous handlers are restored afterwards.
 
     An exception raised by a signal handler is lost when it lands in a finaliser (``__del__``, a
-    weakref callback: "Exception ignored in ..."), so the handler also records the request, and the
-    time loop checks it after every step (:meth:`TerminationRequest.check`).
+    weakref callback: "Exception ignored in ...": seen once in 4 SIGTERMs and once in a few Ctrl-Cs of a
+    study under load, which then ran to the end), so the handlers also record the request, and the
+    time loop and the study loop check it after every step and case (:meth:`TerminationRequest.check`).
+    SIGINT is taken over only from Python's default handler. Nested blocks (a study's runs) share
+    the outer block's request, so a signal lost inside a run still stops the study.
     """
+    global _active
+    if _active is not None:
+        yield _active
+        return
     request = TerminationRequest()
     if threading.current_thread() is not threading.main_thread():
         yield request
@@ -105,13 +117,18 @@ def sigterm_as_interrupt():
 
     def handler(signum, frame):
         request.signal = signum
-        raise Terminated(f"terminated by signal {signum}")
+        request.check()
 
-    previous = signal.signal(signal.SIGTERM, handler)
+    previous = {signal.SIGTERM: signal.signal(signal.SIGTERM, handler)}
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        previous[signal.SIGINT] = signal.signal(signal.SIGINT, handler)
+    _active = request
     try:
         yield request
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        _active = None
+        for signum, old in previous.items():
+            signal.signal(signum, old)
 
 
 def default_checkpoint_every(n_steps: int, output_stride: int) -> int:
