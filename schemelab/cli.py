@@ -71,7 +71,7 @@ def _plugins(args) -> int:
     from . import backends
     from .config import DEFAULT_MODEL
     from .options import describe_options
-    from .registry import METRIC_KIND, MODEL_KIND, get_registry
+    from .registry import JOB_KIND, METRIC_KIND, MODEL_KIND, get_registry
     from .steps import STEP_KINDS
 
     registry = get_registry()
@@ -79,14 +79,15 @@ def _plugins(args) -> int:
     for model in registry.names(MODEL_KIND):
         for kind, name in registry.get(MODEL_KIND, model).default_variants.items():
             defaults.setdefault(kind, set()).add(name)
-    for kind in (MODEL_KIND, *STEP_KINDS, METRIC_KIND):
+    for kind in (MODEL_KIND, *STEP_KINDS, METRIC_KIND, JOB_KIND):
         print(f"{kind}:")
         for name in registry.names(kind):
             cls = registry.get(kind, name)
             default = " (default)" if name in defaults.get(kind, ()) or (kind, name) == (MODEL_KIND, DEFAULT_MODEL) else ""
-            dims = "" if kind in (MODEL_KIND, METRIC_KIND) else f" [{', '.join(f'{d}D' for d in cls.dimensions)}]"
+            dims = ("" if kind in (MODEL_KIND, METRIC_KIND, JOB_KIND)
+                    else f" [{', '.join(f'{d}D' for d in cls.dimensions)}]")
             print(f"  {name}{default}{dims}: {cls.summary}  <- {registry.provider(kind, name)}")
-            if kind != MODEL_KIND:
+            if kind not in (MODEL_KIND, JOB_KIND):
                 for option, type_name, value, doc in describe_options(cls.Options):
                     print(f"      {option} = {value!r} ({type_name}): {doc}")
     print("QP back-ends installed: " + ", ".join(backends.available_backends("qp")))

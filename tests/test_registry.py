@@ -110,4 +110,5 @@ def test_plugins_command_lists_every_variant(cli):
         assert f"  {name}" in out
     assert "c = 0.1 (float)" in out and "pairs = 'auto'" in out
     assert "back-ends installed:" in out and "piqp" in out
+    assert "job:" in out and "  qp-benchmark:" in out and "scipy-highs [LP]" in out
     assert textwrap.dedent(out).count("none") >= 2
