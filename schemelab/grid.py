@@ -71,10 +71,12 @@ class Grid:
         """Shape a flat field (size, ...) as (*shape, ...)."""
         return values.reshape(self.shape + values.shape[1:])
 
-    def neighbour_offsets(self) -> np.ndarray:
-        """The 3^d - 1 offsets of the cells sharing an edge or a vertex with a cell."""
+    def neighbour_offsets(self, faces_only: bool = False) -> np.ndarray:
+        """The 3^d - 1 offsets of the cells sharing a face, an edge or a vertex with a cell; with
+        ``faces_only`` the 2d offsets of the cells sharing a face (the "4 neighbours" in 2D)."""
         offsets = [o for o in itertools.product((-1, 0, 1), repeat=self.dim) if any(o)]
-        return np.array(offsets, dtype=np.int64)
+        offsets = np.array(offsets, dtype=np.int64)
+        return offsets[np.abs(offsets).sum(axis=1) == 1] if faces_only else offsets
 
     def neighbours(self, cells: np.ndarray, offsets: np.ndarray | None = None):
         """Neighbour pairs (i, j) of the given flat cells, j inside the grid.

@@ -59,3 +59,41 @@ def test_sticky_blocks_cluster_dynamics():
     assert collisions == pytest.approx([0.1, 0.15], rel=1e-12)
     centre = (-0.6 - 0.2 + 0.2) * 0.2 / 0.6  # the centre of mass moves at P/M = 2/3
     assert clusters[0].lower == pytest.approx(centre + 2 / 3 - 0.3, rel=1e-12)
+
+
+def synthetic_run(tmp_path, states):
+    """A run directory written by the run writer itself from given (t, density, velocity) states (1D)."""
+    from schemelab.grid import State
+    from schemelab.output import RunWriter
+
+    grid = Grid([0.0], [1.0], 0.02)
+    writer = RunWriter(tmp_path, grid, ["step", "t", "mass"])
+    writer.write_config({"model": "grid", "domain": {"lower": [0.0], "upper": [1.0], "h": 0.02},
+                         "time": {"tau": 0.1, "t_end": 0.1 * (len(states) - 1), "output_every": 0.1}})
+    for step, (t, density, velocity) in enumerate(states):
+        writer.write_row({"step": step, "t": t, "mass": density.sum() * grid.h})
+        writer.write_fields(State(t, density, density[:, None] * velocity[:, None]))
+    writer.write_summary({"status": "completed", "wall_time": 0.0})
+    writer.close()
+    return grid
+
+
+def test_dust_counts_the_mass_faster_than_the_initial_flow(tmp_path):
+    from schemelab_plugins.metrics.dust import Dust
+
+    from schemelab.metrics import CaseOutputs
+
+    rho0, u0 = np.zeros(50), np.zeros(50)
+    rho0[10:20], u0[10:20] = 0.5, 1.0  # the fastest initial speed is 1
+    rho1, u1 = rho0.copy(), u0.copy()
+    rho1[19] = 0.3  # mass 0.2 h gone (the walls)
+    rho1[30:32], u1[30:32] = 0.1, -2.0  # 0.2 h of dust at twice the initial speed
+    synthetic_run(tmp_path, [(0.0, rho0, u0), (0.1, rho1, u1)])
+    values = Dust(Dust.Options(factor=1.5, times=[0.0, 0.1])).compute(CaseOutputs(tmp_path), None)
+    mass0 = 0.5 * 10
+    assert values["dust@0"] == 0.0 and values["dust@0.1"] == pytest.approx(0.2 / mass0, rel=1e-14)
+    assert values["max"] == values["final"] == values["dust@0.1"] and values["first_t"] == pytest.approx(0.1)
+    assert values["max_speed"] == pytest.approx(2.0, rel=1e-14)
+    # the synthetic run lost 0.2 h of 5 h and gained the dust's 0.2 h: no net loss through the walls
+    assert values["walls"] == pytest.approx(0.0, abs=1e-14)
+    assert Dust(Dust.Options(factor=2.5)).compute(CaseOutputs(tmp_path), None)["max"] == 0.0

@@ -199,3 +199,24 @@ def test_neighbour_pairs_are_exact_in_1d_on_a_connected_support(rng):
     near = PairwiseQPVelocityProjection(qp_options(pairs="neighbours"), grid).project(density, velocity, CTX)
     assert near.info["pairs"] == grid.size - 1
     np.testing.assert_allclose(near.velocity, exact.velocity, atol=1e-6 * np.abs(velocity).max())
+
+
+@pytest.mark.parametrize("projector", [NeighbourQPProjection, NeighbourLPProjection])
+def test_four_neighbour_projection_moves_along_the_axes_only(rng, projector):
+    """neighbourhood: 4 keeps only the face neighbours (issue 14: the 8-neighbour cost is twice as mobile)."""
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+    density = over_congested(rng, grid)
+    plans = {n: projector(projector.Options(neighbourhood=n), grid).project(density, CTX) for n in (4, 8)}
+    for plan in plans.values():
+        np.testing.assert_allclose(plan.first_marginal(grid.size), density, atol=1e-12)
+        assert plan.second_marginal(grid.size).max() <= 1 + 1e-9
+    moved = lambda plan: plan.displacement[plan.mass > 0]  # noqa: E731
+    assert np.all(np.count_nonzero(moved(plans[4]), axis=1) <= 1)
+    assert np.any(np.count_nonzero(moved(plans[8]), axis=1) == 2)
+
+
+def test_neighbourhood_accepts_4_or_8_only():
+    from schemelab.options import parse_options
+
+    _, problems = parse_options(NeighbourQPProjection.Options, {"neighbourhood": 6}, "scheme.congestion_projection")
+    assert problems and "4 | 8" in problems[0][1]

@@ -139,7 +139,8 @@ def _feasible(problem: NeighbourProblem) -> bool:
 
 
 def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, solve: NeighbourSolver,
-                          region_mode: str = "auto", flux_tol: float = 1e-11, where: str = "projection") -> Plan:
+                          region_mode: str = "auto", flux_tol: float = 1e-11, where: str = "projection",
+                          offsets: np.ndarray | None = None) -> Plan:
     """The discrete projection of an over-congested ``density`` as a :class:`Plan` (see the module
     docstring); the caller (:class:`CongestionProjection`) verifies it."""
     info = {"region_cells": 0, "rounds": 0, "iterations": 0, "residual": 0.0}
@@ -171,7 +172,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     failures = 0
     while True:
         info["rounds"] += 1
-        problem = assemble(grid, density, region)
+        problem = assemble(grid, density, region, offsets)
         if density[problem.cells].sum() > problem.cells.size * (1 + CAPACITY_TOL):
             region = grow(region)
             continue
@@ -239,11 +240,15 @@ class NeighbourProjection(CongestionProjection):
         region: Literal["auto", "full"] = option(
             "auto", "auto: the certified region around the congestion; full: every occupied cell")
         flux_tol: float = option(1e-11, "fluxes below this (density units) are solver noise and dropped", positive)
+        neighbourhood: Literal[4, 8] = option(
+            8, "8: fluxes to the 3^d - 1 cells sharing a face, an edge or a vertex (the paper's); 4: to the 2d "
+               "cells sharing a face only (4 in 2D, 6 in 3D; the same 2 in 1D)")
 
     @abc.abstractmethod
     def solve_restricted(self, problem: NeighbourProblem, ctx: StepContext):
         """Return (fluxes, capacity multipliers or None, QPSolution) for the restricted problem."""
 
     def solve(self, density, ctx, where):
+        offsets = self.grid.neighbour_offsets(faces_only=self.options.neighbourhood == 4)
         return project_on_neighbours(self.grid, density, ctx, self.solve_restricted, self.options.region,
-                                     self.options.flux_tol, where=where)
+                                     self.options.flux_tol, where=where, offsets=offsets)

@@ -55,10 +55,7 @@ class JKOTransport(Model):
 
     def __init__(self, grid, tau, settings: JKOOptions, registry):
         super().__init__(grid, tau, settings, registry)
-        offsets = grid.neighbour_offsets()
-        if settings.neighbourhood == 4 or grid.dim == 1:
-            offsets = offsets[np.abs(offsets).sum(axis=1) == 1]
-        self.offsets = offsets
+        self.offsets = grid.neighbour_offsets(faces_only=settings.neighbourhood == 4 or grid.dim == 1)
         self.velocity = np.array(settings.velocity)
 
     def diagnostic_columns(self):
