@@ -76,8 +76,6 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         occupied = np.flatnonzero(density > 0)
         info = {"pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0, "backend": "",
                 "polished": 0}
-        if occupied.size < 2:
-            return VelocityResult(velocity.copy(), info)
         x, v, rho = self.grid.flat_centres[occupied], velocity[occupied], density[occupied]
         slope = (1 - self.options.c) / ctx.tau
         neighbour_radius = np.sqrt(self.grid.dim) * self.grid.h * (1 + 1e-9)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import logging
 import multiprocessing
+import os
 import shutil
 import sys
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -18,6 +19,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from ..errors import ConfigError
 from ..output import write_atomic
 from ..rundir import claim
 from ..runner import sigterm_as_interrupt
@@ -50,7 +52,6 @@ def _end_with_parent(parent: int) -> None:
     ``interrupted``, with its outputs flushed.
     """
     import ctypes
-    import os
     import signal
     import threading
     import time
@@ -73,8 +74,6 @@ def _end_with_parent(parent: int) -> None:
 
 def _local(cases, output, jobs):
     """Yield ``(case, outcome)`` as cases finish, in ``jobs`` processes (in this one for jobs = 1)."""
-    import os
-
     if jobs == 1:
         for case in cases:
             yield case, execute_case(case.job, case.config, str(case_dir(output, case)))
@@ -100,11 +99,7 @@ def _dask(cases, output, address):
     try:
         from distributed import Client, as_completed
     except ImportError:
-        from ..errors import ConfigError
-
         raise ConfigError(("--dask-scheduler", "needs the distributed package: pip install 'schemelab[dask]'")) from None
-    from ..errors import ConfigError
-
     try:  # waits distributed.comm.timeouts.connect (Dask's configuration, 30 s by default)
         client = Client(address)
     except (OSError, TimeoutError, ValueError, TypeError) as exc:
