@@ -318,7 +318,14 @@ def load_config(source, overrides=(), registry: Registry | None = None) -> RunCo
     timing = _parse_time(raw, check)
     checked_on = grid if grid is not None else _stand_in_grid(raw)
     initial = None
-    if checked_on is not None:
+    own_initial = model_cls is not None and not model_cls.uses_initial
+    if own_initial:
+        if "initial" in raw:
+            check.fail("initial", f"model {model_name} makes its own initial state (see its section "
+                                  f"{', '.join(model_cls.sections)}); remove initial")
+        elif checked_on is not None:
+            initial = (np.zeros(checked_on.size), np.zeros((checked_on.size, checked_on.dim)), None)
+    elif checked_on is not None:
         initial = _parse_initial(raw, checked_on, check, on_grid=grid is not None)
     settings, model_sections = None, {}
     if model_cls is not None and checked_on is not None:
@@ -332,7 +339,7 @@ def load_config(source, overrides=(), registry: Registry | None = None) -> RunCo
         "model": model_name,
         "domain": {"lower": grid.lower.tolist(), "upper": grid.upper.tolist(), "h": grid.h},
         "time": time_section,
-        "initial": patches,
+        **({} if own_initial else {"initial": patches}),
         **model_sections,
     }
     return RunConfig(resolved, grid, tau, t_end, n_steps, stride, density, momentum, model_cls, settings)

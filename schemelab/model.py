@@ -27,6 +27,10 @@ class Model:
     sections: ClassVar[tuple[str, ...]] = ()
     #: step kind -> the variant a configuration gets when it names none (models built from steps)
     default_variants: ClassVar[dict[str, str]] = {}
+    #: False for a model that makes its own initial state (:meth:`initial_fields`), without ``initial``
+    uses_initial: ClassVar[bool] = True
+    #: dotted keys of the model's sections that must not change when a run is resumed
+    resume_keys: ClassVar[tuple[str, ...]] = ()
 
     @staticmethod
     def section(raw: dict, key: str, expected: str) -> tuple[object, list[tuple[str, str]]]:
@@ -59,6 +63,15 @@ class Model:
 
     def start(self, resolved: dict) -> None:
         """Set up any state of the model's own from the resolved configuration (a fresh run)."""
+
+    def initial_fields(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """The initial density (size,) and momentum (size, d) of a model that does not use ``initial``
+        (called after :meth:`start`)."""
+        return None
+
+    def initial_diagnostics(self) -> dict:
+        """The model's own diagnostics columns at step 0 (those that describe the state, not a step)."""
+        return {}
 
     def internal_state(self) -> dict:
         """Arrays of the model's own state (beyond the grid fields) that a checkpoint must keep."""

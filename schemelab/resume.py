@@ -14,26 +14,32 @@ from .yamlio import read_yaml_file
 RESUMABLE_SECTIONS = ("model", "domain", "initial")  # must match to continue a run from a checkpoint
 
 
-def check_resumable(directory: Path, resolved: dict, tau: float) -> None:
+def _at(config: dict, dotted: str):
+    for part in dotted.split("."):
+        config = config.get(part) if isinstance(config, dict) else None
+    return config
+
+
+def check_resumable(directory: Path, resolved: dict, tau: float, fixed=()) -> None:
     if not (directory / "config.yaml").is_file():
         raise ConfigError(("--resume", f"no run to resume in {directory}; run without --resume to start afresh"))
     previous = read_yaml_file(directory / "config.yaml", "the run's config.yaml")
     if not isinstance(previous, dict) or not isinstance(previous.get("time"), dict):
         raise ConfigError(("--resume", f"{directory / 'config.yaml'} is not a run configuration; start afresh "
                                        "with --overwrite"))
-    changed = [key for key in RESUMABLE_SECTIONS if previous.get(key) != resolved.get(key)]
+    changed = [key for key in (*RESUMABLE_SECTIONS, *fixed) if _at(previous, key) != _at(resolved, key)]
     if previous["time"].get("tau") != tau:
         changed.append("time.tau")
     if changed:
         raise ConfigError([(key, f"differs from the run in {directory}; a run can only be resumed with the same "
-                                 f"{', '.join(RESUMABLE_SECTIONS)} and time.tau") for key in changed])
+                                 f"{', '.join((*RESUMABLE_SECTIONS, *fixed))} and time.tau") for key in changed])
 
 
 
 def resume_from(directory: Path, resolved: dict, cfg, grid) -> checkpoint.Checkpoint:
     """The checkpoint of the run in ``directory``, after checking that ``resolved`` may continue it
     (same model, grid, initial data and τ; a t_end not before the checkpoint)."""
-    check_resumable(directory, resolved, cfg.tau)
+    check_resumable(directory, resolved, cfg.tau, cfg.model_cls.resume_keys)
     start = checkpoint.load(directory, grid)
     if start.step > cfg.n_steps:
         raise ConfigError(("time.t_end", f"got {cfg.t_end:g}, before the run's time t = {start.state.t:g} "

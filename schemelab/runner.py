@@ -235,13 +235,15 @@ class _Controller:
             self.writer.write_config(self.resolved)
             return start.step + 1
         self.model.start(self.resolved)
-        self.state = State(0.0, cfg.density.copy(), cfg.momentum.copy())
+        own = self.model.initial_fields()
+        density, momentum = (cfg.density, cfg.momentum) if own is None else own
+        self.state = State(0.0, density.copy(), momentum.copy())
         self.first = state_diagnostics(self.grid, self.state)
         if directory is not None:
             self.writer = RunWriter(directory, self.grid, self.columns, self._attributes(),
                                     self.model.output_variables())
             self.writer.write_config(self.resolved)
-        self.record(0, {})
+        self.record(0, self.model.initial_diagnostics())
         self.snapshot()
         self.save_checkpoint(0)
         return 1

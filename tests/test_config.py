@@ -76,7 +76,7 @@ def test_domain_not_a_whole_number_of_cells_is_enlarged_symmetrically():
         (["scheme.velocity_projection.pairs=some"], "scheme.velocity_projection.pairs", "'auto' | 'neighbours'"),
         (["initial.0.velocity=[1.0, 2.0]"], "initial[0].velocity", "1D"),
         (["initial.0.shape=disc"], "initial[0].shape", "2D"),
-        (["model=granular"], "model", "registered: grid, jko-transport"),
+        (["model=particles"], "model", "registered: granular, grid, jko-transport"),
         (["solver=piqp"], "solver", "unknown section"),
     ],
 )

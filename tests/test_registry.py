@@ -66,7 +66,7 @@ def test_builtins_come_from_the_entry_point_group():
         "transport": ["lagrangian"],
         "congestion_projection": ["entropic-ot", "exact-ot", "isotonic-1d", "neighbour-lp", "neighbour-qp", "none"],
         "reconstruction": ["averaged", "momentum"],
-        "model": ["grid", "jko-transport", "lagrangian-1d"],
+        "model": ["granular", "grid", "jko-transport", "lagrangian-1d"],
     }
     for kind, names in expected.items():
         assert registry.names(kind) == names

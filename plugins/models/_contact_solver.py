@@ -1,0 +1,164 @@
+"""The per-step projection of the granular model, solved through its dual (Maury 2006).
+
+    uⁿ⁺¹ = argmin ½|v - u|²  subject to  G v ≥ c        (unit masses; c from :mod:`._contacts`)
+
+Its dual is the linear complementarity problem on the contact impulses λ:
+
+    v = u + Gᵀλ,   w = G v - c ≥ 0,   λ ≥ 0,   λ·w = 0.
+
+``pgs`` is the lab's own solver: projected Gauss–Seidel on λ (as Siconos and cromosim do), one
+contact at a time, λ_k ← max(0, λ_k - w_k / |G_k|²) with v updated in place, the sweep direction
+alternating (symmetric Gauss–Seidel), warm-started from the previous step's impulses of the same
+contacts. The sweeps are sequential by nature: the kernel is compiled with numba. A solution is
+accepted (:class:`Tolerance`) when every contact ends at most half its target gap t_k = min(m, D_k)
+(plus round-off) below that target, so never overlapping, and min(λ_k, w_k) ≤ ½m/τ: a contact that
+pushes ends with a gap below t_k + m/2, and velocities are right to about m/τ. Any qpsolvers
+back-end solves the primal QP instead (the fallbacks and the cross-check); its multipliers are λ
+and it is held to the same tolerance.
+
+Measured on the hardest state of the paper's Example 2 (2400 active contacts, the collision front
+of step 71): Gauss–Seidel needs 14 000 sweeps (1.8 s) for m = 1e-6 r, because a rigid impulse
+must cross the whole jammed cluster within one step while a sweep carries it one contact further.
+Newton-type methods on the faces of λ ≥ 0 (primal–dual active set, projected Newton with a line
+search, Gauss–Seidel smoothing plus a Newton correction) were tried on that state: G_S G_Sᵀ is
+singular on the faces of the hyperstatic packing, the active-set iteration cycles (30 rounds, tens
+of contacts in and out) and projected Newton needs 51 factorisations (0.33 s).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numba
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from schemelab import backends as qp_backends
+from schemelab.errors import SolverError
+
+from ._contacts import Contacts
+
+PGS = "pgs"
+CHECK_EVERY = 4  # sweeps between two residual evaluations
+
+
+@numba.njit(cache=True)
+def _residual(a, b, normal, c, lam, v, allowed, slack):
+    worst = 0.0
+    for k in range(a.size):
+        w = -c[k]
+        for x in range(normal.shape[1]):
+            w += normal[k, x] * v[b[k], x]
+            if a[k] >= 0:
+                w -= normal[k, x] * v[a[k], x]
+        r = -w / allowed[k] if w < 0 else min(lam[k], w) / slack
+        if r > worst:
+            worst = r
+    return worst
+
+
+@numba.njit(cache=True)
+def _pgs(a, b, normal, c, lam, v, allowed, slack, max_sweeps):
+    """Symmetric projected Gauss–Seidel sweeps on λ, updating v = u + Gᵀλ in place, until the scaled
+    residual is at most 1; returns (sweeps, residual)."""
+    n_contacts, d = normal.shape
+    residual = np.inf
+    for sweep in range(max_sweeps):
+        for step in range(n_contacts):
+            k = step if sweep % 2 == 0 else n_contacts - 1 - step
+            w = -c[k]
+            for x in range(d):
+                w += normal[k, x] * v[b[k], x]
+                if a[k] >= 0:
+                    w -= normal[k, x] * v[a[k], x]
+            new = lam[k] - w / (2.0 if a[k] >= 0 else 1.0)
+            if new < 0.0:
+                new = 0.0
+            delta = new - lam[k]
+            if delta != 0.0:
+                lam[k] = new
+                for x in range(d):
+                    v[b[k], x] += delta * normal[k, x]
+                    if a[k] >= 0:
+                        v[a[k], x] -= delta * normal[k, x]
+        if (sweep + 1) % CHECK_EVERY == 0 or sweep == max_sweeps - 1:
+            residual = _residual(a, b, normal, c, lam, v, allowed, slack)
+            if residual <= 1.0:
+                return sweep + 1, residual
+    return max_sweeps, residual
+
+
+@dataclass
+class Projection:
+    """A solved step projection: velocities, impulses and how they were obtained."""
+
+    v: np.ndarray
+    lam: np.ndarray
+    backend: str
+    iterations: int
+    residual: float  # the KKT residual scaled by the tolerance (≤ 1)
+    attempts: list[str] = field(default_factory=list)
+    wall_time: float = 0.0
+
+
+@dataclass
+class Tolerance:
+    """What a solution must satisfy: w_k ≥ -allowed_k (so that the gap ends at most τ·allowed_k below
+    its target) and min(λ_k, w_k) ≤ slack (complementarity)."""
+
+    allowed: np.ndarray
+    slack: float
+
+
+def kkt_residual(contacts: Contacts, c, lam, v, tolerance: Tolerance) -> float:
+    """The largest violation measured against the tolerance (≤ 1: within it)."""
+    w = contacts.apply(v) - c
+    violation = np.where(w < 0, -w / tolerance.allowed, np.minimum(lam, w) / tolerance.slack)
+    return float(violation.max(initial=0.0))
+
+
+def solve_pgs(contacts: Contacts, c, u, lam0, tolerance: Tolerance, max_sweeps) -> tuple[Projection | None, str]:
+    lam = np.maximum(lam0, 0.0).copy()
+    v = u + contacts.apply_transpose(lam, u.shape[0])
+    sweeps, _ = _pgs(contacts.a, contacts.b, np.ascontiguousarray(contacts.normal), c, lam, v,
+                     tolerance.allowed, tolerance.slack, max_sweeps)
+    v = u + contacts.apply_transpose(lam, u.shape[0])  # v without the round-off of the in-place updates
+    residual = kkt_residual(contacts, c, lam, v, tolerance)
+    if residual <= 1:
+        return Projection(v, lam, PGS, sweeps, residual), "converged"
+    return None, f"not converged (scaled residual {residual:.3g} > 1 after {sweeps} sweeps)"
+
+
+def solve_qp(contacts: Contacts, c, u, name, tolerance: Tolerance, ctx) -> tuple[Projection | None, str]:
+    n, d = u.shape
+    G = contacts.matrix(n).tocsc()
+    solution = qp_backends.solve_qp(sp.identity(n * d, format="csc"), -u.ravel(), -G, -c, backends=name,
+                                    what="granular projection", ctx=ctx)
+    lam = np.maximum(solution.z, 0.0)
+    v = solution.x.reshape(n, d)
+    residual = kkt_residual(contacts, c, lam, v, tolerance)
+    if residual <= 1:
+        return Projection(v, lam, name, solution.iterations, residual), solution.status
+    return None, f"{solution.status} but scaled residual {residual:.3g} > 1"
+
+
+def project(contacts: Contacts, c, u, lam0, chain, tolerance: Tolerance, max_sweeps, ctx=None) -> Projection:
+    """The step's projection by the first solver of ``chain`` within ``tolerance``; raises
+    :class:`~schemelab.errors.SolverError` with every attempt's status otherwise."""
+    attempts = []
+    for name in chain:
+        start = time.perf_counter()
+        try:
+            if name == PGS:
+                result, status = solve_pgs(contacts, c, u, lam0, tolerance, max_sweeps)
+            else:
+                result, status = solve_qp(contacts, c, u, name, tolerance, ctx)
+        except SolverError as exc:
+            result, status = None, str(exc)
+        attempts.append(f"{name}: {status}")
+        if result is not None:
+            result.attempts, result.wall_time = attempts, time.perf_counter() - start
+            return result
+    raise SolverError(f"granular projection failed with every solver tried ({'; '.join(attempts)})")

@@ -1,0 +1,334 @@
+"""The microscopic granular model: rigid discs (d = 2) or rods (d = 1) with Maury's contact scheme.
+
+N grains of radius r and equal mass, centres q, velocities u (scheme-notes §4, eq. (3)); each step
+
+    uⁿ⁺¹ = P_{K_τ(qⁿ)}(uⁿ),   K_τ(q) = { v : D_k(q) + τ G_k(q)·v ≥ m  for every candidate contact k },
+    qⁿ⁺¹ = qⁿ + τ uⁿ⁺¹,
+
+the candidates being the pairs closer than 2r + reach (scipy's cKDTree) and the grains closer than
+r + reach to a wall, reach = τ times the largest relative speed (2 max|u|, enlarged and the step
+redone when the projected velocities are faster: then no other pair can meet within the step).
+The projection is solved through its dual on the contact impulses λ (:mod:`._contact_solver`:
+projected Gauss–Seidel ``pgs``, warm-started from the previous step's impulses, qpsolvers back-ends
+as fallbacks). m = ``tolerance``·r is the largest gap the solver aims at: a contact's target is t_k = min(m, D_k),
+and a solution is accepted when no gap ends more than t_k/2 + 1e-12 r below its target (so no overlap
+beyond round-off) and complementarity holds to ½m/τ (a pushing contact ends below t_k + m/2, velocities
+are right to about m/τ). Restitution e (``restitution``) is Newton's impact law on the contacts the free flight would
+close within the step, G_k·uⁿ⁺¹ ≥ -e G_k·uⁿ (see :mod:`._contacts`); e = 0 is Maury's scheme.
+
+Every step is verified: the exact gaps after the move (not the linearised ones) are ≥ -1e-9 r, and
+the KKT residual is within the tolerance; a failure is a StepError naming the step. The grid fields
+are the coarse-grained area fraction divided by ``max_fraction`` and its momentum
+(:mod:`._coarse_grain`), so the runner's mass and momentum are the grains' (each grain's mass is its
+footprint area over ``max_fraction``); positions and velocities are written at every output
+(fields.nc, dimension ``particle``).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from schemelab import backends, hookimpl
+from schemelab.errors import SolverError, StepError
+from schemelab.grid import State
+from schemelab.model import Model
+from schemelab.options import in_closed_interval, in_open_interval, option, positive
+
+from ._coarse_grain import coarse_grain, footprint
+from ._contact_solver import PGS, Tolerance, kkt_residual, project
+from ._contacts import find_contacts, wall_gaps
+from ._grain_groups import PlacementError, place_group
+
+OVERLAP_TOL = 1e-9  # the largest overlap accepted after a step, in units of r
+ROUND_OFF_GAP = 1e-12  # what a solution may miss a target gap of 0 by, in units of r (round-off of the gaps)
+REACH_ROUNDS = 4  # times a step is redone with a longer reach before it fails
+
+
+def check_solvers(value) -> str | None:
+    names = [value] if isinstance(value, str) else value
+    others = [name for name in names if name != PGS]
+    problem = backends.check_backend(others, "qp") if others else None
+    return None if problem is None else f"{problem}; or {PGS}, the lab's own"
+
+
+@dataclass
+class GranularOptions:
+    radius: float = option(0.1, "radius r of every grain (rods: half their length)", positive)
+    restitution: float = option(0.0, "restitution coefficient e in [0, 1] (Newton's law per contact)",
+                                in_closed_interval(0.0, 1.0))
+    backend: str | list[str] = option([PGS, "piqp", "clarabel"], "the projection's solver or fallback chain: "
+                                      "pgs (projected Gauss-Seidel on the impulses) or qpsolvers back-ends",
+                                      check_solvers)
+    max_fraction: float = option(1.0, "area fraction that the coarse-grained density 1 stands for",
+                                 in_open_interval(0.0, 1.0 + 1e-12))
+    tolerance: float = option(1e-4, "the gap m kept at the end of a step, in units of r (the solver's KKT "
+                                    "residual is held below m/(2 tau): gaps end within [m/2, 1.5m])",
+                              in_open_interval(0.0, 0.1))
+    max_sweeps: int = option(200_000, "Gauss-Seidel sweeps before pgs gives way to the next solver", positive)
+    groups: list[dict] = option([], "the grains: box, disc (count, velocity, seed) or points (positions, "
+                                    "velocities) groups")
+
+
+@dataclass
+class Grains:
+    """The bodies as sampled from the groups."""
+
+    positions: np.ndarray
+    velocities: np.ndarray
+    group: np.ndarray  # index of the group each grain comes from
+
+
+@dataclass
+class GranularSettings:
+    options: GranularOptions
+    grains: Grains
+    resolved_groups: list[dict] = field(default_factory=list)
+
+
+GROUP_KEYS = {"box": ("shape", "lower", "upper", "count", "velocity", "seed"),
+              "disc": ("shape", "center", "radius", "count", "velocity", "seed"),
+              "points": ("shape", "positions", "velocities")}
+
+
+def _vector(value, dim) -> bool:
+    return (isinstance(value, list) and len(value) == dim
+            and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in value))
+
+
+def _check_group(group, path: str, dim: int, grid, radius: float) -> tuple[dict | None, list]:
+    """The group with its defaults (velocity 0, seed 0), or the problems found in it."""
+    if not isinstance(group, dict):
+        return None, [(path, f"expected a mapping with a shape ({', '.join(GROUP_KEYS)}), got {group!r}")]
+    shape = group.get("shape")
+    if shape not in GROUP_KEYS:
+        return None, [(f"{path}.shape", f"got {shape!r}; accepted: {', '.join(GROUP_KEYS)}")]
+    problems = [(f"{path}.{key}", f"unknown key; a {shape} group takes {', '.join(GROUP_KEYS[shape])}")
+                for key in group if key not in GROUP_KEYS[shape]]
+    out = {"shape": shape}
+    if shape == "points":
+        for key in ("positions", "velocities"):
+            rows = group.get(key, [] if key == "velocities" else None)
+            if not isinstance(rows, list) or not rows and key == "positions" or not all(_vector(x, dim) for x in rows):
+                problems.append((f"{path}.{key}", f"expected a non-empty list of [{', '.join('xyz'[:dim])}] rows"))
+            out[key] = rows
+        if not problems:
+            if not out["velocities"]:
+                out["velocities"] = [[0.0] * dim for _ in out["positions"]]
+            if len(out["velocities"]) != len(out["positions"]):
+                problems.append((f"{path}.velocities", f"{len(out['velocities'])} rows for "
+                                                       f"{len(out['positions'])} positions"))
+            elif np.any(np.asarray(out["positions"]) - radius < grid.lower - 1e-12) or \
+                    np.any(np.asarray(out["positions"]) + radius > grid.upper + 1e-12):
+                problems.append((f"{path}.positions", "every grain must lie inside the domain (walls)"))
+        return (None if problems else out), problems
+    if shape == "disc" and dim != 2:
+        problems.append((f"{path}.shape", f"disc groups need a 2D domain (this one is {dim}D); use box"))
+    geometry = ("lower", "upper") if shape == "box" else ("center",)
+    for key in geometry:
+        if not _vector(group.get(key), dim):
+            problems.append((f"{path}.{key}", f"got {group.get(key)!r}; expected a list of {dim} numbers"))
+        out[key] = group.get(key)
+    if shape == "disc":
+        size = group.get("radius")
+        if not isinstance(size, (int, float)) or isinstance(size, bool) or not size > 0:
+            problems.append((f"{path}.radius", f"got {size!r}; expected a positive number"))
+        out["radius"] = size
+    count = group.get("count")
+    if not isinstance(count, int) or isinstance(count, bool) or count < 1:
+        problems.append((f"{path}.count", f"got {count!r}; expected a positive integer"))
+    out["count"] = count
+    velocity = group.get("velocity", [0.0] * dim)
+    if not _vector(velocity, dim):
+        problems.append((f"{path}.velocity", f"got {velocity!r}; expected a list of {dim} numbers"))
+    out["velocity"] = velocity
+    seed = group.get("seed", 0)
+    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+        problems.append((f"{path}.seed", f"got {seed!r}; expected a non-negative integer"))
+    out["seed"] = seed
+    if problems:
+        return None, problems
+    lo, hi = ((np.array(out["lower"]), np.array(out["upper"])) if shape == "box" else
+              (np.array(out["center"]) - out["radius"], np.array(out["center"]) + out["radius"]))
+    if np.any(hi - lo < 2 * radius):
+        problems.append((path, f"smaller than one grain of radius {radius:g}"))
+    elif np.any(lo < grid.lower - 1e-12) or np.any(hi > grid.upper + 1e-12):
+        problems.append((path, f"spans {lo.tolist()} to {hi.tolist()}, outside the domain "
+                               f"{grid.lower.tolist()} to {grid.upper.tolist()}"))
+    return (None if problems else out), problems
+
+
+class Granular(Model):
+    name = "granular"
+    summary = "rigid discs (2D) or rods (1D), Maury's contact scheme, restitution e, coarse-grained fields"
+    sections = ("granular",)
+    uses_initial = False
+    resume_keys = ("granular.radius", "granular.groups", "granular.max_fraction")
+
+    @classmethod
+    def parse(cls, raw, grid, registry):
+        options, problems = cls.options_section(raw, "granular", GranularOptions)
+        if grid.dim > 2:
+            problems.append(("model", f"granular needs a 1D or 2D domain (this one is {grid.dim}D)"))
+        if problems:
+            return None, {}, problems
+        if not options.groups:
+            return None, {}, [("granular.groups", "missing: give at least one group of grains")]
+        resolved, positions, velocities, owner = [], [], [], []
+        for n, group in enumerate(options.groups):
+            path = f"granular.groups[{n}]"
+            checked, found = _check_group(group, path, grid.dim, grid, options.radius)
+            problems.extend(found)
+            if checked is None:
+                continue
+            placed = np.concatenate(positions) if positions else np.empty((0, grid.dim))
+            try:
+                q, u = place_group(checked, options.radius, placed, path)
+            except PlacementError as exc:
+                problems.append((path, str(exc).removeprefix(f"{path}: ")))
+                continue
+            resolved.append(checked)
+            positions.append(q)
+            velocities.append(u)
+            owner.append(np.full(len(q), n))
+        if problems:
+            return None, {}, problems
+        grains = Grains(np.concatenate(positions), np.concatenate(velocities), np.concatenate(owner))
+        section = {**{k: v for k, v in vars(options).items() if k != "groups"}, "groups": resolved,
+                   "particles": len(grains.positions)}
+        return GranularSettings(options, grains, resolved), {"granular": section}, []
+
+    def __init__(self, grid, tau, settings: GranularSettings, registry):
+        super().__init__(grid, tau, settings, registry)
+        self.options = settings.options
+        self.chain = [self.options.backend] if isinstance(self.options.backend, str) else list(self.options.backend)
+        self.mass = footprint(self.options.radius, grid.dim)[1] / self.options.max_fraction
+
+    def start(self, resolved: dict) -> None:
+        grains = self.settings.grains
+        self.q, self.u, self.group = grains.positions.copy(), grains.velocities.copy(), grains.group.copy()
+        self.warm_keys, self.warm_impulses = np.empty(0, dtype=np.int64), np.empty(0)
+
+    def internal_state(self) -> dict:
+        return {"positions": self.q, "velocities": self.u, "group": self.group,
+                "warm_keys": self.warm_keys, "warm_impulses": self.warm_impulses}
+
+    def restore(self, arrays: dict) -> None:
+        self.q, self.u, self.group = arrays["positions"], arrays["velocities"], arrays["group"]
+        self.warm_keys, self.warm_impulses = arrays["warm_keys"], arrays["warm_impulses"]
+
+    def initial_fields(self):
+        return coarse_grain(self.grid, self.q, self.u, self.options.radius, self.options.max_fraction)
+
+    def initial_diagnostics(self):
+        return {"granular_kinetic_energy": self._kinetic_energy(),
+                "granular_min_gap": self._smallest_gap(self.q)}
+
+    def _smallest_gap(self, q: np.ndarray) -> float:
+        """The smallest gap between any two grains or a grain and a wall."""
+        r = self.options.radius
+        walls = float(wall_gaps(q, r, self.grid.lower, self.grid.upper).min())
+        if len(q) < 2:
+            return walls
+        distance, _ = cKDTree(q).query(q, k=2)
+        return min(walls, float(distance[:, 1].min()) - 2 * r)
+
+    def _kinetic_energy(self) -> float:
+        return 0.5 * self.mass * float(np.sum(self.u**2))
+
+    def _contacts(self, reach: float):
+        return find_contacts(self.q, self.options.radius, self.grid.lower, self.grid.upper, reach)
+
+    def timing_columns(self):
+        return ["time_contacts", "time_projection", "time_fields"]
+
+    def diagnostic_columns(self):
+        return ["granular_kinetic_energy", "granular_min_gap", "granular_contacts", "granular_active",
+                "granular_iterations", "granular_residual", "granular_solver"]
+
+    def output_variables(self):
+        dims = (("particle", len(self.settings.grains.positions)), ("component", self.grid.dim))
+        return {"positions": dims, "velocities": dims}
+
+    def outputs(self, state):
+        return {"positions": self.q, "velocities": self.u}
+
+    def versions(self):
+        return backends.backend_versions([name for name in self.chain if name != PGS])
+
+    def _warm_start(self, keys: np.ndarray) -> np.ndarray:
+        """The previous step's impulses of the same contacts (0 for new ones)."""
+        lam = np.zeros(keys.size)
+        if self.warm_keys.size:
+            index = np.minimum(np.searchsorted(self.warm_keys, keys), self.warm_keys.size - 1)
+            same = self.warm_keys[index] == keys
+            lam[same] = self.warm_impulses[index[same]]
+        return lam
+
+    def step(self, state, ctx):
+        opts, tau, r = self.options, self.tau, self.options.radius
+        margin = opts.tolerance * r
+        reach = tau * 2 * float(np.abs(self.u).max(initial=0.0)) * math.sqrt(self.grid.dim)
+        started = time.perf_counter()
+        solve_time = 0.0
+        for _ in range(REACH_ROUNDS):
+            contacts = self._contacts(reach + margin)
+            c = contacts.rhs(self.u, tau, opts.restitution, margin)
+            tol = Tolerance((0.5 * contacts.targets(margin) + ROUND_OFF_GAP * r) / tau, 0.5 * margin / tau)
+            begin = time.perf_counter()
+            try:
+                solution = project(contacts, c, self.u, self._warm_start(contacts.key), self.chain, tol,
+                                   opts.max_sweeps, ctx)
+            except SolverError as exc:
+                raise StepError(f"{ctx.where('granular projection')}: {exc}") from None
+            solve_time += time.perf_counter() - begin
+            fastest = float(np.linalg.norm(solution.v, axis=1).max(initial=0.0))
+            if 2 * tau * fastest <= reach:
+                break
+            reach = 2 * tau * fastest * 1.25  # a grain outran the search: look further and redo the step
+        else:
+            raise StepError(f"{ctx.where('granular contacts')}: the projected velocities kept outrunning the "
+                            f"contact search ({REACH_ROUNDS} rounds)")
+        q = self.q + tau * solution.v
+        gaps = self._gaps(contacts, q)
+        residual = kkt_residual(contacts, c, solution.lam, solution.v, tol)
+        worst = float(gaps.min()) if gaps.size else self._smallest_gap(q)
+        if worst < -OVERLAP_TOL * r or residual > 1:
+            raise StepError(f"{ctx.where('granular projection')}: verification failed (smallest gap "
+                            f"{worst:.3g} = {worst / r:.3g} r, KKT residual {residual:.3g} times the tolerance; "
+                            f"{solution.backend})")
+        order = np.argsort(contacts.key)
+        self.warm_keys, self.warm_impulses = contacts.key[order], solution.lam[order]
+        self.q, self.u = q, solution.v
+        fields_start = time.perf_counter()
+        density, momentum = coarse_grain(self.grid, q, self.u, r, opts.max_fraction)
+        info = {"time_contacts": fields_start - started - solve_time, "time_projection": solve_time,
+                "time_fields": time.perf_counter() - fields_start,
+                "granular_kinetic_energy": self._kinetic_energy(),
+                "granular_min_gap": worst, "granular_contacts": contacts.size,
+                "granular_active": int((solution.lam > 0).sum()), "granular_iterations": solution.iterations,
+                "granular_residual": residual, "granular_solver": self.chain.index(solution.backend)}
+        return State(ctx.t + tau, density, momentum), info
+
+    def _gaps(self, contacts, q: np.ndarray) -> np.ndarray:
+        """Exact gaps of the candidate contacts at the positions q (the constraints are linearised)."""
+        r = self.options.radius
+        pairs = contacts.a >= 0
+        gaps = np.empty(contacts.size)
+        gaps[pairs] = np.linalg.norm(q[contacts.b[pairs]] - q[contacts.a[pairs]], axis=1) - 2 * r
+        walls = ~pairs
+        inward = contacts.normal[walls]
+        axis = np.argmax(np.abs(inward), axis=1)
+        position = q[contacts.b[walls], axis]
+        gaps[walls] = np.where(inward[np.arange(axis.size), axis] > 0, position - self.grid.lower[axis],
+                               self.grid.upper[axis] - position) - r
+        return gaps
+
+
+@hookimpl
+def schemelab_register_models(register):
+    register(Granular)
