@@ -17,13 +17,17 @@ def _run(args) -> int:
                  checkpoint_every=args.checkpoint_every, resume=args.resume, overwrite=args.overwrite,
                  command_line=["schemelab", *sys.argv[1:]] if args.argv is None else ["schemelab", *args.argv])
     s = result.summary
+    pictures = []
     if not args.no_plot:
-        from .plot import plot_density
-    picture = plot_density(result, result.output_dir / "density.png") if not args.no_plot else None
+        from .plot import plot_density, plot_result_grains
+
+        pictures.append(plot_density(result, result.output_dir / "density.png"))
+        if "positions" in result.outputs:
+            pictures.append(plot_result_grains(result, result.output_dir / "grains.png"))
     print(f"{s['steps']} steps in {s['wall_time']:.2f} s; mass drift {s['largest_mass_drift']:.2e}, "
           f"momentum drift {s['largest_momentum_drift']:.2e}, max density {s['largest_max_density']:.12g}")
     print(f"outputs in {result.output_dir}/: config.yaml diagnostics.csv fields.nc summary.json"
-          + (f" {picture.name}" if picture else ""))
+          + "".join(f" {picture.name}" for picture in pictures))
     return 0
 
 

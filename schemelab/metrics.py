@@ -53,16 +53,26 @@ class CaseOutputs:
         return {key: np.array([row[key] for row in rows]) for key in rows[0]}
 
     @cached_property
+    def _states(self):
+        return read_fields(self.directory, self.grid)
+
+    @cached_property
     def fields(self):
         """``(times, density (n, size), momentum (n, size, d))`` at the output times, flat per cell."""
-        states = read_fields(self.directory, self.grid)
+        states = self._states
         return (np.array([s.t for s in states]), np.stack([s.density for s in states]),
                 np.stack([s.momentum for s in states]))
 
     @cached_property
     def pressure(self) -> np.ndarray:
         """The impulse pressure π of each output's last projection, (n, size)."""
-        return np.stack([s.pressure for s in read_fields(self.directory, self.grid)])
+        return np.stack([s.pressure for s in self._states])
+
+    @cached_property
+    def outputs(self) -> dict[str, np.ndarray]:
+        """The model's own outputs (a granular run's positions, velocities, group), (n, ...)."""
+        states = self._states
+        return {name: np.stack([s.extra[name] for s in states]) for name in states[0].extra}
 
     def table(self, name: str, job: str) -> list[dict]:
         """The rows of a benchmark job's CSV output (problems.csv, projections.csv) as strings."""

@@ -22,6 +22,7 @@ from .grid import Grid
 
 MAX_FRAMES = 120
 MAX_SNAPSHOTS = 12
+MAX_GRAIN_ROWS = 6  # rows of density beside grains, when the times are not given
 OVERSHOOT = 1 + 1e-9  # densities above this are drawn as an overshoot
 QUIVER_ARROWS = 18  # arrows per axis at most
 
@@ -39,12 +40,12 @@ def _density_map():
     return plt.get_cmap("viridis").with_extremes(over="red")
 
 
-def choose_outputs(times: np.ndarray, wanted=None) -> np.ndarray:
-    """Indices of the outputs to draw: the nearest output to each of the ``wanted`` times, or at most 12
-    evenly spread. A wanted time with no output within half an output interval is a warning."""
+def choose_outputs(times: np.ndarray, wanted=None, most: int = MAX_SNAPSHOTS) -> np.ndarray:
+    """Indices of the outputs to draw: the nearest output to each of the ``wanted`` times, or at most
+    ``most`` evenly spread. A wanted time with no output within half an output interval is a warning."""
     times = np.asarray(times, dtype=float)
     if wanted is None:
-        return np.unique(np.linspace(0, len(times) - 1, min(len(times), MAX_SNAPSHOTS)).round().astype(int))
+        return np.unique(np.linspace(0, len(times) - 1, min(len(times), most)).round().astype(int))
     wanted = np.asarray(wanted, dtype=float)
     chosen = np.abs(times[None, :] - wanted[:, None]).argmin(axis=1)
     spacing = np.diff(times).max(initial=0.0)
@@ -128,6 +129,99 @@ def plot_snapshots(grid: Grid, times, density, momentum, path, wanted=None, titl
 def plot_density(result, path, wanted=None) -> Path:
     """Snapshots of a :class:`~schemelab.runner.Result`."""
     return plot_snapshots(result.grid, result.times, result.density, result.momentum, path, wanted)
+
+
+def plot_result_grains(result, path, wanted=None) -> Path:
+    """:func:`plot_grains` of a granular model's :class:`~schemelab.runner.Result`."""
+    return plot_grains(result.grid, result.times, result.density, result.positions, result.velocities,
+                       result.config["granular"]["radius"], path, wanted)
+
+
+def plot_grains(grid: Grid, times, density, positions, velocities, radius: float, path, wanted=None,
+                title: str = "", density_label: str = "coarse-grained density") -> Path:
+    """The coarse-grained density beside the grains it comes from (Figures 3–6 of the paper).
+
+    2D: one row per chosen output, the density on the left and the discs on the right (drawn to
+    scale, coloured by speed on one scale for every row). 1D: the density profiles on the left and
+    a space–time diagram of the rods on the right (each output's rods as segments at height t).
+    ``positions`` and ``velocities`` are (n_out, N, d); ``density`` (n_out, *grid.shape) may be another
+    model's (the macro–micro comparison), at the same output times.
+    """
+    from matplotlib.collections import EllipseCollection, LineCollection
+
+    path = Path(path)
+    chosen = choose_outputs(times, wanted, MAX_GRAIN_ROWS)
+    times = np.asarray(times)
+    if grid.dim == 1:
+        fig, (ax_rho, ax_rods) = plt.subplots(1, 2, figsize=(12, 4.8), layout="constrained")
+        colours = plt.cm.viridis(np.linspace(0, 1, len(chosen)))
+        for k, colour in zip(chosen, colours):
+            ax_rho.plot(grid.axes[0], density[k], color=colour, label=f"t = {times[k]:.3g}")
+        ax_rho.axhline(1.0, color="grey", lw=0.8, ls="--")
+        ax_rho.set_ylim(0, max(1.05, float(density[chosen].max()) * 1.02))
+        ax_rho.set(xlabel="x", ylabel=density_label)
+        ax_rho.legend(fontsize="small", ncol=2)
+        x = positions[..., 0]
+        segments = np.stack([np.stack([x - radius, x + radius], axis=-1),
+                             np.broadcast_to(times[:, None, None], x.shape + (2,))], axis=-1).reshape(-1, 2, 2)
+        u = velocities[..., 0].ravel()
+        fastest = float(np.abs(u).max()) or 1.0
+        rods = LineCollection(segments, array=u, cmap="coolwarm", norm=plt.Normalize(-fastest, fastest),
+                              linewidths=2)
+        ax_rods.add_collection(rods)
+        ax_rods.set(xlim=(grid.lower[0], grid.upper[0]), ylim=(times[0], times[-1] + 1e-12), xlabel="x",
+                    ylabel="t", title="rods (space–time)")
+        fig.colorbar(rods, ax=ax_rods, label="velocity u")
+    else:
+        rows = len(chosen)
+        fig, axes = plt.subplots(rows, 2, figsize=(9.5, 3.9 * rows), squeeze=False, layout="constrained")
+        speed = np.linalg.norm(velocities[chosen], axis=-1)
+        norm = plt.Normalize(0.0, float(speed.max()) or 1.0)
+        for (ax_rho, ax_grains), k, s in zip(axes, chosen, speed):
+            image = ax_rho.imshow(density[k].T, origin="lower", extent=_extent(grid), vmin=0, vmax=OVERSHOOT,
+                                  cmap=_density_map(), interpolation="nearest")
+            ax_rho.set_title(f"t = {times[k]:.3g}: {density_label}", fontsize="small")
+            discs = EllipseCollection(2 * radius, 2 * radius, 0.0, units="xy", offsets=positions[k],
+                                      offset_transform=ax_grains.transData, array=s, cmap="plasma", norm=norm)
+            ax_grains.add_collection(discs)
+            ax_grains.set(xlim=(grid.lower[0], grid.upper[0]), ylim=(grid.lower[1], grid.upper[1]), aspect="equal")
+            ax_grains.set_title(f"t = {times[k]:.3g}: {positions.shape[1]} grains", fontsize="small")
+            for ax in (ax_rho, ax_grains):
+                ax.set(xlabel="x", ylabel="y")
+        fig.colorbar(image, ax=axes[:, 0], shrink=0.6, extend="max", label="density; red: > 1")
+        fig.colorbar(discs, ax=axes[:, 1], shrink=0.6, label="grain speed |u|")
+    fig.suptitle(title or "coarse-grained density and grains")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def plot_macro_micro_curves(curves: dict[str, np.ndarray], path, title: str = "") -> Path:
+    """The macro–micro comparison over time (see the ``macro-micro`` metric): distances, saturated areas,
+    kinetic energies and the x-velocity of the centre of mass of each cloud."""
+    path = Path(path)
+    t = curves["t"]
+    fig, axes = plt.subplots(4, 1, figsize=(8, 11), sharex=True, layout="constrained")
+    axes[0].plot(t, curves["l1"], label="L1")
+    axes[0].plot(t, curves["w2"], label="W2")
+    axes[0].set_ylabel("distance, macro to micro")
+    panels = ((axes[1], "saturated_area", "saturated area"), (axes[2], "kinetic_energy", "kinetic energy"))
+    for ax, key, label in panels:
+        for model, style in (("macro", "-"), ("micro", "--")):
+            ax.plot(t, curves[f"{key}_{model}"], style, label=model)
+        ax.set_ylabel(label)
+    for side, colour in (("left", "C0"), ("right", "C1")):
+        for model, style in (("macro", "-"), ("micro", "--")):
+            axes[3].plot(t, curves[f"com_ux_{side}_{model}"], style, color=colour, label=f"{side} cloud, {model}")
+    axes[3].set_ylabel("centre-of-mass velocity (x)")
+    axes[3].set_xlabel("t")
+    for ax in axes:
+        ax.legend(fontsize="small")
+        ax.grid(True, alpha=0.3)
+    fig.suptitle(title or "macroscopic scheme against the granular model")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
 
 
 def plot_pressure(grid: Grid, times, pressure, tau: float, stride: int, path, window=None) -> Path:
@@ -272,7 +366,8 @@ def animate_density(grid: Grid, times, density, path, fps: int = 10) -> Path:
 
 
 def plot_run(directory, wanted=None, gif: bool = True, mp4: bool = False, pressure_window=None) -> list[Path]:
-    """density.png, pressure.png, diagnostics.png and (optionally) density.gif / density.mp4 of a run."""
+    """density.png, pressure.png, diagnostics.png, grains.png (a granular run) and (optionally)
+    density.gif / density.mp4 of a run."""
     from .metrics import CaseOutputs
 
     run = CaseOutputs(Path(directory))
@@ -288,6 +383,10 @@ def plot_run(directory, wanted=None, gif: bool = True, mp4: bool = False, pressu
              plot_pressure(grid, times, pressure, time["tau"], stride, run.directory / "pressure.png",
                            pressure_window),
              plot_diagnostics(run.diagnostics, run.directory / "diagnostics.png", title=f"{name}: diagnostics")]
+    if "positions" in run.outputs:
+        paths.append(plot_grains(grid, times, density, run.outputs["positions"], run.outputs["velocities"],
+                                 run.config["granular"]["radius"], run.directory / "grains.png", wanted,
+                                 title=f"{name}: density and grains"))
     if gif:
         paths.append(animate_density(grid, times, density, run.directory / "density.gif"))
     if mp4:

@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from schemelab import backends as qp_backends
 from schemelab import run
+from schemelab.config import load_config
 from schemelab.errors import ConfigError
 from schemelab.grid import Grid
 from schemelab_plugins.models._coarse_grain import coarse_grain
@@ -128,6 +129,8 @@ def test_samples_groups_without_overlap_and_names_a_group_that_does_not_fit():
     distance = np.linalg.norm(q[:, None] - q[None], axis=-1) + np.eye(120) * 10
     assert distance.min() >= 2 * R
     assert np.array_equal(run({**base, "granular": {"groups": groups}}).positions[0], q)  # reproducible
+    resolved = load_config({**base, "granular": {"groups": groups}}).resolved
+    assert load_config(resolved).resolved == resolved  # a study runs the resolved configuration again
     # the mass of the coarse-grained density is the grains' area
     assert result.diagnostics["mass"][0] == pytest.approx(120 * math.pi * R**2, rel=1e-12)
     too_many = [{**groups[0], "count": 200}]

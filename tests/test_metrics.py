@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 from schemelab_plugins.metrics.impact_pressure import poisson_on_boxes
-from schemelab_plugins.metrics.reference_distance import l1_between, w2_1d
 
+from schemelab.distances import l1_between, w2_1d
 from schemelab.exact import sticky_blocks
 from schemelab.grid import Grid
 from schemelab.initial import box_fraction

@@ -198,8 +198,7 @@ class Granular(Model):
         if problems:
             return None, {}, problems
         grains = Grains(np.concatenate(positions), np.concatenate(velocities), np.concatenate(owner))
-        section = {**{k: v for k, v in vars(options).items() if k != "groups"}, "groups": resolved,
-                   "particles": len(grains.positions)}
+        section = {**{k: v for k, v in vars(options).items() if k != "groups"}, "groups": resolved}
         return GranularSettings(options, grains, resolved), {"granular": section}, []
 
     def __init__(self, grid, tau, settings: GranularSettings, registry):
@@ -252,10 +251,10 @@ class Granular(Model):
 
     def output_variables(self):
         dims = (("particle", len(self.settings.grains.positions)), ("component", self.grid.dim))
-        return {"positions": dims, "velocities": dims}
+        return {"positions": dims, "velocities": dims, "group": dims[:1]}
 
     def outputs(self, state):
-        return {"positions": self.q, "velocities": self.u}
+        return {"positions": self.q, "velocities": self.u, "group": self.group}
 
     def versions(self):
         return backends.backend_versions([name for name in self.chain if name != PGS])

@@ -10,7 +10,10 @@
 - ``plots``: ``{x, y, group, kind: line | bar, logx, logy, title, file}``; y may be a list;
 - ``snapshots``: ``{times, where}``: the density (and velocity) of every completed case matching
   ``where`` (``{parameter: value}``; all cases without it) at the outputs nearest to ``times``, e.g.
-  the paper's snapshot times, as ``snapshots/<case>.png``.
+  the paper's snapshot times, as ``snapshots/<case>.png`` (a granular case: its density beside its
+  grains);
+- ``figures``: ``{file, where, title}``: a picture that every matching completed case has in its
+  directory (one a metric drew, such as macro-micro.png), embedded as it is.
 """
 
 from __future__ import annotations
@@ -123,7 +126,7 @@ def _matches(row: dict, where: dict) -> bool:
 def snapshot_pictures(completed: list[dict], spec: dict, output: Path) -> list[tuple[str, Path]]:
     """``report.snapshots``: each matching case's density at the outputs nearest to ``spec['times']``."""
     from ..metrics import CaseOutputs
-    from ..plot import plot_snapshots
+    from ..plot import plot_grains, plot_snapshots
 
     pictures = []
     for row in (r for r in completed if _matches(r, spec.get("where") or {})):
@@ -134,9 +137,14 @@ def snapshot_pictures(completed: list[dict], spec: dict, output: Path) -> list[t
         label = row.get("name") or row["case"]
         path = output / "snapshots" / f"{row['case']}.png"
         path.parent.mkdir(exist_ok=True)
-        plot_snapshots(grid, times, density.reshape((len(times), *grid.shape)),
-                       momentum.reshape((len(times), *grid.shape, grid.dim)), path, spec.get("times"),
-                       title=f"{label}: density")
+        density = density.reshape((len(times), *grid.shape))
+        if "positions" in case.outputs:
+            plot_grains(grid, times, density, case.outputs["positions"], case.outputs["velocities"],
+                        case.config["granular"]["radius"], path, spec.get("times"), title=f"{label}: density and grains")
+            pictures.append((f"density and grains of {label}", path))
+            continue
+        plot_snapshots(grid, times, density, momentum.reshape((len(times), *grid.shape, grid.dim)), path,
+                       spec.get("times"), title=f"{label}: density")
         pictures.append((f"density of {label}", path))
     return pictures
 
@@ -149,6 +157,11 @@ def plot_all(rows: list[dict], report: dict, output: Path) -> list[tuple[str, Pa
         pictures.append((spec.get("title", f"{spec['y']} vs {spec['x']}"), plot(completed, spec, path)))
     for spec in report.get("snapshots", []):
         pictures += snapshot_pictures(completed, spec, output)
+    for spec in report.get("figures", []):
+        for row in (r for r in completed if _matches(r, spec.get("where") or {})):
+            path = output / "cases" / row["case"] / spec["file"]
+            if path.is_file():
+                pictures.append((f"{spec.get('title', spec['file'])}: {row.get('name') or row['case']}", path))
     return pictures
 
 

@@ -38,7 +38,7 @@ from ..registry import JOB_KIND, METRIC_KIND, get_registry
 from . import jobs
 
 STUDY_KEYS = ("title", "description", "base", "cases", "sweep", "exclude", "metrics", "report")
-REPORT_KEYS = ("tables", "orders", "plots", "snapshots")
+REPORT_KEYS = ("tables", "orders", "plots", "snapshots", "figures")
 
 
 @dataclass
@@ -215,6 +215,10 @@ def _report(report, problems) -> dict:
         for key in ("x", "y"):
             if isinstance(spec, dict) and key not in spec:
                 problems.append((f"report.plots[{n}].{key}", "missing; plots need x and y columns"))
+    for n, spec in enumerate(report.get("figures", []) if isinstance(report.get("figures"), list) else []):
+        if isinstance(spec, dict) and not isinstance(spec.get("file"), str):
+            problems.append((f"report.figures[{n}].file", f"expected the name of a picture in each case's "
+                                                          f"directory (e.g. macro-micro.png), got {spec.get('file')!r}"))
     return report
 
 

@@ -1,0 +1,158 @@
+"""Metric ``macro-micro``: the macroscopic density against the coarse-grained grains, over time.
+
+The paper's validation (Figures 3–6): a macroscopic case of the study is compared with its
+reference, a ``granular`` case on the same grid, at every output time the two have in common. The
+densities are first averaged over blocks of ``block``^d cells (both alike): a cell of the paper's
+grid holds about one disc, so the coarse-grained density of the grains is noise at the cell scale.
+
+- ``l1``: ∫|ρ_macro − ρ_micro| (:func:`schemelab.distances.l1_between`, exact);
+- ``w2``: the W2 distance of the two densities normalised to unit mass (exact in 1D, POT's emd in
+  2D, on blocks of cells beyond ``max_cells`` occupied cells: ``w2_bound`` is the error bound);
+- ``saturated_area_*``: the measure of {ρ ≥ ``saturated``} (cells times h^d); the coarse-grained
+  fraction of grains fluctuates from cell to cell, so the threshold is below 1;
+- ``kinetic_energy_*``: the macroscopic ½∫ρ|u|² and the grains' Σ ½ m|u_i|² (each case's own
+  diagnostics, the exact value for the grains rather than that of their coarse-grained fields);
+- ``com_u*_left_*``, ``com_u*_right_*``: the centre-of-mass velocity Σ ρu / Σ ρ of each cloud,
+  the cells with centres left and right of x = ``split`` (the clouds merge: this is the velocity
+  of what lies on each side, the same rule for both models).
+
+The curves go to ``macro-micro.csv`` and ``macro-micro.png`` in the case's directory, and the
+densities beside the grains at ``times`` to ``macro-micro-snapshots.png``; results.csv gets the
+largest and the last L1 and W2, the last kinetic energies and saturated areas, and the largest
+gap between the centre-of-mass velocities.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+
+import numpy as np
+
+from schemelab import hookimpl
+from schemelab.distances import block_means, l1_between, w2_between
+from schemelab.grid import Grid
+from schemelab.metrics import Metric, MetricError, time_label
+from schemelab.options import in_closed_interval, option, positive
+
+CURVES = "macro-micro.csv"
+CURVES_PLOT = "macro-micro.png"
+SNAPSHOTS = "macro-micro-snapshots.png"
+
+
+def common_outputs(times_a, times_b) -> tuple[np.ndarray, np.ndarray]:
+    """Indices (into a and into b) of the output times the two cases share (to 1e-9)."""
+    times_a, times_b = np.asarray(times_a), np.asarray(times_b)
+    k = np.clip(np.searchsorted(times_b, times_a), 0, times_b.size - 1)
+    best = np.where(np.abs(times_b[np.maximum(k - 1, 0)] - times_a) < np.abs(times_b[k] - times_a),
+                    np.maximum(k - 1, 0), k)
+    same = np.abs(times_b[best] - times_a) <= 1e-9 * np.maximum(1.0, np.abs(times_a))
+    return np.flatnonzero(same), best[same]
+
+
+def at_times(diagnostics: dict, column: str, times: np.ndarray) -> np.ndarray:
+    """A diagnostics column at the given times (rows are every step; each time must have one)."""
+    t = np.asarray(diagnostics["t"], dtype=float)
+    k = np.clip(np.searchsorted(t, times - 1e-9 * np.maximum(1.0, np.abs(times))), 0, t.size - 1)
+    if np.any(np.abs(t[k] - times) > 1e-9 * np.maximum(1.0, np.abs(times))):
+        raise MetricError(f"diagnostics.csv has no row at some output times (column {column})")
+    return np.asarray(diagnostics[column], dtype=float)[k]
+
+
+def cloud_velocities(grid, density, momentum, split: float) -> dict[str, np.ndarray]:
+    """Centre-of-mass velocity of the cells left and right of x = split, per output: (n, d) each."""
+    left = grid.flat_centres[:, 0] < split
+    out = {}
+    for side, cells in (("left", left), ("right", ~left)):
+        mass = density[:, cells].sum(axis=1)
+        flow = momentum[:, cells].sum(axis=1)
+        out[side] = np.divide(flow, mass[:, None], out=np.full(flow.shape, np.nan), where=mass[:, None] > 0)
+    return out
+
+
+class MacroMicro(Metric):
+    name = "macro-micro"
+    summary = ("L1 and W2 distances to a granular reference case over time, saturated areas, kinetic energies and "
+               "centre-of-mass velocities of each cloud (curves in macro-micro.csv / .png)")
+    needs_reference = True
+
+    @dataclass
+    class Options:
+        reference: str | dict = option("", "the granular case: its name, or parameter values (dotted keys)")
+        split: float = option(0.0, "x of the line between the two clouds (centre-of-mass velocities)")
+        saturated: float = option(0.9, "density from which a cell counts in the saturated area",
+                                  in_closed_interval(0.0, 1.0))
+        times: list[float] = option([], "output times of macro-micro-snapshots.png (default: 6 evenly spread)")
+        max_cells: int = option(3000, "2D W2: most occupied cells for the dense emd (beyond: blocks)", positive)
+        block: int = option(1, "average both densities over blocks of block^d cells before comparing", positive)
+
+    def reference(self):
+        return self.options.reference
+
+    def compute(self, case, reference):
+        if reference.directory == case.directory:
+            raise MetricError("this case is the reference itself")
+        if reference.config.get("model") != "granular" or "positions" not in reference.outputs:
+            raise MetricError(f"the reference case {reference.directory.name} is not a granular run")
+        if case.config.get("model") == "granular":
+            raise MetricError("this case is a granular run: macro-micro compares a macroscopic case with one")
+        opts = self.options
+        (times_a, rho_a, m_a), (times_b, rho_b, m_b) = case.fields, reference.fields
+        ia, ib = common_outputs(times_a, times_b)
+        if ia.size == 0:
+            raise MetricError("the two cases have no output time in common: give them the same time.output_every")
+        times, grid = times_a[ia], case.grid
+        if reference.grid.shape != grid.shape or not np.allclose(reference.grid.lower, grid.lower):
+            raise MetricError("the granular case has another grid: give both cases the same domain")
+        k = opts.block
+        coarse = Grid(grid.lower, grid.lower + k * grid.h * -(-np.array(grid.shape) // k), k * grid.h)
+        macro = np.stack([block_means(grid, rho_a[i], k) for i in ia])
+        micro = np.stack([block_means(grid, rho_b[j], k) for j in ib])
+        curves = {"t": times}
+        distances = [(l1_between(coarse, a, coarse, b), *w2_between(coarse, a, coarse, b, opts.max_cells))
+                     for a, b in zip(macro, micro)]
+        curves["l1"], curves["w2"], curves["w2_bound"] = (np.array(column) for column in zip(*distances))
+        curves["saturated_area_macro"] = (macro >= opts.saturated).sum(axis=1) * coarse.cell_volume
+        curves["saturated_area_micro"] = (micro >= opts.saturated).sum(axis=1) * coarse.cell_volume
+        curves["kinetic_energy_macro"] = at_times(case.diagnostics, "kinetic_energy", times)
+        curves["kinetic_energy_micro"] = at_times(reference.diagnostics, "granular_kinetic_energy", times)
+        clouds = {"macro": cloud_velocities(grid, rho_a[ia], m_a[ia], opts.split),
+                  "micro": cloud_velocities(grid, rho_b[ib], m_b[ib], opts.split)}
+        axes = "xyz"[: grid.dim]
+        for side in ("left", "right"):
+            for n, axis in enumerate(axes):
+                for model in ("macro", "micro"):
+                    curves[f"com_u{axis}_{side}_{model}"] = clouds[model][side][:, n]
+        self._write(case, reference, curves, ia, ib)
+        gap = max(float(np.nanmax(np.abs(clouds["macro"][s] - clouds["micro"][s]), initial=0.0))
+                  for s in ("left", "right"))
+        last = time_label(float(times[-1]))
+        return {"l1_max": float(curves["l1"].max()), "w2_max": float(curves["w2"].max()),
+                f"l1@{last}": float(curves["l1"][-1]), f"w2@{last}": float(curves["w2"][-1]),
+                f"kinetic_energy_macro@{last}": float(curves["kinetic_energy_macro"][-1]),
+                f"kinetic_energy_micro@{last}": float(curves["kinetic_energy_micro"][-1]),
+                f"saturated_area_macro@{last}": float(curves["saturated_area_macro"][-1]),
+                f"saturated_area_micro@{last}": float(curves["saturated_area_micro"][-1]),
+                "com_velocity_gap_max": gap, "outputs": int(times.size)}
+
+    def _write(self, case, reference, curves: dict, ia, ib) -> None:
+        from schemelab.plot import plot_grains, plot_macro_micro_curves
+
+        with open(case.directory / CURVES, "w", newline="") as f:
+            writer = csv.writer(f)
+            writer.writerow(list(curves))
+            writer.writerows(zip(*(np.asarray(c).tolist() for c in curves.values())))
+        plot_macro_micro_curves(curves, case.directory / CURVES_PLOT,
+                                title=f"{case.directory.name} against {reference.directory.name}")
+        grid = case.grid
+        times, density = curves["t"], case.fields[1][ia]
+        positions, velocities = reference.outputs["positions"][ib], reference.outputs["velocities"][ib]
+        plot_grains(grid, times, density.reshape((len(times), *grid.shape)), positions, velocities,
+                    reference.config["granular"]["radius"], case.directory / SNAPSHOTS,
+                    self.options.times or None, title="macroscopic density (left) and grains (right)",
+                    density_label="macroscopic density")
+
+
+@hookimpl
+def schemelab_register_metrics(register):
+    register(MacroMicro)
