@@ -60,3 +60,27 @@ def sticky_blocks_fields(grid: Grid, blocks, t: float) -> tuple[np.ndarray, np.n
         density += fraction
         momentum += fraction * b.velocity
     return density, momentum[:, None]
+
+
+def saturated_blocks(config: dict) -> list[tuple[float, float, float]] | None:
+    """``[(lower, upper, velocity), ...]`` of a 1D configuration made of saturated blocks, else None:
+    its initial boxes of density 1, or a granular run's box groups of rods filling their box
+    (count × 2r = its length, ``max_fraction`` 1)."""
+    if config.get("model") == "granular":
+        section = config["granular"]
+        r, groups = section["radius"], section["groups"]
+        if section["max_fraction"] != 1.0 or any(
+                g["shape"] != "box" or abs(g["count"] * 2 * r - (g["upper"][0] - g["lower"][0])) > 1e-9 * r
+                for g in groups):
+            return None
+        return [(g["lower"][0], g["upper"][0], g["velocity"][0]) for g in groups]
+    patches = config.get("initial") or []
+    if not patches or any(p["shape"] != "box" or p["density"] != 1.0 or len(p["lower"]) != 1 for p in patches):
+        return None
+    return [(p["lower"][0], p["upper"][0], p["velocity"][0]) for p in patches]
+
+
+def rigid_collision(mass_a: float, v_a: float, mass_b: float, v_b: float, e: float) -> tuple[float, float]:
+    """Velocities after Newton's law for two rigid bodies: V − e (v − V), V the centre-of-mass velocity."""
+    V = (mass_a * v_a + mass_b * v_b) / (mass_a + mass_b)
+    return V - e * (v_a - V), V - e * (v_b - V)

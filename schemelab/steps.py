@@ -157,6 +157,7 @@ class TransportResult:
     density: np.ndarray  # (size,)
     momentum: np.ndarray  # (size, d)
     info: dict = field(default_factory=dict)
+    carried: np.ndarray | None = None  # (size, k): (Id + τṽ)#(ρ c) of the ``carried`` fields c, if given
 
 
 class Transport(StepVariant):
@@ -165,7 +166,8 @@ class Transport(StepVariant):
     kind = "transport"
 
     @abc.abstractmethod
-    def transport(self, density: np.ndarray, velocity: np.ndarray, ctx: StepContext) -> TransportResult:
+    def transport(self, density: np.ndarray, velocity: np.ndarray, ctx: StepContext,
+                  carried: np.ndarray | None = None) -> TransportResult:
         """ρ̃ = (Id + τṽ)#ρ and Ẽ = (Id + τṽ)#(ρṽ).
 
         Parameters
@@ -174,6 +176,9 @@ class Transport(StepVariant):
         velocity : ndarray, shape (size, d)
             ṽ, Step 1's result.
         ctx : StepContext
+        carried : ndarray, shape (size, k), optional
+            Other per-mass fields c moved with the mass like the velocity: the result's ``carried`` is
+            (Id + τṽ)#(ρc) (the grid scheme's restitution law carries the collision impulses).
 
         Returns
         -------

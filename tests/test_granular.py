@@ -17,6 +17,7 @@ from schemelab.grid import Grid
 from schemelab_plugins.models._coarse_grain import coarse_grain
 from schemelab_plugins.models._contact_solver import Tolerance, kkt_residual, project
 from schemelab_plugins.models._contacts import find_contacts
+from schemelab_plugins.models.granular import MISS
 
 R = 0.1
 
@@ -31,9 +32,9 @@ def config(points, velocities, restitution=0.0, tau=2e-4, t_end=0.6, dim=2, tole
 
 
 def accepted(tolerance, tau):
-    """How far a step's normal relative velocity may be from its constraint: (m/2 + 1e-12 r)/τ for a
+    """How far a step's normal relative velocity may be from its constraint: (m/2 + MISS r)/τ for a
     contact asked to keep its gap (target 0: touching), complementarity within m/(2τ), m = tolerance r."""
-    return (tolerance / 2 + 1e-12) * R / tau
+    return (tolerance / 2 + MISS) * R / tau
 
 
 def impact(q, u):
@@ -175,7 +176,7 @@ def test_projection_of_random_dense_packings_agrees_with_a_qp_backend(seed, coun
     lower, upper = np.array([-1.0, -1.0]), np.array([1.0, 1.0])
     contacts = find_contacts(q, R, lower, upper, 2 * tau * np.linalg.norm(u, axis=1).max() + m)
     c = contacts.rhs(u, tau, 0.0, m)
-    tolerance = Tolerance((0.5 * contacts.targets(m) + 0.5e-9 * R) / tau, 0.5 * m / tau)
+    tolerance = Tolerance((0.5 * contacts.targets(m) + MISS * R) / tau, 0.5 * m / tau)
     ours = project(contacts, c, u, np.zeros(contacts.size), ["pgs"], tolerance, 10**6)
     assert kkt_residual(contacts, c, ours.lam, ours.v, tolerance) <= 1
     moved = q + tau * ours.v

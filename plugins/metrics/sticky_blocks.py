@@ -1,8 +1,8 @@
 """Metric ``sticky-blocks``: distance to the exact solution of saturated 1D blocks (Proposition 3).
 
-The blocks are the run's initial boxes of density 1, or, for a granular run, its box groups of
-rods that fill their box (count × 2r = its length, ``max_fraction`` 1): the 1D reference for
-block collisions with e = 0.
+The blocks are those of :func:`schemelab.exact.saturated_blocks`: the run's initial boxes of
+density 1, or a granular run's box groups of rods that fill their box (the 1D reference for block
+collisions, with e = 0).
 """
 
 from dataclasses import dataclass
@@ -10,25 +10,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.exact import sticky_blocks, sticky_blocks_fields
+from schemelab.exact import saturated_blocks, sticky_blocks, sticky_blocks_fields
 from schemelab.metrics import Metric, MetricError, time_label
 from schemelab.options import option, positive
-
-
-def saturated_blocks(config: dict) -> list[tuple[float, float, float]] | None:
-    """``[(lower, upper, velocity), ...]`` of a 1D configuration made of saturated blocks, else None."""
-    if config.get("model") == "granular":
-        section = config["granular"]
-        r, groups = section["radius"], section["groups"]
-        if section["max_fraction"] != 1.0 or section["restitution"] != 0.0 or any(
-                g["shape"] != "box" or abs(g["count"] * 2 * r - (g["upper"][0] - g["lower"][0])) > 1e-9 * r
-                for g in groups):
-            return None
-        return [(g["lower"][0], g["upper"][0], g["velocity"][0]) for g in groups]
-    patches = config.get("initial") or []
-    if not patches or any(p["shape"] != "box" or p["density"] != 1.0 for p in patches):
-        return None
-    return [(p["lower"][0], p["upper"][0], p["velocity"][0]) for p in patches]
 
 
 class StickyBlocks(Metric):
@@ -45,7 +29,7 @@ class StickyBlocks(Metric):
         grid, blocks = case.grid, saturated_blocks(case.config)
         if grid.dim != 1 or blocks is None:
             raise MetricError("sticky-blocks needs a 1D run whose initial patches are saturated boxes (density 1), "
-                              "or a granular run of rods filling their boxes with restitution 0")
+                              "or a granular run of rods filling their boxes")
         times_out = case.fields[0]
         values = {}
         for t in self.options.times:

@@ -114,17 +114,28 @@ class Tolerance:
 
 def kkt_residual(contacts: Contacts, c, lam, v, tolerance: Tolerance) -> float:
     """The largest violation measured against the tolerance (≤ 1: within it)."""
-    w = contacts.apply(v) - c
-    violation = np.where(w < 0, -w / tolerance.allowed, np.minimum(lam, w) / tolerance.slack)
-    return float(violation.max(initial=0.0))
+    return float(_residual(contacts.a, contacts.b, np.ascontiguousarray(contacts.normal), c, lam,
+                           np.ascontiguousarray(v), tolerance.allowed, tolerance.slack))
+
+
+@numba.njit(cache=True)
+def _velocities(a, b, normal, lam, u):
+    """u + Gᵀλ (unit masses)."""
+    v = u.copy()
+    for k in range(a.size):
+        for x in range(normal.shape[1]):
+            v[b[k], x] += lam[k] * normal[k, x]
+            if a[k] >= 0:
+                v[a[k], x] -= lam[k] * normal[k, x]
+    return v
 
 
 def solve_pgs(contacts: Contacts, c, u, lam0, tolerance: Tolerance, max_sweeps) -> tuple[Projection | None, str]:
     lam = np.maximum(lam0, 0.0).copy()
-    v = u + contacts.apply_transpose(lam, u.shape[0])
-    sweeps, _ = _pgs(contacts.a, contacts.b, np.ascontiguousarray(contacts.normal), c, lam, v,
-                     tolerance.allowed, tolerance.slack, max_sweeps)
-    v = u + contacts.apply_transpose(lam, u.shape[0])  # v without the round-off of the in-place updates
+    normal = np.ascontiguousarray(contacts.normal)
+    v = _velocities(contacts.a, contacts.b, normal, lam, u)
+    sweeps, _ = _pgs(contacts.a, contacts.b, normal, c, lam, v, tolerance.allowed, tolerance.slack, max_sweeps)
+    v = _velocities(contacts.a, contacts.b, normal, lam, u)  # v without the round-off of the in-place updates
     residual = kkt_residual(contacts, c, lam, v, tolerance)
     if residual <= 1:
         return Projection(v, lam, PGS, sweeps, residual), "converged"

@@ -32,7 +32,7 @@ class Contacts:
     b: np.ndarray  # (K,) int
     normal: np.ndarray  # (K, d)
     gap: np.ndarray  # (K,) D_k(qⁿ)
-    key: np.ndarray  # (K,) int64, the same for the same pair or disc-wall contact on every step
+    key: np.ndarray  # (K,) int64, the same for the same pair or disc-wall contact on every step (sorted)
 
     @property
     def size(self) -> int:
@@ -112,8 +112,10 @@ def find_contacts(q: np.ndarray, radius: float, lower: np.ndarray, upper: np.nda
             normals.append(wall_normal)
             gaps.append(wall_gap[near])
             keys.append(near * (n + 2 * d) + n + 2 * axis + side)
-    return Contacts(np.concatenate(a), np.concatenate(b), np.concatenate(normals), np.concatenate(gaps),
-                    np.concatenate(keys))
+    key = np.concatenate(keys)
+    order = np.argsort(key)  # by disc, then partner: neighbouring contacts touch neighbouring memory
+    return Contacts(np.concatenate(a)[order], np.concatenate(b)[order], np.concatenate(normals)[order],
+                    np.concatenate(gaps)[order], key[order])
 
 
 def overlapping_pairs(q: np.ndarray, radius: float, tolerance: float) -> np.ndarray:

@@ -45,7 +45,9 @@ from ._contacts import find_contacts, wall_gaps
 from ._grain_groups import PlacementError, place_group
 
 OVERLAP_TOL = 1e-9  # the largest overlap accepted after a step, in units of r
-ROUND_OFF_GAP = 1e-12  # what a solution may miss a target gap of 0 by, in units of r (round-off of the gaps)
+# what a solution may miss a target gap by beyond half the target, in units of r: half the overlap
+# accepted, so that the interior-point back-ends (feasible to about 1e-10) pass on touching contacts
+MISS = 0.5 * OVERLAP_TOL
 REACH_ROUNDS = 4  # times a step is redone with a longer reach before it fails
 
 
@@ -277,7 +279,7 @@ class Granular(Model):
         for _ in range(REACH_ROUNDS):
             contacts = self._contacts(reach + margin)
             c = contacts.rhs(self.u, tau, opts.restitution, margin)
-            tol = Tolerance((0.5 * contacts.targets(margin) + ROUND_OFF_GAP * r) / tau, 0.5 * margin / tau)
+            tol = Tolerance((0.5 * contacts.targets(margin) + MISS * r) / tau, 0.5 * margin / tau)
             begin = time.perf_counter()
             try:
                 solution = project(contacts, c, self.u, self._warm_start(contacts.key), self.chain, tol,
@@ -300,8 +302,7 @@ class Granular(Model):
             raise StepError(f"{ctx.where('granular projection')}: verification failed (smallest gap "
                             f"{worst:.3g} = {worst / r:.3g} r, KKT residual {residual:.3g} times the tolerance; "
                             f"{solution.backend})")
-        order = np.argsort(contacts.key)
-        self.warm_keys, self.warm_impulses = contacts.key[order], solution.lam[order]
+        self.warm_keys, self.warm_impulses = contacts.key, solution.lam
         self.q, self.u = q, solution.v
         fields_start = time.perf_counter()
         density, momentum = coarse_grain(self.grid, q, self.u, r, opts.max_fraction)

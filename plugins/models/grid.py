@@ -24,6 +24,8 @@ from schemelab.model import Model
 from schemelab.steps import STEP_KINDS, StepContext, StepVariant
 from schemelab.variants import parse_variant_entry
 
+from ._restitution import push_per_mass, release
+
 #: The variant each step uses when the configuration does not name one.
 DEFAULT_VARIANTS = {
     "velocity_projection": "pairwise-qp",
@@ -69,12 +71,24 @@ class SplitScheme(Model):
     def __init__(self, grid, tau, settings: SchemeSettings, registry):
         super().__init__(grid, tau, settings, registry)
         self.steps = {kind: variant(options, grid) for kind, (variant, options) in settings.variants.items()}
+        self.restitution = float(getattr(self.steps["reconstruction"].options, "restitution", 0.0))
+        self.accumulated = np.zeros((grid.size, grid.dim))  # ρa, the collision impulses not yet released
+
+    def start(self, resolved: dict) -> None:
+        self.accumulated = np.zeros((self.grid.size, self.grid.dim))
+
+    def internal_state(self) -> dict:
+        return {"accumulated_impulse": self.accumulated} if self.restitution > 0 else {}
+
+    def restore(self, arrays: dict) -> None:
+        if self.restitution > 0:
+            self.accumulated = arrays["accumulated_impulse"]
 
     def timing_columns(self):
         return [f"time_{kind}" for kind in STEP_ORDER]
 
     def diagnostic_columns(self):
-        columns = ["projection_com_shift"]
+        columns = ["projection_com_shift"] + (["restitution_released"] if self.restitution > 0 else [])
         for kind in STEP_ORDER:
             columns += [f"{kind}_{key}" for key in self.steps[kind].diagnostics]
         return columns
@@ -95,7 +109,12 @@ class SplitScheme(Model):
         timings["velocity_projection"] = time.perf_counter() - start
 
         start = time.perf_counter()
-        moved = steps["transport"].transport(state.density, projected.velocity, ctx)
+        carried = None
+        if self.restitution > 0:  # Step 1's impulse ṽ - v and the impulses so far, a, move with the mass
+            so_far = np.divide(self.accumulated, state.density[:, None], out=np.zeros_like(self.accumulated),
+                               where=state.density[:, None] > 0)
+            carried = np.concatenate([projected.velocity - state.velocity(), so_far], axis=1)
+        moved = steps["transport"].transport(state.density, projected.velocity, ctx, carried)
         timings["transport"] = time.perf_counter() - start
 
         start = time.perf_counter()
@@ -104,6 +123,8 @@ class SplitScheme(Model):
 
         start = time.perf_counter()
         rebuilt = steps["reconstruction"].reconstruct(moved.density, moved.momentum, plan, ctx)
+        if self.restitution > 0:
+            rebuilt.momentum, info["restitution_released"] = self._restitution(moved, plan, rebuilt)
         timings["reconstruction"] = time.perf_counter() - start
 
         info["projection_com_shift"] = float(np.linalg.norm(plan.mean_displacement()))
@@ -112,6 +133,19 @@ class SplitScheme(Model):
                 info[f"{kind}_{key}"] = result_info.get(key, 0)
         info.update({f"time_{kind}": seconds for kind, seconds in timings.items()})
         return State(ctx.t + ctx.tau, rebuilt.density, rebuilt.momentum, plan.pressure), info
+
+
+    def _restitution(self, moved, plan, rebuilt):
+        """The restitution law across steps (:mod:`._restitution`): this step's impulse ρJ = ρ(ṽ - v)
+        moved with the mass plus Step 3's ρd/τ, added to ρa; a quiet cluster gets e·a."""
+        grid, d = self.grid, self.grid.dim
+        pushed = push_per_mass(grid, plan, moved.density,
+                               np.concatenate([moved.momentum, moved.carried], axis=1))
+        without_step3, step1, so_far = pushed[:, :d], pushed[:, d:2 * d], pushed[:, 2 * d:]
+        impulse = step1 + rebuilt.momentum - without_step3
+        momentum, self.accumulated, released = release(grid, rebuilt.density, rebuilt.momentum, impulse,
+                                                       so_far + impulse, self.restitution)
+        return momentum, released
 
 
 @hookimpl

@@ -13,8 +13,8 @@ from schemelab.steps import Plan, ReconstructionResult
 
 @dataclass
 class RestitutionOptions:
-    restitution: float = option(0.0, "restitution coefficient e in [0, 1]: impulse scaled by 1 + e",
-                                in_closed_interval(0.0, 1.0))
+    restitution: float = option(0.0, "restitution coefficient e in [0, 1]: each collision's whole impulse (Steps 1 "
+                                     "and 3, summed over its steps) scaled by 1 + e once", in_closed_interval(0.0, 1.0))
 
 
 def carry_momentum(grid: Grid, density: np.ndarray, momentum: np.ndarray, plan: Plan,

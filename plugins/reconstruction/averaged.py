@@ -1,8 +1,9 @@
 """Step 4 ablation: each source cell's mean projection displacement shared by all of its mass.
 
-D_i = Σ_j ζ_ij d_ij / ρ̃_i, then E_j = Σ_i ζ_ij (Ẽ_i/ρ̃_i + (1 + e) D_i/τ). Total
+D_i = Σ_j ζ_ij d_ij / ρ̃_i, then E_j = Σ_i ζ_ij (Ẽ_i/ρ̃_i + D_i/τ). Total
 momentum is the same as with ``momentum``; only how the impulse is distributed
-between the mass that moves and the mass that stays differs.
+between the mass that moves and the mass that stays differs. ``restitution``: as in ``momentum``,
+applied by the grid scheme across steps.
 """
 
 import numpy as np
@@ -25,7 +26,7 @@ class AveragedReconstruction(Reconstruction):
         held = np.bincount(plan.source, weights=plan.mass, minlength=grid.size)
         mean = np.zeros_like(total)
         mean[held > 0] = total[held > 0] / held[held > 0, None]
-        return carry_momentum(grid, density, momentum, plan, (1 + self.options.restitution) * mean[plan.source], ctx.tau)
+        return carry_momentum(grid, density, momentum, plan, mean[plan.source], ctx.tau)
 
 
 @hookimpl

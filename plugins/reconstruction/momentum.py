@@ -2,9 +2,9 @@
 
 Mass moved from i to j carries its transported velocity plus the velocity of its
 projection displacement (the plan's per-entry displacement, not the difference of
-cell centres, so sub-cell projectors keep their exact displacement). With a
-restitution coefficient e the projection impulse is scaled by (1 + e), the
-collision law u⁺ = u⁻ - (1 + e) P_N(u⁻) of the paper's conclusion; e = 0 is (8).
+cell centres, so sub-cell projectors keep their exact displacement). The option
+``restitution`` (e) is applied by the grid scheme across its steps, not here: a collision's
+impulse comes from Step 1 and Step 3 over one or more steps (schemelab_plugins/models/_restitution.py).
 """
 
 from schemelab import hookimpl
@@ -19,8 +19,7 @@ class MomentumReconstruction(Reconstruction):
     Options = RestitutionOptions
 
     def reconstruct(self, density, momentum, plan, ctx):
-        displacement = (1 + self.options.restitution) * plan.displacement
-        return carry_momentum(self.grid, density, momentum, plan, displacement, ctx.tau)
+        return carry_momentum(self.grid, density, momentum, plan, plan.displacement, ctx.tau)
 
 
 @hookimpl

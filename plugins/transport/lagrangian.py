@@ -37,7 +37,7 @@ class LagrangianTransport(Transport):
         outflow: Literal["error", "remove"] = option(
             "error", "mass leaving the domain: error (stop the run) or remove (recorded as mass_removed)")
 
-    def transport(self, density, velocity, ctx):
+    def transport(self, density, velocity, ctx, carried=None):
         grid = self.grid
         occupied = np.flatnonzero(density > 0)
         shift = ctx.tau * velocity[occupied] / grid.h
@@ -48,7 +48,7 @@ class LagrangianTransport(Transport):
         frac[up | (frac < SNAP)] = 0.0
         origin = grid.flat_index[occupied] + base.astype(np.int64)
         mass = density[occupied]
-        carried = velocity[occupied]
+        values = velocity[occupied] if carried is None else np.concatenate([velocity, carried], axis=1)[occupied]
         targets, weights, sources = [], [], []
         for corner in itertools.product((0, 1), repeat=grid.dim):
             corner = np.array(corner)
@@ -72,15 +72,17 @@ class LagrangianTransport(Transport):
         target, moved, source = target[~outside], moved[~outside], source[~outside]
         flat = np.ravel_multi_index(tuple(target.T), grid.shape)
         new_density = np.bincount(flat, weights=moved, minlength=grid.size)
-        new_momentum = np.stack(
-            [np.bincount(flat, weights=moved * carried[source, k], minlength=grid.size) for k in range(grid.dim)],
+        pushed = np.stack(
+            [np.bincount(flat, weights=moved * values[source, k], minlength=grid.size) for k in range(values.shape[1])],
             axis=1,
         )
         dust = (new_density > 0) & (new_density < DUST)
         removed += new_density[dust].sum() * grid.cell_volume
         new_density[dust] = 0.0
-        new_momentum[dust] = 0.0
-        return TransportResult(new_density, new_momentum, {"mass_removed": removed})
+        pushed[dust] = 0.0
+        new_momentum, others = pushed[:, :grid.dim], pushed[:, grid.dim:]
+        return TransportResult(new_density, new_momentum, {"mass_removed": removed},
+                               None if carried is None else others)
 
 
 @hookimpl

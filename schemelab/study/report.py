@@ -7,7 +7,8 @@
   the case matching ``to`` (e.g. solve times relative to piqp);
 - ``orders``: ``{x, y, group}``: per group, the observed order log(y_k/y_k+1)/log(x_k/x_k+1)
   between successive values of x (refinement studies);
-- ``plots``: ``{x, y, group, kind: line | bar, logx, logy, title, file}``; y may be a list;
+- ``plots``: ``{x, y, group, where, kind: line | bar, logx, logy, title, file}``; y may be a list;
+  ``where`` (``{parameter: value}``) keeps the matching cases;
 - ``snapshots``: ``{times, where}``: the density (and velocity) of every completed case matching
   ``where`` (``{parameter: value}``; all cases without it) at the outputs nearest to ``times``, e.g.
   the paper's snapshot times, as ``snapshots/<case>.png`` (a granular case: its density beside its
@@ -154,7 +155,8 @@ def plot_all(rows: list[dict], report: dict, output: Path) -> list[tuple[str, Pa
     completed = [r for r in rows if r.get("status") == "completed"]
     for n, spec in enumerate(report.get("plots", [])):
         path = output / "plots" / spec.get("file", f"plot-{n + 1}.png")
-        pictures.append((spec.get("title", f"{spec['y']} vs {spec['x']}"), plot(completed, spec, path)))
+        rows_shown = [r for r in completed if _matches(r, spec.get("where") or {})]
+        pictures.append((spec.get("title", f"{spec['y']} vs {spec['x']}"), plot(rows_shown, spec, path)))
     for spec in report.get("snapshots", []):
         pictures += snapshot_pictures(completed, spec, output)
     for spec in report.get("figures", []):

@@ -6,6 +6,7 @@
       - {name: coarse, domain.h: 0.02}
     # ... or named groups of them, combined as a product (the group names become columns):
     # cases: {projector: [{name: qp}, ...], blocks: [{name: two, initial: [...]}, ...]}
+    # (an entry with only: {group: name or [names]} is combined only with those entries of that group)
     sweep:                           # optional: product and/or zip over dotted keys
       product: {scheme.congestion_projection.plugin: [neighbour-qp, exact-ot]}
       zip: {domain.h: [0.02, 0.01], time.tau: [0.02, 0.01]}
@@ -145,6 +146,16 @@ def _case_list(cases, path, problems) -> list[tuple[str, dict]]:
     return out
 
 
+def _allowed(combo, groups) -> bool:
+    """Whether a combination of group entries respects every entry's ``only: {group: name(s)}``."""
+    labels = {group: name for group, (name, _) in zip(groups, combo)}
+    for _, entry in combo:
+        for group, names in (entry.get("only") or {}).items():
+            if labels.get(group) not in ([names] if isinstance(names, str) else names):
+                return False
+    return True
+
+
 def _case_overrides(cases, problems) -> list[tuple[str, dict, dict]]:
     """``(name, labels, overrides)`` per case: a list of cases, or named groups of them combined as a product."""
     if cases is None:
@@ -153,8 +164,10 @@ def _case_overrides(cases, problems) -> list[tuple[str, dict, dict]]:
         groups = {group: _case_list(entries, f"cases.{group}", problems) for group, entries in cases.items()}
         out = []
         for combo in itertools.product(*groups.values()):
+            if not _allowed(combo, groups):
+                continue
             labels = {group: name for group, (name, _) in zip(groups, combo)}
-            overrides = {k: v for _, entry in combo for k, v in entry.items()}
+            overrides = {k: v for _, entry in combo for k, v in entry.items() if k != "only"}
             out.append(("/".join(labels.values()), labels, overrides))
         return out or [("", {}, {})]
     return [(name, {}, overrides) for name, overrides in _case_list(cases, "cases", problems)] or [("", {}, {})]

@@ -1,0 +1,127 @@
+"""Benchmark: the granular model's time per step against the number of discs, and its projection
+solver (pgs) against qpsolvers back-ends on the same steps.
+
+Each case is a square packing of N discs of radius 0.1 at area fraction 0.5 (random sequential
+addition) between walls, compressed uniformly: u = -5 (q - centre) / L (L the half side, so the
+speeds are the same for every N) plus a random velocity of size 0.5. Collisions happen
+everywhere (1.4 to 3 % of the discs in an active contact at each step), so the work per step
+grows with N. It is not a jam: a jammed packing compressed from all sides is the hard case of
+Gauss-Seidel (at fraction 0.8 on a jittered lattice with u = -2 q, N = 1000, pgs did not reach
+the tolerance in 200 000 sweeps at step 10); Example 2 (``--example2``, minutes) is the paper's
+jam. The first ``--warmup`` steps are not timed; the median wall time of the others is reported,
+with the fitted exponent of the time per step against N. The qpsolvers back-ends solve the same
+initial state for the same steps, for the sizes up to ``--qp-max``; ``max |dv|`` is the largest
+difference of the final velocities (the runs drift apart within the tolerance).
+
+    python benchmarks/granular.py [--sizes 1000 10000 100000] [--steps 12] [-o DIR] [--example2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+
+from schemelab import run
+from schemelab.errors import SchemelabError
+from schemelab_plugins.models._grain_groups import place_group
+
+RADIUS = 0.1
+FRACTION = 0.5
+
+
+def packing(n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray, float]:
+    """``(positions, velocities, half side)`` of the compressed square packing of n discs."""
+    half = 0.5 * math.sqrt(n * math.pi * RADIUS**2 / FRACTION)
+    group = {"shape": "box", "lower": [-half, -half], "upper": [half, half], "count": n, "velocity": [0.0, 0.0],
+             "seed": seed}
+    q, _ = place_group(group, RADIUS, np.empty((0, 2)), "benchmark")
+    rng = np.random.default_rng(seed)
+    u = -5.0 * q / half + rng.normal(scale=0.5, size=q.shape)
+    return q, u, half
+
+
+def time_steps(q, u, half, backend, steps: int, warmup: int, tau: float = 0.003) -> dict:
+    wall = half + 2 * RADIUS
+    config = {"model": "granular", "domain": {"lower": [-wall, -wall], "upper": [wall, wall], "h": 2 * wall / 8},
+              "time": {"tau": tau, "t_end": steps * tau, "output_every": steps * tau},
+              "granular": {"radius": RADIUS, "backend": backend,
+                           "groups": [{"shape": "points", "positions": q.tolist(), "velocities": u.tolist()}]}}
+    result = run(config, progress=False)
+    d = result.diagnostics
+    per_step = (d["time_contacts"] + d["time_projection"] + d["time_fields"])[1 + warmup:]
+    return {"median_step_s": float(np.median(per_step)),
+            "median_projection_s": float(np.median(d["time_projection"][1 + warmup:])),
+            "median_iterations": float(np.median(d["granular_iterations"][1 + warmup:])),
+            "median_active": float(np.median(d["granular_active"][1 + warmup:])),
+            "final_velocities": result.velocities[-1]}
+
+
+def example2() -> dict:
+    config = {"model": "granular", "domain": {"lower": [-40.0, -40.0], "upper": [40.0, 40.0], "h": 0.3},
+              "time": {"tau": 0.003, "t_end": 1.0, "output_every": 0.25},
+              "granular": {"radius": 0.1, "max_fraction": 0.82, "groups": [
+                  {"shape": "box", "lower": [0.5, -10.0], "upper": [20.5, 10.0], "count": 5220,
+                   "velocity": [-10.0, 0.0], "seed": 1},
+                  {"shape": "box", "lower": [-20.5, -10.0], "upper": [-0.5, 10.0], "count": 5220,
+                   "velocity": [10.0, 0.0], "seed": 2}]}}
+    start = time.perf_counter()
+    result = run(config, progress=False)
+    d = result.diagnostics
+    return {"case": "example2-granular", "n_particles": 10440, "steps": int(result.summary["steps"]),
+            "wall_s": time.perf_counter() - start, "projection_s": float(d["time_projection"].sum()),
+            "max_iterations": float(d["granular_iterations"].max()), "max_active": float(d["granular_active"].max())}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 10000, 100000])
+    parser.add_argument("--steps", type=int, default=12)
+    parser.add_argument("--warmup", type=int, default=4)
+    parser.add_argument("--qp", nargs="+", default=["piqp", "clarabel"], help="qpsolvers back-ends to compare")
+    parser.add_argument("--qp-max", type=int, default=1000, help="largest N solved by the back-ends too")
+    parser.add_argument("--example2", action="store_true", help="also run Example 2 with 2 x 5220 discs to t = 1")
+    parser.add_argument("-o", "--output", type=Path, default=Path("bench-granular"))
+    args = parser.parse_args()
+    rows = []
+    print(f"{'N':>8} {'solver':>9} {'active':>8} {'iterations':>10} {'step (s)':>9} {'vs pgs':>7} {'max |dv|':>9}")
+    for n in args.sizes:
+        q, u, half = packing(n)
+        ours = time_steps(q, u, half, "pgs", args.steps, args.warmup)
+        rows.append({"case": "compressed-packing", "n_particles": n, "solver": "pgs",
+                     **{k: v for k, v in ours.items() if k != "final_velocities"}})
+        print(f"{n:>8} {'pgs':>9} {ours['median_active']:>8.0f} {ours['median_iterations']:>10.0f} "
+              f"{ours['median_step_s']:>9.4f} {1.0:>7.2f}")
+        for name in args.qp if n <= args.qp_max else []:
+            try:
+                theirs = time_steps(q, u, half, name, args.steps, args.warmup)
+            except SchemelabError as exc:  # a back-end that misses the tolerance: reported, not timed
+                rows.append({"case": "compressed-packing", "n_particles": n, "solver": name, "failed": str(exc)})
+                print(f"{n:>8} {name:>9} failed: {str(exc)[-120:]}")
+                continue
+            gap = float(np.abs(theirs["final_velocities"] - ours["final_velocities"]).max())
+            ratio = theirs["median_step_s"] / ours["median_step_s"]
+            rows.append({"case": "compressed-packing", "n_particles": n, "solver": name, "ratio_to_pgs": ratio,
+                         "max_abs_diff": gap, **{k: v for k, v in theirs.items() if k != "final_velocities"}})
+            print(f"{n:>8} {name:>9} {'':>8} {'':>10} {theirs['median_step_s']:>9.4f} "
+                  f"{ratio:>7.2f} {gap:>9.2g}")
+    ours = [r for r in rows if r["solver"] == "pgs"]
+    exponent = float(np.polyfit(np.log([r["n_particles"] for r in ours]), np.log([r["median_step_s"] for r in ours]),
+                                1)[0]) if len(ours) > 1 else float("nan")
+    print(f"time per step ~ N^{exponent:.2f} (pgs, N = {', '.join(str(r['n_particles']) for r in ours)})")
+    if args.example2:
+        row = example2()
+        rows.append(row)
+        print(f"Example 2, 2 x 5220 discs to t = 1: {row['steps']} steps in {row['wall_s']:.1f} s "
+              f"({row['projection_s']:.1f} s in the projection, at most {row['max_iterations']:.0f} sweeps)")
+    args.output.mkdir(parents=True, exist_ok=True)
+    (args.output / "bench.json").write_text(json.dumps({"exponent": exponent, "cases": rows}, indent=1))
+    print(f"wrote {args.output / 'bench.json'}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,81 @@
+"""The restitution law v' = V − e (v − V) for two blocks (issue 12), in the grid scheme and the rods.
+
+Unequal blocks A = [−0.6, −0.1) at +1 and B = [0.1, 0.3) at −1 (V = 3/7), h = 0.01, τ = 0.0025.
+"""
+
+import numpy as np
+import pytest
+from schemelab_plugins.metrics.block_velocities import slice_velocities
+from schemelab_plugins.models.granular import MISS
+from schemelab_plugins.velocity.isotonic import IsotonicVelocityProjection
+
+from schemelab import run
+from schemelab.exact import rigid_collision
+from schemelab.grid import velocity_of
+from schemelab.steps import StepContext
+
+BLOCKS = [(-0.6, -0.1, 1.0), (0.1, 0.3, -1.0)]
+MASSES = [0.5, 0.2]
+
+
+def grid_config(e):
+    """The grid scheme with the exact 1D projections (isotonic Step 1, isotonic-1d Step 3): momentum is
+    kept to round-off, so the law's momentum balance can be checked to 1e-12."""
+    return {"domain": {"lower": [-2.0], "upper": [2.0], "h": 0.01},
+            "time": {"tau": 0.0025, "t_end": 0.5, "output_every": 0.05},
+            "initial": [{"shape": "box", "lower": [lo], "upper": [hi], "density": 1.0, "velocity": [v]}
+                        for lo, hi, v in BLOCKS],
+            "scheme": {"velocity_projection": {"plugin": "isotonic"}, "congestion_projection": {"plugin": "isotonic-1d"},
+                       "transport": {"plugin": "lagrangian", "outflow": "remove"},
+                       "reconstruction": {"plugin": "momentum", "restitution": e}}}
+
+
+@pytest.mark.parametrize("e", [0.5, 1.0])
+def test_grid_scheme_gives_the_restitution_law(e):
+    """The whole impulse of the collision (Steps 1 and 3 over its steps) is scaled by 1 + e once.
+    Tolerance: 10 % of each block's velocity jump (1 + e)|v − V| (measured 4.4 % to 4.9 %): the grid
+    transport mixes the two blocks' mass in the cells at their interface, which leave with the
+    mass-averaged impulse, and the last 1 % of the impulse (QUIET) arrives after the release."""
+    result = run(grid_config(e), progress=False)
+    d = result.diagnostics
+    assert np.abs(d["momentum_x"] - d["momentum_x"][0]).max() <= 1e-12
+    assert d["max_density"].max() <= 1 + 1e-9
+    assert d["restitution_released"].sum() >= 1
+    measured = slice_velocities(result.grid.h, result.density[-1], result.momentum[-1][:, 0], MASSES)
+    exact = rigid_collision(MASSES[0], 1.0, MASSES[1], -1.0, e)
+    V = 3 / 7
+    for block, (v, law, before) in enumerate(zip(measured, exact, (1.0, -1.0))):
+        assert abs(v - law) <= 0.1 * (1 + e) * abs(before - V), block
+    if e == 1.0:  # measured 0.873 of the initial energy
+        assert d["kinetic_energy"][-1] >= 0.85 * d["kinetic_energy"][0]
+    # the blocks separate: Step 1 on the last state changes no velocity (no crossing on the next step)
+    rho, momentum = result.density[-1].ravel(), result.momentum[-1].reshape(-1, 1)
+    velocity = velocity_of(rho, momentum)
+    step1 = IsotonicVelocityProjection(IsotonicVelocityProjection.Options(), result.grid)
+    after = step1.project(rho, velocity, StepContext(step=0, t=0.5, tau=0.0025)).velocity
+    assert np.sum(rho * np.abs(after - velocity)[:, 0]) <= 1e-9 * np.sum(rho * np.abs(velocity)[:, 0])
+
+
+@pytest.mark.parametrize("e", [0.25, 1.0])
+def test_rods_give_the_restitution_law(e):
+    """Granular rods filling the blocks, Newton's law per contact: the impact contact leaves at −e times
+    its approach speed and the touching rods inside each block keep their gaps, so each block moves
+    rigidly. Each contact's relative velocity is right to (MISS r + m/2)/τ (m = tolerance·r, MISS the
+    accepted miss of a touching contact), and along a train of n rods those errors add: with tolerance
+    1e-10, n (MISS r + m/2)/τ = 125 · 4.4e-10 = 5.5e-8, for each rod and for the block means (measured
+    7.8e-9); the energy for e = 1 is kept to 1e-7."""
+    config = {"model": "granular", "domain": {"lower": [-2.0], "upper": [2.0], "h": 0.01},
+              "time": {"tau": 0.0025, "t_end": 0.5, "output_every": 0.5},
+              "granular": {"radius": 0.002, "restitution": e, "tolerance": 1e-10, "groups": [
+                  {"shape": "box", "lower": [lo], "upper": [hi], "count": round((hi - lo) / 0.004), "velocity": [v]}
+                  for lo, hi, v in BLOCKS]}}
+    result = run(config, progress=False)
+    velocities = result.velocities[-1][:, 0]
+    order = np.argsort(result.positions[-1][:, 0])
+    exact = rigid_collision(MASSES[0], 1.0, MASSES[1], -1.0, e)
+    a, b = velocities[order[:125]], velocities[order[125:]]
+    bound = 125 * (MISS + 1e-10 / 2) * 0.002 / 0.0025
+    assert np.abs(a - exact[0]).max() <= bound and np.abs(b - exact[1]).max() <= bound
+    energy = result.diagnostics["granular_kinetic_energy"]
+    if e == 1.0:
+        assert energy[-1] == pytest.approx(energy[0], rel=1e-7)
