@@ -3,6 +3,9 @@
 ``sticky_blocks``: 1D saturated blocks (density 1) in free flight that stick on contact, the
 solution of the congested pressureless model (Proposition 3): a cluster moves rigidly at its
 mass-weighted velocity, and two clusters merge when the gap between them closes.
+
+``binary_collisions``: the same blocks colliding as rigid bodies, one pair at a time, with Newton's
+law V − e (v − V) (the elastic instability of the paper's conclusion, e = 1).
 """
 
 from __future__ import annotations
@@ -84,3 +87,34 @@ def rigid_collision(mass_a: float, v_a: float, mass_b: float, v_b: float, e: flo
     """Velocities after Newton's law for two rigid bodies: V − e (v − V), V the centre-of-mass velocity."""
     V = (mass_a * v_a + mass_b * v_b) / (mass_a + mass_b)
     return V - e * (v_a - V), V - e * (v_b - V)
+
+
+def binary_collisions(blocks: list[tuple[float, float, float]], e: float, t: float,
+                      max_events: int = 10_000) -> tuple[list[Block], list[float]]:
+    """Rigid 1D blocks ``(lower, upper, velocity)`` (mass = length) colliding pairwise with restitution e,
+    from time 0 to t: the blocks at t (sorted) and the collision times.
+
+    Event driven: the next collision is the first pair whose gap closes (a pair in contact and
+    approaching collides at once; pairs in contact at the same instant are resolved one after
+    another, left to right, as a sequence of binary impacts). Raises ``RuntimeError`` beyond
+    ``max_events`` collisions (inelastic collapse for e < 1).
+    """
+    bodies = sorted((Block(lo, hi, v) for lo, hi, v in blocks), key=lambda b: b.lower)
+    now, collisions = 0.0, []
+    while len(collisions) < max_events:
+        gaps = np.array([max(b.lower - a.upper, 0.0) for a, b in zip(bodies, bodies[1:])])
+        closing = np.array([a.velocity - b.velocity for a, b in zip(bodies, bodies[1:])])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            wait = np.where(closing > 1e-15, gaps / closing, np.inf)
+        k = int(np.argmin(wait)) if wait.size else -1
+        dt = wait[k] if wait.size else np.inf
+        if now + dt > t:
+            dt = t - now
+            return [Block(b.lower + dt * b.velocity, b.upper + dt * b.velocity, b.velocity) for b in bodies], collisions
+        bodies = [Block(b.lower + dt * b.velocity, b.upper + dt * b.velocity, b.velocity) for b in bodies]
+        a, b = bodies[k], bodies[k + 1]
+        va, vb = rigid_collision(a.mass, a.velocity, b.mass, b.velocity, e)
+        bodies[k], bodies[k + 1] = Block(a.lower, a.upper, va), Block(b.lower, b.upper, vb)
+        now += dt
+        collisions.append(now)
+    raise RuntimeError(f"more than {max_events} binary collisions before t = {t:g} (inelastic collapse)")

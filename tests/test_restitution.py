@@ -10,7 +10,7 @@ from schemelab_plugins.models.granular import MISS
 from schemelab_plugins.velocity.isotonic import IsotonicVelocityProjection
 
 from schemelab import run
-from schemelab.exact import rigid_collision
+from schemelab.exact import binary_collisions, rigid_collision
 from schemelab.grid import velocity_of
 from schemelab.steps import StepContext
 
@@ -79,3 +79,31 @@ def test_rods_give_the_restitution_law(e):
     energy = result.diagnostics["granular_kinetic_energy"]
     if e == 1.0:
         assert energy[-1] == pytest.approx(energy[0], rel=1e-7)
+
+
+def test_binary_collisions_of_a_cut_block():
+    """The conclusion's example worked by hand (elastic-instability.yaml): L (mass 1, v = 1) hits R1
+    (mass 1/2): 1/3 and 4/3; R1 hits R2 (mass 1/2): they exchange; L catches R1: 1/9 and 4/9."""
+    blocks, times = binary_collisions([(-1.0, 0.0, 1.0), (0.0, 0.5, 0.0), (0.51, 1.01, 0.0)], 1.0, 1.0)
+    assert [b.velocity for b in blocks] == pytest.approx([1 / 9, 4 / 9, 4 / 3], abs=1e-14)
+    # R1 crosses the gap 0.01 at 4/3; L, at 1/3 and 0.0025 behind R1 then, closes 0.0075 at 1/3
+    assert times == pytest.approx([0.0, 0.0075, 0.03], abs=1e-15)
+    assert sum(b.mass * b.velocity**2 for b in blocks) == pytest.approx(1.0, abs=1e-14)
+
+
+@pytest.mark.xfail(strict=True, reason="measured (0.1451, 0.3764, 1.3333) against (1/9, 4/9, 4/3): the first two "
+                   "impacts are exact, L's second impact on R1 (relative speed 1/3) leaves with an effective "
+                   "e = 0.69; suspected: Step 1 pools only part of each block there, so the law is applied to a "
+                   "partial cluster (issue 12, not yet established)")
+def test_lagrangian_1d_resolves_the_cut_block_as_binary_collisions():
+    """lagrangian-1d, e = 1, gap ε = 0.04 (larger than τ|v|, so each impact has its own step): the
+    explicit solution (1/9, 4/9, 4/3) to 1e-9."""
+    blocks = [(-1.0, 0.0, 1.0), (0.0, 0.5, 0.0), (0.54, 1.04, 0.0)]
+    config = {"model": "lagrangian-1d", "domain": {"lower": [-1.5], "upper": [3.0], "h": 0.002},
+              "time": {"tau": 0.0005, "t_end": 1.0, "output_every": 0.5},
+              "lagrangian": {"elements": 20000, "restitution": 1.0},
+              "initial": [{"shape": "box", "lower": [lo], "upper": [hi], "density": 1.0, "velocity": [v]}
+                          for lo, hi, v in blocks]}
+    result = run(config, progress=False)
+    measured = slice_velocities(result.grid.h, result.density[-1], result.momentum[-1][:, 0], [1.0, 0.5, 0.5])
+    assert measured == pytest.approx([1 / 9, 4 / 9, 4 / 3], abs=1e-9)

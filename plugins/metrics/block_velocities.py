@@ -3,11 +3,12 @@
 The blocks are the run's saturated blocks (:func:`schemelab.exact.saturated_blocks`), ordered
 along x; in 1D mass does not cross, so block k is the k-th slice of the mass coordinate, and its
 velocity at time t is the mean velocity of that slice of the density (cells split where a slice
-ends). For two blocks the rigid law with restitution e (the run's own: ``scheme.reconstruction``,
-``lagrangian`` or ``granular`` section, or the ``e`` option) gives v' = V − e (v − V); for more, only
-the measured velocities are reported.
+ends). The exact velocities are those of the blocks colliding as rigid bodies, pair by pair, with
+Newton's law v' = V − e (v − V) (:func:`schemelab.exact.binary_collisions`; for two blocks, one
+collision), e the run's own restitution (``scheme.reconstruction``, ``lagrangian`` or ``granular``
+section) or the ``e`` option.
 
-Columns: ``e``, ``v<k>@t`` (k = 1, 2, ...), ``exact<k>`` and ``error<k>@t`` (two blocks), the kinetic
+Columns: ``e``, ``v<k>@t`` (k = 1, 2, ...), ``exact<k>`` and ``error<k>@t`` (the last output's exact velocities), the kinetic
 energy before and at t (``kinetic_energy_0``, ``kinetic_energy@t``; a granular run's exact one),
 and ``collision_steps``: the outputs whose first block's velocity changed by more than ``change``
 from the previous output (with ``time.output_every`` = τ, the steps the collision takes).
@@ -18,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.exact import rigid_collision, saturated_blocks
+from schemelab.exact import binary_collisions, saturated_blocks
 from schemelab.metrics import Metric, MetricError, time_label
 from schemelab.options import option, positive
 
@@ -67,7 +68,10 @@ class BlockVelocities(Metric):
         series = np.array([slice_velocities(h, d, m[:, 0], masses) for d, m in zip(density, momentum)])
         values = {}
         e = restitution_of(case.config) if self.options.e < 0 else self.options.e
-        exact = rigid_collision(masses[0], blocks[0][2], masses[1], blocks[1][2], e) if len(blocks) == 2 else None
+        try:
+            exact = [b.velocity for b in binary_collisions(blocks, e, float(times[-1]))[0]]
+        except RuntimeError:  # inelastic collapse of three or more blocks: no exact answer reported
+            exact = None
         diagnostics = case.diagnostics
         energy = diagnostics.get("granular_kinetic_energy", diagnostics["kinetic_energy"])
         values["e"], values["kinetic_energy_0"] = e, float(energy[0])
@@ -82,8 +86,8 @@ class BlockVelocities(Metric):
                 values[f"v{n}@{time_label(t)}"] = float(v)
                 if exact is not None:
                     values[f"error{n}@{time_label(t)}"] = float(v - exact[n - 1])
-        if exact is not None:
-            values["exact1"], values["exact2"] = float(exact[0]), float(exact[1])
+        for n, v in enumerate(exact or [], start=1):
+            values[f"exact{n}"] = float(v)
         values["collision_steps"] = int(np.sum(np.abs(np.diff(series[:, 0])) > self.options.change))
         return values
 
