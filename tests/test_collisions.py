@@ -183,6 +183,8 @@ def test_restitution_keeps_symmetry_and_the_constraint(restitution):
     d = result.diagnostics
     assert np.abs(d["momentum_x"]).max() <= 1e-12
     assert d["max_density"].max() <= 1 + 1e-9
+    # e ≤ 1 never creates energy (the release is capped at the energy before the collision)
+    assert d["kinetic_energy"].max() <= d["kinetic_energy"][0] * (1 + 1e-12)
     rho = result.density[-1]
     # symmetric to the back-ends' accuracy (measured 3e-8 where the fallback chain was used)
     assert np.abs(rho - rho[::-1]).max() <= 1e-6

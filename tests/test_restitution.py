@@ -33,7 +33,7 @@ def grid_config(e):
 @pytest.mark.parametrize("e", [0.5, 1.0])
 def test_grid_scheme_gives_the_restitution_law(e):
     """The whole impulse of the collision (Steps 1 and 3 over its steps) is scaled by 1 + e once.
-    Tolerance: 10 % of each block's velocity jump (1 + e)|v − V| (measured 4.4 % to 4.9 %): the grid
+    Tolerance: 10 % of each block's velocity jump (1 + e)|v − V| (measured 4.4 % to 5 %): the grid
     transport mixes the two blocks' mass in the cells at their interface, which leave with the
     mass-averaged impulse, and the last 1 % of the impulse (QUIET) arrives after the release."""
     result = run(grid_config(e), progress=False)
@@ -46,8 +46,8 @@ def test_grid_scheme_gives_the_restitution_law(e):
     V = 3 / 7
     for block, (v, law, before) in enumerate(zip(measured, exact, (1.0, -1.0))):
         assert abs(v - law) <= 0.1 * (1 + e) * abs(before - V), block
-    if e == 1.0:  # measured 0.873 of the initial energy
-        assert d["kinetic_energy"][-1] >= 0.85 * d["kinetic_energy"][0]
+    if e == 1.0:  # measured 0.873 of the initial energy; never more than it (the cap)
+        assert 0.85 * d["kinetic_energy"][0] <= d["kinetic_energy"][-1] <= d["kinetic_energy"][0]
     # the blocks separate: Step 1 on the last state changes no velocity (no crossing on the next step)
     rho, momentum = result.density[-1].ravel(), result.momentum[-1].reshape(-1, 1)
     velocity = velocity_of(rho, momentum)

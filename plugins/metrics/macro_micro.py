@@ -34,6 +34,7 @@ from schemelab.distances import block_means, l1_between, w2_between
 from schemelab.grid import Grid
 from schemelab.metrics import Metric, MetricError, time_label
 from schemelab.options import in_closed_interval, option, positive
+from schemelab_plugins.metrics.cloud_velocities import cloud_velocities
 
 CURVES = "macro-micro.csv"
 CURVES_PLOT = "macro-micro.png"
@@ -57,17 +58,6 @@ def at_times(diagnostics: dict, column: str, times: np.ndarray) -> np.ndarray:
     if np.any(np.abs(t[k] - times) > 1e-9 * np.maximum(1.0, np.abs(times))):
         raise MetricError(f"diagnostics.csv has no row at some output times (column {column})")
     return np.asarray(diagnostics[column], dtype=float)[k]
-
-
-def cloud_velocities(grid, density, momentum, split: float) -> dict[str, np.ndarray]:
-    """Centre-of-mass velocity of the cells left and right of x = split, per output: (n, d) each."""
-    left = grid.flat_centres[:, 0] < split
-    out = {}
-    for side, cells in (("left", left), ("right", ~left)):
-        mass = density[:, cells].sum(axis=1)
-        flow = momentum[:, cells].sum(axis=1)
-        out[side] = np.divide(flow, mass[:, None], out=np.full(flow.shape, np.nan), where=mass[:, None] > 0)
-    return out
 
 
 class MacroMicro(Metric):

@@ -18,7 +18,13 @@ velocities Step 1 changes by O(1)): then its velocity gets e·a once, and a is r
     u⁺ = V + e·a = V − e (v⁻ − V)    for a body of velocity v⁻ that left the collision at V.
 
 So two blocks merge inelastically, move together for one step, then leave with the rigid law
-(a position error O(τ|v|) from the step of delay, as in lagrangian-1d). Momentum: a cluster's
+(a position error O(τ|v|) from the step of delay, as in lagrangian-1d). The law keeps the energy
+for e = 1 only when the inelastic velocity is orthogonal to the impulse, u·a = 0 (Moreau's
+decomposition, exact for one projection); the scheme's impulses also carry the congested flow
+that follows the impact (in 2D the mass squirting sideways keeps being pushed), u·a > 0, and
+e·a would create energy (measured: 0.48 from 0.25 for two squares, e = 1). So e is capped per
+cluster at the largest value that does not raise its energy above the energy before the
+collision, Σρ|u − a|²: e ≤ 1 − 2 Σρ u·a / Σρ|a|² (``restitution_capped`` counts the clusters). Momentum: a cluster's
 impulses are internal, Σ ρ a = 0 over it, so releasing e·a keeps the total (to the projections'
 own centre-of-mass shift, ``projection_com_shift``, which the release scales by 1 + e); at a wall
 the impulse is the wall's and the body leaves at −e v. Kinetic energy for e = 1: kept to the grid
@@ -45,9 +51,9 @@ def push_per_mass(grid: Grid, plan, density: np.ndarray, carried: np.ndarray) ->
 
 
 def release(grid: Grid, density: np.ndarray, momentum: np.ndarray, impulse: np.ndarray, accumulated: np.ndarray,
-            restitution: float) -> tuple[np.ndarray, np.ndarray, int]:
-    """``(momentum, accumulated, clusters released)`` after the law: ``impulse`` and ``accumulated``
-    are ρJ and ρa of this step (size, d), a already including J."""
+            restitution: float) -> tuple[np.ndarray, np.ndarray, int, int]:
+    """``(momentum, accumulated, clusters released, of which capped)`` after the law: ``impulse`` and
+    ``accumulated`` are ρJ and ρa of this step (size, d), a already including J."""
     occupied = density > 0
     labels, count = ndimage.label(occupied.reshape(grid.shape), structure=np.ones((3,) * grid.dim))
     labels = labels.ravel()
@@ -57,11 +63,19 @@ def release(grid: Grid, density: np.ndarray, momentum: np.ndarray, impulse: np.n
     kick = ndimage.sum(np.linalg.norm(impulse, axis=1), labels, index)  # Σ ρ|J| over each cluster
     total = ndimage.sum(np.linalg.norm(accumulated, axis=1), labels, index)  # Σ ρ|a|
     quiet = (total > 0) & (kick <= QUIET * total)
+    # the largest e that does not raise the cluster's energy above its energy before the collision
+    # (u - a): ρ|u + e a|² ≤ ρ|u - a|² summed  <=>  e ≤ 1 - 2 Σρ u·a / Σρ|a|²
+    mass = np.where(occupied, density, 1.0)
+    along = ndimage.sum(np.einsum("kd,kd->k", momentum, accumulated) / mass, labels, index)
+    size = ndimage.sum(np.einsum("kd,kd->k", accumulated, accumulated) / mass, labels, index)
+    cap = np.clip(1.0 - 2.0 * np.divide(along, size, out=np.zeros_like(along), where=size > 0), 0.0, None)
+    applied = np.zeros(count + 1)
+    applied[1:] = np.where(quiet, np.minimum(restitution, cap), 0.0)
     released = np.zeros(count + 1, dtype=bool)
     released[1:] = quiet
     cells = released[labels] & occupied
     momentum = momentum.copy()
     accumulated = accumulated.copy()
-    momentum[cells] += restitution * accumulated[cells]
+    momentum[cells] += applied[labels][cells, None] * accumulated[cells]
     accumulated[cells] = 0.0
-    return momentum, accumulated, int(quiet.sum())
+    return momentum, accumulated, int(quiet.sum()), int((quiet & (cap < restitution)).sum())

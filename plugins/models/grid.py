@@ -88,7 +88,8 @@ class SplitScheme(Model):
         return [f"time_{kind}" for kind in STEP_ORDER]
 
     def diagnostic_columns(self):
-        columns = ["projection_com_shift"] + (["restitution_released"] if self.restitution > 0 else [])
+        columns = ["projection_com_shift"] + (["restitution_released", "restitution_capped"]
+                                              if self.restitution > 0 else [])
         for kind in STEP_ORDER:
             columns += [f"{kind}_{key}" for key in self.steps[kind].diagnostics]
         return columns
@@ -124,7 +125,8 @@ class SplitScheme(Model):
         start = time.perf_counter()
         rebuilt = steps["reconstruction"].reconstruct(moved.density, moved.momentum, plan, ctx)
         if self.restitution > 0:
-            rebuilt.momentum, info["restitution_released"] = self._restitution(moved, plan, rebuilt)
+            rebuilt.momentum, info["restitution_released"], info["restitution_capped"] = \
+                self._restitution(moved, plan, rebuilt)
         timings["reconstruction"] = time.perf_counter() - start
 
         info["projection_com_shift"] = float(np.linalg.norm(plan.mean_displacement()))
@@ -143,9 +145,9 @@ class SplitScheme(Model):
                                np.concatenate([moved.momentum, moved.carried], axis=1))
         without_step3, step1, so_far = pushed[:, :d], pushed[:, d:2 * d], pushed[:, 2 * d:]
         impulse = step1 + rebuilt.momentum - without_step3
-        momentum, self.accumulated, released = release(grid, rebuilt.density, rebuilt.momentum, impulse,
-                                                       so_far + impulse, self.restitution)
-        return momentum, released
+        momentum, self.accumulated, released, capped = release(grid, rebuilt.density, rebuilt.momentum, impulse,
+                                                               so_far + impulse, self.restitution)
+        return momentum, released, capped
 
 
 @hookimpl

@@ -1,0 +1,30 @@
+# The restitution law in 2D (issue 12): two identical 0.5 x 0.5 squares of density 1 thrown
+# head-on at +1 and -1 (contact at t = 0.1 on x = 0), e in {0, 0.5, 1}, h = 0.04, tau = 0.01
+# (tau |v| / h = 1/4), to t = 0.6, the paper's variants. The 1D law for two identical bodies:
+# they leave at -e and +e, with kinetic energy e^2 times the initial 0.25. cloud-velocities:
+# the centre-of-mass velocity of the mass on each side of x = 0 and the restitution its
+# separation implies; mass squirts out sideways at the contact (2D), so the law cannot hold
+# exactly: the table says by how much it misses.
+title: "The restitution law in 2D: head-on squares"
+base:
+  domain: {lower: [-1.6, -1.2], upper: [1.6, 1.2], h: 0.04}
+  time: {tau: 0.01, t_end: 0.6, output_every: 0.1}
+  initial:
+    - {shape: box, lower: [-0.6, -0.25], upper: [-0.1, 0.25], density: 1.0, velocity: [1.0, 0.0]}
+    - {shape: box, lower: [0.1, -0.25], upper: [0.6, 0.25], density: 1.0, velocity: [-1.0, 0.0]}
+  scheme:
+    transport: {plugin: lagrangian, outflow: remove}
+sweep:
+  product: {scheme.reconstruction.restitution: [0.0, 0.5, 1.0]}
+metrics:
+  - {metric: cloud-velocities, as: clouds}
+  - conservation
+  - kinetic-energy
+  - max-density
+report:
+  tables:
+    - title: Separation of the squares against the 1D law (-e, +e; energy e^2 x 0.25)
+      columns: [scheme.reconstruction.restitution, clouds.ux_left@0.6, clouds.ux_right@0.6, clouds.e_effective@0.6,
+                kinetic-energy.initial, kinetic-energy.final, conservation.momentum_drift, max-density.max]
+  snapshots:
+    - {times: [0, 0.1, 0.2, 0.3, 0.6]}
