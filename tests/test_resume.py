@@ -26,6 +26,16 @@ CONFIG_2D = {
                  "velocity": [1.0, 0.2]},
                 {"shape": "disc", "center": [0.3, 0.0], "radius": 0.25, "density": 1.0, "velocity": [-1.0, 0.0]}],
 }
+CONFIG_ELASTIC = {**CONFIG_1D, "scheme": {"transport": {"outflow": "remove"},
+                                          "reconstruction": {"plugin": "momentum", "restitution": 1.0}}}
+CONFIG_GRAINS = {
+    "model": "granular",
+    "domain": {"lower": [-3.0, -2.0], "upper": [3.0, 2.0], "h": 0.2},
+    "time": {"tau": 0.01, "t_end": 3.0, "output_every": 0.1},
+    "granular": {"radius": 0.1, "restitution": 0.5, "groups": [
+        {"shape": "box", "lower": [0.2, -1.0], "upper": [2.2, 1.0], "count": 60, "velocity": [-1.0, 0.0], "seed": 3},
+        {"shape": "disc", "center": [-1.5, 0.0], "radius": 1.0, "count": 60, "velocity": [2.0, 0.0], "seed": 4}]},
+}
 
 
 def cli(*args, **kwargs):
@@ -37,7 +47,8 @@ def read_rows(directory):
         return [{k: v for k, v in row.items() if not k.startswith("time_")} for row in csv.DictReader(f)]
 
 
-@pytest.mark.parametrize("config", [CONFIG_1D, CONFIG_2D], ids=["1d", "2d"])
+@pytest.mark.parametrize("config", [CONFIG_1D, CONFIG_2D, CONFIG_ELASTIC, CONFIG_GRAINS],
+                         ids=["1d", "2d", "1d-restitution", "granular"])
 def test_sigkill_then_resume_is_bit_for_bit(tmp_path, config):
     path = tmp_path / "config.yaml"
     path.write_text(yaml.safe_dump(config))
@@ -45,7 +56,7 @@ def test_sigkill_then_resume_is_bit_for_bit(tmp_path, config):
     schemelab.run(path, reference)
     n_rows = len(read_rows(reference))
 
-    rng = np.random.default_rng(len(config["initial"]))  # the kill lands anywhere; seeded, to replay a failure
+    rng = np.random.default_rng(len(config.get("initial", [])))  # the kill lands anywhere; seeded, to replay a failure
     kill_after = int(rng.integers(5, n_rows - 5))
     process = subprocess.Popen(cli("run", str(path), "-o", str(killed), "-q", "--no-plot", "--checkpoint-every", "7"),
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

@@ -27,13 +27,11 @@ of contacts in and out) and projected Newton needs 51 factorisations (0.33 s).
 
 from __future__ import annotations
 
-import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numba
 import numpy as np
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from schemelab import backends as qp_backends
 from schemelab.errors import SolverError
@@ -99,8 +97,6 @@ class Projection:
     backend: str
     iterations: int
     residual: float  # the KKT residual scaled by the tolerance (≤ 1)
-    attempts: list[str] = field(default_factory=list)
-    wall_time: float = 0.0
 
 
 @dataclass
@@ -160,7 +156,6 @@ def project(contacts: Contacts, c, u, lam0, chain, tolerance: Tolerance, max_swe
     :class:`~schemelab.errors.SolverError` with every attempt's status otherwise."""
     attempts = []
     for name in chain:
-        start = time.perf_counter()
         try:
             if name == PGS:
                 result, status = solve_pgs(contacts, c, u, lam0, tolerance, max_sweeps)
@@ -170,6 +165,5 @@ def project(contacts: Contacts, c, u, lam0, chain, tolerance: Tolerance, max_swe
             result, status = None, str(exc)
         attempts.append(f"{name}: {status}")
         if result is not None:
-            result.attempts, result.wall_time = attempts, time.perf_counter() - start
             return result
     raise SolverError(f"granular projection failed with every solver tried ({'; '.join(attempts)})")

@@ -43,17 +43,6 @@ class Contacts:
         relative = v[self.b] - np.where(self.a[:, None] >= 0, v[np.maximum(self.a, 0)], 0.0)
         return np.einsum("kd,kd->k", self.normal, relative)
 
-    def apply_transpose(self, lam: np.ndarray, n_bodies: int) -> np.ndarray:
-        """Gᵀλ: the velocity change of every body under the impulses λ (unit masses)."""
-        d = self.normal.shape[1]
-        force = lam[:, None] * self.normal
-        out = np.zeros((n_bodies, d))
-        pairs = self.a >= 0
-        for axis in range(d):
-            out[:, axis] = (np.bincount(self.b, weights=force[:, axis], minlength=n_bodies)
-                            - np.bincount(self.a[pairs], weights=force[pairs, axis], minlength=n_bodies))
-        return out
-
     def matrix(self, n_bodies: int) -> sp.csr_matrix:
         """G as a sparse (K, N·d) matrix on the flattened velocities."""
         k, d = self.normal.shape
@@ -83,17 +72,11 @@ class Contacts:
         return c
 
 
-def find_contacts(q: np.ndarray, radius: float, lower: np.ndarray, upper: np.ndarray,
-                  reach: float, extra_pairs: np.ndarray | None = None) -> Contacts:
+def find_contacts(q: np.ndarray, radius: float, lower: np.ndarray, upper: np.ndarray, reach: float) -> Contacts:
     """Pairs whose centres are closer than 2r + reach (scipy's cKDTree) and discs closer than r + reach
-    to a wall; ``reach`` is τ times the largest relative speed that can occur in the step.
-
-    ``extra_pairs`` (M, 2) are added (pairs found overlapping after a first solve).
-    """
+    to a wall; ``reach`` is τ times the largest relative speed that can occur in the step."""
     n, d = q.shape
     pairs = cKDTree(q).query_pairs(2 * radius + reach, output_type="ndarray")
-    if extra_pairs is not None and len(extra_pairs):
-        pairs = np.unique(np.concatenate([pairs, np.sort(extra_pairs, axis=1)]), axis=0)
     i, j = pairs[:, 0].astype(np.int64), pairs[:, 1].astype(np.int64)
     delta = q[j] - q[i]
     distance = np.linalg.norm(delta, axis=1)
@@ -116,11 +99,6 @@ def find_contacts(q: np.ndarray, radius: float, lower: np.ndarray, upper: np.nda
     order = np.argsort(key)  # by disc, then partner: neighbouring contacts touch neighbouring memory
     return Contacts(np.concatenate(a)[order], np.concatenate(b)[order], np.concatenate(normals)[order],
                     np.concatenate(gaps)[order], key[order])
-
-
-def overlapping_pairs(q: np.ndarray, radius: float, tolerance: float) -> np.ndarray:
-    """Pairs (M, 2) whose gap is below -tolerance."""
-    return cKDTree(q).query_pairs(2 * radius - tolerance, output_type="ndarray")
 
 
 def wall_gaps(q: np.ndarray, radius: float, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:

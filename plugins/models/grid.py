@@ -81,8 +81,8 @@ class SplitScheme(Model):
         return {"accumulated_impulse": self.accumulated} if self.restitution > 0 else {}
 
     def restore(self, arrays: dict) -> None:
-        if self.restitution > 0:
-            self.accumulated = arrays["accumulated_impulse"]
+        # a checkpoint of a run without restitution has no impulses pending
+        self.accumulated = arrays.get("accumulated_impulse", np.zeros((self.grid.size, self.grid.dim)))
 
     def timing_columns(self):
         return [f"time_{kind}" for kind in STEP_ORDER]
