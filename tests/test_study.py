@@ -188,12 +188,13 @@ def test_ctrl_c_keeps_the_finished_cases(tmp_path):
     import signal
     import time
 
-    # the four cases left after the first must outlast the test's polling on a loaded machine (a CI run
-    # once saw the study end before the signal landed): 975 steps of about 3 ms after the first case
-    sweep = {"product": {"time.tau": [0.0004, 0.0005, 0.0008, 0.001, 0.0016], "domain.h": [0.01]}}
+    sweep = {"product": {"time.tau": [0.002, 0.0025, 0.004, 0.005, 0.008], "domain.h": [0.01]}}
     path, out = write_study(tmp_path, sweep=sweep, metrics=["conservation"], report={}), tmp_path / "out"
+    # a shell that starts this suite in the background without job control leaves SIGINT ignored, and
+    # the child would inherit that: give it the default disposition, as a terminal's Ctrl-C finds it
     process = subprocess.Popen([sys.executable, "-m", "schemelab.cli", "study", str(path), "-o", str(out), "-q"],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 120
     while time.time() < deadline and process.poll() is None:
         if (out / "results.csv").is_file() and len(read_csv(out / "results.csv")) >= 1:
