@@ -91,13 +91,12 @@ def test_binary_collisions_of_a_cut_block():
     assert sum(b.mass * b.velocity**2 for b in blocks) == pytest.approx(1.0, abs=1e-14)
 
 
-@pytest.mark.xfail(strict=True, reason="measured (0.1451, 0.3764, 1.3333) against (1/9, 4/9, 4/3): the first two "
-                   "impacts are exact, L's second impact on R1 (relative speed 1/3) leaves with an effective "
-                   "e = 0.69; suspected: Step 1 pools only part of each block there, so the law is applied to a "
-                   "partial cluster (issue 12, not yet established)")
 def test_lagrangian_1d_resolves_the_cut_block_as_binary_collisions():
     """lagrangian-1d, e = 1, gap ε = 0.04 (larger than τ|v|, so each impact has its own step): the
-    explicit solution (1/9, 4/9, 4/3) to 1e-9."""
+    explicit solution (1/9, 4/9, 4/3), to 1e-7: one step before the third impact Step 1 (c = 0.1)
+    already pools the two elements at the contact (mass 1e-4 each), which bounce alone first
+    (measured errors 2.7e-8, 4.7e-8, 2.7e-9). Before the fix of Step 3's round-off ties this gave
+    (0.145, 0.376, 1.333)."""
     blocks = [(-1.0, 0.0, 1.0), (0.0, 0.5, 0.0), (0.54, 1.04, 0.0)]
     config = {"model": "lagrangian-1d", "domain": {"lower": [-1.5], "upper": [3.0], "h": 0.002},
               "time": {"tau": 0.0005, "t_end": 1.0, "output_every": 0.5},
@@ -106,4 +105,4 @@ def test_lagrangian_1d_resolves_the_cut_block_as_binary_collisions():
                           for lo, hi, v in blocks]}
     result = run(config, progress=False)
     measured = slice_velocities(result.grid.h, result.density[-1], result.momentum[-1][:, 0], [1.0, 0.5, 0.5])
-    assert measured == pytest.approx([1 / 9, 4 / 9, 4 / 3], abs=1e-9)
+    assert measured == pytest.approx([1 / 9, 4 / 9, 4 / 3], abs=1e-7)

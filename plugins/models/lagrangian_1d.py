@@ -12,8 +12,10 @@ mass coordinate of the centre M_k = Σ_{j<k} μ_j + μ_k/2), each with one veloc
 4. Step 4: v = (Y - X)/τ, each element's whole displacement over the step.
 
 Restitution (``lagrangian.restitution`` = e > 0): a collision is a cluster of consecutive elements
-that Step 1 or Step 3 pooled together in this step and whose velocities at the start of the step
-differ (or that Step 3 pressed against a wall). Its elements leave the step with Newton's law for
+that Step 1 or Step 3 pooled together in this step, whose velocities at the start of the step
+differ (or that Step 3 pressed against a wall), and whose velocities the step changed (by more
+than KICK_TOL of the largest speed: bodies left touching by an impact and separating are pooled
+by Step 3's round-off ties, and must not collide again). Its elements leave the step with Newton's law for
 rigid bodies, v⁺ = V - e(v - V), V = Σμv/Σμ the cluster's velocity (V = 0 against a wall): the
 impulse of the perfectly inelastic collision, V - v, multiplied by 1 + e. It is applied once: on
 the next step the cluster's parts separate (e > 0), so no step pools them again. Momentum is
@@ -47,6 +49,9 @@ from schemelab.options import in_closed_interval, in_open_interval, option, posi
 
 
 SPREAD_TOL = 1e-10  # relative velocity spread below which a pooled cluster is one body, not a collision
+# relative velocity change below which a step did not make a collision: Step 3's round-off ties move
+# touching (separating) bodies by about n ulp(x), a velocity change of n ulp(x)/τ (5e-10 measured)
+KICK_TOL = 1e-6
 
 
 @dataclass
@@ -165,7 +170,11 @@ class Lagrangian1D(Model):
         noise = SPREAD_TOL * max(float(np.abs(e.v).max(initial=0.0)), np.finfo(float).tiny)
         spread = np.maximum.reduceat(e.v, starts) - np.minimum.reduceat(e.v, starts) > noise
         into_wall = wall & (np.maximum.reduceat(np.abs(e.v), starts) > noise)
-        hit = (spread | into_wall)[cluster] & (pooled | moved)
+        # and the step changed their velocities: bodies left touching by the previous impact and
+        # separating are pooled by round-off ties of Step 3 (x̃ - m equal), not colliding
+        kick = KICK_TOL * max(float(np.abs(e.v).max(initial=0.0)), np.finfo(float).tiny)
+        kicked = np.maximum.reduceat(np.abs(velocity - e.v), starts) > kick
+        hit = ((spread | into_wall) & kicked)[cluster] & (pooled | moved)
         restitution = self.settings.restitution
         V_k = V[cluster]
         return np.where(hit, V_k - restitution * (e.v - V_k), velocity), int(hit.sum())
