@@ -5,6 +5,9 @@
     3. ζ = plan of P^{W2}_K(ρ̃)       congestion projection, K = {ρ ≤ 1} (13)
     4. ρ, E from ζ                    reconstruction (Step 4 of Section 3.1)
 
+With ``scheme.reconstruction.restitution`` = e > 0 the scheme also carries each collision's impulse
+with the mass and gives e times it once when the collision is over (:mod:`._restitution`).
+
 Each entry of the ``scheme`` section names a registered plugin and its options; the
 defaults are the paper's variants (:attr:`SplitScheme.default_variants`). The steps are found
 through the registry, as a third-party variant is.
@@ -72,10 +75,9 @@ class SplitScheme(Model):
         super().__init__(grid, tau, settings, registry)
         self.steps = {kind: variant(options, grid) for kind, (variant, options) in settings.variants.items()}
         self.restitution = float(getattr(self.steps["reconstruction"].options, "restitution", 0.0))
-        self.accumulated = np.zeros((grid.size, grid.dim))  # ρa, the collision impulses not yet released
 
     def start(self, resolved: dict) -> None:
-        self.accumulated = np.zeros((self.grid.size, self.grid.dim))
+        self.accumulated = np.zeros((self.grid.size, self.grid.dim))  # ρa, the collision impulses not yet released
 
     def internal_state(self) -> dict:
         return {"accumulated_impulse": self.accumulated} if self.restitution > 0 else {}
@@ -135,7 +137,6 @@ class SplitScheme(Model):
                 info[f"{kind}_{key}"] = result_info.get(key, 0)
         info.update({f"time_{kind}": seconds for kind, seconds in timings.items()})
         return State(ctx.t + ctx.tau, rebuilt.density, rebuilt.momentum, plan.pressure), info
-
 
     def _restitution(self, moved, plan, rebuilt):
         """The restitution law across steps (:mod:`._restitution`): this step's impulse ρJ = ρ(ṽ - v)
