@@ -9,9 +9,10 @@ Its dual is the linear complementarity problem on the contact impulses λ:
 ``pgs`` is the lab's own solver: projected Gauss–Seidel on λ (as Siconos and cromosim do), one
 contact at a time, λ_k ← max(0, λ_k - w_k / |G_k|²) with v updated in place, the sweep direction
 alternating (symmetric Gauss–Seidel), warm-started from the previous step's impulses of the same
-contacts. The sweeps are sequential by nature: the kernel is compiled with numba. A solution is
-accepted (:class:`Tolerance`) when every contact ends at most half its target gap t_k = min(m, D_k)
-(plus round-off) below that target, so never overlapping, and min(λ_k, w_k) ≤ ½m/τ: a contact that
+contacts. The sweeps are sequential by nature: they are compiled with numba (:mod:`._pgs_kernels`,
+imported on the first solve). A solution is accepted (:class:`Tolerance`) when every contact ends
+at most half its target gap t_k = min(m, D_k) (plus 5e-10 r, the model's MISS) below that target,
+so never overlapping beyond the verified 1e-9 r, and min(λ_k, w_k) ≤ ½m/τ: a contact that
 pushes ends with a gap below t_k + m/2, and velocities are right to about m/τ. Any qpsolvers
 back-end solves the primal QP instead (the fallbacks and the cross-check); its multipliers are λ
 and it is held to the same tolerance.
@@ -29,7 +30,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 import scipy.sparse as sp
 
@@ -39,53 +39,6 @@ from schemelab.errors import SolverError
 from ._contacts import Contacts
 
 PGS = "pgs"
-CHECK_EVERY = 4  # sweeps between two residual evaluations
-
-
-@numba.njit(cache=True)
-def _residual(a, b, normal, c, lam, v, allowed, slack):
-    worst = 0.0
-    for k in range(a.size):
-        w = -c[k]
-        for x in range(normal.shape[1]):
-            w += normal[k, x] * v[b[k], x]
-            if a[k] >= 0:
-                w -= normal[k, x] * v[a[k], x]
-        r = -w / allowed[k] if w < 0 else min(lam[k], w) / slack
-        if r > worst:
-            worst = r
-    return worst
-
-
-@numba.njit(cache=True)
-def _pgs(a, b, normal, c, lam, v, allowed, slack, max_sweeps):
-    """Symmetric projected Gauss–Seidel sweeps on λ, updating v = u + Gᵀλ in place, until the scaled
-    residual is at most 1; returns (sweeps, residual)."""
-    n_contacts, d = normal.shape
-    residual = np.inf
-    for sweep in range(max_sweeps):
-        for step in range(n_contacts):
-            k = step if sweep % 2 == 0 else n_contacts - 1 - step
-            w = -c[k]
-            for x in range(d):
-                w += normal[k, x] * v[b[k], x]
-                if a[k] >= 0:
-                    w -= normal[k, x] * v[a[k], x]
-            new = lam[k] - w / (2.0 if a[k] >= 0 else 1.0)
-            if new < 0.0:
-                new = 0.0
-            delta = new - lam[k]
-            if delta != 0.0:
-                lam[k] = new
-                for x in range(d):
-                    v[b[k], x] += delta * normal[k, x]
-                    if a[k] >= 0:
-                        v[a[k], x] -= delta * normal[k, x]
-        if (sweep + 1) % CHECK_EVERY == 0 or sweep == max_sweeps - 1:
-            residual = _residual(a, b, normal, c, lam, v, allowed, slack)
-            if residual <= 1.0:
-                return sweep + 1, residual
-    return max_sweeps, residual
 
 
 @dataclass
@@ -110,32 +63,24 @@ class Tolerance:
 
 def kkt_residual(contacts: Contacts, c, lam, v, tolerance: Tolerance) -> float:
     """The largest violation measured against the tolerance (≤ 1: within it)."""
-    return float(_residual(contacts.a, contacts.b, np.ascontiguousarray(contacts.normal), c, lam,
+    from ._pgs_kernels import scaled_residual  # numba is imported on the first solve, not with the plugin
+
+    return float(scaled_residual(contacts.a, contacts.b, np.ascontiguousarray(contacts.normal), c, lam,
                            np.ascontiguousarray(v), tolerance.allowed, tolerance.slack))
 
 
-@numba.njit(cache=True)
-def _velocities(a, b, normal, lam, u):
-    """u + Gᵀλ (unit masses)."""
-    v = u.copy()
-    for k in range(a.size):
-        for x in range(normal.shape[1]):
-            v[b[k], x] += lam[k] * normal[k, x]
-            if a[k] >= 0:
-                v[a[k], x] -= lam[k] * normal[k, x]
-    return v
-
-
 def solve_pgs(contacts: Contacts, c, u, lam0, tolerance: Tolerance, max_sweeps) -> tuple[Projection | None, str]:
+    from ._pgs_kernels import sweeps, velocities
+
     lam = np.maximum(lam0, 0.0).copy()
     normal = np.ascontiguousarray(contacts.normal)
-    v = _velocities(contacts.a, contacts.b, normal, lam, u)
-    sweeps, _ = _pgs(contacts.a, contacts.b, normal, c, lam, v, tolerance.allowed, tolerance.slack, max_sweeps)
-    v = _velocities(contacts.a, contacts.b, normal, lam, u)  # v without the round-off of the in-place updates
+    v = velocities(contacts.a, contacts.b, normal, lam, u)
+    done, _ = sweeps(contacts.a, contacts.b, normal, c, lam, v, tolerance.allowed, tolerance.slack, max_sweeps)
+    v = velocities(contacts.a, contacts.b, normal, lam, u)  # v without the round-off of the in-place updates
     residual = kkt_residual(contacts, c, lam, v, tolerance)
     if residual <= 1:
-        return Projection(v, lam, PGS, sweeps, residual), "converged"
-    return None, f"not converged (scaled residual {residual:.3g} > 1 after {sweeps} sweeps)"
+        return Projection(v, lam, PGS, done, residual), "converged"
+    return None, f"not converged (scaled residual {residual:.3g} > 1 after {done} sweeps)"
 
 
 def solve_qp(contacts: Contacts, c, u, name, tolerance: Tolerance, ctx) -> tuple[Projection | None, str]:
