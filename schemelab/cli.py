@@ -64,7 +64,7 @@ def _plot(args) -> int:
         from .plot import plot_run
 
         paths = plot_run(directory, wanted=args.times, gif=not args.no_gif, mp4=args.mp4,
-                         pressure_window=args.pressure_window)
+                         pressure_window=args.pressure_window, grains_colour=args.grains_colour)
     else:
         raise ConfigError(("directory", f"{directory} holds neither a run (fields.nc) nor a study (results.csv)"))
     print("wrote " + (", ".join(str(p) for p in paths) if paths else "nothing (the study's report has no plots)"))
@@ -161,6 +161,8 @@ def build_parser() -> argparse.ArgumentParser:
                         help="sum the impulse pressure over the outputs in [T0, T1] (default: the whole run)")
     plot_p.add_argument("--no-gif", action="store_true", help="do not write density.gif")
     plot_p.add_argument("--mp4", action="store_true", help="also write density.mp4 (ffmpeg from imageio-ffmpeg)")
+    plot_p.add_argument("--grains-colour", choices=("speed", "group"), default="speed",
+                        help="a granular run's grains.png: discs coloured by speed (default) or by group")
     plot_p.set_defaults(func=_plot)
     plugins_p = sub.add_parser("plugins", help="list registered variants, their options and the back-ends")
     plugins_p.set_defaults(func=_plugins)

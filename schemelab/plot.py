@@ -138,16 +138,18 @@ def plot_result_grains(result, path, wanted=None) -> Path:
 
 
 def plot_grains(grid: Grid, times, density, positions, velocities, radius: float, path, wanted=None,
-                title: str = "", density_label: str = "coarse-grained density") -> Path:
+                title: str = "", density_label: str = "coarse-grained density", group=None) -> Path:
     """The coarse-grained density beside the grains it comes from (Figures 3–6 of the paper).
 
     2D: one row per chosen output, the density on the left and the discs on the right (drawn to
     scale, coloured by speed on one scale for every row). 1D: the density profiles on the left and
     a space–time diagram of the rods on the right (each output's rods as segments at height t).
     ``positions`` and ``velocities`` are (n_out, N, d); ``density`` (n_out, *grid.shape) may be another
-    model's (the macro–micro comparison), at the same output times.
+    model's (the macro–micro comparison), at the same output times. ``group`` (N,): colour the 2D
+    discs by group (one colour per group) instead of by speed.
     """
     from matplotlib.collections import EllipseCollection, LineCollection
+    from matplotlib.colors import ListedColormap
 
     path = Path(path)
     chosen = choose_outputs(times, wanted, MAX_GRAIN_ROWS)
@@ -175,21 +177,30 @@ def plot_grains(grid: Grid, times, density, positions, velocities, radius: float
     else:
         rows = len(chosen)
         fig, axes = plt.subplots(rows, 2, figsize=(9.5, 3.9 * rows), squeeze=False, layout="constrained")
-        speed = np.linalg.norm(velocities[chosen], axis=-1)
-        norm = plt.Normalize(0.0, float(speed.max()) or 1.0)
-        for (ax_rho, ax_grains), k, s in zip(axes, chosen, speed):
+        ticks = None
+        if group is None:
+            values, cmap = np.linalg.norm(velocities[chosen], axis=-1), "plasma"
+            norm, label = plt.Normalize(0.0, float(values.max()) or 1.0), "grain speed |u|"
+        else:
+            groups = np.unique(group).astype(int)
+            values = np.broadcast_to(np.searchsorted(groups, group), (len(chosen), group.size))
+            cmap = ListedColormap([plt.cm.tab10(n % 10) for n in range(groups.size)])
+            norm, label, ticks = plt.Normalize(-0.5, groups.size - 0.5), "group (granular.groups index)", groups
+        for (ax_rho, ax_grains), k, s in zip(axes, chosen, values):
             image = ax_rho.imshow(density[k].T, origin="lower", extent=_extent(grid), vmin=0, vmax=OVERSHOOT,
                                   cmap=_density_map(), interpolation="nearest")
             ax_rho.set_title(f"t = {times[k]:.3g}: {density_label}", fontsize="small")
             discs = EllipseCollection(2 * radius, 2 * radius, 0.0, units="xy", offsets=positions[k],
-                                      offset_transform=ax_grains.transData, array=s, cmap="plasma", norm=norm)
+                                      offset_transform=ax_grains.transData, array=s, cmap=cmap, norm=norm)
             ax_grains.add_collection(discs)
             ax_grains.set(xlim=(grid.lower[0], grid.upper[0]), ylim=(grid.lower[1], grid.upper[1]), aspect="equal")
             ax_grains.set_title(f"t = {times[k]:.3g}: {positions.shape[1]} grains", fontsize="small")
             for ax in (ax_rho, ax_grains):
                 ax.set(xlabel="x", ylabel="y")
         fig.colorbar(image, ax=axes[:, 0], shrink=0.6, extend="max", label="density; red: > 1")
-        fig.colorbar(discs, ax=axes[:, 1], shrink=0.6, label="grain speed |u|")
+        bar = fig.colorbar(discs, ax=axes[:, 1], shrink=0.6, label=label)
+        if ticks is not None:
+            bar.set_ticks(range(ticks.size), labels=[str(n) for n in ticks])
     fig.suptitle(title or "coarse-grained density and grains")
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -365,9 +376,10 @@ def animate_density(grid: Grid, times, density, path, fps: int = 10) -> Path:
     return path
 
 
-def plot_run(directory, wanted=None, gif: bool = True, mp4: bool = False, pressure_window=None) -> list[Path]:
-    """density.png, pressure.png, diagnostics.png, grains.png (a granular run) and (optionally)
-    density.gif / density.mp4 of a run."""
+def plot_run(directory, wanted=None, gif: bool = True, mp4: bool = False, pressure_window=None,
+             grains_colour: str = "speed") -> list[Path]:
+    """density.png, pressure.png, diagnostics.png, grains.png (a granular run; discs coloured by
+    ``grains_colour``, speed or group) and (optionally) density.gif / density.mp4 of a run."""
     from .metrics import CaseOutputs
 
     run = CaseOutputs(Path(directory))
@@ -386,7 +398,8 @@ def plot_run(directory, wanted=None, gif: bool = True, mp4: bool = False, pressu
     if "positions" in run.outputs:
         paths.append(plot_grains(grid, times, density, run.outputs["positions"], run.outputs["velocities"],
                                  run.config["granular"]["radius"], run.directory / "grains.png", wanted,
-                                 title=f"{name}: density and grains"))
+                                 title=f"{name}: density and grains",
+                                 group=run.outputs["group"][0] if grains_colour == "group" else None))
     if gif:
         paths.append(animate_density(grid, times, density, run.directory / "density.gif"))
     if mp4:

@@ -195,3 +195,22 @@ def test_projection_of_random_dense_packings_agrees_with_a_qp_backend(seed, coun
     # and they agree to the accuracy the tolerance promises: every velocity to m/τ
     assert np.linalg.norm(ours.v - v2, axis=1).max() <= m / tau
     assert np.sum(ours.v**2) <= np.sum(u**2) * (1 + 1e-12)
+
+
+def test_grains_plot_colours_the_discs_by_group(tmp_path):
+    """schemelab plot --grains-colour group: the discs of group 0 and group 1 in tab10's first two colours."""
+    from PIL import Image
+
+    from schemelab.plot import plot_run
+
+    groups = [{"shape": "box", "lower": [0.2, -0.8], "upper": [1.6, 0.8], "count": 30, "velocity": [-1.0, 0.0],
+               "seed": 3},
+              {"shape": "disc", "center": [-1.0, 0.0], "radius": 0.7, "count": 30, "seed": 4}]
+    run({"model": "granular", "domain": {"lower": [-2.0, -1.0], "upper": [2.0, 1.0], "h": 0.2},
+         "time": {"tau": 0.01, "t_end": 0.1, "output_every": 0.1}, "granular": {"groups": groups}},
+        tmp_path / "run", progress=False)
+    plot_run(tmp_path / "run", gif=False, grains_colour="group")
+    with Image.open(tmp_path / "run" / "grains.png") as image:
+        rgb = np.asarray(image.convert("RGB"), dtype=int).reshape(-1, 3)
+    for colour in ((31, 119, 180), (255, 127, 14)):  # tab10: blue, orange
+        assert np.sum(np.all(np.abs(rgb - colour) <= 2, axis=1)) > 500
