@@ -29,6 +29,24 @@ class Block:
         return self.upper - self.lower
 
 
+def _next_contact(bodies: list[Block], closing_tol: float, touching: bool = False) -> tuple[int, float]:
+    """``(k, dt)``: the first neighbours k, k + 1 (sorted bodies) to meet, and when (inf: none approach
+    faster than ``closing_tol``); ``touching``: gaps below 0 (round-off) count as contact."""
+    gaps = np.array([b.lower - a.upper for a, b in zip(bodies, bodies[1:])])
+    if touching:
+        gaps = np.maximum(gaps, 0.0)
+    closing = np.array([a.velocity - b.velocity for a, b in zip(bodies, bodies[1:])])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        wait = np.where(closing > closing_tol, gaps / closing, np.inf)
+    k = int(np.argmin(wait)) if wait.size else -1
+    return k, (wait[k] if wait.size else np.inf)
+
+
+def _drift(bodies: list[Block], dt: float) -> list[Block]:
+    """The bodies after a free flight of dt."""
+    return [Block(b.lower + dt * b.velocity, b.upper + dt * b.velocity, b.velocity) for b in bodies]
+
+
 def sticky_blocks(blocks: list[tuple[float, float, float]], t: float) -> tuple[list[Block], list[float]]:
     """The clusters at time t from saturated blocks ``(lower, upper, velocity)`` at time 0.
 
@@ -37,22 +55,16 @@ def sticky_blocks(blocks: list[tuple[float, float, float]], t: float) -> tuple[l
     clusters = sorted((Block(lo, hi, v) for lo, hi, v in blocks), key=lambda b: b.lower)
     now, collisions = 0.0, []
     while True:
-        gaps = np.array([b.lower - a.upper for a, b in zip(clusters, clusters[1:])])
-        closing = np.array([a.velocity - b.velocity for a, b in zip(clusters, clusters[1:])])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            wait = np.where(closing > 0, gaps / closing, np.inf)
-        k = int(np.argmin(wait)) if wait.size else -1
-        dt = wait[k] if wait.size else np.inf
+        k, dt = _next_contact(clusters, 0.0)
         if now + dt > t:
             break
-        clusters = [Block(b.lower + dt * b.velocity, b.upper + dt * b.velocity, b.velocity) for b in clusters]
+        clusters = _drift(clusters, dt)
         a, b = clusters[k], clusters[k + 1]
         merged_velocity = (a.mass * a.velocity + b.mass * b.velocity) / (a.mass + b.mass)
         clusters[k : k + 2] = [Block(a.lower, a.lower + a.mass + b.mass, merged_velocity)]
         now += dt
         collisions.append(now)
-    dt = t - now
-    return [Block(b.lower + dt * b.velocity, b.upper + dt * b.velocity, b.velocity) for b in clusters], collisions
+    return _drift(clusters, t - now), collisions
 
 
 def sticky_blocks_fields(grid: Grid, blocks, t: float) -> tuple[np.ndarray, np.ndarray]:
@@ -102,16 +114,10 @@ def binary_collisions(blocks: list[tuple[float, float, float]], e: float, t: flo
     bodies = sorted((Block(lo, hi, v) for lo, hi, v in blocks), key=lambda b: b.lower)
     now, collisions = 0.0, []
     while len(collisions) < max_events:
-        gaps = np.array([max(b.lower - a.upper, 0.0) for a, b in zip(bodies, bodies[1:])])
-        closing = np.array([a.velocity - b.velocity for a, b in zip(bodies, bodies[1:])])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            wait = np.where(closing > 1e-15, gaps / closing, np.inf)
-        k = int(np.argmin(wait)) if wait.size else -1
-        dt = wait[k] if wait.size else np.inf
+        k, dt = _next_contact(bodies, 1e-15, touching=True)
         if now + dt > t:
-            dt = t - now
-            return [Block(b.lower + dt * b.velocity, b.upper + dt * b.velocity, b.velocity) for b in bodies], collisions
-        bodies = [Block(b.lower + dt * b.velocity, b.upper + dt * b.velocity, b.velocity) for b in bodies]
+            return _drift(bodies, t - now), collisions
+        bodies = _drift(bodies, dt)
         a, b = bodies[k], bodies[k + 1]
         va, vb = rigid_collision(a.mass, a.velocity, b.mass, b.velocity, e)
         bodies[k], bodies[k + 1] = Block(a.lower, a.upper, va), Block(b.lower, b.upper, vb)

@@ -74,6 +74,15 @@ class CaseOutputs:
         states = self._states
         return {name: np.stack([s.extra[name] for s in states]) for name in states[0].extra}
 
+    def diagnostic_at(self, column: str, times) -> np.ndarray:
+        """A diagnostics.csv column at the given times (rows are every step; each time must have one)."""
+        times = np.atleast_1d(np.asarray(times, dtype=float))
+        t = np.asarray(self.diagnostics["t"], dtype=float)
+        k = np.clip(np.searchsorted(t, times - 1e-9 * np.maximum(1.0, np.abs(times))), 0, t.size - 1)
+        if np.any(np.abs(t[k] - times) > 1e-9 * np.maximum(1.0, np.abs(times))):
+            raise MetricError(f"diagnostics.csv has no row at some output times (column {column})")
+        return np.asarray(self.diagnostics[column], dtype=float)[k]
+
     def table(self, name: str, job: str) -> list[dict]:
         """The rows of a benchmark job's CSV output (problems.csv, projections.csv) as strings."""
         import csv

@@ -8,8 +8,8 @@ Newton's law v' = V − e (v − V) (:func:`schemelab.exact.binary_collisions`; 
 collision), e the run's own restitution (``scheme.reconstruction``, ``lagrangian`` or ``granular``
 section) or the ``e`` option.
 
-Columns: ``e``, ``v<k>@t`` (k = 1, 2, ...), ``exact<k>`` and ``error<k>@t`` (the last output's exact velocities), the kinetic
-energy before and at t (``kinetic_energy_0``, ``kinetic_energy@t``; a granular run's exact one),
+Columns: ``e``, ``v<k>@t`` (k = 1, 2, ...), ``exact<k>`` and ``error<k>@t`` (the last output's exact
+velocities), the kinetic energy before and at t (``kinetic_energy_0``, ``kinetic_energy@t``; a granular run's exact one),
 and ``collision_steps``: the outputs whose first block's velocity changed by more than ``change``
 from the previous output (with ``time.output_every`` = τ, the steps the collision takes).
 """
@@ -72,16 +72,14 @@ class BlockVelocities(Metric):
             exact = [b.velocity for b in binary_collisions(blocks, e, float(times[-1]))[0]]
         except RuntimeError:  # inelastic collapse of three or more blocks: no exact answer reported
             exact = None
-        diagnostics = case.diagnostics
-        energy = diagnostics.get("granular_kinetic_energy", diagnostics["kinetic_energy"])
-        values["e"], values["kinetic_energy_0"] = e, float(energy[0])
+        energy = "granular_kinetic_energy" if "granular_kinetic_energy" in case.diagnostics else "kinetic_energy"
+        values["e"], values["kinetic_energy_0"] = e, float(case.diagnostics[energy][0])
         for t in self.options.times:
             t = float(times[-1]) if t < 0 else t
             k = int(np.argmin(np.abs(times - t)))
             if abs(times[k] - t) > 1e-9 * max(1.0, abs(t)):
                 raise MetricError(f"t = {t:g} is not an output time")
-            row = int(np.argmin(np.abs(diagnostics["t"] - t)))
-            values[f"kinetic_energy@{time_label(t)}"] = float(energy[row])
+            values[f"kinetic_energy@{time_label(t)}"] = float(case.diagnostic_at(energy, t)[0])
             for n, v in enumerate(series[k], start=1):
                 values[f"v{n}@{time_label(t)}"] = float(v)
                 if exact is not None:

@@ -26,7 +26,6 @@ def cloud_velocities(grid, density, momentum, split: float) -> dict[str, np.ndar
     return out
 
 
-
 class CloudVelocities(Metric):
     name = "cloud-velocities"
     summary = "centre-of-mass velocity of the mass left and right of x = split, and the restitution it implies"

@@ -51,15 +51,6 @@ def common_outputs(times_a, times_b) -> tuple[np.ndarray, np.ndarray]:
     return np.flatnonzero(same), best[same]
 
 
-def at_times(diagnostics: dict, column: str, times: np.ndarray) -> np.ndarray:
-    """A diagnostics column at the given times (rows are every step; each time must have one)."""
-    t = np.asarray(diagnostics["t"], dtype=float)
-    k = np.clip(np.searchsorted(t, times - 1e-9 * np.maximum(1.0, np.abs(times))), 0, t.size - 1)
-    if np.any(np.abs(t[k] - times) > 1e-9 * np.maximum(1.0, np.abs(times))):
-        raise MetricError(f"diagnostics.csv has no row at some output times (column {column})")
-    return np.asarray(diagnostics[column], dtype=float)[k]
-
-
 class MacroMicro(Metric):
     name = "macro-micro"
     summary = ("L1 and W2 distances to a granular reference case over time, saturated areas, kinetic energies and "
@@ -104,8 +95,8 @@ class MacroMicro(Metric):
         curves["l1"], curves["w2"], curves["w2_bound"] = (np.array(column) for column in zip(*distances))
         curves["saturated_area_macro"] = (macro >= opts.saturated).sum(axis=1) * coarse.cell_volume
         curves["saturated_area_micro"] = (micro >= opts.saturated).sum(axis=1) * coarse.cell_volume
-        curves["kinetic_energy_macro"] = at_times(case.diagnostics, "kinetic_energy", times)
-        curves["kinetic_energy_micro"] = at_times(reference.diagnostics, "granular_kinetic_energy", times)
+        curves["kinetic_energy_macro"] = case.diagnostic_at("kinetic_energy", times)
+        curves["kinetic_energy_micro"] = reference.diagnostic_at("granular_kinetic_energy", times)
         clouds = {"macro": cloud_velocities(grid, rho_a[ia], m_a[ia], opts.split),
                   "micro": cloud_velocities(grid, rho_b[ib], m_b[ib], opts.split)}
         axes = "xyz"[: grid.dim]

@@ -11,9 +11,11 @@ steps (Step 1 slows the bodies as they approach, Step 3 stops them), so scaling 
 velocity. Instead each particle's impulses are summed over the collision, a = Σ J (a field carried
 with the mass: transported by Step 2 and moved by Step 3's plan, mass-weighted, like the
 velocity), and the collision is over for a connected cluster of occupied cells (8- or 26-
-neighbours) on the first step in which its mass receives no impulse (Σ ρ|J| ≤ QUIET Σ ρ|u| over
-the cluster: mass-weighted, since the transport's geometric tails carry densities of 1e-8 whose
-velocities Step 1 changes by O(1)): then its velocity gets e·a once, and a is reset,
+neighbours) on the first step in which its mass receives almost no impulse: Σ ρ|J| ≤ QUIET Σ ρ|a|
+over the cluster (mass-weighted, since the transport's geometric tails carry densities of 1e-8
+whose velocities Step 1 changes by O(1); relative to the collision's own impulse, since the grid's
+diffusion keeps giving impulses of a few % of it for many steps). Then its velocity gets e·a
+once, and a is reset,
 
     u⁺ = V + e·a = V − e (v⁻ − V)    for a body of velocity v⁻ that left the collision at V.
 
@@ -24,8 +26,8 @@ decomposition, exact for one projection); the scheme's impulses also carry the c
 that follows the impact (in 2D the mass squirting sideways keeps being pushed), u·a > 0, and
 e·a would create energy (measured: 0.48 from 0.25 for two squares, e = 1). So e is capped per
 cluster at the largest value that does not raise its energy above the energy before the
-collision, Σρ|u − a|²: e ≤ 1 − 2 Σρ u·a / Σρ|a|² (``restitution_capped`` counts the clusters). Momentum: a cluster's
-impulses are internal, Σ ρ a = 0 over it, so releasing e·a keeps the total (to the projections'
+collision, Σρ|u − a|²: e ≤ 1 − 2 Σρ u·a / Σρ|a|² (``restitution_capped`` counts the clusters).
+Momentum: a cluster's impulses are internal, Σ ρ a = 0 over it, so releasing e·a keeps the total (to the projections'
 own centre-of-mass shift, ``projection_com_shift``, which the release scales by 1 + e); at a wall
 the impulse is the wall's and the body leaves at −e v. Kinetic energy for e = 1: kept to the grid
 scheme's numerical diffusion (the interface cells mix the two blocks' mass, and their averaged a
