@@ -67,6 +67,11 @@ class Grid:
         """Integer multi-index of every cell, shape (size, d)."""
         return np.stack(np.unravel_index(np.arange(self.size), self.shape), axis=-1)
 
+    @cached_property
+    def strides(self) -> np.ndarray:
+        """Flat-index step of a unit move along each axis (C order)."""
+        return np.array([int(np.prod(self.shape[k + 1:])) for k in range(self.dim)], dtype=np.int64)
+
     def unflatten(self, values: np.ndarray) -> np.ndarray:
         """Shape a flat field (size, ...) as (*shape, ...)."""
         return values.reshape(self.shape + values.shape[1:])
@@ -86,11 +91,19 @@ class Grid:
         """
         offsets = self.neighbour_offsets() if offsets is None else offsets
         cells = np.asarray(cells, dtype=np.int64)
-        index = self.flat_index[cells][:, None, :] + offsets[None, :, :]
-        inside = np.all((index >= 0) & (index < np.array(self.shape)), axis=-1)
+        reach = np.abs(offsets).max(axis=0, initial=0)
+        coordinates = self.flat_index[cells]
+        near_edge = np.flatnonzero(np.any((coordinates < reach) | (coordinates >= np.array(self.shape) - reach), axis=1))
+        target = cells[:, None] + offsets @ self.strides
+        if near_edge.size == 0:  # the usual case: every neighbour exists, no masks
+            return (np.repeat(cells, offsets.shape[0]), target.ravel(),
+                    np.tile(offsets, (cells.size, 1)))
+        shifted = coordinates[near_edge][:, None, :] + offsets[None, :, :]
+        inside = np.ones(target.shape, dtype=bool)
+        inside[near_edge] = np.all((shifted >= 0) & (shifted < np.array(self.shape)), axis=-1)
+        tgt = target[inside]
         src = np.broadcast_to(cells[:, None], inside.shape)[inside]
-        off = np.broadcast_to(offsets[None, :, :], index.shape)[inside]
-        tgt = np.ravel_multi_index(tuple(index[inside].T), self.shape)
+        off = offsets[np.broadcast_to(np.arange(offsets.shape[0]), inside.shape)[inside]]
         return src, tgt, off
 
     def neighbourhood(self, cells: np.ndarray) -> np.ndarray:

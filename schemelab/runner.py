@@ -282,7 +282,8 @@ class _Controller:
                 bar = _progress_bar(cfg, first_step, progress)
                 with bar:
                     for n in range(first_step, cfg.n_steps + 1):
-                        ctx = StepContext(step=n, t=self.state.t, tau=cfg.tau, observer=self.observer)
+                        ctx = StepContext(step=n, t=self.state.t, tau=cfg.tau, observer=self.observer,
+                                          pressure=self.state.pressure)
                         state, info = self.model.step(self.state, ctx)
                         state.t = n * cfg.tau  # no accumulated round-off in t
                         self.state = state

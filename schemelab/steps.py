@@ -41,6 +41,9 @@ class StepContext:
     tau: float
     #: receives the problems the step poses (see :class:`Observer`); None when nobody listens
     observer: Any = None
+    #: the impulse pressure π of the previous step's projection (length², per cell), or None: a warm
+    #: start for projectors that solve for it
+    pressure: np.ndarray | None = None
 
     def where(self, what: str) -> str:
         """``'<what> at step n (t = ...)'``, the start of every error message of a step."""

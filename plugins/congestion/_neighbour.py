@@ -30,6 +30,7 @@ from __future__ import annotations
 import abc
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Literal
 
 import numpy as np
@@ -58,8 +59,25 @@ class NeighbourProblem:
     edge_target: np.ndarray
     edge_offset: np.ndarray  # (m, d), in cells
     density: np.ndarray  # ρ̃ on the whole grid
-    G: sp.csr_matrix  # rows: stay rows (sources), then capacity rows (cells)
-    h: np.ndarray
+    capacity: bool = True  # with the capacity rows ρ_j ≤ 1
+
+    @cached_property
+    def G(self) -> sp.csr_matrix:
+        """The constraint matrix of G ζ ≤ h: stay rows (sources), then capacity rows (cells)."""
+        sources, cells, m = self.sources, self.cells, self.edge_source.size
+        edge = np.arange(m)
+        rows = [np.searchsorted(sources, self.edge_source)]
+        values = [np.ones(m)]
+        if self.capacity:
+            rows += [sources.size + np.searchsorted(cells, self.edge_target),
+                     sources.size + np.searchsorted(cells, self.edge_source)]
+            values += [np.ones(m), -np.ones(m)]
+        return sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.tile(edge, len(rows)))),
+                             shape=(sources.size + cells.size, m))
+
+    @cached_property
+    def h(self) -> np.ndarray:
+        return np.concatenate([self.density[self.sources], 1.0 - self.density[self.cells]])
 
     @property
     def n_stay_rows(self) -> int:
@@ -112,17 +130,7 @@ def assemble(grid: Grid, density: np.ndarray, region: np.ndarray, offsets: np.nd
     sources = region[density[region] > 0]
     cells = grid.neighbourhood(region) if capacity else np.zeros(0, int)
     src, tgt, off = grid.neighbours(sources, offsets)
-    m = src.size
-    edge = np.arange(m)
-    rows = [np.searchsorted(sources, src)]
-    values = [np.ones(m)]
-    if capacity:
-        rows += [sources.size + np.searchsorted(cells, tgt), sources.size + np.searchsorted(cells, src)]
-        values += [np.ones(m), -np.ones(m)]
-    G = sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.tile(edge, len(rows)))),
-                      shape=(sources.size + cells.size, m))
-    h = np.concatenate([density[sources], 1.0 - density[cells]])
-    return NeighbourProblem(sources, cells, src, tgt, off, density, G, h)
+    return NeighbourProblem(sources, cells, src, tgt, off, density, capacity)
 
 
 def _feasible(problem: NeighbourProblem) -> bool:
@@ -140,9 +148,13 @@ def _feasible(problem: NeighbourProblem) -> bool:
 
 def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, solve: NeighbourSolver,
                           region_mode: str = "auto", flux_tol: float = 1e-11, where: str = "projection",
-                          offsets: np.ndarray | None = None) -> Plan:
+                          offsets: np.ndarray | None = None, seed: np.ndarray | None = None) -> Plan:
     """The discrete projection of an over-congested ``density`` as a :class:`Plan` (see the module
-    docstring); the caller (:class:`CongestionProjection`) verifies it."""
+    docstring); the caller (:class:`CongestionProjection`) verifies it.
+
+    ``seed``: cells to put in the first region besides the over-congested ones (the previous step's
+    pressure support, which saves region rounds); any region is certified the same way.
+    """
     info = {"region_cells": 0, "rounds": 0, "iterations": 0, "residual": 0.0}
     over = density > 1 + OVER_TOL
     occupied = density > 0
@@ -159,7 +171,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     if region_mode == "full":
         region = np.flatnonzero(occupied)
     else:
-        region = with_attached_zone(np.flatnonzero(over))
+        region = with_attached_zone(np.flatnonzero(over) if seed is None else np.union1d(np.flatnonzero(over), seed))
 
     def grow(region):
         bigger = with_attached_zone(grid.neighbourhood(region))
@@ -250,5 +262,6 @@ class NeighbourProjection(CongestionProjection):
 
     def solve(self, density, ctx, where):
         offsets = self.grid.neighbour_offsets(faces_only=self.options.neighbourhood == 4)
+        seed = None if ctx.pressure is None else self.grid.neighbourhood(np.flatnonzero(ctx.pressure > 0))
         return project_on_neighbours(self.grid, density, ctx, self.solve_restricted, self.options.region,
-                                     self.options.flux_tol, where=where, offsets=offsets)
+                                     self.options.flux_tol, where=where, offsets=offsets, seed=seed)

@@ -4,8 +4,14 @@ Remark 4: with this cost the optimal flux to the downwind neighbour of the JKO
 transport problem is τUρ_i/h, the upwind scheme. Solved on the certified region of
 :mod:`schemelab_plugins.congestion._neighbour`; the capacity multipliers give the impulse
 pressure π = p/2 (in length², r = Id + ∇π).
+
+Solvers, tried in the order of ``backend``: ``newton``, the projected semismooth Newton method on
+the dual (:mod:`._dual_newton`), warm-started from the previous step's pressure and from the
+previous region round, and any QP back-end of :mod:`schemelab.backends`, which solves the primal.
+The QP is strictly convex, so every solver returns the same fluxes.
 """
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -13,8 +19,19 @@ import scipy.sparse as sp
 
 from schemelab import backends, hookimpl
 from schemelab.errors import SolverError
+from schemelab_plugins.congestion._dual_newton import RestrictedInfeasible, solve_dual_newton
 from schemelab_plugins.congestion._neighbour import NeighbourProjection
 from schemelab.options import option
+
+NEWTON = "newton"
+QP_WHAT = "congestion projection QP"
+
+
+def check_solvers(value) -> str | None:
+    names = [value] if isinstance(value, str) else value
+    others = [name for name in names if name != NEWTON]
+    problem = backends.check_backend(others, "qp") if others else None
+    return None if problem is None else f"{problem}; or {NEWTON}, the dual Newton method"
 
 
 class NeighbourQPProjection(NeighbourProjection):
@@ -23,31 +40,86 @@ class NeighbourQPProjection(NeighbourProjection):
 
     @dataclass
     class Options(NeighbourProjection.Options):
-        backend: str | list[str] = option(["piqp", "clarabel", "osqp"],
-                                          "QP back-end or fallback chain, tried in order", backends.check_backend)
+        backend: str | list[str] = option(
+            [NEWTON, "piqp", "clarabel", "osqp"], "solver or fallback chain, tried in order: newton (semismooth Newton "
+            "on the dual) or QP back-ends", check_solvers)
+
+    _guess: np.ndarray | None = None  # capacity multipliers p = 2π/h² to start Newton from
+
+    def solve(self, density, ctx, where):
+        self._guess = None if ctx.pressure is None else 2 * ctx.pressure / self.grid.h**2
+        return super().solve(density, ctx, where)
 
     def solve_restricted(self, problem, ctx):
-        # Unknown y = ζ / (σ sqrt(ρ̃_i)), σ the problem's flux scale: the cost (|offset|²/ρ̃_i) ζ² (in units
-        # of h²) becomes σ² |offset|² y², nearly empty sources put no 1/ρ̃ into the Hessian, and y = O(1).
+        """Walk the ``backend`` chain: ``newton`` on its own, each run of QP back-ends as one chain of
+        :func:`schemelab.backends.solve_qp`; a dual proof of infeasibility ends the walk (the region grows)."""
+        chain = [self.options.backend] if isinstance(self.options.backend, str) else list(self.options.backend)
+        attempts, k = [], 0
+        while k < len(chain):
+            if chain[k] == NEWTON:
+                k += 1
+                if ctx is not None and ctx.observer is not None:  # the QP Newton solves, for benchmarks
+                    P, G, h, _ = self.scaled_qp(problem)
+                    ctx.observer.qp(QP_WHAT, {"P": P.tocsc(), "q": np.zeros(G.shape[1]), "G": G, "h": h,
+                                              "lb": np.zeros(G.shape[1])}, ctx)
+                try:
+                    return self._solve_newton(problem, attempts)
+                except RestrictedInfeasible:
+                    raise
+                except SolverError as exc:
+                    attempts.append(f"{NEWTON}: {exc}")
+                    continue
+            run = list(itertools.takewhile(lambda name: name != NEWTON, chain[k:]))
+            k += len(run)
+            try:
+                fluxes, multipliers, solution = self._solve_qp(problem, run, ctx)
+            except SolverError as exc:
+                attempts.append(str(exc))
+                continue
+            solution.attempts = attempts + solution.attempts
+            return fluxes, multipliers, solution
+        raise SolverError("; ".join(attempts))
+
+    def _solve_newton(self, problem, attempts):
+        guess = None if self._guess is None else self._guess[problem.cells]
+        result = solve_dual_newton(problem, guess)
+        if self._guess is None:
+            self._guess = np.zeros(self.grid.size)
+        self._guess[problem.cells] = result.capacity_multipliers  # the next region round starts here
+        solution = backends.QPSolution(result.fluxes, None, NEWTON, "converged", result.iterations, result.wall_time,
+                                       attempts + [f"{NEWTON}: converged"], primal_residual=result.residual)
+        return result.fluxes, result.capacity_multipliers, solution
+
+    @staticmethod
+    def scaled_qp(problem):
+        """The restricted QP as the back-ends see it: ``(P, G, h, scale)``, unknown y = ζ / scale.
+
+        y = ζ / (σ sqrt(ρ̃_i)), σ the problem's flux scale: the cost (|offset|²/ρ̃_i) ζ² (in units of h²)
+        becomes σ² |offset|² y², nearly empty sources put no 1/ρ̃ into the Hessian, and y = O(1).
+        """
         sigma = problem.flux_scale
-        scale = np.sqrt(problem.density[problem.edge_source])
+        scale = sigma * np.sqrt(problem.density[problem.edge_source])
         offset2 = np.sum(problem.edge_offset**2, axis=1).astype(float)
-        G = (problem.G @ sp.diags(scale)).tocsc()
-        h = problem.h / sigma
+        G = (problem.G @ sp.diags(scale / sigma)).tocsc()
+        return sp.diags(2 * offset2), G, problem.h / sigma, scale
+
+    def _solve_qp(self, problem, chain, ctx):
+        P, G, h, flux_per_y = self.scaled_qp(problem)
+        offset2 = P.diagonal() / 2
 
         def solve(columns):
             solution = backends.solve_qp(sp.diags(2 * offset2[columns]), np.zeros(columns.size), G[:, columns],
-                                         h, lb=np.zeros(columns.size), backends=self.options.backend,
-                                         what="congestion projection QP", ctx=ctx)
-            y = np.zeros(scale.size)
+                                         h, lb=np.zeros(columns.size), backends=chain,
+                                         what=QP_WHAT, ctx=ctx)
+            y = np.zeros(flux_per_y.size)
             y[columns] = solution.x
             return y, solution
 
-        y, solution = solve(np.arange(scale.size))
+        y, solution = solve(np.arange(flux_per_y.size))
         if solution.z is not None:
-            y, solution = self._polish(G, offset2, sigma * scale, y, solution, solve)
-        multipliers = None if solution.z is None else sigma * solution.z[problem.n_stay_rows:]
-        return sigma * scale * y, multipliers, solution
+            y, solution = self._polish(G, offset2, flux_per_y, y, solution, solve)
+        multipliers = None if solution.z is None else problem.flux_scale * solution.z[problem.n_stay_rows:]
+        return flux_per_y * y, multipliers, solution
 
     def _polish(self, G, offset2, flux_per_y, y, solution, solve):
         """Re-solve on the fluxes the multipliers support, so that cells that need not move do not.

@@ -33,6 +33,44 @@ from schemelab.options import in_open_interval, option
 from schemelab.steps import VelocityProjection, VelocityResult
 
 VIOLATION_TOL = 1e-10  # relative to (1 - c)|x_i - x_j|/τ: below it a constraint counts as satisfied
+MAX_STENCIL = 64  # grid offsets up to which the first check runs on shifted grid arrays, not on a pair list
+
+
+def half_stencil(dim: int, reach: float) -> np.ndarray:
+    """The integer offsets o ≠ 0 with |o| ≤ reach (in cells) whose first non-zero entry is positive:
+    one of o and -o, so that each pair of cells is met once."""
+    n = int(np.floor(reach))
+    lattice = np.stack(np.meshgrid(*[np.arange(-n, n + 1)] * dim, indexing="ij"), axis=-1).reshape(-1, dim)
+    nonzero = lattice != 0
+    first = lattice[np.arange(lattice.shape[0]), np.argmax(nonzero, axis=1)]
+    return lattice[(np.sum(lattice**2, axis=1) <= reach**2) & (first > 0)]
+
+
+def stencil_violation(grid, density: np.ndarray, velocity: np.ndarray, offsets: np.ndarray,
+                      slope: float) -> tuple[float, int]:
+    """The largest relative violation of (19) over the pairs of occupied cells at the given offsets, and
+    their number, computed on shifted views of the grid arrays (no pair list).
+
+    For cells i and j = i + o: -<v_i - v_j, n_ij> = <v_i - v_j, o>/|o| against (1 - c)|o|h/τ.
+    """
+    occupied = grid.unflatten(density) > 0
+    box = tuple(slice(int(k.min()), int(k.max()) + 1) for k in np.nonzero(occupied))  # the occupied cells' bounding box
+    occupied = occupied[box]
+    v = [np.ascontiguousarray(grid.unflatten(velocity[:, k])[box]) for k in range(grid.dim)]
+    worst, pairs = -np.inf, 0
+    for o in offsets:
+        a = tuple(slice(max(0, -k), n - max(0, k)) for k, n in zip(o, occupied.shape))
+        b = tuple(slice(max(0, k), n - max(0, -k)) for k, n in zip(o, occupied.shape))
+        both = occupied[a] & occupied[b]
+        count = int(np.count_nonzero(both))
+        if count == 0:
+            continue
+        length = np.sqrt(o @ o)
+        approach = sum((v[k][a] - v[k][b]) * (o[k] / length) for k in range(grid.dim) if o[k])
+        bound = slope * length * grid.h
+        worst = max(worst, float((approach[both].max() - bound) / bound))
+        pairs += count
+    return worst, pairs
 
 
 class PairwiseQPVelocityProjection(VelocityProjection):
@@ -83,6 +121,12 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         if self.options.pairs == "auto":
             radius = max(radius, self._velocity_radius(v, ctx.tau) * (1 + 1e-9))
         result = v
+        if self.options.pairs != "all":
+            offsets = half_stencil(self.grid.dim, radius / self.grid.h)
+            if offsets.shape[0] <= MAX_STENCIL:
+                worst, info["pairs"] = stencil_violation(self.grid, density, velocity, offsets, slope)
+                if worst <= VIOLATION_TOL:
+                    return VelocityResult(velocity.copy(), info)
         while True:
             i, j, normal, bound = self._constraints(x, radius, slope)
             info["pairs"] = int(i.size)

@@ -1,0 +1,215 @@
+"""The neighbour QP (13) solved through its dual by a projected semismooth Newton method.
+
+Private module of ``neighbour-qp`` (its ``newton`` back-end). With the stay mass eliminated, the
+restricted problem of :mod:`schemelab_plugins.congestion._neighbour` is
+
+    min Σ_e (|o_e|²/ρ̃_i) ζ_e²   s.t.  Σ_{e from i} ζ_e ≤ ρ̃_i  (q_i ≥ 0),   ρ_j(ζ) ≤ 1  (p_j ≥ 0),  ζ ≥ 0
+
+over the edges e = i → j of offset o_e (in cells). For given multipliers the flux is explicit,
+
+    ζ_e = w_e (p_i - p_j - q_i)₊,   w_e = ρ̃_i / (2|o_e|²),
+
+and the dual is the bound-constrained, concave, piecewise-quadratic problem max g(p, q), p, q ≥ 0,
+
+    -g(p, q) = f(p, q) = ½ Σ_e w_e (p_i - p_j - q_i)₊² + Σ_i ρ̃_i q_i - Σ_j (ρ̃_j - 1) p_j,
+
+whose gradient is ∂f/∂p_j = 1 - ρ_j(ζ) and ∂f/∂q_i = ρ̃_i - Σ_{e from i} ζ_e (the primal
+residuals), and whose generalised Hessian Σ_{e active} w_e a_e a_eᵀ (a_e = e_{p_i} - e_{p_j} - e_{q_i})
+is a weighted graph Laplacian on the saturated zone: a discrete obstacle problem for the impulse
+pressure p (Lemma 2.3). Projected Newton (Bertsekas 1982): the variables at their bound with a
+positive gradient are held there, a Newton step (sparse LDLᵀ, qdldl) is taken on the others, and an
+Armijo search along the projection arc keeps the decrease. On a piecewise-quadratic dual it ends
+in finitely many steps once the active edges are found, with exact zeros on the inactive fluxes.
+
+Weak duality bounds the dual by the cost of any feasible plan, at most d Σ ρ̃_i (|o|² ≤ d and
+Σ_e ζ_e² ≤ ρ̃_i² per source): a dual value above it proves the restricted problem infeasible.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from schemelab.errors import SolverError
+from schemelab.steps import CongestionProjection
+
+ARMIJO = 1e-4
+ROUND_OFF = 1e-13  # a predicted decrease below this relative to |f| is round-off: the full step is taken
+REGULARISATION = 1e-12  # relative to the largest curvature: keeps the Newton systems definite
+SAT_TOL = CongestionProjection.SAT_TOL
+HOLD = 1e-3  # the largest gradient (density units) for which ε-activity is judged
+SIGNS = np.array([1.0, -1.0, -1.0])
+
+
+class RestrictedInfeasible(SolverError):
+    """The dual proved the restricted problem infeasible: the region must grow."""
+
+
+@dataclass
+class DualNewtonResult:
+    fluxes: np.ndarray  # ζ_e, density units
+    capacity_multipliers: np.ndarray  # p on problem.cells
+    stay_multipliers: np.ndarray  # q on problem.sources
+    iterations: int
+    residual: float  # ‖x - P(x - ∇f)‖∞ at the end, density units
+    wall_time: float
+
+
+def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1e-12,
+                      max_iterations: int = 60) -> DualNewtonResult:
+    """Solve the restricted neighbour QP (13) of ``problem`` (a ``NeighbourProblem``) by its dual.
+
+    Parameters
+    ----------
+    problem : NeighbourProblem
+        Sources, capacity cells, edges and ρ̃.
+    p_start : ndarray, optional
+        A guess of the capacity multipliers on ``problem.cells`` (the previous step's pressure).
+    tol : float
+        Stop when the projected gradient, i.e. the violation of ρ ≤ 1, of the stay bounds and of
+        complementary slackness, is below ``tol`` (density units).
+    max_iterations : int
+
+    Returns
+    -------
+    DualNewtonResult
+
+    Raises
+    ------
+    RestrictedInfeasible
+        When the dual proves the restricted problem infeasible.
+    SolverError
+        When Newton does not converge.
+    """
+    start = time.perf_counter()
+    density = problem.density
+    cells, sources = problem.cells, problem.sources
+    nc, ns = cells.size, sources.size
+    columns = np.column_stack([np.searchsorted(cells, problem.edge_source), np.searchsorted(cells, problem.edge_target),
+                               nc + np.searchsorted(sources, problem.edge_source)])  # a_e = e_{p_i} - e_{p_j} - e_{q_i}
+    w = density[problem.edge_source] / (2.0 * np.sum(problem.edge_offset**2, axis=1))
+    linear = np.concatenate([1.0 - density[cells], density[sources]])
+    bound = problem.edge_offset.shape[1] * density[sources].sum()
+
+    def objective(x):
+        s = x[columns[:, 0]] - x[columns[:, 1]] - x[columns[:, 2]]
+        pos = np.maximum(s, 0.0)
+        return 0.5 * w @ pos**2 + linear @ x, s
+
+    def adjoint(y):  # Aᵀy
+        return (np.bincount(columns[:, 0], y, x.size) - np.bincount(columns[:, 1], y, x.size)
+                - np.bincount(columns[:, 2], y, x.size))
+
+    x = np.zeros(nc + ns)
+    if p_start is not None:
+        x[:nc] = np.maximum(p_start, 0.0)
+    f, s = objective(x)
+    system = None
+    for iteration in range(max_iterations + 1):
+        flux = w * np.maximum(s, 0.0)
+        gradient = adjoint(flux) + linear
+        residual = float(np.abs(x - np.maximum(x - gradient, 0.0)).max(initial=0.0))
+        if residual <= tol:
+            break
+        if -f > bound * (1 + 1e-9):
+            raise RestrictedInfeasible(f"the dual value {-f:.6g} exceeds the cost {bound:.6g} of any feasible "
+                              f"plan: the restricted problem is infeasible")
+        if iteration == max_iterations:
+            raise SolverError(f"no convergence in {max_iterations} iterations "
+                              f"(projected gradient {residual:.3g} > {tol:g})")
+        # Exact ties count half: at a cold start every flux sits at its switching point.
+        weight = w * np.where(s > 0, 1.0, np.where(s == 0, 0.5, 0.0))
+        curvature = np.bincount(columns.ravel(), np.repeat(weight, 3), x.size)
+        regularisation = max(float(curvature.max(initial=0.0)), 1.0) * REGULARISATION
+        # Bertsekas's ε-active set, in the units of x: a variable that the scaled gradient step
+        # -∇f/curvature would take to its bound is held there. Not a saturated cell (gradient
+        # 1 - ρ_j within SAT_TOL of 0): holding those at a cold start would let the pressure front
+        # advance by one cell per iteration through a saturated block.
+        held = (gradient > SAT_TOL) & (x * np.maximum(curvature, regularisation) <= np.minimum(gradient, HOLD))
+        step = -gradient / np.maximum(curvature, regularisation)  # the held variables' scaled gradient step
+        if not held.all():
+            if system is None or not system.fits(held):
+                system = NewtonSystem(columns, held, nc)
+            newton = ~held[system.variables]
+            step[system.variables[newton]] = -system.solve(weight, held, regularisation, gradient)[newton]
+        alpha = 1.0
+        while True:
+            trial = np.maximum(x + alpha * step, 0.0)
+            predicted = gradient @ (trial - x)
+            f_trial, s_trial = objective(trial)
+            if f_trial <= f + ARMIJO * predicted or -predicted <= ROUND_OFF * max(abs(f), 1e-300):
+                break
+            alpha *= 0.5
+            if alpha < 1e-12:
+                raise SolverError(f"the line search failed at iteration {iteration} "
+                                  f"(projected gradient {residual:.3g})")
+        x, f, s = trial, f_trial, s_trial
+    return DualNewtonResult(w * np.maximum(s, 0.0), x[:nc], x[nc:], iteration, residual,
+                            time.perf_counter() - start)
+
+
+class NewtonSystem:
+    """The Newton systems (H + μI) d = -∇f on the capacity multipliers and the free stay multipliers.
+
+    H = Σ_e weight_e a_e a_eᵀ, assembled as an upper triangle on a pattern fixed by the edges (every
+    edge's 3×3 block), so that only the numerical factorisation is redone when the active edges or
+    the held variables change: held variables keep their row and column with zero coupling and a
+    unit diagonal. A stay multiplier enters the system only while it is free (rarely: the stay
+    bounds were never active on the paper's examples); when the set of free ones changes, the pattern
+    is rebuilt.
+    """
+
+    def __init__(self, columns: np.ndarray, held: np.ndarray, n_capacity: int):
+        self.n_capacity = n_capacity
+        self.free_stay = np.flatnonzero(~held[n_capacity:]) + n_capacity
+        self.variables = np.concatenate([np.arange(n_capacity), self.free_stay])
+        n = self.variables.size
+        index = np.full(held.size, -1)
+        index[self.variables] = np.arange(n)
+        self.local = index[columns]  # (m, 3), -1 for a held stay multiplier
+        # off-diagonal terms of a_e a_eᵀ: (p_i, p_j) -1, (p_i, q_i) -1, (p_j, q_i) +1
+        pairs = [(0, 1, -1.0)] + ([(0, 2, -1.0), (1, 2, 1.0)] if self.free_stay.size else [])
+        u = np.concatenate([self.local[:, a] for a, _, _ in pairs])
+        v = np.concatenate([self.local[:, b] for _, b, _ in pairs])
+        self.edge = np.tile(np.arange(columns.shape[0]), len(pairs))
+        self.sign = np.repeat([sign for _, _, sign in pairs], columns.shape[0])
+        kept = (u >= 0) & (v >= 0)
+        self.edge, self.sign, u, v = self.edge[kept], self.sign[kept], u[kept], v[kept]
+        self.rows, self.cols = np.minimum(u, v), np.maximum(u, v)
+        keys, self.slot = np.unique(self.cols * n + self.rows, return_inverse=True)  # by column, then row
+        key_cols = keys // n
+        # upper-triangular CSC: each column's off-diagonal rows, then its diagonal
+        per_column = np.bincount(key_cols, minlength=n) + 1
+        self.indptr = np.concatenate([[0], np.cumsum(per_column)]).astype(np.int32)
+        offdiagonal = np.arange(keys.size) + key_cols  # shifted by the diagonals of the columns before
+        self.diagonal_slot = self.indptr[1:] - 1
+        self.slot = offdiagonal[self.slot]
+        self.indices = np.empty(self.indptr[-1], dtype=np.int32)
+        self.indices[offdiagonal] = keys % n
+        self.indices[self.diagonal_slot] = np.arange(n)
+        self.solver = None
+
+    def fits(self, held: np.ndarray) -> bool:
+        return np.array_equal(np.flatnonzero(~held[self.n_capacity:]) + self.n_capacity, self.free_stay)
+
+    def solve(self, weight: np.ndarray, held: np.ndarray, regularisation: float, gradient: np.ndarray) -> np.ndarray:
+        import qdldl
+
+        free = ~held[self.variables]
+        n = self.variables.size
+        data = np.bincount(self.slot, weight[self.edge] * self.sign * (free[self.rows] & free[self.cols]),
+                           self.indices.size)
+        diagonal = np.bincount(self.local[:, 0], weight, n) + np.bincount(self.local[:, 1], weight, n)
+        if self.free_stay.size:
+            on = self.local[:, 2] >= 0
+            diagonal += np.bincount(self.local[on, 2], weight[on], n)
+        data[self.diagonal_slot] = np.where(free, diagonal + regularisation, 1.0)
+        H = sp.csc_matrix((data, self.indices, self.indptr), shape=(self.variables.size,) * 2)
+        if self.solver is None:
+            self.solver = qdldl.Solver(H, upper=True)
+        else:
+            self.solver.update(H, upper=True)
+        return self.solver.solve(np.where(free, gradient[self.variables], 0.0))
