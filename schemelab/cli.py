@@ -1,4 +1,5 @@
-"""Command line: ``schemelab run``, ``schemelab study``, ``schemelab plot`` and ``schemelab plugins``."""
+"""Command line: ``schemelab run``, ``schemelab study``, ``schemelab plot``, ``schemelab plugins`` and
+``schemelab bench``."""
 
 from __future__ import annotations
 
@@ -118,6 +119,16 @@ def _numbers(option: str, least: int, most: int | None = None):
     return parse
 
 
+def _bench(args) -> int:
+    from pathlib import Path
+
+    from .registry import JOB_KIND, get_registry
+
+    job = get_registry().get(JOB_KIND, "bench")
+    job.execute(job.resolve({"large": args.large}, Path.cwd()), Path(args.output))
+    return 0
+
+
 def _version() -> str:
     from importlib import metadata
 
@@ -166,6 +177,12 @@ def build_parser() -> argparse.ArgumentParser:
     plot_p.set_defaults(func=_plot)
     plugins_p = sub.add_parser("plugins", help="list registered variants, their options and the back-ends")
     plugins_p.set_defaults(func=_plugins)
+    bench_p = sub.add_parser("bench", help="the speed benchmark (Example 2 per h against the naive QP baseline, "
+                                           "the granular model): a table and DIR/bench.json")
+    bench_p.add_argument("-o", "--output", default="bench", help="output directory (default: bench)")
+    bench_p.add_argument("--large", action="store_true",
+                         help="also h = 0.15 and the granular Example 2 (2 x 5220 discs; minutes)")
+    bench_p.set_defaults(func=_bench)
     return parser
 
 

@@ -67,6 +67,38 @@ def test_auto_pairs_equal_all_pairs(rng):
     np.testing.assert_allclose(auto.velocity, full.velocity, atol=1e-6)
 
 
+@pytest.mark.parametrize("dim", [1, 2, 3])
+def test_the_stencil_check_sees_what_the_pair_list_sees(rng, dim):
+    """Step 1's first check on shifted grid arrays: the same pairs and the same largest violation as
+    the pair list (k-d tree) over every radius the auto mode may use."""
+    from schemelab_plugins.velocity.pairwise_qp import half_stencil, stencil_violation
+
+    grid = Grid([-0.8] * dim, [0.8] * dim, 0.1 if dim < 3 else 0.2)
+    step = PairwiseQPVelocityProjection(qp_options(), grid)
+    for trial in range(5):
+        density, velocity = random_state(rng, grid, fill=0.5, vmax=rng.uniform(0.1, 3.0))
+        occupied = np.flatnonzero(density > 0)
+        for reach in (np.sqrt(dim) * (1 + 1e-9), 2.3, 3.7):
+            i, j, normal, bound = step._constraints(grid.flat_centres[occupied], reach * grid.h, 18.0)
+            worst, pairs = stencil_violation(grid, density, velocity, half_stencil(dim, reach), 18.0)
+            assert pairs == i.size
+            expected = step._violation(velocity[occupied], i, j, normal, bound).max(initial=-np.inf)
+            assert worst == pytest.approx(expected, abs=1e-12)
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+def test_grid_neighbours_match_the_multi_index_definition(rng, dim):
+    grid = Grid([0.0] * dim, [1.0, 0.6, 0.8][:dim], 0.2)
+    for offsets in (grid.neighbour_offsets(), grid.neighbour_offsets(faces_only=True), np.array([[2] * dim])):
+        for cells in (np.arange(grid.size), np.sort(rng.choice(grid.size, 3, replace=False))):
+            src, tgt, off = grid.neighbours(cells, offsets)
+            index = grid.flat_index[cells][:, None, :] + offsets[None]
+            inside = np.all((index >= 0) & (index < np.array(grid.shape)), axis=-1)
+            assert np.array_equal(tgt, np.ravel_multi_index(tuple(index[inside].T), grid.shape))
+            assert np.array_equal(src, np.broadcast_to(cells[:, None], inside.shape)[inside])
+            assert np.array_equal(off, np.broadcast_to(offsets[None], index.shape)[inside])
+
+
 def test_feasible_velocity_is_returned_bit_for_bit():
     grid = Grid([0.0, 0.0], [1.0, 1.0], 0.1)
     density = np.ones(grid.size) * 0.5

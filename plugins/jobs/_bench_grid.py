@@ -1,0 +1,175 @@
+"""The grid scheme's half of ``schemelab bench``: the paper's Example 2 at several h, timed per step,
+and the naive baseline on states captured from the same run.
+
+Example 2 (Section 3.2): two square clouds of density 0.5 at ±10 on [-40, 40]², τ = h/40
+(τ|v|/h = 1/4 at every h, the paper's τ = 0.0075 at h = 0.3), run from t = 0 to 2 with its outputs
+written (fields.nc every 0.25). The collision phase is the steps whose congestion projection had
+work to do. The naive baseline is Step 1 and Step 3 each posed as one generic QP over the whole
+support (every occupied cell; the pairs within the same radius as the default; the fluxes (13) to
+every neighbour) and handed to a back-end as is, without region, splitting, warm start or polish.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+
+import numpy as np
+import scipy.sparse as sp
+
+from schemelab import backends
+from schemelab.errors import SolverError
+from schemelab.steps import Observer, StepContext
+from schemelab_plugins.congestion._neighbour import assemble
+from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
+from schemelab_plugins.velocity.pairwise_qp import PairwiseQPVelocityProjection
+
+STEPS = ("velocity_projection", "transport", "congestion_projection", "reconstruction")
+
+
+def example2(h: float, t_end: float = 2.0) -> dict:
+    """The paper's Example 2 with the default scheme (the study file's), at cell size ``h``."""
+    return {"domain": {"lower": [-40.0, -40.0], "upper": [40.0, 40.0], "h": h},
+            "time": {"tau": h / 40, "t_end": t_end, "output_every": 0.25},
+            "initial": [{"shape": "box", "lower": [0.5, -10.0], "upper": [20.5, 10.0], "density": 0.5,
+                         "velocity": [-10.0, 0.0]},
+                        {"shape": "box", "lower": [-20.5, -10.0], "upper": [-0.5, 10.0], "density": 0.5,
+                         "velocity": [10.0, 0.0]}],
+            "scheme": {"velocity_projection": {"plugin": "pairwise-qp", "c": 0.1},
+                       "transport": {"plugin": "lagrangian", "outflow": "remove"},
+                       "congestion_projection": {"plugin": "neighbour-qp"},
+                       "reconstruction": {"plugin": "momentum"}}}
+
+
+class _TransportedDensities(Observer):
+    """Keeps ρ̃ (and the warm-start pressure) of the given steps."""
+
+    def __init__(self, steps):
+        self.steps, self.captured = set(steps), {}
+
+    def congestion_input(self, density, ctx):
+        if ctx.step in self.steps:
+            self.captured[ctx.step] = (density.copy(), None if ctx.pressure is None else ctx.pressure.copy())
+
+
+def run_case(h: float, directory, naive_times=(0.5, 1.0)) -> tuple[dict, list]:
+    """Run Example 2 at ``h`` into ``directory``; the per-step medians over the collision phase and the
+    captured states ``(step, t, density, velocity, pressure, ρ̃)`` at ``naive_times``."""
+    from schemelab.config import load_config
+    from schemelab.runner import run
+
+    config = example2(h)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        cfg = load_config(config)
+        output_steps = {int(round(t / cfg.tau / cfg.output_stride)) * cfg.output_stride for t in naive_times}
+        observer = _TransportedDensities({n + 1 for n in output_steps})
+        started = time.perf_counter()
+        result = run(config, directory, progress=False, overwrite=True, observer=observer)
+        wall = time.perf_counter() - started
+    d = result.diagnostics
+    phase = (np.asarray(d["step"]) > 0) & (np.asarray(d["congestion_projection_status"]).astype(str) != "skipped")
+    times = {kind: np.asarray(d[f"time_{kind}"])[phase] for kind in STEPS}
+    whole = sum(times.values())
+    row = {"case": f"example2-h{h:g}", "h": h, "tau": cfg.tau, "cells": cfg.grid.size,
+           "steps": int(result.summary["steps"]), "collision_steps": int(phase.sum()),
+           "wall_s": wall, "active_cells": float(np.median(np.asarray(d["active_cells"])[phase])),
+           "region_cells": float(np.median(np.asarray(d["congestion_projection_region_cells"])[phase])),
+           "median_step_s": float(np.median(whole)),
+           **{f"median_{kind}_s": float(np.median(times[kind])) for kind in STEPS},
+           "ratio_step_transport": float(np.median(whole / times["transport"])),
+           "newton_iterations": float(np.median(np.asarray(d["congestion_projection_iterations"])[phase])),
+           "congestion_backends": sorted(set(np.asarray(d["congestion_projection_backend"])[phase].astype(str)))}
+    states = []
+    steps_out = np.rint(result.times / cfg.tau).astype(int)
+    for k, n in enumerate(steps_out):
+        if n + 1 in observer.captured:
+            density = result.density[k].reshape(-1)
+            momentum = result.momentum[k].reshape(density.size, -1)
+            velocity = np.divide(momentum, density[:, None], out=np.zeros_like(momentum), where=density[:, None] > 0)
+            transported, pressure = observer.captured[n + 1]
+            states.append((n + 1, float(result.times[k]), density, velocity, pressure, transported))
+    return row, states
+
+
+def naive_velocity(projector, density, velocity, tau, backend):
+    """Step 1 as one QP over every occupied cell, solved by ``backend`` as is."""
+    occupied = np.flatnonzero(density > 0)
+    x, v, rho = projector.grid.flat_centres[occupied], velocity[occupied], density[occupied]
+    slope = (1 - projector.options.c) / tau
+    radius = max(np.sqrt(projector.grid.dim) * projector.grid.h, projector._velocity_radius(v, tau)) * (1 + 1e-9)
+    i, j, normal, bound = projector._constraints(x, radius, slope)
+    n, d = v.shape
+    rows = np.repeat(np.arange(i.size), d)
+    comps = np.tile(np.arange(d), i.size)
+    G = sp.csc_matrix((np.concatenate([-normal.ravel(), normal.ravel()]),
+                       (np.concatenate([rows, rows]), np.concatenate([i.repeat(d) * d + comps, j.repeat(d) * d + comps]))),
+                      shape=(i.size, n * d))
+    h = bound + np.einsum("kd,kd->k", v[i] - v[j], normal)
+    started = time.perf_counter()
+    solution = backends.solve_qp(sp.diags(np.repeat(2 * rho, d)).tocsc(), np.zeros(n * d), G, h, backends=backend,
+                                 what="naive velocity projection")
+    seconds = time.perf_counter() - started
+    result = velocity.copy()
+    result[occupied] = v + solution.x.reshape(n, d)
+    return result, seconds, {"variables": int(n * d), "constraints": int(i.size)}
+
+
+def naive_congestion(grid, transported, backend):
+    """Step 3's QP (13) over every occupied cell, solved by ``backend`` as is; the projected density."""
+    problem = assemble(grid, transported, np.flatnonzero(transported > 0))
+    P, G, h, flux_per_y = NeighbourQPProjection.scaled_qp(problem)
+    started = time.perf_counter()
+    solution = backends.solve_qp(P.tocsc(), np.zeros(G.shape[1]), G, h, lb=np.zeros(G.shape[1]), backends=backend,
+                                 what="naive congestion projection")
+    seconds = time.perf_counter() - started
+    flux = flux_per_y * np.maximum(solution.x, 0.0)
+    projected = (transported - np.bincount(problem.edge_source, flux, grid.size)
+                 + np.bincount(problem.edge_target, flux, grid.size))
+    return projected, seconds, {"variables": int(G.shape[1]), "constraints": int(G.shape[0])}
+
+
+def compare_with_naive(h: float, states, naive_backends) -> dict:
+    """Default path against each naive back-end on the captured states: times, speed-up, agreement
+    (the largest ρ|Δv| after Step 1 and |Δρ| after Step 3, both in density units × speed or density)."""
+    from schemelab.config import load_config
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        grid = load_config(example2(h, 0.25)).grid
+    tau = h / 40
+    velocity_step = PairwiseQPVelocityProjection(PairwiseQPVelocityProjection.Options(c=0.1), grid)
+    congestion_step = NeighbourQPProjection(grid=grid)
+    ours = {"velocity_s": 0.0, "congestion_s": 0.0}
+    reference = []
+    for step, t, density, velocity, pressure, transported in states:
+        ctx = StepContext(step, t, tau, pressure=pressure)
+        started = time.perf_counter()
+        projected_velocity = velocity_step.project(density, velocity, ctx).velocity
+        ours["velocity_s"] += time.perf_counter() - started
+        started = time.perf_counter()
+        plan = congestion_step.project(transported, ctx)
+        ours["congestion_s"] += time.perf_counter() - started
+        reference.append((projected_velocity, plan.second_marginal(grid.size)))
+    out = {"states_t": [t for _, t, *_ in states], "default": ours}
+    for backend in naive_backends:
+        theirs = {"velocity_s": 0.0, "congestion_s": 0.0, "max_abs_diff_momentum": 0.0, "max_abs_diff_density": 0.0}
+        try:
+            for (step, t, density, velocity, pressure, transported), (v_ref, rho_ref) in zip(states, reference):
+                v, seconds, size_1 = naive_velocity(velocity_step, density, velocity, tau, backend)
+                theirs["velocity_s"] += seconds
+                rho, seconds, size_3 = naive_congestion(grid, transported, backend)
+                theirs["congestion_s"] += seconds
+                # ρ|Δv|: a near-empty cell's velocity weighs nothing in Step 1's cost, so back-ends leave it loose
+                theirs["max_abs_diff_momentum"] = max(theirs["max_abs_diff_momentum"],
+                                                      float((density[:, None] * np.abs(v - v_ref)).max()))
+                theirs["max_abs_diff_density"] = max(theirs["max_abs_diff_density"],
+                                                     float(np.abs(rho - rho_ref).max()))
+                theirs.update(step1_size=size_1, step3_size=size_3)
+        except SolverError as exc:  # the naive formulation defeats this back-end: reported, not timed
+            out[backend] = {"failed": str(exc)}
+            continue
+        theirs["speedup"] = (theirs["velocity_s"] + theirs["congestion_s"]) / (ours["velocity_s"] + ours["congestion_s"])
+        theirs["speedup_step3"] = theirs["congestion_s"] / ours["congestion_s"]
+        out[backend] = theirs
+    return out

@@ -1,0 +1,147 @@
+"""Job ``bench`` (and ``schemelab bench``): the lab's speed, side by side in one process.
+
+Cases, each a row of DIR/bench.json and of the printed table:
+
+1. the paper's Example 2 at h ∈ {1.2, 0.6, 0.3} (0.15 with ``large``), from t = 0 to 2 with its outputs
+   (:mod:`._bench_grid`): medians over the collision phase of each step and of the whole step, their
+   ratio to the transport (the O(N) floor every scheme pays), the active cells;
+2. the naive baseline on two states captured from the same run (t = 0.5 and 1): Step 1 and Step 3
+   each one generic QP over the whole support, through cvxpy and through piqp (the fastest
+   qpsolvers back-end of studies/qp-backends.yaml); the default path's speed-up over each and the
+   largest difference of the solutions (ρ|Δv| after Step 1, |Δρ| after Step 3);
+3. the granular model (:mod:`._bench_granular`) at N ∈ {10³, 10⁴, 10⁵} discs, and with ``large`` the
+   paper's Example 2 with 2 × 5220 discs to t = 1.
+
+Top level: ``exponent``, the fitted growth of the time per step with the active cells over the
+Example 2 cases with h ≤ 0.6, ``granular_exponent`` against N, and the machine. bench.json is
+rewritten after every case, so an interrupted bench keeps what it measured.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import resource
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from schemelab import hookimpl
+from schemelab.errors import ConfigError
+from schemelab.output import write_atomic
+from schemelab.study.jobs import Job
+
+from . import _bench_granular, _bench_grid
+
+KEYS = {"large": False, "h": None, "sizes": [1000, 10_000, 100_000], "naive": ["cvxpy", "piqp"],
+        "granular_steps": 12, "granular_warmup": 4}
+H = [1.2, 0.6, 0.3]
+H_LARGE = [1.2, 0.6, 0.3, 0.15]
+COLUMNS = ("case", "h|N", "active", "step s", "transport s", "step/transport", "x naive cvxpy", "x naive piqp",
+           "max |diff|")
+
+
+def peak_memory_mb() -> float:
+    """The largest resident set of this process so far (cases run in order of size, so it is the
+    largest case's peak)."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def fit_exponent(x, y) -> float | None:
+    return float(np.polyfit(np.log(x), np.log(y), 1)[0]) if len(x) > 1 else None
+
+
+def machine() -> dict:
+    import numpy
+
+    return {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
+            "cpus": os.cpu_count(), "python": sys.version.split()[0], "numpy": numpy.__version__}
+
+
+class BenchJob(Job):
+    name = "bench"
+    summary = "the speed benchmark of schemelab bench: Example 2 per h, the naive QP baseline, the granular model"
+
+    @classmethod
+    def resolve(cls, config, base_dir):
+        problems = [(key, f"unknown key of a bench job; accepted: {', '.join(KEYS)}") for key in config
+                    if key not in KEYS]
+        if problems:
+            raise ConfigError(problems)
+        resolved = {**KEYS, **config}
+        if resolved["h"] is None:
+            resolved["h"] = H_LARGE if resolved["large"] else H
+        return resolved
+
+    @classmethod
+    def execute(cls, config, directory):
+        directory = Path(directory)
+        directory.mkdir(parents=True, exist_ok=True)
+        report = {"machine": machine(), "exponent": None, "granular_exponent": None, "cases": []}
+
+        def save(row):
+            report["cases"].append(row)
+            write_atomic(directory / "bench.json", json.dumps(report, indent=1))
+            print(table_row(row), flush=True)
+
+        print(" | ".join(COLUMNS), flush=True)
+        for h in sorted(config["h"], reverse=True):
+            row, states = _bench_grid.run_case(h, directory / "runs" / f"example2-h{h:g}")
+            naive = _bench_grid.compare_with_naive(h, states, config["naive"]) if states else {}
+            row["naive"] = naive
+            cvxpy = naive.get("cvxpy", {})
+            row["speedup_vs_naive"] = cvxpy.get("speedup")
+            row["max_abs_diff"] = max([max(v["max_abs_diff_momentum"], v["max_abs_diff_density"])
+                                       for k, v in naive.items() if k not in ("default", "states_t") and "failed" not in v],
+                                      default=None)
+            row["peak_memory_mb"] = peak_memory_mb()
+            save(row)
+            grid_rows = [r for r in report["cases"] if r.get("h", 1) <= 0.6 + 1e-12 and "active_cells" in r]
+            report["exponent"] = fit_exponent([r["active_cells"] for r in grid_rows],
+                                              [r["median_step_s"] for r in grid_rows])
+        granular_rows = []
+        for n in config["sizes"]:
+            q, u, half = _bench_granular.packing(n)
+            measured = _bench_granular.time_steps(q, u, half, "pgs", config["granular_steps"], config["granular_warmup"])
+            row = {"case": "granular-packing", "n_particles": n, "active_cells": None,
+                   "active_contacts": measured["median_active"], "median_step_s": measured["median_step_s"],
+                   "median_transport_s": None, "ratio_step_transport": None, "speedup_vs_naive": None,
+                   "max_abs_diff": None, "median_projection_s": measured["median_projection_s"],
+                   "median_sweeps": measured["median_iterations"], "peak_memory_mb": peak_memory_mb()}
+            granular_rows.append(row)
+            report["granular_exponent"] = fit_exponent([r["n_particles"] for r in granular_rows],
+                                                       [r["median_step_s"] for r in granular_rows])
+            save(row)
+        if config["large"]:
+            measured = _bench_granular.example2()
+            save({**measured, "active_cells": None, "median_step_s": measured["wall_s"] / measured["steps"],
+                  "median_transport_s": None, "ratio_step_transport": None, "speedup_vs_naive": None,
+                  "max_abs_diff": None, "peak_memory_mb": peak_memory_mb()})
+        print(f"time per step ~ active cells^{_format(report['exponent'], '.2f')} (Example 2, h <= 0.6); "
+              f"granular ~ N^{_format(report['granular_exponent'], '.2f')}; wrote {directory / 'bench.json'}")
+
+
+def _format(value, spec) -> str:
+    return "-" if value is None else format(value, spec)
+
+
+def _speedup(entry) -> str:
+    if entry is None:
+        return "-"
+    return "failed" if "failed" in entry else format(entry["speedup"], ".1f")
+
+
+def table_row(row: dict) -> str:
+    naive = row.get("naive") or {}
+    size = row.get("h", row.get("n_particles"))
+    active = row.get("active_cells") if row.get("active_cells") is not None else row.get("active_contacts")
+    return " | ".join([row["case"], _format(size, "g"), _format(active, ".0f"), _format(row["median_step_s"], ".4f"),
+                       _format(row.get("median_transport_s"), ".4f"), _format(row.get("ratio_step_transport"), ".1f"),
+                       *[_speedup(naive.get(name)) for name in ("cvxpy", "piqp")], _format(row.get("max_abs_diff"), ".1e")])
+
+
+@hookimpl
+def schemelab_register_jobs(register):
+    register(BenchJob)

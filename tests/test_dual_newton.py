@@ -1,0 +1,122 @@
+"""neighbour-qp's default solver, projected semismooth Newton on the dual of (13), against independent
+QP back-ends (the QP is strictly convex: one solution), with a binding stay bound, warm starts,
+a restricted region that is too small, and the fallback to the QP back-ends."""
+
+import numpy as np
+import pytest
+
+import schemelab_plugins.congestion.neighbour_qp as neighbour_qp
+from schemelab.errors import SolverError
+from schemelab.grid import Grid
+from schemelab.steps import StepContext
+from schemelab_plugins.congestion._dual_newton import RestrictedInfeasible, solve_dual_newton
+from schemelab_plugins.congestion._neighbour import assemble
+from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
+from tests.test_steps import over_congested, plan_cost_qp
+
+CTX = StepContext(step=1, t=0.0, tau=0.05)
+# OSQP polishes its solution on the active set, so it is exact to round-off like Newton's; the
+# interior-point back-ends stop at a gap of ~1e-10, which leaves the fluxes within ~1e-5 (its square
+# root) along the flat directions of the cost but the cost itself within ~1e-10 relative.
+DENSITY_TOL = 1e-10
+COST_TOL = 1e-9
+
+
+def projector(backend, **options):
+    return NeighbourQPProjection(NeighbourQPProjection.Options(backend=backend, **options), GRID)
+
+
+GRID = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+
+
+def random_patches(seed):
+    rng = np.random.default_rng(seed)
+    density = over_congested(rng, GRID)
+    spots = rng.random(GRID.size) < 0.03
+    density[spots] += rng.uniform(0.0, 1.5, spots.sum())
+    return density
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("neighbourhood", [8, 4])
+def test_newton_equals_the_qp_back_ends(seed, neighbourhood):
+    density = random_patches(seed)
+    newton = projector("newton", neighbourhood=neighbourhood).project(density, CTX)
+    assert newton.info["backend"] == "newton"
+    assert newton.second_marginal(GRID.size).max() <= 1 + 1e-12
+    polished = projector("osqp", neighbourhood=neighbourhood).project(density, CTX)
+    np.testing.assert_allclose(newton.second_marginal(GRID.size), polished.second_marginal(GRID.size),
+                               atol=DENSITY_TOL)
+    cost = plan_cost_qp(newton, density, GRID)
+    for backend in ("clarabel", "piqp"):
+        theirs = plan_cost_qp(projector(backend, neighbourhood=neighbourhood).project(density, CTX), density, GRID)
+        assert cost <= theirs * (1 + 1e-12) and cost >= theirs * (1 - COST_TOL)
+
+
+def test_newton_keeps_a_strictly_active_stay_bound():
+    """1D cells 0.02, 0.3, 1.6, 0.3, 1.0, 2.9, 0.3, 0.02 (found by a random search): the cell of mass 0.3
+    right of the 2.9 must pass all of its own mass on, and its stay multiplier q is positive."""
+    grid = Grid([0.0], [2.0], 0.1)
+    density = np.zeros(grid.size)
+    density[7:15] = [0.02, 0.3, 1.6, 0.3, 1.0, 2.9, 0.3, 0.02]
+    problem = assemble(grid, density, np.arange(5, 17))
+    result = solve_dual_newton(problem)
+    assert result.stay_multipliers[np.searchsorted(problem.sources, 13)] > 1.0
+    newton = NeighbourQPProjection(grid=grid).project(density, CTX)
+    polished = NeighbourQPProjection(NeighbourQPProjection.Options(backend="osqp"), grid).project(density, CTX)
+    np.testing.assert_allclose(newton.second_marginal(grid.size), polished.second_marginal(grid.size),
+                               atol=DENSITY_TOL)
+    assert newton.first_marginal(grid.size)[13] == density[13]
+    assert not np.any((newton.source == 13) & (newton.target == 13))  # nothing stays: an exact zero
+
+
+def test_a_warm_start_changes_the_iterations_not_the_solution():
+    density = random_patches(7)
+    problem = assemble(GRID, density, np.flatnonzero(density > 0))
+    cold = solve_dual_newton(problem)
+    for guess in (cold.capacity_multipliers, np.random.default_rng(0).uniform(0, 0.5, problem.cells.size)):
+        warm = solve_dual_newton(problem, guess)
+        np.testing.assert_allclose(warm.fluxes, cold.fluxes, atol=1e-10)
+    assert solve_dual_newton(problem, cold.capacity_multipliers).iterations == 0
+
+
+def test_the_dual_proves_a_too_small_region_infeasible():
+    grid = Grid([0.0], [1.0], 0.1)
+    density = np.zeros(grid.size)
+    density[[0, 1]] = [1.5, 1.5]  # against the wall: 3 units of mass, capacity 3 cells' worth only with cell 2
+    with pytest.raises(RestrictedInfeasible, match="infeasible"):
+        solve_dual_newton(assemble(grid, density, np.array([0])))
+
+
+def test_a_failed_newton_falls_back_to_the_qp_and_says_so(monkeypatch):
+    def fails(problem, p_start=None):
+        raise SolverError("no convergence in 60 iterations (projected gradient 1e-3 > 1e-12)")
+
+    monkeypatch.setattr(neighbour_qp, "solve_dual_newton", fails)
+    plan = projector(["newton", "clarabel"]).project(random_patches(1), CTX)
+    assert plan.info["backend"] == "clarabel"
+    with pytest.raises(SolverError, match="newton: no convergence"):
+        projector("newton").project(random_patches(1), CTX)
+
+
+def test_the_runner_warm_starts_from_the_previous_pressure(monkeypatch):
+    """Every congested step after the first gets the previous step's pressure and needs fewer iterations."""
+    import schemelab
+
+    starts = []
+    real = neighbour_qp.solve_dual_newton
+
+    def spy(problem, p_start=None):
+        starts.append(p_start is not None and bool(np.any(p_start > 0)))
+        return real(problem, p_start)
+
+    monkeypatch.setattr(neighbour_qp, "solve_dual_newton", spy)
+    config = {"domain": {"lower": [-2.0, -2.0], "upper": [2.0, 2.0], "h": 0.1},
+              "time": {"tau": 0.025, "t_end": 0.3},
+              "initial": [{"shape": "box", "lower": [0.05, -0.5], "upper": [1.05, 0.5], "density": 0.8,
+                           "velocity": [-1.0, 0.0]},
+                          {"shape": "box", "lower": [-1.05, -0.5], "upper": [-0.05, 0.5], "density": 0.8,
+                           "velocity": [1.0, 0.0]}]}
+    result = schemelab.run(config)
+    congested = np.asarray(result.diagnostics["congestion_projection_status"]).astype(str) != "skipped"
+    assert congested.sum() >= 5 and not starts[0] and all(starts[1:])
