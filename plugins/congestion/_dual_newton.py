@@ -37,9 +37,11 @@ from schemelab.errors import SolverError
 from schemelab.steps import CongestionProjection
 
 ARMIJO = 1e-4
+MIN_STEP = 1e-8  # the shortest step of a line search before it gives way to the scaled gradient arc
 ROUND_OFF = 1e-13  # a predicted decrease below this relative to |f| is round-off: the full step is taken
 REGULARISATION = 1e-12  # relative to the largest curvature: keeps the Newton systems definite
 SAT_TOL = CongestionProjection.SAT_TOL
+MAX_HOLD_ROUNDS = 4  # Newton solves per iteration while saturated cells at their bound are held
 HOLD = 1e-3  # the largest gradient (density units) for which ε-activity is judged
 SIGNS = np.array([1.0, -1.0, -1.0])
 
@@ -103,6 +105,19 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         return (np.bincount(columns[:, 0], y, x.size) - np.bincount(columns[:, 1], y, x.size)
                 - np.bincount(columns[:, 2], y, x.size))
 
+    def search(x, f, gradient, step):
+        """Armijo backtracking along the projection arc x(α) = max(x + α step, 0): (x(α), f, s) or None."""
+        alpha = 1.0
+        while alpha >= MIN_STEP:
+            trial = np.maximum(x + alpha * step, 0.0)
+            predicted = gradient @ (trial - x)
+            if predicted <= 0:
+                f_trial, s_trial = objective(trial)
+                if f_trial <= f + ARMIJO * predicted or -predicted <= ROUND_OFF * max(abs(f), 1e-300):
+                    return trial, f_trial, s_trial
+            alpha *= 0.5
+        return None
+
     x = np.zeros(nc + ns)
     if p_start is not None:
         x[:nc] = np.maximum(p_start, 0.0)
@@ -125,28 +140,32 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         curvature = np.bincount(columns.ravel(), np.repeat(weight, 3), x.size)
         regularisation = max(float(curvature.max(initial=0.0)), 1.0) * REGULARISATION
         # Bertsekas's ε-active set, in the units of x: a variable that the scaled gradient step
-        # -∇f/curvature would take to its bound is held there. Not a saturated cell (gradient
-        # 1 - ρ_j within SAT_TOL of 0): holding those at a cold start would let the pressure front
-        # advance by one cell per iteration through a saturated block.
-        held = (gradient > SAT_TOL) & (x * np.maximum(curvature, regularisation) <= np.minimum(gradient, HOLD))
+        # -∇f/curvature would take to its bound is held there. A saturated cell (gradient
+        # 1 - ρ_j within SAT_TOL of 0) is held only if the Newton step pushes it against its bound:
+        # holding those at a cold start would let the pressure front advance by one cell per
+        # iteration through a saturated block, leaving them free when the step would cross the bound
+        # makes the step vanish in the projection.
+        at_bound = (gradient > 0) & (x * np.maximum(curvature, regularisation) <= np.minimum(gradient, HOLD))
+        held = at_bound & (gradient > SAT_TOL)
         step = -gradient / np.maximum(curvature, regularisation)  # the held variables' scaled gradient step
-        if not held.all():
+        for _ in range(MAX_HOLD_ROUNDS):
+            if held.all():
+                break
             if system is None or not system.fits(held):
                 system = NewtonSystem(columns, held, nc)
             newton = ~held[system.variables]
             step[system.variables[newton]] = -system.solve(weight, held, regularisation, gradient)[newton]
-        alpha = 1.0
-        while True:
-            trial = np.maximum(x + alpha * step, 0.0)
-            predicted = gradient @ (trial - x)
-            f_trial, s_trial = objective(trial)
-            if f_trial <= f + ARMIJO * predicted or -predicted <= ROUND_OFF * max(abs(f), 1e-300):
+            blocked = at_bound & ~held & (step < 0)
+            if not blocked.any():
                 break
-            alpha *= 0.5
-            if alpha < 1e-12:
-                raise SolverError(f"the line search failed at iteration {iteration} "
-                                  f"(projected gradient {residual:.3g})")
-        x, f, s = trial, f_trial, s_trial
+            held |= blocked
+            step[blocked] = -gradient[blocked] / np.maximum(curvature[blocked], regularisation)
+        found = search(x, f, gradient, step)
+        if found is None:  # no decrease along the Newton arc: the scaled gradient arc always has one
+            found = search(x, f, gradient, -gradient / np.maximum(curvature, regularisation))
+        if found is None:
+            raise SolverError(f"the line search failed at iteration {iteration} (projected gradient {residual:.3g})")
+        x, f, s = found
     return DualNewtonResult(w * np.maximum(s, 0.0), x[:nc], x[nc:], iteration, residual,
                             time.perf_counter() - start)
 

@@ -12,6 +12,7 @@ The QP is strictly convex, so every solver returns the same fluxes.
 """
 
 import itertools
+import logging
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,6 +23,8 @@ from schemelab.errors import SolverError
 from schemelab_plugins.congestion._dual_newton import RestrictedInfeasible, solve_dual_newton
 from schemelab_plugins.congestion._neighbour import NeighbourProjection
 from schemelab.options import option
+
+log = logging.getLogger(__name__)
 
 NEWTON = "newton"
 QP_WHAT = "congestion projection QP"
@@ -76,6 +79,9 @@ class NeighbourQPProjection(NeighbourProjection):
             except SolverError as exc:
                 attempts.append(str(exc))
                 continue
+            if attempts:
+                log.warning("%s: %s; solved by %s", ctx.where("congestion projection (neighbour-qp)") if ctx else
+                            "congestion projection (neighbour-qp)", "; ".join(attempts), solution.backend)
             solution.attempts = attempts + solution.attempts
             return fluxes, multipliers, solution
         raise SolverError("; ".join(attempts))

@@ -11,6 +11,8 @@ every neighbour) and handed to a back-end as is, without region, splitting, warm
 
 from __future__ import annotations
 
+import multiprocessing
+import queue as queue_module
 import time
 import warnings
 
@@ -52,7 +54,7 @@ class _TransportedDensities(Observer):
             self.captured[ctx.step] = (density.copy(), None if ctx.pressure is None else ctx.pressure.copy())
 
 
-def run_case(h: float, directory, naive_times=(0.5, 1.0)) -> tuple[dict, list]:
+def run_case(h: float, directory, naive_times=(0.5,)) -> tuple[dict, list]:
     """Run Example 2 at ``h`` into ``directory``; the per-step medians over the collision phase and the
     captured states ``(step, t, density, velocity, pressure, ρ̃)`` at ``naive_times``."""
     from schemelab.config import load_config
@@ -129,9 +131,40 @@ def naive_congestion(grid, transported, backend):
     return projected, seconds, {"variables": int(G.shape[1]), "constraints": int(G.shape[0])}
 
 
-def compare_with_naive(h: float, states, naive_backends) -> dict:
+def _naive_worker(queue, what, args):
+    try:
+        solve = naive_velocity if what == "velocity" else naive_congestion
+        queue.put(solve(*args))
+    except SolverError as exc:
+        queue.put(exc)
+
+
+def within_limit(what, args, limit_s: float):
+    """Run a naive solve in a child process: ``(result, seconds, size)``, or None past ``limit_s``
+    (the child is killed), or the back-end's SolverError."""
+    context = multiprocessing.get_context("spawn")
+    queue = context.Queue()
+    child = context.Process(target=_naive_worker, args=(queue, what, args), daemon=True)
+    child.start()
+    try:
+        outcome = queue.get(timeout=limit_s + 30)  # the child's own start-up (imports) is not timed
+    except queue_module.Empty:
+        outcome = None
+    finally:
+        child.kill()
+        child.join()
+    if isinstance(outcome, tuple) and outcome[1] > limit_s:
+        return None
+    return outcome
+
+
+def compare_with_naive(h: float, states, naive_backends, limit_s: float = 60.0) -> dict:
     """Default path against each naive back-end on the captured states: times, speed-up, agreement
-    (the largest ρ|Δv| after Step 1 and |Δρ| after Step 3, both in density units × speed or density)."""
+    (the largest ρ|Δv| after Step 1 and |Δρ| after Step 3, density units × speed, density units).
+
+    A naive solve that takes longer than ``limit_s`` is stopped; its time counts as ``limit_s`` and
+    the speed-up is then a lower bound (``speedup_is_lower_bound``).
+    """
     from schemelab.config import load_config
 
     with warnings.catch_warnings():
@@ -151,23 +184,34 @@ def compare_with_naive(h: float, states, naive_backends) -> dict:
         plan = congestion_step.project(transported, ctx)
         ours["congestion_s"] += time.perf_counter() - started
         reference.append((projected_velocity, plan.second_marginal(grid.size)))
-    out = {"states_t": [t for _, t, *_ in states], "default": ours}
+    out = {"states_t": [t for _, t, *_ in states], "default": ours, "limit_s": limit_s}
     for backend in naive_backends:
-        theirs = {"velocity_s": 0.0, "congestion_s": 0.0, "max_abs_diff_momentum": 0.0, "max_abs_diff_density": 0.0}
-        try:
-            for (step, t, density, velocity, pressure, transported), (v_ref, rho_ref) in zip(states, reference):
-                v, seconds, size_1 = naive_velocity(velocity_step, density, velocity, tau, backend)
-                theirs["velocity_s"] += seconds
-                rho, seconds, size_3 = naive_congestion(grid, transported, backend)
-                theirs["congestion_s"] += seconds
-                # ρ|Δv|: a near-empty cell's velocity weighs nothing in Step 1's cost, so back-ends leave it loose
-                theirs["max_abs_diff_momentum"] = max(theirs["max_abs_diff_momentum"],
-                                                      float((density[:, None] * np.abs(v - v_ref)).max()))
-                theirs["max_abs_diff_density"] = max(theirs["max_abs_diff_density"],
-                                                     float(np.abs(rho - rho_ref).max()))
-                theirs.update(step1_size=size_1, step3_size=size_3)
-        except SolverError as exc:  # the naive formulation defeats this back-end: reported, not timed
-            out[backend] = {"failed": str(exc)}
+        theirs = {"velocity_s": 0.0, "congestion_s": 0.0, "max_abs_diff_momentum": None, "max_abs_diff_density": None,
+                  "speedup_is_lower_bound": False}
+        failed = None
+        for (step, t, density, velocity, pressure, transported), (v_ref, rho_ref) in zip(states, reference):
+            for what, args, key in (("velocity", (velocity_step, density, velocity, tau, backend), "velocity_s"),
+                                    ("congestion", (grid, transported, backend), "congestion_s")):
+                outcome = within_limit(what, args, limit_s)
+                if isinstance(outcome, SolverError):  # the naive formulation defeats this back-end
+                    failed = str(outcome)
+                    break
+                if outcome is None:
+                    theirs[key] += limit_s
+                    theirs["speedup_is_lower_bound"] = True
+                    continue
+                solved, seconds, size = outcome
+                theirs[key] += seconds
+                theirs[f"{what}_size"] = size
+                if what == "velocity":  # ρ|Δv|: a near-empty cell's velocity weighs nothing in Step 1's cost
+                    diff, name = float((density[:, None] * np.abs(solved - v_ref)).max()), "max_abs_diff_momentum"
+                else:
+                    diff, name = float(np.abs(solved - rho_ref).max()), "max_abs_diff_density"
+                theirs[name] = max(theirs[name] or 0.0, diff)
+            if failed:
+                break
+        if failed:
+            out[backend] = {"failed": failed}
             continue
         theirs["speedup"] = (theirs["velocity_s"] + theirs["congestion_s"]) / (ours["velocity_s"] + ours["congestion_s"])
         theirs["speedup_step3"] = theirs["congestion_s"] / ours["congestion_s"]

@@ -5,10 +5,12 @@ Cases, each a row of DIR/bench.json and of the printed table:
 1. the paper's Example 2 at h ∈ {1.2, 0.6, 0.3} (0.15 with ``large``), from t = 0 to 2 with its outputs
    (:mod:`._bench_grid`): medians over the collision phase of each step and of the whole step, their
    ratio to the transport (the O(N) floor every scheme pays), the active cells;
-2. the naive baseline on two states captured from the same run (t = 0.5 and 1): Step 1 and Step 3
-   each one generic QP over the whole support, through cvxpy and through piqp (the fastest
-   qpsolvers back-end of studies/qp-backends.yaml); the default path's speed-up over each and the
-   largest difference of the solutions (ρ|Δv| after Step 1, |Δρ| after Step 3);
+2. the naive baseline on the state of the same run at t = 0.5: Step 1 and Step 3 each one generic QP
+   over the whole support, through cvxpy and through OSQP (piqp, the fastest back-end on the small
+   QPs of studies/qp-backends.yaml, stops at its iteration limit on these); the default path's
+   speed-up over each and the largest difference of the solutions (ρ|Δv| after Step 1, |Δρ| after
+   Step 3). A naive solve is stopped after ``naive_limit_s`` (60 s): the speed-up is then a lower
+   bound, marked ``>``;
 3. the granular model (:mod:`._bench_granular`) at N ∈ {10³, 10⁴, 10⁵} discs, and with ``large`` the
    paper's Example 2 with 2 × 5220 discs to t = 1.
 
@@ -35,11 +37,11 @@ from schemelab.study.jobs import Job
 
 from . import _bench_granular, _bench_grid
 
-KEYS = {"large": False, "h": None, "sizes": [1000, 10_000, 100_000], "naive": ["cvxpy", "piqp"],
-        "granular_steps": 12, "granular_warmup": 4}
+KEYS = {"large": False, "h": None, "sizes": [1000, 10_000, 100_000], "naive": ["cvxpy", "osqp"],
+        "naive_limit_s": 60.0, "granular_steps": 12, "granular_warmup": 4}
 H = [1.2, 0.6, 0.3]
 H_LARGE = [1.2, 0.6, 0.3, 0.15]
-COLUMNS = ("case", "h|N", "active", "step s", "transport s", "step/transport", "x naive cvxpy", "x naive piqp",
+COLUMNS = ("case", "h|N", "active", "step s", "transport s", "step/transport", "x naive cvxpy", "x naive osqp",
            "max |diff|")
 
 
@@ -89,13 +91,13 @@ class BenchJob(Job):
         print(" | ".join(COLUMNS), flush=True)
         for h in sorted(config["h"], reverse=True):
             row, states = _bench_grid.run_case(h, directory / "runs" / f"example2-h{h:g}")
-            naive = _bench_grid.compare_with_naive(h, states, config["naive"]) if states else {}
+            naive = _bench_grid.compare_with_naive(h, states, config["naive"], config["naive_limit_s"]) if states else {}
             row["naive"] = naive
             cvxpy = naive.get("cvxpy", {})
             row["speedup_vs_naive"] = cvxpy.get("speedup")
-            row["max_abs_diff"] = max([max(v["max_abs_diff_momentum"], v["max_abs_diff_density"])
-                                       for k, v in naive.items() if k not in ("default", "states_t") and "failed" not in v],
-                                      default=None)
+            diffs = [v[key] for name, v in naive.items() if isinstance(v, dict) and name != "default"
+                     for key in ("max_abs_diff_momentum", "max_abs_diff_density") if v.get(key) is not None]
+            row["max_abs_diff"] = max(diffs, default=None)
             row["peak_memory_mb"] = peak_memory_mb()
             save(row)
             grid_rows = [r for r in report["cases"] if r.get("h", 1) <= 0.6 + 1e-12 and "active_cells" in r]
@@ -130,7 +132,9 @@ def _format(value, spec) -> str:
 def _speedup(entry) -> str:
     if entry is None:
         return "-"
-    return "failed" if "failed" in entry else format(entry["speedup"], ".1f")
+    if "failed" in entry:
+        return "failed"
+    return (">" if entry["speedup_is_lower_bound"] else "") + format(entry["speedup"], ".0f")
 
 
 def table_row(row: dict) -> str:
@@ -139,7 +143,7 @@ def table_row(row: dict) -> str:
     active = row.get("active_cells") if row.get("active_cells") is not None else row.get("active_contacts")
     return " | ".join([row["case"], _format(size, "g"), _format(active, ".0f"), _format(row["median_step_s"], ".4f"),
                        _format(row.get("median_transport_s"), ".4f"), _format(row.get("ratio_step_transport"), ".1f"),
-                       *[_speedup(naive.get(name)) for name in ("cvxpy", "piqp")], _format(row.get("max_abs_diff"), ".1e")])
+                       *[_speedup(naive.get(name)) for name in ("cvxpy", "osqp")], _format(row.get("max_abs_diff"), ".1e")])
 
 
 @hookimpl

@@ -1,0 +1,34 @@
+"""``schemelab bench``: its configuration check, and (slow) the records it writes on the coarse case."""
+
+import json
+
+import pytest
+
+from schemelab.errors import ConfigError
+from schemelab.registry import JOB_KIND, get_registry
+
+FIELDS = ("case", "active_cells", "median_step_s", "median_transport_s", "ratio_step_transport", "speedup_vs_naive",
+          "max_abs_diff")
+
+
+def bench():
+    return get_registry().get(JOB_KIND, "bench")
+
+
+def test_an_unknown_bench_key_is_named():
+    with pytest.raises(ConfigError, match="sizez"):
+        bench().resolve({"sizez": [10]}, None)
+    assert bench().resolve({"large": True}, None)["h"] == [1.2, 0.6, 0.3, 0.15]
+
+
+@pytest.mark.slow
+def test_bench_json_has_every_field_and_the_default_path_equals_the_naive_one(tmp_path):
+    job = bench()
+    job.execute(job.resolve({"h": [1.2], "sizes": [1000], "naive": ["osqp"]}, tmp_path), tmp_path)
+    report = json.loads((tmp_path / "bench.json").read_text())
+    grid, granular = report["cases"]
+    assert all(key in grid for key in (*FIELDS, "h")) and all(key in granular for key in (*FIELDS, "n_particles"))
+    assert grid["h"] == 1.2 and granular["n_particles"] == 1000
+    # OSQP polishes on the active set: the same Step 1 velocities and Step 3 densities to round-off
+    assert grid["max_abs_diff"] <= 1e-9
+    assert (tmp_path / "runs" / "example2-h1.2" / "fields.nc").is_file()
