@@ -120,3 +120,20 @@ def test_the_runner_warm_starts_from_the_previous_pressure(monkeypatch):
     result = schemelab.run(config)
     congested = np.asarray(result.diagnostics["congestion_projection_status"]).astype(str) != "skipped"
     assert congested.sum() >= 5 and not starts[0] and all(starts[1:])
+
+
+def test_newton_alone_makes_the_averaged_collision_exact():
+    """The quick start's collision (Proposition 3) with reconstruction: averaged and Newton alone: the
+    collision's first step leaves a pressure (p up to 79) far from the next step's optimum (0.044);
+    from that warm start Newton fails, from a cold one it takes 2 iterations, so the projector
+    retries cold. The merged block is then exact to round-off (interior-point back-ends left 6e-8)."""
+    import schemelab
+
+    result = schemelab.run("studies/quickstart-collision-1d.yaml",
+                           overrides=["scheme.reconstruction.plugin=averaged",
+                                      "scheme.congestion_projection.backend=newton", "time.output_every=0.01"])
+    assert set(np.asarray(result.diagnostics["congestion_projection_backend"]).astype(str)) <= {"newton", "0"}
+    x = result.grid.axes[0]
+    after = result.times >= 0.15
+    merged = (np.abs(x) < 0.4).astype(float)  # the blocks meet at t = 0.1 and stop: [-0.4, 0.4] at rest
+    assert np.abs(result.density[after] - merged).sum(axis=1).max() * result.grid.h <= 1e-12

@@ -49,6 +49,15 @@ CAPACITY_TOL = CongestionProjection.CAPACITY_TOL
 MAX_FAILED_GROWTHS = 3  # rings added after back-end failures before feasibility is tested
 
 
+class NeedsSlack(SolverError):
+    """A solver failed on a region it may solve once the region is larger; ``fallback()`` solves this
+    region with the solvers left, for when the region cannot grow any more."""
+
+    def __init__(self, message: str, fallback: Callable[[], tuple]):
+        super().__init__(message)
+        self.fallback = fallback
+
+
 @dataclass
 class NeighbourProblem:
     """The restricted problem handed to a cost's solver; fluxes are in density units."""
@@ -191,8 +200,8 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
         try:
             fluxes, multipliers, solution = solve(problem, ctx)
         except SolverError as exc:
-            # A barely feasible region (capacity matched exactly) defeats interior-point back-ends:
-            # a larger region gives them slack and is certified the same way.
+            # A barely feasible region (capacity matched exactly) defeats interior-point back-ends
+            # and Newton: a larger region gives them slack and is certified the same way.
             failures += 1
             if failures <= MAX_FAILED_GROWTHS:
                 try:
@@ -200,10 +209,15 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
                     continue
                 except InfeasibleProjection:
                     pass
-            if _feasible(problem):
-                raise SolverError(context(f" on {problem.sources.size} cells: {exc}")) from None
-            region = grow(region)
-            continue
+            try:
+                if not isinstance(exc, NeedsSlack):
+                    raise exc
+                fluxes, multipliers, solution = exc.fallback()  # the solvers left, on this region
+            except SolverError as last:
+                if _feasible(problem):
+                    raise SolverError(context(f" on {problem.sources.size} cells: {last}")) from None
+                region = grow(region)
+                continue
         info["iterations"] += max(solution.iterations, 0)
         fluxes = np.where(fluxes > flux_tol, fluxes, 0.0)
         out = np.bincount(problem.edge_source, weights=fluxes, minlength=grid.size)

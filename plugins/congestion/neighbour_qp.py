@@ -21,7 +21,7 @@ import scipy.sparse as sp
 from schemelab import backends, hookimpl
 from schemelab.errors import SolverError
 from schemelab_plugins.congestion._dual_newton import RestrictedInfeasible, solve_dual_newton
-from schemelab_plugins.congestion._neighbour import NeighbourProjection
+from schemelab_plugins.congestion._neighbour import NeedsSlack, NeighbourProjection
 from schemelab.options import option
 
 log = logging.getLogger(__name__)
@@ -55,9 +55,14 @@ class NeighbourQPProjection(NeighbourProjection):
 
     def solve_restricted(self, problem, ctx):
         """Walk the ``backend`` chain: ``newton`` on its own, each run of QP back-ends as one chain of
-        :func:`schemelab.backends.solve_qp`; a dual proof of infeasibility ends the walk (the region grows)."""
+        :func:`schemelab.backends.solve_qp`. A dual proof of infeasibility ends the walk, and so does a
+        Newton failure while solvers are left (:class:`NeedsSlack`): the region grows first, the
+        solvers left take over only on a region that cannot."""
         chain = [self.options.backend] if isinstance(self.options.backend, str) else list(self.options.backend)
-        attempts, k = [], 0
+        return self._walk(problem, ctx, chain, [])
+
+    def _walk(self, problem, ctx, chain, attempts):
+        k = 0
         while k < len(chain):
             if chain[k] == NEWTON:
                 k += 1
@@ -70,14 +75,18 @@ class NeighbourQPProjection(NeighbourProjection):
                 except RestrictedInfeasible:
                     raise
                 except SolverError as exc:
-                    attempts.append(f"{NEWTON}: {exc}")
+                    attempts = attempts + [f"{NEWTON}: {exc}"]
+                    if k < len(chain):
+                        rest = chain[k:]
+                        raise NeedsSlack("; ".join(attempts),
+                                         lambda: self._walk(problem, ctx, rest, attempts)) from None
                     continue
             run = list(itertools.takewhile(lambda name: name != NEWTON, chain[k:]))
             k += len(run)
             try:
                 fluxes, multipliers, solution = self._solve_qp(problem, run, ctx)
             except SolverError as exc:
-                attempts.append(str(exc))
+                attempts = attempts + [str(exc)]
                 continue
             if attempts:
                 log.warning("%s: %s; solved by %s", ctx.where("congestion projection (neighbour-qp)") if ctx else
@@ -88,7 +97,16 @@ class NeighbourQPProjection(NeighbourProjection):
 
     def _solve_newton(self, problem, attempts):
         guess = None if self._guess is None else self._guess[problem.cells]
-        result = solve_dual_newton(problem, guess)
+        try:
+            result = solve_dual_newton(problem, guess)
+        except RestrictedInfeasible:
+            raise
+        except SolverError:
+            if guess is None:
+                raise
+            # a warm start far from this step's optimum (the pressure of a collision's first step)
+            # can defeat Newton where a cold start does not
+            result = solve_dual_newton(problem, None)
         if self._guess is None:
             self._guess = np.zeros(self.grid.size)
         self._guess[problem.cells] = result.capacity_multipliers  # the next region round starts here

@@ -38,6 +38,8 @@ DEFAULT_VARIANTS = {
 }
 STEP_ORDER = tuple(DEFAULT_VARIANTS)
 
+SOLVER_PACKAGES = {"newton": "qdldl"}  # the package a step's own solver factorises with
+
 
 @dataclass
 class SchemeSettings:
@@ -102,7 +104,9 @@ class SplitScheme(Model):
             backend = getattr(step.options, "backend", None)
             if backend is not None:
                 names.update([backend] if isinstance(backend, str) else backend)
-        return backends.backend_versions(sorted(names | {"qpsolvers"}))
+        # a step's own solver (neighbour-qp's newton) is schemelab's code: record what it runs on
+        packages = {name if name in backends.REGISTRY else SOLVER_PACKAGES.get(name) for name in names}
+        return backends.backend_versions(sorted((packages - {None}) | {"qpsolvers"}))
 
     def step(self, state: State, ctx: StepContext):
         steps, timings, info = self.steps, {}, {}
