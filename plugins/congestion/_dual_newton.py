@@ -18,8 +18,9 @@ residuals), and whose generalised Hessian Σ_{e active} w_e a_e a_eᵀ (a_e = e_
 is a weighted graph Laplacian on the saturated zone: a discrete obstacle problem for the impulse
 pressure p (Lemma 2.3). Projected Newton (Bertsekas 1982): the variables at their bound with a
 positive gradient are held there, a Newton step (sparse LDLᵀ, qdldl) is taken on the others, and an
-Armijo search along the projection arc keeps the decrease. On a piecewise-quadratic dual it ends
-in finitely many steps once the active edges are found, with exact zeros on the inactive fluxes.
+Armijo search along the projection arc keeps the decrease (along the scaled gradient arc when the
+Newton arc has none). On a piecewise-quadratic dual it ends in finitely many steps once the active
+edges are found, with exact zeros on the inactive fluxes.
 
 Weak duality bounds the dual by the cost of any feasible plan, at most d Σ ρ̃_i (|o|² ≤ d and
 Σ_e ζ_e² ≤ ρ̃_i² per source): a dual value above it proves the restricted problem infeasible.
