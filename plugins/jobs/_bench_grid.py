@@ -17,7 +17,6 @@ import time
 import warnings
 
 import numpy as np
-import scipy.sparse as sp
 
 from schemelab import backends
 from schemelab.errors import SolverError
@@ -94,27 +93,22 @@ def run_case(h: float, directory, naive_times=(0.5,)) -> tuple[dict, list]:
     return row, states
 
 
-def naive_velocity(projector, density, velocity, tau, backend):
-    """Step 1 as one QP over every occupied cell, solved by ``backend`` as is."""
+def naive_velocity(grid, c, density, velocity, tau, backend):
+    """Step 1 as one QP over every occupied cell with a pair, solved by ``backend`` as is (pairwise-qp's
+    own assembly, without its violated-component selection, first check or polish)."""
+    projector = PairwiseQPVelocityProjection(PairwiseQPVelocityProjection.Options(c=c, backend=[backend], polish=False),
+                                             grid)
     occupied = np.flatnonzero(density > 0)
-    x, v, rho = projector.grid.flat_centres[occupied], velocity[occupied], density[occupied]
-    slope = (1 - projector.options.c) / tau
-    radius = max(np.sqrt(projector.grid.dim) * projector.grid.h, projector._velocity_radius(v, tau)) * (1 + 1e-9)
-    i, j, normal, bound = projector._constraints(x, radius, slope)
-    n, d = v.shape
-    rows = np.repeat(np.arange(i.size), d)
-    comps = np.tile(np.arange(d), i.size)
-    G = sp.csc_matrix((np.concatenate([-normal.ravel(), normal.ravel()]),
-                       (np.concatenate([rows, rows]), np.concatenate([i.repeat(d) * d + comps, j.repeat(d) * d + comps]))),
-                      shape=(i.size, n * d))
-    h = bound + np.einsum("kd,kd->k", v[i] - v[j], normal)
+    x, v, rho = grid.flat_centres[occupied], velocity[occupied], density[occupied]
+    radius = max(np.sqrt(grid.dim) * grid.h, projector._velocity_radius(v, tau)) * (1 + 1e-9)
+    i, j, normal, bound = projector._constraints(x, radius, (1 - c) / tau)
+    info = {"iterations": 0, "polished": 0}
     started = time.perf_counter()
-    solution = backends.solve_qp(sp.diags(np.repeat(2 * rho, d)).tocsc(), np.zeros(n * d), G, h, backends=backend,
-                                 what="naive velocity projection")
+    solved = projector._solve(v, rho, i, j, normal, bound, np.ones(i.size, dtype=bool), info, StepContext(0, 0.0, tau))
     seconds = time.perf_counter() - started
     result = velocity.copy()
-    result[occupied] = v + solution.x.reshape(n, d)
-    return result, seconds, {"variables": int(n * d), "constraints": int(i.size)}
+    result[occupied] = solved
+    return result, seconds, {"variables": int(info["solved_cells"] * grid.dim), "constraints": int(i.size)}
 
 
 def naive_congestion(grid, transported, backend):
@@ -190,7 +184,7 @@ def compare_with_naive(h: float, states, naive_backends, limit_s: float = 60.0) 
                   "speedup_is_lower_bound": False}
         failed = None
         for (step, t, density, velocity, pressure, transported), (v_ref, rho_ref) in zip(states, reference):
-            for what, args, key in (("velocity", (velocity_step, density, velocity, tau, backend), "velocity_s"),
+            for what, args, key in (("velocity", (grid, 0.1, density, velocity, tau, backend), "velocity_s"),
                                     ("congestion", (grid, transported, backend), "congestion_s")):
                 outcome = within_limit(what, args, limit_s)
                 if isinstance(outcome, SolverError):  # the naive formulation defeats this back-end
