@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
 
 
 @dataclass(frozen=True)
@@ -110,6 +112,20 @@ class Grid:
         """Sorted flat indices of the given cells and all their neighbours."""
         _, tgt, _ = self.neighbours(cells)
         return np.union1d(cells, tgt)
+
+    def components(self, mask: np.ndarray) -> np.ndarray:
+        """Labels 0, 1, ... of the connected components of the cells in ``mask`` (3^d - 1 adjacency), -1 off it."""
+        cells = np.flatnonzero(mask)
+        labels = np.full(self.size, -1)
+        if cells.size == 0:
+            return labels
+        src, tgt, _ = self.neighbours(cells)
+        keep = mask[tgt]
+        local = np.full(self.size, -1)
+        local[cells] = np.arange(cells.size)
+        graph = sp.coo_matrix((np.ones(keep.sum()), (local[src[keep]], local[tgt[keep]])), shape=(cells.size,) * 2)
+        _, labels[cells] = connected_components(graph, directed=False)
+        return labels
 
 
 @dataclass

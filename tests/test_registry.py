@@ -64,8 +64,9 @@ def test_builtins_come_from_the_entry_point_group():
     expected = {
         "velocity_projection": ["isotonic", "none", "pairwise-qp"],
         "transport": ["lagrangian"],
-        "congestion_projection": ["entropic-ot", "exact-ot", "isotonic-1d", "neighbour-lp", "neighbour-qp", "none"],
-        "reconstruction": ["averaged", "momentum"],
+        "congestion_projection": ["entropic-ot", "exact-ot", "isotonic-1d", "neighbour-lp", "neighbour-qp", "neighbour-qp-com",
+                                  "none"],
+        "reconstruction": ["averaged", "momentum", "subcell"],
         "model": ["granular", "grid", "jko-transport", "lagrangian-1d"],
     }
     for kind, names in expected.items():

@@ -22,6 +22,11 @@ Armijo search along the projection arc keeps the decrease (along the scaled grad
 Newton arc has none). On a piecewise-quadratic dual it ends in finitely many steps once the active
 edges are found, with exact zeros on the inactive fluxes.
 
+Centre of mass (``neighbour-qp-com``). With the equality constraints Σ_{e ∈ E_k} ζ_e o_e = 0, one
+per group k of edges (a cluster of the region), free multipliers λ_k ∈ R^d join the dual:
+ζ_e = w_e (p_i - p_j - q_i - λ_k·o_e)₊, a_e gains -o_e on λ_k, ∂f/∂λ_k = -Σ_{e ∈ E_k} ζ_e o_e (the
+cluster's centre-of-mass shift), and λ is never held nor projected.
+
 Weak duality bounds the dual by the cost of any feasible plan, at most d Σ ρ̃_i (|o|² ≤ d and
 Σ_e ζ_e² ≤ ρ̃_i² per source): a dual value above it proves the restricted problem infeasible.
 """
@@ -44,7 +49,6 @@ REGULARISATION = 1e-12  # relative to the largest curvature: keeps the Newton sy
 SAT_TOL = CongestionProjection.SAT_TOL
 MAX_HOLD_ROUNDS = 4  # Newton solves per iteration while saturated cells at their bound are held
 HOLD = 1e-3  # the largest gradient (density units) for which ε-activity is judged
-SIGNS = np.array([1.0, -1.0, -1.0])
 
 
 class RestrictedInfeasible(SolverError):
@@ -56,6 +60,7 @@ class DualNewtonResult:
     fluxes: np.ndarray  # ζ_e, density units
     capacity_multipliers: np.ndarray  # p on problem.cells
     stay_multipliers: np.ndarray  # q on problem.sources
+    balance_multipliers: np.ndarray  # λ, (groups, d): the centre-of-mass constraints' (empty without)
     iterations: int
     residual: float  # ‖x - P(x - ∇f)‖∞ at the end, density units
     wall_time: float
@@ -76,6 +81,9 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         complementary slackness, is below ``tol`` (density units).
     max_iterations : int
 
+    ``problem.edge_group`` (optional, -1 for none) puts edge e in the centre-of-mass constraint of
+    its group.
+
     Returns
     -------
     DualNewtonResult
@@ -91,26 +99,40 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     density = problem.density
     cells, sources = problem.cells, problem.sources
     nc, ns = cells.size, sources.size
+    d = problem.edge_offset.shape[1]
+    group = getattr(problem, "edge_group", None)
+    n_groups = 0 if group is None or group.size == 0 else int(group.max()) + 1
+    n_bounded = nc + ns
+    # a_e = e_{p_i} - e_{p_j} - e_{q_i} (- o_e on λ_k): column and coefficient of each of its entries
     columns = np.column_stack([np.searchsorted(cells, problem.edge_source), np.searchsorted(cells, problem.edge_target),
-                               nc + np.searchsorted(sources, problem.edge_source)])  # a_e = e_{p_i} - e_{p_j} - e_{q_i}
+                               nc + np.searchsorted(sources, problem.edge_source)])
+    coefficients = np.tile([1.0, -1.0, -1.0], (columns.shape[0], 1))
+    if n_groups:
+        grouped = group >= 0
+        balance = n_bounded + d * np.maximum(group, 0)[:, None] + np.arange(d)
+        columns = np.column_stack([columns, balance])
+        coefficients = np.column_stack([coefficients, np.where(grouped[:, None], -problem.edge_offset, 0.0)])
     w = density[problem.edge_source] / (2.0 * np.sum(problem.edge_offset**2, axis=1))
-    linear = np.concatenate([1.0 - density[cells], density[sources]])
-    bound = problem.edge_offset.shape[1] * density[sources].sum()
+    linear = np.concatenate([1.0 - density[cells], density[sources], np.zeros(d * n_groups)])
+    bound = d * density[sources].sum()
+    bounded = np.arange(linear.size) < n_bounded
+
+    def project(x):
+        return np.where(bounded, np.maximum(x, 0.0), x)
 
     def objective(x):
-        s = x[columns[:, 0]] - x[columns[:, 1]] - x[columns[:, 2]]
+        s = np.einsum("ek,ek->e", coefficients, x[columns])
         pos = np.maximum(s, 0.0)
         return 0.5 * w @ pos**2 + linear @ x, s
 
     def adjoint(y):  # Aᵀy
-        return (np.bincount(columns[:, 0], y, x.size) - np.bincount(columns[:, 1], y, x.size)
-                - np.bincount(columns[:, 2], y, x.size))
+        return np.bincount(columns.ravel(), (coefficients * y[:, None]).ravel(), linear.size)
 
     def search(x, f, gradient, step):
         """Armijo backtracking along the projection arc x(α) = max(x + α step, 0): (x(α), f, s) or None."""
         alpha = 1.0
         while alpha >= MIN_STEP:
-            trial = np.maximum(x + alpha * step, 0.0)
+            trial = project(x + alpha * step)
             predicted = gradient @ (trial - x)
             if predicted <= 0:
                 f_trial, s_trial = objective(trial)
@@ -119,7 +141,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
             alpha *= 0.5
         return None
 
-    x = np.zeros(nc + ns)
+    x = np.zeros(linear.size)
     if p_start is not None:
         x[:nc] = np.maximum(p_start, 0.0)
     f, s = objective(x)
@@ -127,7 +149,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     for iteration in range(max_iterations + 1):
         flux = w * np.maximum(s, 0.0)
         gradient = adjoint(flux) + linear
-        residual = float(np.abs(x - np.maximum(x - gradient, 0.0)).max(initial=0.0))
+        residual = float(np.abs(x - project(x - gradient)).max(initial=0.0))
         if residual <= tol:
             break
         if -f > bound * (1 + 1e-9):
@@ -138,7 +160,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
                               f"(projected gradient {residual:.3g} > {tol:g})")
         # Exact ties count half: at a cold start every flux sits at its switching point.
         weight = w * np.where(s > 0, 1.0, np.where(s == 0, 0.5, 0.0))
-        curvature = np.bincount(columns.ravel(), np.repeat(weight, 3), x.size)
+        curvature = np.bincount(columns.ravel(), (coefficients**2 * weight[:, None]).ravel(), x.size)
         regularisation = max(float(curvature.max(initial=0.0)), 1.0) * REGULARISATION
         # Bertsekas's ε-active set, in the units of x: a variable that the scaled gradient step
         # -∇f/curvature would take to its bound is held there. A saturated cell (gradient
@@ -146,14 +168,14 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         # holding those at a cold start would let the pressure front advance by one cell per
         # iteration through a saturated block, leaving them free when the step would cross the bound
         # makes the step vanish in the projection.
-        at_bound = (gradient > 0) & (x * np.maximum(curvature, regularisation) <= np.minimum(gradient, HOLD))
+        at_bound = bounded & (gradient > 0) & (x * np.maximum(curvature, regularisation) <= np.minimum(gradient, HOLD))
         held = at_bound & (gradient > SAT_TOL)
         step = -gradient / np.maximum(curvature, regularisation)  # the held variables' scaled gradient step
         for _ in range(MAX_HOLD_ROUNDS):
             if held.all():
                 break
             if system is None or not system.fits(held):
-                system = NewtonSystem(columns, held, nc)
+                system = NewtonSystem(columns, coefficients, held, nc, n_bounded)
             newton = ~held[system.variables]
             step[system.variables[newton]] = -system.solve(weight, held, regularisation, gradient)[newton]
             blocked = at_bound & ~held & (step < 0)
@@ -167,36 +189,41 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         if found is None:
             raise SolverError(f"the line search failed at iteration {iteration} (projected gradient {residual:.3g})")
         x, f, s = found
-    return DualNewtonResult(w * np.maximum(s, 0.0), x[:nc], x[nc:], iteration, residual,
-                            time.perf_counter() - start)
+    return DualNewtonResult(w * np.maximum(s, 0.0), x[:nc], x[nc:n_bounded], x[n_bounded:].reshape(n_groups, d),
+                            iteration, residual, time.perf_counter() - start)
 
 
 class NewtonSystem:
-    """The Newton systems (H + μI) d = -∇f on the capacity multipliers and the free stay multipliers.
+    """The Newton systems (H + μI) d = -∇f on the capacity multipliers, the free stay multipliers and
+    the centre-of-mass multipliers.
 
     H = Σ_e weight_e a_e a_eᵀ, assembled as an upper triangle on a pattern fixed by the edges (every
-    edge's 3×3 block), so that only the numerical factorisation is redone when the active edges or
-    the held variables change: held variables keep their row and column with zero coupling and a
-    unit diagonal. A stay multiplier enters the system only while it is free (rarely: the stay
-    bounds were never active on the paper's examples); when the set of free ones changes, the pattern
-    is rebuilt.
+    edge's block), so that only the numerical factorisation is redone when the active edges or the
+    held variables change: held variables keep their row and column with zero coupling and a unit
+    diagonal. A stay multiplier enters the system only while it is free (rarely: the stay bounds were
+    never active on the paper's examples); when the set of free ones changes, the pattern is rebuilt.
+    The centre-of-mass multipliers (after ``n_bounded``) are always free: each is a dense row over its
+    cluster, which the fill-reducing ordering puts last.
     """
 
-    def __init__(self, columns: np.ndarray, held: np.ndarray, n_capacity: int):
+    def __init__(self, columns: np.ndarray, coefficients: np.ndarray, held: np.ndarray, n_capacity: int,
+                 n_bounded: int):
         self.n_capacity = n_capacity
-        self.free_stay = np.flatnonzero(~held[n_capacity:]) + n_capacity
-        self.variables = np.concatenate([np.arange(n_capacity), self.free_stay])
+        self.n_bounded = n_bounded
+        self.free_stay = np.flatnonzero(~held[n_capacity:n_bounded]) + n_capacity
+        self.variables = np.concatenate([np.arange(n_capacity), self.free_stay, np.arange(n_bounded, held.size)])
         n = self.variables.size
         index = np.full(held.size, -1)
         index[self.variables] = np.arange(n)
-        self.local = index[columns]  # (m, 3), -1 for a held stay multiplier
-        # off-diagonal terms of a_e a_eᵀ: (p_i, p_j) -1, (p_i, q_i) -1, (p_j, q_i) +1
-        pairs = [(0, 1, -1.0)] + ([(0, 2, -1.0), (1, 2, 1.0)] if self.free_stay.size else [])
-        u = np.concatenate([self.local[:, a] for a, _, _ in pairs])
-        v = np.concatenate([self.local[:, b] for _, b, _ in pairs])
-        self.edge = np.tile(np.arange(columns.shape[0]), len(pairs))
-        self.sign = np.repeat([sign for _, _, sign in pairs], columns.shape[0])
-        kept = (u >= 0) & (v >= 0)
+        self.local = index[columns]  # -1 for a held stay multiplier
+        self.coefficients = coefficients
+        m, k = columns.shape
+        pairs = [(a, b) for a in range(k) for b in range(a + 1, k)]
+        u = np.concatenate([self.local[:, a] for a, _ in pairs])
+        v = np.concatenate([self.local[:, b] for _, b in pairs])
+        self.edge = np.tile(np.arange(m), len(pairs))
+        self.sign = np.concatenate([coefficients[:, a] * coefficients[:, b] for a, b in pairs])
+        kept = (u >= 0) & (v >= 0) & (u != v) & (self.sign != 0)
         self.edge, self.sign, u, v = self.edge[kept], self.sign[kept], u[kept], v[kept]
         self.rows, self.cols = np.minimum(u, v), np.maximum(u, v)
         keys, self.slot = np.unique(self.cols * n + self.rows, return_inverse=True)  # by column, then row
@@ -213,7 +240,7 @@ class NewtonSystem:
         self.solver = None
 
     def fits(self, held: np.ndarray) -> bool:
-        return np.array_equal(np.flatnonzero(~held[self.n_capacity:]) + self.n_capacity, self.free_stay)
+        return np.array_equal(np.flatnonzero(~held[self.n_capacity:self.n_bounded]) + self.n_capacity, self.free_stay)
 
     def solve(self, weight: np.ndarray, held: np.ndarray, regularisation: float, gradient: np.ndarray) -> np.ndarray:
         import qdldl
@@ -222,10 +249,8 @@ class NewtonSystem:
         n = self.variables.size
         data = np.bincount(self.slot, weight[self.edge] * self.sign * (free[self.rows] & free[self.cols]),
                            self.indices.size)
-        diagonal = np.bincount(self.local[:, 0], weight, n) + np.bincount(self.local[:, 1], weight, n)
-        if self.free_stay.size:
-            on = self.local[:, 2] >= 0
-            diagonal += np.bincount(self.local[on, 2], weight[on], n)
+        on = self.local >= 0
+        diagonal = np.bincount(self.local[on], (self.coefficients**2 * weight[:, None])[on], n)
         data[self.diagonal_slot] = np.where(free, diagonal + regularisation, 1.0)
         H = sp.csc_matrix((data, self.indices, self.indptr), shape=(self.variables.size,) * 2)
         if self.solver is None:

@@ -35,7 +35,6 @@ from typing import Literal
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
 
 from schemelab import backends
 from schemelab.errors import InfeasibleProjection, SolverError
@@ -69,10 +68,16 @@ class NeighbourProblem:
     edge_offset: np.ndarray  # (m, d), in cells
     density: np.ndarray  # ρ̃ on the whole grid
     capacity: bool = True  # with the capacity rows ρ_j ≤ 1
+    edge_group: np.ndarray | None = None  # per edge, its centre-of-mass constraint Σ_{e ∈ k} ζ_e o_e = 0 (-1: none)
+
+    @property
+    def n_groups(self) -> int:
+        return 0 if self.edge_group is None or self.edge_group.size == 0 else int(self.edge_group.max()) + 1
 
     @cached_property
     def G(self) -> sp.csr_matrix:
-        """The constraint matrix of G ζ ≤ h: stay rows (sources), then capacity rows (cells)."""
+        """The constraint matrix of G ζ ≤ h: stay rows (sources), capacity rows (cells), then each
+        centre-of-mass equality as the two rows ±Σ_{e ∈ k} ζ_e o_e ≤ 0."""
         sources, cells, m = self.sources, self.cells, self.edge_source.size
         edge = np.arange(m)
         rows = [np.searchsorted(sources, self.edge_source)]
@@ -81,12 +86,23 @@ class NeighbourProblem:
             rows += [sources.size + np.searchsorted(cells, self.edge_target),
                      sources.size + np.searchsorted(cells, self.edge_source)]
             values += [np.ones(m), -np.ones(m)]
-        return sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.tile(edge, len(rows)))),
-                             shape=(sources.size + cells.size, m))
+        columns = [edge] * len(rows)
+        n_rows = sources.size + cells.size
+        if self.n_groups:
+            d, grouped = self.edge_offset.shape[1], np.flatnonzero(self.edge_group >= 0)
+            for sign in (1.0, -1.0):
+                for a in range(d):
+                    rows.append(n_rows + d * self.edge_group[grouped] + a)
+                    values.append(sign * self.edge_offset[grouped, a])
+                    columns.append(grouped)
+                n_rows += d * self.n_groups
+        return sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(columns))),
+                             shape=(n_rows, m))
 
     @cached_property
     def h(self) -> np.ndarray:
-        return np.concatenate([self.density[self.sources], 1.0 - self.density[self.cells]])
+        balance = np.zeros(2 * self.edge_offset.shape[1] * self.n_groups)
+        return np.concatenate([self.density[self.sources], 1.0 - self.density[self.cells], balance])
 
     @property
     def n_stay_rows(self) -> int:
@@ -106,24 +122,8 @@ class NeighbourProblem:
 NeighbourSolver = Callable[[NeighbourProblem, StepContext], tuple[np.ndarray, np.ndarray | None, backends.QPSolution]]
 
 
-def saturated_components(grid: Grid, saturated: np.ndarray) -> np.ndarray:
-    """Labels (-1 off the zone) of the connected components of the saturated cells (3^d - 1 adjacency)."""
-    cells = np.flatnonzero(saturated)
-    labels = np.full(grid.size, -1)
-    if cells.size == 0:
-        return labels
-    src, tgt, _ = grid.neighbours(cells)
-    keep = saturated[tgt]
-    local = np.full(grid.size, -1)
-    local[cells] = np.arange(cells.size)
-    graph = sp.coo_matrix((np.ones(keep.sum()), (local[src[keep]], local[tgt[keep]])), shape=(cells.size,) * 2)
-    _, comp = connected_components(graph, directed=False)
-    labels[cells] = comp
-    return labels
-
-
 def attached_zone(labels: np.ndarray, cells: np.ndarray) -> np.ndarray:
-    """``cells`` together with every saturated component (labels of :func:`saturated_components`) they touch."""
+    """``cells`` together with every saturated component (labels of :meth:`Grid.components`) they touch."""
     touched = np.unique(labels[cells])
     touched = touched[touched >= 0]
     return np.union1d(cells, np.flatnonzero(np.isin(labels, touched)))
@@ -142,7 +142,7 @@ def assemble(grid: Grid, density: np.ndarray, region: np.ndarray, offsets: np.nd
     return NeighbourProblem(sources, cells, src, tgt, off, density, capacity)
 
 
-def _feasible(problem: NeighbourProblem) -> bool:
+def feasible(problem: NeighbourProblem) -> bool:
     """Whether any plan satisfies the restricted constraints (an independent LP with HiGHS).
 
     Posed in the same flux units as the cost solvers see (see ``flux_scale``).
@@ -157,18 +157,20 @@ def _feasible(problem: NeighbourProblem) -> bool:
 
 def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, solve: NeighbourSolver,
                           region_mode: str = "auto", flux_tol: float = 1e-11, where: str = "projection",
-                          offsets: np.ndarray | None = None, seed: np.ndarray | None = None) -> Plan:
+                          offsets: np.ndarray | None = None, seed: np.ndarray | None = None,
+                          prepare: Callable[[NeighbourProblem], NeighbourProblem] | None = None) -> Plan:
     """The discrete projection of an over-congested ``density`` as a :class:`Plan` (see the module
     docstring); the caller (:class:`CongestionProjection`) verifies it.
 
     ``seed``: cells to put in the first region besides the over-congested ones (the previous step's
     pressure support, which saves region rounds); any region is certified the same way.
+    ``prepare``: adds constraints to each restricted problem (the centre-of-mass ones).
     """
     info = {"region_cells": 0, "rounds": 0, "iterations": 0, "residual": 0.0}
     over = density > 1 + OVER_TOL
     occupied = density > 0
     saturated = (density >= 1 - SAT_TOL) | over
-    labels = saturated_components(grid, saturated)
+    labels = grid.components(saturated)
 
     def with_attached_zone(cells: np.ndarray) -> np.ndarray:
         return attached_zone(labels, cells)
@@ -194,6 +196,8 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     while True:
         info["rounds"] += 1
         problem = assemble(grid, density, region, offsets)
+        if prepare is not None:
+            problem = prepare(problem)
         if density[problem.cells].sum() > problem.cells.size * (1 + CAPACITY_TOL):
             region = grow(region)
             continue
@@ -214,7 +218,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
                     raise exc
                 fluxes, multipliers, solution = exc.fallback()  # the solvers left, on this region
             except SolverError as last:
-                if _feasible(problem):
+                if feasible(problem):
                     raise SolverError(context(f" on {problem.sources.size} cells: {last}")) from None
                 region = grow(region)
                 continue
@@ -274,8 +278,13 @@ class NeighbourProjection(CongestionProjection):
     def solve_restricted(self, problem: NeighbourProblem, ctx: StepContext):
         """Return (fluxes, capacity multipliers or None, QPSolution) for the restricted problem."""
 
+    def prepare(self, problem: NeighbourProblem) -> NeighbourProblem:
+        """The restricted problem as this projector poses it (by default as assembled)."""
+        return problem
+
     def solve(self, density, ctx, where):
         offsets = self.grid.neighbour_offsets(faces_only=self.options.neighbourhood == 4)
         seed = None if ctx.pressure is None else self.grid.neighbourhood(np.flatnonzero(ctx.pressure > 0))
         return project_on_neighbours(self.grid, density, ctx, self.solve_restricted, self.options.region,
-                                     self.options.flux_tol, where=where, offsets=offsets, seed=seed)
+                                     self.options.flux_tol, where=where, offsets=offsets, seed=seed,
+                                     prepare=self.prepare)

@@ -27,7 +27,6 @@ from schemelab_plugins.congestion._neighbour import (
     OVER_TOL,
     SAT_TOL,
     attached_zone,
-    saturated_components,
 )
 from schemelab.options import option, positive
 from schemelab.steps import CongestionProjection, Plan
@@ -114,7 +113,7 @@ class ExactOTProjection(CongestionProjection):
         grid = self.grid
         info = {"region_cells": 0, "target_cells": 0, "rounds": 0, "arcs": 0, "residual": 0.0}
         over = density > 1 + OVER_TOL
-        labels = saturated_components(grid, (density >= 1 - SAT_TOL) | over)
+        labels = grid.components((density >= 1 - SAT_TOL) | over)
 
         sources = attached_zone(labels, np.flatnonzero(over))
         targets = sources

@@ -142,7 +142,8 @@ class NeighbourQPProjection(NeighbourProjection):
         y, solution = solve(np.arange(flux_per_y.size))
         if solution.z is not None:
             y, solution = self._polish(G, offset2, flux_per_y, y, solution, solve)
-        multipliers = None if solution.z is None else problem.flux_scale * solution.z[problem.n_stay_rows:]
+        capacity_rows = slice(problem.n_stay_rows, problem.n_stay_rows + problem.cells.size)
+        multipliers = None if solution.z is None else problem.flux_scale * solution.z[capacity_rows]
         return flux_per_y * y, multipliers, solution
 
     def _polish(self, G, offset2, flux_per_y, y, solution, solve):
