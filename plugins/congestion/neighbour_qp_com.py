@@ -40,6 +40,7 @@ class CentredNeighbourQPProjection(NeighbourQPProjection):
     summary = "Step 3 with the cost (13) and each congested cluster's centre of mass kept (off walls)"
     diagnostics = NeighbourQPProjection.diagnostics + ("clusters", "wall_clusters", "infeasible_clusters",
                                                        "balance_residual")
+    _counts: dict = {}  # this step's diagnostics, replaced (never mutated) as the solve goes
 
     def prepare(self, problem):
         """Group the edges by the cluster of their source; a cluster touching a wall gets no group."""
@@ -54,7 +55,8 @@ class CentredNeighbourQPProjection(NeighbourQPProjection):
         walled[labels[problem.sources[on_wall]]] = True
         group = np.full(n, -1)
         group[~walled] = np.arange(int((~walled).sum()))
-        self._counts.update(clusters=int((~walled).sum()), wall_clusters=int(walled.sum()), infeasible_clusters=0)
+        self._counts = dict(self._counts, clusters=int((~walled).sum()), wall_clusters=int(walled.sum()),
+                            infeasible_clusters=0)
         return dataclasses.replace(problem, edge_group=group[labels[problem.edge_source]])
 
     def solve_restricted(self, problem, ctx):
@@ -67,8 +69,8 @@ class CentredNeighbourQPProjection(NeighbourQPProjection):
             if not feasible(plain):
                 raise  # the region is too small for any plan: it grows
             fluxes, multipliers, solution = super().solve_restricted(plain, ctx)
-            self._counts.update(clusters=0, infeasible_clusters=problem.n_groups)
-        self._counts["balance_residual"] = _balance_residual(problem, fluxes)
+            self._counts = dict(self._counts, clusters=0, infeasible_clusters=problem.n_groups)
+        self._counts = dict(self._counts, balance_residual=_balance_residual(problem, fluxes))
         return fluxes, multipliers, solution
 
     def solve(self, density, ctx, where):
