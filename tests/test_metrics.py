@@ -97,3 +97,41 @@ def test_dust_counts_the_mass_faster_than_the_initial_flow(tmp_path):
     # the synthetic run lost 0.2 h of 5 h and gained the dust's 0.2 h: no net loss through the walls
     assert values["walls"] == pytest.approx(0.0, abs=1e-14)
     assert Dust(Dust.Options(factor=2.5)).compute(CaseOutputs(tmp_path), None)["max"] == 0.0
+
+
+def test_striping_is_zero_on_fronts_and_the_amplitude_on_alternating_rows(tmp_path):
+    from schemelab_plugins.metrics.striping import Striping, one_cell_oscillation
+
+    from schemelab.metrics import CaseOutputs
+
+    x = np.arange(12)
+    front = np.tile(np.clip(1.0 - 0.3 * (x - 3), 0.0, 1.0), (8, 1)).T  # monotone in x, constant in y: no stripes
+    assert one_cell_oscillation(front).max() == 0.0
+    rows = np.where(x % 2 == 0, 1.0, 0.4)
+    stripes = np.tile(rows, (8, 1))  # alternating along the second axis, amplitude 0.6
+    z = one_cell_oscillation(stripes)
+    np.testing.assert_allclose(z[1:-1, 1:-1], 0.6, rtol=1e-15)
+    assert z[:, 0].max() == 0.0 and z[:, -1].max() == 0.0  # wall cells are not judged
+    rho0, u0 = np.zeros(50), np.zeros(50)
+    rho0[10:20] = 1.0
+    rho1 = rho0.copy()
+    rho1[12] = 0.5  # one dip of 0.5 inside the block
+    synthetic_run(tmp_path, [(0.0, rho0, u0), (0.1, rho1, u0)])
+    values = Striping(Striping.Options(times=[0.0, 0.1])).compute(CaseOutputs(tmp_path), None)
+    assert values["striping@0"] == 0.0 and values["striping@0.1"] == pytest.approx(0.5 / 10, rel=1e-14)
+    assert values["first_t"] == pytest.approx(0.1)
+
+
+def test_symmetry_is_the_largest_mirror_difference(tmp_path):
+    from schemelab_plugins.metrics.symmetry import Symmetry
+
+    from schemelab.metrics import CaseOutputs
+
+    rho, u = np.zeros(50), np.zeros(50)
+    rho[10:20], u[10:20] = 1.0, 1.0
+    rho[30:40], u[30:40] = 1.0, -1.0  # the mirror image of the first block about x = 0.5
+    rho1, u1 = rho.copy(), u.copy()
+    u1[30] = -0.75
+    synthetic_run(tmp_path, [(0.0, rho, u), (0.1, rho1, u1)])
+    values = Symmetry().compute(CaseOutputs(tmp_path), None)
+    assert values == {"density": 0.0, "momentum": pytest.approx(0.25, rel=1e-14)}
