@@ -210,3 +210,20 @@ def test_ctrl_c_keeps_the_finished_cases(tmp_path):
     assert again.returncode == 0
     assert f"{len(finished)} already finished (skipped), {5 - len(finished)} to run" in again.stdout
     assert {r["case"] for r in finished} <= {r["case"] for r in read_csv(out / "results.csv")}
+
+
+def test_a_reference_matching_several_cases_is_the_one_on_the_same_grid(tmp_path):
+    """``reference: {projector: isotonic-1d}`` matches both grids: each case is compared to the
+    isotonic-1d case of its own ``domain.h`` (the parameter those two differ in), so the reference
+    cases are at distance 0 from themselves; a table's ``where`` keeps the matching rows only."""
+    metrics = [{"metric": "reference-distance", "reference": {"scheme.congestion_projection.plugin": "isotonic-1d"}}]
+    report = {"tables": [{"title": "fine", "where": {"domain.h": [0.01]},
+                          "columns": ["scheme.congestion_projection.plugin", "domain.h", "reference-distance.l1@0.2"]}]}
+    path, out = write_study(tmp_path, metrics=metrics, report=report), tmp_path / "out"
+    assert study_cli(str(path), "-o", str(out), "-q").returncode == 0
+    rows = read_csv(out / "results.csv")
+    for row in rows:
+        distance = float(row["reference-distance.l1@0.2"])
+        assert (distance == 0.0) == (row["scheme.congestion_projection.plugin"] == "isotonic-1d"), row
+    table = (out / "report.md").read_text().split("## fine")[1]
+    assert "| 0.01 |" in table and "| 0.02 |" not in table

@@ -2,13 +2,14 @@
 
 ``report`` keys of a study file (each a list):
 
-- ``tables``: ``{title, columns, ratio: {column, to: {parameter: value}}}``; columns default to
-  the parameters and every metric; ``ratio`` adds ``<column>/ref``, the value over the one of
-  the case matching ``to`` (e.g. solve times relative to piqp);
+- ``tables``: ``{title, columns, where, ratio: {column, to: {parameter: value}}}``; columns default
+  to the parameters and every metric; ``where`` keeps the matching cases (as for plots); ``ratio``
+  adds ``<column>/ref``, the value over the one of the case matching ``to`` (e.g. solve times
+  relative to piqp);
 - ``orders``: ``{x, y, group}``: per group, the observed order log(y_k/y_k+1)/log(x_k/x_k+1)
   between successive values of x (refinement studies);
 - ``plots``: ``{x, y, group, where, kind: line | bar, logx, logy, title, file}``; y may be a list;
-  ``where`` (``{parameter: value}``) keeps the matching cases;
+  ``where`` (``{parameter: value or [values]}``) keeps the matching cases;
 - ``snapshots``: ``{times, where}``: the density (and velocity) of every completed case matching
   ``where`` (``{parameter: value}``; all cases without it) at the outputs nearest to ``times``, e.g.
   the paper's snapshot times, as ``snapshots/<case>.png`` (a granular case: its density beside its
@@ -121,7 +122,9 @@ def plot(rows: list[dict], spec: dict, path: Path) -> Path:
 
 
 def _matches(row: dict, where: dict) -> bool:
-    return all(str(row.get(k)) == str(v) or row.get(k) == v for k, v in where.items())
+    """Whether the case has each parameter of ``where`` at its value (or at one of a list of values)."""
+    return all(any(str(row.get(k)) == str(v) or row.get(k) == v for v in (values if isinstance(values, list) else [values]))
+               for k, values in where.items())
 
 
 def snapshot_pictures(completed: list[dict], spec: dict, output: Path) -> list[tuple[str, Path]]:
@@ -182,9 +185,10 @@ def write_report(title: str, description: str, report: dict, rows: list[dict], o
     for spec in tables:
         columns = list(spec.get("columns") or (["name"] if any(r.get("name") for r in rows) else [])
                        + parameter_keys + metric_columns)
+        shown = [r for r in completed if _matches(r, spec.get("where") or {})]
         if "ratio" in spec:
-            columns.append(ratio_column(completed, spec["ratio"]))
-        parts += [f"## {spec.get('title', 'Results')}", "", _markdown_table(completed, columns), ""]
+            columns.append(ratio_column(shown, spec["ratio"]))
+        parts += [f"## {spec.get('title', 'Results')}", "", _markdown_table(shown, columns), ""]
     for spec in report.get("orders", []):
         order_rows, columns = orders_rows(completed, spec)
         parts += [f"## {spec.get('title', 'Observed orders of ' + spec['y'])}", "",

@@ -16,7 +16,7 @@ from ..errors import SchemelabError
 from ..metrics import CaseOutputs
 from ..output import write_atomic
 from .jobs import CASE_FILE
-from .spec import Case, MetricSpec, Study, digest, matches
+from .spec import Case, MetricSpec, Study, digest, matches, same_value
 
 RESULTS = "results.csv"
 FIXED_COLUMNS = ("case", "name", "status", "error", "wall_time")
@@ -31,8 +31,15 @@ def outcome_of(output: Path, case: Case) -> dict | None:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
-def find_reference(study: Study, selector) -> Case:
+def find_reference(study: Study, selector, case: Case | None = None) -> Case:
+    """The one case ``selector`` names. When a mapping matches several cases, those that share the
+    asking ``case``'s values of the parameters they differ in are kept (``reference: {model: micro}``
+    in a study whose micro cases vary ``source``: the micro case of the asking case's source)."""
     found = [c for c in study.cases if matches(c, selector)]
+    if len(found) > 1 and case is not None and isinstance(selector, dict):
+        keys = {k for c in found for k in c.parameters if k in case.parameters}
+        differing = [k for k in keys if len({repr(c.parameters.get(k)) for c in found}) > 1]
+        found = [c for c in found if all(same_value(c.parameters.get(k), case.parameters[k]) for k in differing)]
     if len(found) != 1:
         names = ", ".join(c.case_id for c in found) or "none"
         raise SchemelabError(f"reference {selector!r} matches {len(found)} cases ({names}); it must match one")
@@ -52,7 +59,7 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool) -
             if not with_reference:
                 continue
             try:
-                reference = find_reference(study, spec.metric.reference())
+                reference = find_reference(study, spec.metric.reference(), case)
                 if (outcome_of(output, reference) or {}).get("status") != "completed":
                     raise SchemelabError(f"reference case {reference.case_id} did not complete")
             except SchemelabError as exc:

@@ -74,10 +74,11 @@ def matches(case: Case, selector) -> bool:
     """A case name, or a mapping of parameter values (numbers compared to 1e-12) the case has."""
     if isinstance(selector, str):
         return case.name == selector
-    return all(key in case.parameters and _same(case.parameters[key], value) for key, value in selector.items())
+    return all(key in case.parameters and same_value(case.parameters[key], value) for key, value in selector.items())
 
 
-def _same(a, b) -> bool:
+def same_value(a, b) -> bool:
+    """Equal, numbers to 1e-12 relative."""
     if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
         return abs(a - b) <= 1e-12 * max(1.0, abs(a), abs(b))
     return a == b
