@@ -2,8 +2,8 @@
 # 0.2 at rest) at h = 1.2 and 0.6 (tau |v| / h = 1/2 as in the paper), to t = 12, with the Step 3 x
 # Step 4 combinations of fidelity-2d that keep the symmetry, against the granular model (500 +
 # 12500 discs of radius 0.1, e = 0, tau = 0.03; paper-example1-micro) coarse-grained on the same
-# grid, in blocks of 5 cells, at the paper's snapshot times (nearest outputs 0.96, 2.04, 5.04, 9.96,
-# 12). striping: the saturated crescent's alternating rows (issue 14). The paper's h = 0.3 is left
+# grid, in blocks of 5 cells (the distances over time in each case's macro-micro.csv; snapshots at
+# the outputs nearest the paper's times 0.96, 2.04, 5.04, 9.96, 12). striping: the saturated crescent's alternating rows (issue 14). The paper's h = 0.3 is left
 # out: its Step 1 QP takes 90-106 s per step late in the run (README, shipped studies).
 # Tens of minutes (the grains about 8 min per resolution): python -m pytest -m slow.
 title: "Example 1: Step 3 x Step 4 combinations against the grains, h = 1.2 and 0.6"
@@ -32,6 +32,8 @@ cases:
     - {name: subcell, only: {model: macro}, scheme.reconstruction.plugin: subcell}
     - {name: 4-neighbours, only: {model: macro}, scheme.congestion_projection: {plugin: neighbour-qp, neighbourhood: 4}}
     - {name: com, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com}
+    - {name: com-averaged, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
+       scheme.reconstruction.plugin: averaged}
     - {name: com-subcell, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
        scheme.reconstruction.plugin: subcell}
 metrics:
@@ -44,8 +46,9 @@ metrics:
 report:
   tables:
     - title: Against the grains (L1, W2 of the block-averaged densities) and the scheme's own scores
-      columns: [resolution, model, variant, macro-micro.l1@5.04, macro-micro.l1@12, macro-micro.w2@5.04, macro-micro.w2@12,
-                macro-micro.saturated_area_macro@12, macro-micro.saturated_area_micro@12, conservation.momentum_drift,
+      columns: [resolution, model, variant, macro-micro.l1_max, macro-micro.w2_max, macro-micro.l1@12, macro-micro.w2@12,
+                macro-micro.saturated_area_macro@12, macro-micro.saturated_area_micro@12, macro-micro.com_velocity_gap_max,
+                conservation.momentum_drift,
                 dust.max, dust.max_speed, dust.walls, striping.max, striping.striping@9.96, wall-time.total]
   plots:
     - {x: variant, y: macro-micro.w2@12, group: resolution, kind: bar, where: {model: macro},

@@ -2,7 +2,8 @@
 # +-10) at h = 0.6 and 0.3 (tau |v| / h = 1/4 as in the paper), to t = 1.02, with the Step 3 x
 # Step 4 combinations of fidelity-2d that keep the symmetry, against the granular model (2 x 5220
 # discs of radius 0.1, e = 0, tau = 0.003; paper-example2-micro) coarse-grained on the same grid,
-# in blocks of 5 cells, outputs every 0.03. Example 2 ejects dust at h/tau = 40 with the paper's
+# in blocks of 5 cells, outputs every 0.03 (the distances over time are in each case's
+# macro-micro.csv and .png; the table gives the largest and the last). Example 2 ejects dust at h/tau = 40 with the paper's
 # Step 4 (the transport removes what leaves: dust.walls). Tens of minutes (the grains about 5 min
 # per resolution): python -m pytest -m slow.
 title: "Example 2: Step 3 x Step 4 combinations against the grains, h = 0.6 and 0.3"
@@ -12,7 +13,7 @@ cases:
     - {name: h0.6, domain.h: 0.6, time.tau: 0.015}
     - {name: h0.3, domain.h: 0.3, time.tau: 0.0075}
   model:
-    - {name: macro, time: {t_end: 1.02, output_every: 0.03}}
+    - {name: macro, time.t_end: 1.02, time.output_every: 0.03}
     - name: micro
       model: granular
       scheme: null
@@ -31,6 +32,8 @@ cases:
     - {name: subcell, only: {model: macro}, scheme.reconstruction.plugin: subcell}
     - {name: 4-neighbours, only: {model: macro}, scheme.congestion_projection: {plugin: neighbour-qp, neighbourhood: 4}}
     - {name: com, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com}
+    - {name: com-averaged, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
+       scheme.reconstruction.plugin: averaged}
     - {name: com-subcell, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
        scheme.reconstruction.plugin: subcell}
 metrics:
@@ -43,12 +46,13 @@ metrics:
 report:
   tables:
     - title: Against the grains (L1, W2 of the block-averaged densities) and the scheme's own scores
-      columns: [resolution, model, variant, macro-micro.l1@0.51, macro-micro.l1@0.99, macro-micro.w2@0.51,
-                macro-micro.w2@0.99, macro-micro.kinetic_energy_macro@0.99, macro-micro.kinetic_energy_micro@0.99,
+      columns: [resolution, model, variant, macro-micro.l1_max, macro-micro.w2_max, macro-micro.l1@1.02,
+                macro-micro.w2@1.02, macro-micro.kinetic_energy_macro@1.02, macro-micro.kinetic_energy_micro@1.02,
+                macro-micro.saturated_area_macro@1.02, macro-micro.saturated_area_micro@1.02, macro-micro.com_velocity_gap_max,
                 conservation.momentum_drift, dust.max, dust.max_speed, dust.walls, striping.max, wall-time.total]
   plots:
-    - {x: variant, y: macro-micro.w2@0.99, group: resolution, kind: bar, where: {model: macro},
-       title: "W2 to the grains at t = 0.99", file: w2.png}
+    - {x: variant, y: macro-micro.w2@1.02, group: resolution, kind: bar, where: {model: macro},
+       title: "W2 to the grains at t = 1.02", file: w2.png}
     - {x: variant, y: dust.walls, group: resolution, kind: bar, logy: true, where: {model: macro},
        title: "mass through the walls by t = 1.02", file: walls.png}
   snapshots:

@@ -1,7 +1,10 @@
 # Figure 1: two saturated blocks colliding head-on at speeds +1 and -1 (contact at t = 0.1 on
 # x = 0), in 1D (top of the figure: the pressure is a hat on the merged block) and in 2D (two
 # 0.5 x 0.5 squares, bottom: the pressure solves -Δp = 2 δ_Γ on the two squares with p = 0 on
-# their outer boundary). impact-pressure compares the scheme's impulse Σπ/τ with that Poisson
+# their outer boundary). Issue 14's variants beside the paper's: the 2d face neighbours only
+# (neighbour-qp-4), the centre of mass kept (neighbour-qp-com), and two other Step 4s (averaged,
+# subcell: its impulse is not where the pressure pushes, README *Fidelity in 2D*).
+# impact-pressure compares the scheme's impulse Σπ/τ with that Poisson
 # problem, solved independently with scipy.sparse on the same cells: ratio of the peaks and of
 # the totals, relative L2 distance, and the fraction of the discrete impulse outside the blocks.
 title: "Figure 1: the pressure at impact against the Poisson problem"
@@ -26,7 +29,11 @@ cases:
     - {name: neighbour-qp, scheme.congestion_projection.plugin: neighbour-qp}
     - {name: exact-ot, scheme.congestion_projection.plugin: exact-ot}
     - {name: isotonic-1d, scheme.congestion_projection.plugin: isotonic-1d}
-exclude: [{geometry: 2d, projector: isotonic-1d}]
+    - {name: neighbour-qp-4, scheme.congestion_projection: {plugin: neighbour-qp, neighbourhood: 4}}
+    - {name: neighbour-qp-com, scheme.congestion_projection.plugin: neighbour-qp-com}
+    - {name: neighbour-qp+averaged, scheme.reconstruction.plugin: averaged}
+    - {name: neighbour-qp+subcell, scheme.reconstruction.plugin: subcell}
+exclude: [{geometry: 2d, projector: isotonic-1d}, {geometry: 1d, projector: neighbour-qp-4}]
 metrics: [impact-pressure, conservation, kinetic-energy]
 report:
   tables:

@@ -7,6 +7,11 @@ base: quickstart-collision-1d.yaml
 cases:
   - {name: neighbour-qp}
   - {name: neighbour-qp+averaged, scheme.reconstruction.plugin: averaged}
+  - {name: neighbour-qp+subcell, scheme.reconstruction.plugin: subcell}
+  - {name: neighbour-qp-com+subcell, scheme.congestion_projection.plugin: neighbour-qp-com,
+     scheme.reconstruction.plugin: subcell}
+  - {name: neighbour-qp-com+averaged, scheme.congestion_projection.plugin: neighbour-qp-com,
+     scheme.reconstruction.plugin: averaged}
   - {name: neighbour-lp, scheme.congestion_projection.plugin: neighbour-lp}
   - {name: exact-ot, scheme.congestion_projection.plugin: exact-ot}
   - {name: isotonic-1d, scheme.congestion_projection.plugin: isotonic-1d}

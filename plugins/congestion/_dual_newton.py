@@ -100,8 +100,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     cells, sources = problem.cells, problem.sources
     nc, ns = cells.size, sources.size
     d = problem.edge_offset.shape[1]
-    group = getattr(problem, "edge_group", None)
-    n_groups = 0 if group is None or group.size == 0 else int(group.max()) + 1
+    group, n_groups = problem.edge_group, problem.n_groups
     n_bounded = nc + ns
     # a_e = e_{p_i} - e_{p_j} - e_{q_i} (- o_e on λ_k): column and coefficient of each of its entries
     columns = np.column_stack([np.searchsorted(cells, problem.edge_source), np.searchsorted(cells, problem.edge_target),

@@ -24,6 +24,13 @@ connected component, 3^d - 1 adjacency), over all of its mass M_k:
 
 so that Step 4 adds the same momentum as the paper's (exactly the plan's shift / τ per cluster:
 none with ``neighbour-qp-com`` off the walls). ``restitution``: as in ``momentum``.
+
+What it costs: inside a cluster the impulse no longer goes where the pressure pushes. In a head-on
+collision the deficit of each block is the opposite of the other's, so the cluster's common
+velocity gets nothing back and each block keeps part of its approach velocity: the projections of
+the next steps must stop it, and the impulse pressure summed over the collision is 3.3 (1D) and
+5.3 (2D) times the exact one, where the paper's Step 4 gives 0.99 and 0.91 (paper-fig1-collision-2d,
+README *Fidelity in 2D*). A dust-free Step 4 whose impulse is the pressure's is open.
 """
 
 import numpy as np
