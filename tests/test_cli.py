@@ -60,7 +60,8 @@ def test_fields_nc_layout_in_2d(tmp_path):
 @pytest.mark.parametrize(
     "args,words",
     [
-        (["--set", "scheme.congestion_projection.plugin=nope"], "registered: entropic-ot, exact-ot, isotonic-1d, neighbour-lp, neighbour-qp, none"),
+        (["--set", "scheme.congestion_projection.plugin=nope"],
+         "registered: entropic-ot, exact-ot, isotonic-1d, neighbour-lp, neighbour-qp, neighbour-qp-com, none"),
         (["--set", "time.tau=0"], "time.tau"),
         (["--set", "initial.0.density=2"], "initial[0].density"),
         (["--set", "scheme.velocity_projection.c=1"], "scheme.velocity_projection.c"),

@@ -71,7 +71,7 @@ def test_domain_not_a_whole_number_of_cells_is_enlarged_symmetrically():
         (["scheme.velocity_projection.c=1.5"], "scheme.velocity_projection.c", "(0, 1)"),
         (["scheme.velocity_projection.backend=nosuchsolver"], "scheme.velocity_projection.backend", "installed"),
         (["scheme.congestion_projection.plugin=exact"], "scheme.congestion_projection.plugin",
-         "registered: entropic-ot, exact-ot, isotonic-1d, neighbour-lp, neighbour-qp, none"),
+         "registered: entropic-ot, exact-ot, isotonic-1d, neighbour-lp, neighbour-qp, neighbour-qp-com, none"),
         (["scheme.congestion_projection.epsilon=0.1"], "scheme.congestion_projection.epsilon", "accepted: backend"),
         (["scheme.velocity_projection.pairs=some"], "scheme.velocity_projection.pairs", "'auto' | 'neighbours'"),
         (["initial.0.velocity=[1.0, 2.0]"], "initial[0].velocity", "1D"),
