@@ -111,13 +111,16 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         balance = n_bounded + d * np.maximum(group, 0)[:, None] + np.arange(d)
         columns = np.column_stack([columns, balance])
         coefficients = np.column_stack([coefficients, np.where(grouped[:, None], -problem.edge_offset, 0.0)])
+    squared = coefficients**2
     w = density[problem.edge_source] / (2.0 * np.sum(problem.edge_offset**2, axis=1))
     linear = np.concatenate([1.0 - density[cells], density[sources], np.zeros(d * n_groups)])
     bound = d * density[sources].sum()
     bounded = np.arange(linear.size) < n_bounded
 
     def project(x):
-        return np.where(bounded, np.maximum(x, 0.0), x)
+        y = x.copy()
+        np.maximum(y[:n_bounded], 0.0, out=y[:n_bounded])
+        return y
 
     def objective(x):
         s = np.einsum("ek,ek->e", coefficients, x[columns])
@@ -159,7 +162,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
                               f"(projected gradient {residual:.3g} > {tol:g})")
         # Exact ties count half: at a cold start every flux sits at its switching point.
         weight = w * np.where(s > 0, 1.0, np.where(s == 0, 0.5, 0.0))
-        curvature = np.bincount(columns.ravel(), (coefficients**2 * weight[:, None]).ravel(), x.size)
+        curvature = np.bincount(columns.ravel(), (squared * weight[:, None]).ravel(), x.size)
         regularisation = max(float(curvature.max(initial=0.0)), 1.0) * REGULARISATION
         # Bertsekas's ε-active set, in the units of x: a variable that the scaled gradient step
         # -∇f/curvature would take to its bound is held there. A saturated cell (gradient
@@ -215,9 +218,13 @@ class NewtonSystem:
         index = np.full(held.size, -1)
         index[self.variables] = np.arange(n)
         self.local = index[columns]  # -1 for a held stay multiplier
-        self.coefficients = coefficients
-        m, k = columns.shape
-        pairs = [(a, b) for a in range(k) for b in range(a + 1, k)]
+        on = self.local >= 0
+        self.diagonal_variable = self.local[on]  # the diagonal terms weight_e c²: variable, edge, c²
+        self.diagonal_edge = np.nonzero(on)[0]
+        self.diagonal_coefficient = (coefficients**2)[on]
+        m = columns.shape[0]
+        present = [k for k in range(columns.shape[1]) if (self.local[:, k] >= 0).any()]  # no held-only column
+        pairs = [(a, b) for i, a in enumerate(present) for b in present[i + 1:]]
         u = np.concatenate([self.local[:, a] for a, _ in pairs])
         v = np.concatenate([self.local[:, b] for _, b in pairs])
         self.edge = np.tile(np.arange(m), len(pairs))
@@ -248,8 +255,7 @@ class NewtonSystem:
         n = self.variables.size
         data = np.bincount(self.slot, weight[self.edge] * self.sign * (free[self.rows] & free[self.cols]),
                            self.indices.size)
-        on = self.local >= 0
-        diagonal = np.bincount(self.local[on], (self.coefficients**2 * weight[:, None])[on], n)
+        diagonal = np.bincount(self.diagonal_variable, weight[self.diagonal_edge] * self.diagonal_coefficient, n)
         data[self.diagonal_slot] = np.where(free, diagonal + regularisation, 1.0)
         H = sp.csc_matrix((data, self.indices, self.indptr), shape=(self.variables.size,) * 2)
         if self.solver is None:
