@@ -155,9 +155,12 @@ def test_paper_example2_coarse_completes():
 
 
 def test_two_cubes_collide_in_3d():
+    """Four steps: the cubes overlap from the third (t = 0.1875) on. Later Step 1's pairs (auto) grow
+    from 12 000 to 80 000 as the merged cubes spread: to t = 0.5 the run took 15 s, piqp 5.9 s on
+    each of the last two QPs (Clarabel 8.8 s in all; a performance issue of its own)."""
     config = {
         "domain": {"lower": [-1.0, -1.0, -1.0], "upper": [1.0, 1.0, 1.0], "h": 0.125},
-        "time": {"tau": 0.0625, "t_end": 0.5, "output_every": 0.25},
+        "time": {"tau": 0.0625, "t_end": 0.25, "output_every": 0.125},
         "scheme": {"transport": {"outflow": "remove"}},
         "initial": [{"shape": "box", "lower": [-0.625, -0.25, -0.25], "upper": [-0.125, 0.25, 0.25],
                      "density": 1.0, "velocity": [1.0, 0.0, 0.0]},

@@ -32,8 +32,9 @@ def blob_2d():
     return grid, np.where(r2 < 0.05, 1.5, np.where(r2 < 0.2, 0.5, 0.0))
 
 
-@pytest.mark.parametrize("method", ["convolutional", "pot"])
+@pytest.mark.parametrize("method", ["convolutional", pytest.param("pot", marks=pytest.mark.slow)])
 def test_entropic_cost_tends_to_the_exact_cost(method):
+    """ε → 0 (pot: 18 s, in -m slow; test_convolutional_and_pot_agree checks it against convolutional)."""
     grid, rho = band_1d()
     exact = cost(projector("exact-ot", grid).project(rho, CTX), grid)
     gaps = []

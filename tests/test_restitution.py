@@ -94,13 +94,13 @@ def test_binary_collisions_of_a_cut_block():
 def test_lagrangian_1d_resolves_the_cut_block_as_binary_collisions():
     """lagrangian-1d, e = 1, gap ε = 0.04 (larger than τ|v|, so each impact has its own step): the
     explicit solution (1/9, 4/9, 4/3), to 1e-7: one step before the third impact Step 1 (c = 0.1)
-    already pools the two elements at the contact (mass 1e-4 each), which bounce alone first
-    (measured errors 2.7e-8, 4.7e-8, 2.7e-9). Before the fix of Step 3's round-off ties this gave
-    (0.145, 0.376, 1.333)."""
+    already pools the two elements at the contact (mass 2e-4 each), which bounce alone first
+    (measured errors 7.1e-9, 1.2e-8, 1.0e-9; 2.7e-8, 4.7e-8, 2.7e-9 with 20000 elements and
+    τ = 0.0005). Before the fix of Step 3's round-off ties this gave (0.145, 0.376, 1.333)."""
     blocks = [(-1.0, 0.0, 1.0), (0.0, 0.5, 0.0), (0.54, 1.04, 0.0)]
     config = {"model": "lagrangian-1d", "domain": {"lower": [-1.5], "upper": [3.0], "h": 0.002},
-              "time": {"tau": 0.0005, "t_end": 1.0, "output_every": 0.5},
-              "lagrangian": {"elements": 20000, "restitution": 1.0},
+              "time": {"tau": 0.001, "t_end": 1.0, "output_every": 0.5},
+              "lagrangian": {"elements": 10000, "restitution": 1.0},
               "initial": [{"shape": "box", "lower": [lo], "upper": [hi], "density": 1.0, "velocity": [v]}
                           for lo, hi, v in blocks]}
     result = run(config, progress=False)
