@@ -93,13 +93,21 @@ class CaseOutputs:
         with open(path, newline="") as f:
             return list(csv.DictReader(f))
 
-    def at(self, t: float):
-        """``(density, momentum)`` at the output time closest to t (which must be an output time)."""
-        times, density, momentum = self.fields
+    def output_index(self, t: float) -> int:
+        """The index of output time t (a negative t: the last output); t must be an output time."""
+        times = self.fields[0]
+        if t < 0:
+            return len(times) - 1
         k = int(np.argmin(np.abs(times - t)))
         if abs(times[k] - t) > 1e-9 * max(1.0, abs(t)):
             raise MetricError(f"t = {t:g} is not an output time of {self.directory.name} (outputs: "
                               f"{', '.join(f'{s:g}' for s in times[:8])}{' ...' if len(times) > 8 else ''})")
+        return k
+
+    def at(self, t: float):
+        """``(density, momentum)`` at the output time closest to t (which must be an output time)."""
+        _, density, momentum = self.fields
+        k = self.output_index(t)
         return density[k], momentum[k]
 
 

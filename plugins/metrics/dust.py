@@ -51,9 +51,7 @@ class Dust(Metric):
                   "walls": max(0.0, 1.0 - float(case.diagnostics["mass"][-1]) / float(case.diagnostics["mass"][0])),
                   "max_speed": float(speed.max() / u0)}
         for t in self.options.times:
-            k = len(times) - 1 if t < 0 else int(np.argmin(np.abs(times - t)))
-            if abs(times[k] - (times[-1] if t < 0 else t)) > 1e-9 * max(1.0, abs(t)):
-                raise MetricError(f"t = {t:g} is not an output time of {case.directory.name}")
+            k = case.output_index(t)
             values[f"dust@{time_label(float(times[k]))}"] = float(dust[k])
         return values
 

@@ -59,9 +59,7 @@ class Striping(Metric):
         values = {"max": float(striping.max()), "final": float(striping[-1]),
                   "first_t": float(times[above[0]]) if above.size else -1.0}
         for t in self.options.times:
-            k = len(times) - 1 if t < 0 else int(np.argmin(np.abs(times - t)))
-            if abs(times[k] - (times[-1] if t < 0 else t)) > 1e-9 * max(1.0, abs(t)):
-                raise MetricError(f"t = {t:g} is not an output time of {case.directory.name}")
+            k = case.output_index(t)
             values[f"striping@{time_label(float(times[k]))}"] = float(striping[k])
         return values
 
