@@ -29,7 +29,7 @@ What it costs: inside a cluster the impulse no longer goes where the pressure pu
 collision the deficit of each block is the opposite of the other's, so the cluster's common
 velocity gets nothing back and each block keeps part of its approach velocity: the projections of
 the next steps must stop it, and the impulse pressure summed over the collision is 3.3 (1D) and
-5.3 (2D) times the exact one, where the paper's Step 4 gives 0.99 and 0.91 (paper-fig1-collision-2d,
+5.3 (2D) times the exact one, where the paper's Step 4 gives 0.96 and 0.91 (paper-fig1-collision-2d,
 README *Fidelity in 2D*). A dust-free Step 4 whose impulse is the pressure's is open.
 """
 
