@@ -125,14 +125,28 @@ def test_unequal_blocks_keep_their_momentum_with_the_centred_projection(reconstr
     assert np.polyfit(result.times[late], centre[late], 1)[0] == pytest.approx(1 / 3, abs=1e-9)
 
 
-def test_unequal_blocks_at_one_cell_per_step_have_no_centred_plan_and_the_records_say_so():
-    """τ|v|/h = 1: the overlap is two cells and the short block's end would have to send 1.35 cells
-    of mass in one step: the constraint is dropped at that step and counted, the momentum is lost as
-    with the paper's projection (README, neighbour-qp-com)."""
+def test_unequal_blocks_at_one_cell_per_step_keep_their_momentum_with_two_cell_moves():
+    """τ|v|/h = 1: the overlap is two cells and the short block's end would have to pass 1.35 cells of
+    mass in one step, more than a one-cell cut carries: that step is solved again with moves of up
+    to two cells (measured drift 1.9e-13, merged block at 1/3 to 1e-13)."""
     result = unequal_blocks(0.01)
     d = result.diagnostics
+    assert d["congestion_projection_widened"].sum() >= 1 and d["congestion_projection_infeasible_clusters"].max() == 0
+    assert np.abs(d["momentum_x"] - d["momentum_x"][0]).max() <= 1e-10 * abs(d["momentum_x"][0])
+    assert d["max_density"].max() <= 1 + 1e-9
+    x = result.grid.axes[0]
+    centre = (result.density * x).sum(axis=1) / result.density.sum(axis=1)
+    late = result.times >= 0.3
+    assert np.polyfit(result.times[late], centre[late], 1)[0] == pytest.approx(1 / 3, abs=1e-9)
+
+
+def test_without_two_cell_moves_the_dropped_constraint_is_recorded():
+    """widen: false: no one-cell plan keeps the centre of mass at the collision step; the constraint
+    is dropped there and counted, and the momentum is lost as with the paper's projection."""
+    result = unequal_blocks(0.01, congestion_projection={"plugin": "neighbour-qp-com", "widen": False})
+    d = result.diagnostics
     dropped = d["congestion_projection_infeasible_clusters"] > 0
-    assert dropped.any()
+    assert dropped.any() and d["congestion_projection_widened"].max() == 0
     jumps = np.abs(np.diff(d["momentum_x"]))
     assert jumps[~dropped[1:]].max() <= 1e-10  # conserved on every other step
     assert jumps[dropped[1:]].max() > 0.1

@@ -137,8 +137,8 @@ def assemble(grid: Grid, density: np.ndarray, region: np.ndarray, offsets: np.nd
     ``capacity``: with the capacity rows ρ_j ≤ 1 (without, only the stay rows: the JKO transport).
     """
     sources = region[density[region] > 0]
-    cells = grid.neighbourhood(region) if capacity else np.zeros(0, int)
     src, tgt, off = grid.neighbours(sources, offsets)
+    cells = np.union1d(grid.neighbourhood(region), tgt) if capacity else np.zeros(0, int)  # tgt: wider offsets
     return NeighbourProblem(sources, cells, src, tgt, off, density, capacity)
 
 

@@ -16,8 +16,10 @@ with one-cell moves: the flux across any cut of a saturated block is at most the
 cell before it, so an overlap that the exact projection resolves by pushing more than one cell's
 mass out of one end of the block has no neighbour plan that keeps the centre of mass (two unequal
 blocks at τ|v|/h = 1: the overlap is two cells, the short block's end would have to send 1.35).
-Then (the restricted problem is infeasible with the constraints, feasible without, by HiGHS) they
-are dropped for that step and counted in ``infeasible_clusters``. With Step 4 (``momentum``) a step then
+Then (the restricted problem is infeasible with the constraints, feasible without, by HiGHS) the
+step is solved again with moves of up to two cells (``widen``: offsets |o|∞ ≤ 2, the same cost
+|o|² ζ²/ρ̃_i, so a cut passes two cells' mass; counted in ``widened``), and what is still
+infeasible is dropped for that step and counted in ``infeasible_clusters``. With Step 4 (``momentum``) a step then
 conserves momentum to the solver's tolerance whenever no wall is touched: Σ_j E_j = Σ_i Ẽ_i +
 Σ_e ζ_e (x_j - x_i)/τ. The dual Newton method takes the constraints as free multipliers λ_k
 (:mod:`._dual_newton`); a QP back-end of the fallback chain gets each equality as two inequalities.
@@ -26,12 +28,15 @@ pressure that the region's rim does not see, so π is the cost's pressure, not t
 """
 
 import dataclasses
+import itertools
+from dataclasses import dataclass
 
 import numpy as np
 
 from schemelab import hookimpl
 from schemelab.errors import SolverError
-from schemelab_plugins.congestion._neighbour import feasible
+from schemelab.options import option
+from schemelab_plugins.congestion._neighbour import feasible, project_on_neighbours
 from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
 
 
@@ -39,7 +44,12 @@ class CentredNeighbourQPProjection(NeighbourQPProjection):
     name = "neighbour-qp-com"
     summary = "Step 3 with the cost (13) and each congested cluster's centre of mass kept (off walls)"
     diagnostics = NeighbourQPProjection.diagnostics + ("clusters", "wall_clusters", "infeasible_clusters",
-                                                       "balance_residual")
+                                                       "widened", "balance_residual")
+
+    @dataclass
+    class Options(NeighbourQPProjection.Options):
+        widen: bool = option(True, "solve a step again with moves of up to two cells when no one-cell plan keeps "
+                                   "a cluster's centre of mass")
     _counts: dict = {}  # this step's diagnostics, replaced (never mutated) as the solve goes
 
     def prepare(self, problem):
@@ -74,10 +84,21 @@ class CentredNeighbourQPProjection(NeighbourQPProjection):
         return fluxes, multipliers, solution
 
     def solve(self, density, ctx, where):
-        self._counts = {"clusters": 0, "wall_clusters": 0, "infeasible_clusters": 0, "balance_residual": 0.0}
+        self._counts = {"clusters": 0, "wall_clusters": 0, "infeasible_clusters": 0, "widened": 0,
+                        "balance_residual": 0.0}
         plan = super().solve(density, ctx, where)
+        if self._counts["infeasible_clusters"] and self.options.widen:
+            self._counts = dict(self._counts, widened=1)
+            plan = project_on_neighbours(self.grid, density, ctx, self.solve_restricted, self.options.region,
+                                         self.options.flux_tol, where=where, offsets=self._two_cell_offsets(),
+                                         prepare=self.prepare)
         plan.info.update(self._counts)
         return plan
+
+    def _two_cell_offsets(self) -> np.ndarray:
+        offsets = np.array([o for o in itertools.product(range(-2, 3), repeat=self.grid.dim) if any(o)], dtype=np.int64)
+        return offsets[np.abs(offsets).sum(axis=1) == np.abs(offsets).max(axis=1)] \
+            if self.options.neighbourhood == 4 else offsets
 
 
 def _balance_residual(problem, fluxes) -> float:
