@@ -54,11 +54,13 @@ def test_rods_filling_blocks_follow_the_sticky_block_solution(tmp_path):
     assert values["l1_density@0.6"] <= 2 * tau * changes
 
 
-@pytest.mark.parametrize("name", ["paper-example2-micro-coarse", "paper-example1-micro-coarse"])
+@pytest.mark.parametrize("name", ["paper-example2-micro-coarse",
+                                  pytest.param("paper-example1-micro-coarse", marks=pytest.mark.slow)])
 def test_coarse_macro_micro_study(name, tmp_path):
     """Both models run, the comparison is written, and its curves obey the exact laws: at t = 0 the
     left cloud moves at (10, 0) in both; the grains' kinetic energy starts at ½ M |u|² (M: the grains'
-    mass, area / max_fraction) and never increases (e = 0); total momentum is conserved by both."""
+    mass, area / max_fraction) and never increases (e = 0); total momentum is conserved by both.
+    Example 1's (19 s, disc groups) runs with -m slow; Example 2's exercises the same path by default."""
     output = tmp_path / name
     result = run_study(STUDIES / f"{name}.yaml", output, jobs=1, progress=False, log=lambda *a: None)
     assert result.ok
