@@ -133,3 +133,17 @@ class Metric:
 
 def time_label(t: float) -> str:
     return f"{t:g}"
+
+
+def series_summary(case: CaseOutputs, name: str, series: np.ndarray, threshold: float,
+                   times: list[float]) -> dict[str, float]:
+    """A quantity over the outputs: ``max``, ``final``, ``first_t`` (the first output where it exceeds
+    ``threshold``, -1: none) and ``<name>@t`` at each requested output time (negative: the last)."""
+    output_times = case.fields[0]
+    above = np.flatnonzero(series > threshold)
+    values = {"max": float(series.max()), "final": float(series[-1]),
+              "first_t": float(output_times[above[0]]) if above.size else -1.0}
+    for t in times:
+        k = case.output_index(t)
+        values[f"{name}@{time_label(float(output_times[k]))}"] = float(series[k])
+    return values

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.metrics import Metric, MetricError, time_label
+from schemelab.metrics import Metric, MetricError, series_summary
 from schemelab.options import option, positive
 
 
@@ -35,7 +35,7 @@ class Dust(Metric):
         times: list[float] = option([-1.0], "output times to report the dust at (-1: the last output)")
 
     def compute(self, case, reference):
-        times, density, momentum = case.fields
+        _, density, momentum = case.fields
         vol = case.grid.cell_volume
         occupied = density > 0
         speed = np.zeros(density.shape)
@@ -45,14 +45,9 @@ class Dust(Metric):
             raise MetricError("dust needs initial data that moves (the largest initial speed is 0)")
         mass0 = float(density[0].sum() * vol)
         dust = np.where(speed > self.options.factor * u0, density, 0.0).sum(axis=1) * vol / mass0
-        above = np.flatnonzero(dust > self.options.threshold)
-        values = {"max": float(dust.max()), "final": float(dust[-1]),
-                  "first_t": float(times[above[0]]) if above.size else -1.0,
-                  "walls": max(0.0, 1.0 - float(case.diagnostics["mass"][-1]) / float(case.diagnostics["mass"][0])),
-                  "max_speed": float(speed.max() / u0)}
-        for t in self.options.times:
-            k = case.output_index(t)
-            values[f"dust@{time_label(float(times[k]))}"] = float(dust[k])
+        values = series_summary(case, "dust", dust, self.options.threshold, self.options.times)
+        values.update(walls=max(0.0, 1.0 - float(case.diagnostics["mass"][-1]) / float(case.diagnostics["mass"][0])),
+                      max_speed=float(speed.max() / u0))
         return values
 
 

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.metrics import Metric, MetricError, time_label
+from schemelab.metrics import Metric, MetricError, series_summary
 from schemelab.options import option, positive
 
 
@@ -49,19 +49,13 @@ class Striping(Metric):
         times: list[float] = option([-1.0], "output times to report the striping at (-1: the last output)")
 
     def compute(self, case, reference):
-        times, density, _ = case.fields
+        _, density, _ = case.fields
         grid = case.grid
         mass0 = float(density[0].sum())
         if mass0 == 0:
             raise MetricError("striping needs a non-empty initial density")
         striping = np.array([one_cell_oscillation(grid.unflatten(rho)).sum() for rho in density]) / mass0
-        above = np.flatnonzero(striping > self.options.threshold)
-        values = {"max": float(striping.max()), "final": float(striping[-1]),
-                  "first_t": float(times[above[0]]) if above.size else -1.0}
-        for t in self.options.times:
-            k = case.output_index(t)
-            values[f"striping@{time_label(float(times[k]))}"] = float(striping[k])
-        return values
+        return series_summary(case, "striping", striping, self.options.threshold, self.options.times)
 
 
 @hookimpl
