@@ -78,12 +78,13 @@ class Grid:
         """Shape a flat field (size, ...) as (*shape, ...)."""
         return values.reshape(self.shape + values.shape[1:])
 
-    def neighbour_offsets(self, faces_only: bool = False) -> np.ndarray:
+    def neighbour_offsets(self, faces_only: bool = False, reach: int = 1) -> np.ndarray:
         """The 3^d - 1 offsets of the cells sharing a face, an edge or a vertex with a cell; with
-        ``faces_only`` the 2d offsets of the cells sharing a face (the "4 neighbours" in 2D)."""
-        offsets = [o for o in itertools.product((-1, 0, 1), repeat=self.dim) if any(o)]
+        ``faces_only`` the 2d offsets of the cells sharing a face (the "4 neighbours" in 2D); with
+        ``reach`` r the offsets of |o|∞ ≤ r instead ((2r + 1)^d - 1, or 2dr along the axes only)."""
+        offsets = [o for o in itertools.product(range(-reach, reach + 1), repeat=self.dim) if any(o)]
         offsets = np.array(offsets, dtype=np.int64)
-        return offsets[np.abs(offsets).sum(axis=1) == 1] if faces_only else offsets
+        return offsets[np.count_nonzero(offsets, axis=1) == 1] if faces_only else offsets
 
     def neighbours(self, cells: np.ndarray, offsets: np.ndarray | None = None):
         """Neighbour pairs (i, j) of the given flat cells, j inside the grid.

@@ -283,8 +283,13 @@ class NeighbourProjection(CongestionProjection):
         return problem
 
     def solve(self, density, ctx, where):
-        offsets = self.grid.neighbour_offsets(faces_only=self.options.neighbourhood == 4)
         seed = None if ctx.pressure is None else self.grid.neighbourhood(np.flatnonzero(ctx.pressure > 0))
+        return self.project_on_stencil(density, ctx, where, reach=1, seed=seed)
+
+    def project_on_stencil(self, density, ctx, where, reach: int, seed: np.ndarray | None = None) -> Plan:
+        """:func:`project_on_neighbours` with this projector's cost and options, fluxes to the cells
+        of the ``neighbourhood`` within ``reach`` cells (1: the paper's)."""
+        offsets = self.grid.neighbour_offsets(faces_only=self.options.neighbourhood == 4, reach=reach)
         return project_on_neighbours(self.grid, density, ctx, self.solve_restricted, self.options.region,
                                      self.options.flux_tol, where=where, offsets=offsets, seed=seed,
                                      prepare=self.prepare)

@@ -28,7 +28,6 @@ pressure that the region's rim does not see, so π is the cost's pressure, not t
 """
 
 import dataclasses
-import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,7 +35,7 @@ import numpy as np
 from schemelab import hookimpl
 from schemelab.errors import SolverError
 from schemelab.options import option
-from schemelab_plugins.congestion._neighbour import feasible, project_on_neighbours
+from schemelab_plugins.congestion._neighbour import feasible
 from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
 
 
@@ -89,16 +88,9 @@ class CentredNeighbourQPProjection(NeighbourQPProjection):
         plan = super().solve(density, ctx, where)
         if self._counts["infeasible_clusters"] and self.options.widen:
             self._counts = dict(self._counts, widened=1)
-            plan = project_on_neighbours(self.grid, density, ctx, self.solve_restricted, self.options.region,
-                                         self.options.flux_tol, where=where, offsets=self._two_cell_offsets(),
-                                         prepare=self.prepare)
+            plan = self.project_on_stencil(density, ctx, where, reach=2)
         plan.info.update(self._counts)
         return plan
-
-    def _two_cell_offsets(self) -> np.ndarray:
-        offsets = np.array([o for o in itertools.product(range(-2, 3), repeat=self.grid.dim) if any(o)], dtype=np.int64)
-        return offsets[np.abs(offsets).sum(axis=1) == np.abs(offsets).max(axis=1)] \
-            if self.options.neighbourhood == 4 else offsets
 
 
 def _balance_residual(problem, fluxes) -> float:
