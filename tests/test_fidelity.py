@@ -217,7 +217,7 @@ def test_subcell_adds_the_momentum_of_the_paper_step_4(seed):
     assert np.abs(ours.momentum - paper.momentum).max() > 1e-3  # it does redistribute
 
 
-def head_on_squares(reconstruction):
+def head_on_squares(reconstruction, transport="lagrangian", outflow="remove"):
     """Issue 14's case: saturated squares [0.1, 1.1] x [-0.5, 0.5] and its mirror at ∓1 on [-2, 2]²."""
     config = {"domain": {"lower": [-2.0, -2.0], "upper": [2.0, 2.0], "h": 0.1},
               "time": {"tau": 0.05, "t_end": 1.0, "output_every": 0.05},
@@ -225,7 +225,8 @@ def head_on_squares(reconstruction):
                            "velocity": [1.0, 0.0]},
                           {"shape": "box", "lower": [0.1, -0.5], "upper": [1.1, 0.5], "density": 1.0,
                            "velocity": [-1.0, 0.0]}],
-              "scheme": {"transport": {"outflow": "remove"}, "reconstruction": {"plugin": reconstruction},
+              "scheme": {"transport": {"plugin": transport, "outflow": outflow},
+                         "reconstruction": {"plugin": reconstruction},
                          "congestion_projection": {"plugin": "neighbour-qp-com"}}}
     return schemelab.run(config)
 
@@ -248,3 +249,16 @@ def test_subcell_throws_no_dust_in_the_head_on_squares():
     assert d["max_density"].max() <= 1 + 1e-9
     paper = head_on_squares("momentum")
     assert 1 - paper.diagnostics["mass"][-1] / paper.diagnostics["mass"][0] > 0.01
+
+
+def test_without_the_transport_tails_no_mass_reaches_the_walls():
+    """Issue 14's check: with the limited-downwind transport (no geometric tails) and subcell, the
+    squares complete to t = 1 with ``outflow: error`` (any loss above 1e-12 of the mass stops the
+    run), mirror symmetric and with zero total momentum to 1e-12."""
+    result = head_on_squares("subcell", transport="limited-downwind", outflow="error")
+    rho, d = result.density, result.diagnostics
+    assert result.times[-1] == pytest.approx(1.0)
+    assert d["mass"][-1] == pytest.approx(d["mass"][0], rel=1e-13)
+    assert max(np.abs(rho - rho[:, ::-1]).max(), np.abs(rho - rho[:, :, ::-1]).max()) <= 1e-12
+    assert max(np.abs(d["momentum_x"]).max(), np.abs(d["momentum_y"]).max()) <= 1e-12
+    assert d["max_density"].max() <= 1 + 1e-9

@@ -63,7 +63,7 @@ def test_builtins_come_from_the_entry_point_group():
     registry = build_registry()
     expected = {
         "velocity_projection": ["isotonic", "none", "pairwise-qp"],
-        "transport": ["lagrangian"],
+        "transport": ["lagrangian", "limited-downwind"],
         "congestion_projection": ["entropic-ot", "exact-ot", "isotonic-1d", "neighbour-lp", "neighbour-qp", "neighbour-qp-com",
                                   "none"],
         "reconstruction": ["averaged", "momentum", "subcell"],

@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 from schemelab_plugins.congestion.neighbour_lp import NeighbourLPProjection
 from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
 from schemelab_plugins.transport.lagrangian import LagrangianTransport
+from schemelab_plugins.transport.limited_downwind import LimitedDownwindTransport
 from schemelab_plugins.velocity.isotonic import IsotonicVelocityProjection
 from schemelab_plugins.velocity.pairwise_qp import PairwiseQPVelocityProjection
 
@@ -144,6 +145,71 @@ def test_integer_shift_is_an_exact_translation():
     expected = np.zeros(grid.shape)
     expected[4:8, 4:8] = 0.7
     assert np.array_equal(moved.density, expected.ravel())
+
+
+def box_averages(grid, lower, upper, value):
+    """Exact cell averages of value · 1_[lower, upper) (a box of any position) on ``grid``."""
+    weight = np.ones(grid.size)
+    for k in range(grid.dim):
+        lo = np.clip(grid.flat_centres[:, k] - grid.h / 2, lower[k], upper[k])
+        hi = np.clip(grid.flat_centres[:, k] + grid.h / 2, lower[k], upper[k])
+        weight *= (hi - lo) / grid.h
+    return value * weight
+
+
+def advect(transport, density, velocity, tau, steps):
+    for step in range(steps):
+        moved = transport.transport(density, velocity, StepContext(step, 0.0, tau))
+        density = moved.density
+        velocity = np.where(density[:, None] > 0, moved.momentum / np.where(density > 0, density, 1.0)[:, None], 0.0)
+    return density
+
+
+@pytest.mark.parametrize("velocity", [[1.0], [-0.37], [0.3, 0.2], [-0.45, 0.8]])
+@pytest.mark.parametrize("nu", [0.1, 0.37, 0.5, 0.9])
+def test_limited_downwind_translates_a_box_exactly(velocity, nu):
+    """A box of density 0.7 at any sub-cell position, moved at a uniform speed with τ|v|max/h = ν, is
+    the exact translated box's cell averages after 40 steps (to round-off), with no cell outside its
+    support; Remark 3's split is off by the numerical diffusion (its tails)."""
+    dim = len(velocity)
+    grid = Grid([-1.0] * dim, [5.0] * dim, 0.05)
+    lower, upper = np.array([1.213, 1.6][:dim]), np.array([1.88, 2.01][:dim])
+    density = box_averages(grid, lower, upper, 0.7)
+    moving = np.where(density[:, None] > 0, np.array(velocity), 0.0)
+    tau = nu * grid.h / np.abs(velocity).max()
+    exact = box_averages(grid, lower + 40 * tau * np.array(velocity), upper + 40 * tau * np.array(velocity), 0.7)
+    ours = advect(LimitedDownwindTransport(grid=grid), density, moving, tau, 40)
+    assert np.abs(ours - exact).sum() * grid.cell_volume <= 1e-13
+    assert np.count_nonzero(ours) == np.count_nonzero(exact)
+    remark3 = advect(LagrangianTransport(grid=grid), density, moving, tau, 40)
+    assert np.abs(remark3 - exact).sum() * grid.cell_volume > 1e-3
+
+
+def test_limited_downwind_holds_back_no_cell_that_nothing_refills():
+    """A lone cell, and a partly filled cell moving away from a resting saturated block, are split as
+    in Remark 3 (upwind): the limiter holds mass back only in a cell that its upstream neighbour feeds."""
+    grid = Grid([0.0], [1.0], 0.1)
+    density = np.zeros(grid.size)
+    velocity = np.zeros((grid.size, 1))
+    density[2], velocity[2] = 0.3, 0.4  # alone
+    density[5:7], density[7], velocity[7] = 1.0, 0.2, 0.5  # block at rest, then a cell leaving it
+    ctx = StepContext(1, 0.0, 0.1)
+    ours = LimitedDownwindTransport(grid=grid).transport(density, velocity, ctx)
+    np.testing.assert_array_equal(ours.density, LagrangianTransport(grid=grid).transport(density, velocity, ctx).density)
+    assert ours.density[8] == pytest.approx(0.2 * 0.5)
+
+
+def test_limited_downwind_keeps_a_front_behind_which_mass_follows():
+    """A partly filled front cell fed by a saturated one sends nothing into the empty cell ahead until
+    the translation overfills it (Després–Lagoutière's bounds), and then only the overflow."""
+    grid = Grid([0.0], [1.0], 0.1)
+    density = np.zeros(grid.size)
+    density[2:5], density[5] = 1.0, 0.4
+    velocity = np.where(density[:, None] > 0, 1.0, 0.0)
+    for tau, overflow in ((0.05, 0.0), (0.07, 0.1)):  # ν = 0.5: 0.4 + 0.5 < 1; ν = 0.7: 0.1 over
+        moved = LimitedDownwindTransport(grid=grid).transport(density, velocity, StepContext(1, 0.0, tau))
+        assert moved.density[6] == pytest.approx(overflow, abs=1e-15)
+        assert moved.density[7:].sum() == 0.0
 
 
 def over_congested(rng, grid):

@@ -1,0 +1,75 @@
+"""The remap shared by the cell-translating transports (a private module of the transport plugins).
+
+Each occupied cell i sends its mass ρ_i h^d, with its velocity and carried fields, to the 2^d
+cells ``origin_i + c``, c ∈ {0, 1}^d, with weights Π_k (frac_ik if c_k else 1 − frac_ik): the
+rigid translation of Remark 3 when frac is the fractional part of τṽ_i/h, a limited variant of it
+otherwise. Mass that leaves the domain stops the run or is removed, per ``outflow``.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from schemelab.errors import DomainExit
+from schemelab.steps import TransportResult
+
+SNAP = 1e-10  # sub-cell shifts within SNAP (in cells) of an integer are round-off: snapped
+ROUND_OFF_OUTFLOW = 1e-12  # outflow below this fraction of the mass is dust or round-off: removed in any mode
+DUST = 1e-14  # a cell left with a density below this (round-off next to ρ ≤ 1) is emptied
+
+
+def split_shift(shift: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Integer part and fraction of a shift in cells, fractions within SNAP of 0 or 1 snapped."""
+    base = np.floor(shift)
+    frac = shift - base
+    up = frac > 1 - SNAP
+    base[up] += 1
+    frac[up | (frac < SNAP)] = 0.0
+    return base.astype(np.int64), frac
+
+
+def remap(grid, density, velocity, carried, occupied, base, frac, ctx, outflow) -> TransportResult:
+    """Send the occupied cells' mass and momentum to ``origin + c`` with the weights above.
+
+    ``occupied`` are the flat indices of the cells with mass, ``base`` and ``frac`` their (n, d)
+    integer shifts and fractions; ``outflow`` is ``"error"`` or ``"remove"``.
+    """
+    origin = grid.flat_index[occupied] + base
+    mass = density[occupied]
+    values = velocity[occupied] if carried is None else np.concatenate([velocity, carried], axis=1)[occupied]
+    targets, weights, sources = [], [], []
+    for corner in itertools.product((0, 1), repeat=grid.dim):
+        corner = np.array(corner)
+        weight = np.prod(np.where(corner, frac, 1 - frac), axis=1)
+        used = weight > 0
+        targets.append(origin[used] + corner)
+        weights.append(weight[used] * mass[used])
+        sources.append(np.flatnonzero(used))
+    target = np.concatenate(targets)
+    moved = np.concatenate(weights)
+    source = np.concatenate(sources)
+    outside = np.any((target < 0) | (target >= np.array(grid.shape)), axis=1)
+    removed = moved[outside].sum() * grid.cell_volume
+    if removed > ROUND_OFF_OUTFLOW * mass.sum() * grid.cell_volume and outflow == "error":
+        first = grid.flat_centres[occupied[source[outside][np.argmax(moved[outside])]]]
+        raise DomainExit(
+            f"transport at step {ctx.step} (t = {ctx.t:g}): mass {removed:.3g} leaves the domain "
+            f"(most from the cell at x = {first.tolist()}); enlarge domain.lower/upper, or set "
+            f"scheme.transport.outflow: remove to discard it"
+        )
+    target, moved, source = target[~outside], moved[~outside], source[~outside]
+    flat = np.ravel_multi_index(tuple(target.T), grid.shape)
+    new_density = np.bincount(flat, weights=moved, minlength=grid.size)
+    pushed = np.stack(
+        [np.bincount(flat, weights=moved * values[source, k], minlength=grid.size) for k in range(values.shape[1])],
+        axis=1,
+    )
+    dust = (new_density > 0) & (new_density < DUST)
+    removed += new_density[dust].sum() * grid.cell_volume
+    new_density[dust] = 0.0
+    pushed[dust] = 0.0
+    new_momentum, others = pushed[:, :grid.dim], pushed[:, grid.dim:]
+    return TransportResult(new_density, new_momentum, {"mass_removed": removed},
+                           None if carried is None else others)
