@@ -36,6 +36,10 @@ cases:
        scheme.reconstruction.plugin: averaged}
     - {name: com-subcell, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
        scheme.reconstruction.plugin: subcell}
+    - {name: com-averaged+ld, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
+       scheme.reconstruction.plugin: averaged, scheme.transport.plugin: limited-downwind}
+    - {name: com-subcell+ld, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
+       scheme.reconstruction.plugin: subcell, scheme.transport.plugin: limited-downwind}
 metrics:
   - {metric: macro-micro, reference: {model: micro}, split: -25.5, block: 5, times: [0, 0.96, 2.04, 5.04, 9.96, 12]}
   - conservation

@@ -39,6 +39,11 @@ cases:
        scheme.reconstruction.plugin: averaged}
     - {name: com-subcell, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
        scheme.reconstruction.plugin: subcell}
+    - {name: paper+ld, only: {model: macro}, scheme.transport.plugin: limited-downwind}
+    - {name: com-averaged+ld, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
+       scheme.reconstruction.plugin: averaged, scheme.transport.plugin: limited-downwind}
+    - {name: com-subcell+ld, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
+       scheme.reconstruction.plugin: subcell, scheme.transport.plugin: limited-downwind}
 metrics:
   - {metric: macro-micro, reference: {model: micro}, split: 0.0, block: 2, times: [0.2, 0.6, 1.0]}
   - {metric: dust, times: [1.0]}

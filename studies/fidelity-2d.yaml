@@ -9,8 +9,9 @@
 #     h = 0.1, tau = 0.05: mirror symmetric in x and y, total momentum 0; the dust test of the issue.
 #   2d-box-disc: a box of density 0.8 around (-1, 0.2) at +1 meets a disc of density 0.6 at
 #     (1, 0) moving at -1, h = 0.1, tau = 0.01: an oblique contact (the issue's dust case).
-# Step 1 is the paper's (pairwise-qp, c = 0.1) everywhere; the transport removes what leaves
-# (mass through the walls is a score, conservation.mass_removed and dust.walls).
+# Step 1 is the paper's (pairwise-qp, c = 0.1) everywhere; Step 2 is Remark 3's (lagrangian) or
+# the limited-downwind transport (no geometric tails in front of the mass); the transport removes
+# what leaves (mass through the walls is a score, conservation.mass_removed and dust.walls).
 # neighbour-qp-4 is neighbour-qp with the 2d face neighbours only (the same as 8 in 1D);
 # isotonic-1d is the exact 1D projection (1D only).
 title: "Fidelity in 2D: every Step 3 x Step 4 combination against exact answers"
@@ -61,6 +62,9 @@ cases:
     - {name: momentum, scheme.reconstruction.plugin: momentum}
     - {name: averaged, scheme.reconstruction.plugin: averaged}
     - {name: subcell, scheme.reconstruction.plugin: subcell}
+  transport:
+    - {name: lagrangian}
+    - {name: limited-downwind, scheme.transport.plugin: limited-downwind}
 exclude:
   - {geometry: 2d-squares, congestion: isotonic-1d}
   - {geometry: 2d-box-disc, congestion: isotonic-1d}
@@ -80,20 +84,25 @@ report:
   tables:
     - title: 1D collisions against the sticky-block solution
       where: {geometry: [1d-two, 1d-two-cfl1, 1d-three]}
-      columns: [geometry, congestion, reconstruction, exact.l1_density@0.6, exact.l1_momentum@0.6, exact.momentum_error,
+      columns: [geometry, congestion, reconstruction, transport, exact.l1_density@0.6, exact.l1_momentum@0.6, exact.momentum_error,
                 conservation.momentum_drift, kinetic-energy.final, max-density.max]
     - title: "2D head-on squares: symmetry, momentum (0), dust and walls"
       where: {geometry: 2d-squares}
-      columns: [congestion, reconstruction, symmetry.density, symmetry.momentum, conservation.momentum_drift,
+      columns: [congestion, reconstruction, transport, symmetry.density, symmetry.momentum, conservation.momentum_drift,
                 dust.max, dust.max_speed, dust.walls, kinetic-energy.final, striping.max, max-density.max]
     - title: "2D box meets disc: momentum, dust and walls"
       where: {geometry: 2d-box-disc}
-      columns: [congestion, reconstruction, conservation.momentum_drift, dust.max, dust.max_speed, dust.walls,
+      columns: [congestion, reconstruction, transport, conservation.momentum_drift, dust.max, dust.max_speed, dust.walls,
                 kinetic-energy.final, striping.max, max-density.max, wall-time.total]
   plots:
-    - {x: congestion, y: dust.walls, group: reconstruction, kind: bar, logy: true, where: {geometry: 2d-squares},
+    - {x: congestion, y: dust.walls, group: reconstruction, kind: bar, logy: true,
+       where: {geometry: 2d-squares, transport: lagrangian},
        title: "head-on squares: mass through the walls by t = 1", file: squares-walls.png}
+    - {x: congestion, y: dust.walls, group: reconstruction, kind: bar, logy: true,
+       where: {geometry: 2d-squares, transport: limited-downwind},
+       title: "head-on squares, limited-downwind transport: mass through the walls by t = 1",
+       file: squares-walls-limited-downwind.png}
     - {x: congestion, y: conservation.momentum_drift, group: reconstruction, kind: bar, logy: true,
-       where: {geometry: 1d-two}, title: "1D unequal blocks: largest momentum drift", file: blocks-momentum.png}
+       where: {geometry: 1d-two, transport: lagrangian}, title: "1D unequal blocks: largest momentum drift", file: blocks-momentum.png}
   snapshots:
     - {times: [0.0, 0.2, 0.5, 1.0], where: {geometry: [2d-squares, 2d-box-disc]}}

@@ -80,6 +80,22 @@ def test_centred_projection_keeps_the_centre_of_mass_off_the_walls(seed):
     assert np.abs(centre_of_mass_shift(plain)).max() > 1e-6 * GRID.h  # what the constraint removes
 
 
+@pytest.mark.parametrize("seed", range(3))
+def test_centred_projection_keeps_its_tiny_fluxes(seed):
+    """Saturated patches with a few cells over by up to 1e-9: most of Newton's fluxes are below 1e-11,
+    the QP back-ends' noise level. Dropping them (as the projection did for every solver) moved the
+    centre of mass by 7e-13 to 4e-12, the 1e-8 momentum drift of Example 2 with the limited-downwind
+    transport; kept, it stays within the constraint's tolerance."""
+    rng = np.random.default_rng(seed)
+    density = np.minimum(interior_patches(seed), 1.0)
+    spots = rng.choice(np.flatnonzero(density == 1.0), 5, replace=False)
+    density[spots] += rng.uniform(0.0, 1e-9, 5)
+    plan = CentredNeighbourQPProjection(grid=GRID).project(density, CTX)
+    moved = plan.mass[plan.source != plan.target]
+    assert np.count_nonzero(moved < 1e-11) > moved.size / 3
+    assert np.abs(centre_of_mass_shift(plan)).max() <= 1e-12 * GRID.h
+
+
 @pytest.mark.parametrize("backend", ["clarabel", "piqp"])
 def test_centred_projection_through_a_qp_back_end_equals_newton(backend):
     """The back-ends see each equality as two inequalities and neighbour-qp's polish re-solves on the

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from schemelab_plugins.metrics.impact_pressure import poisson_on_boxes
+from schemelab_plugins.metrics.impact_pressure import jet_speed, poisson_on_boxes
 
 from schemelab.distances import l1_between, w2_1d
 from schemelab.exact import sticky_blocks
@@ -36,6 +36,19 @@ def test_poisson_2d_matches_the_fourier_series():
     # second order in h away from the singular line; the peak converges at O(h log h)
     assert np.abs(p[cells] - series).max() < 0.02 * series.max()
     assert np.linalg.norm(p[cells] - series) < 0.01 * np.linalg.norm(series)
+
+
+def test_exact_jet_grows_like_the_log_of_the_resolution():
+    """Where the contact line Γ meets the free boundary p = 0, p ~ (2/π) r ln(1/r) (the line source of
+    strength w = 2 and its odd image), so the largest sideways velocity |∂p/∂y| on a grid of step h
+    grows by (2/π) ln 2 = 0.4413 per halving of h (measured 0.4402 from h = 0.1 to 0.05, 0.4410 next)."""
+    speeds = []
+    for h in (0.05, 0.025):
+        grid = Grid([-1.2, -0.8], [1.2, 0.8], h)
+        boxes = [(np.array([-1.0, -0.5]), np.array([0.0, 0.5])), (np.array([0.0, -0.5]), np.array([1.0, 0.5]))]
+        p, cells = poisson_on_boxes(grid, boxes, 0.0, (-0.5, 0.5), 2.0)
+        speeds.append(jet_speed(grid, p, cells))
+    assert speeds[1] - speeds[0] == pytest.approx(2 / np.pi * np.log(2), abs=0.005)
 
 
 def test_l1_and_w2_between_different_grids():

@@ -223,7 +223,8 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
                 region = grow(region)
                 continue
         info["iterations"] += max(solution.iterations, 0)
-        fluxes = np.where(fluxes > flux_tol, fluxes, 0.0)
+        if not solution.exact_zeros:  # interior-point noise; Newton's small fluxes are real, and dropping
+            fluxes = np.where(fluxes > flux_tol, fluxes, 0.0)  # them would move the centres of mass kept
         out = np.bincount(problem.edge_source, weights=fluxes, minlength=grid.size)
         over_spent = out > density  # a source cannot send more than it holds: scale its fluxes down
         if over_spent.any():
@@ -269,7 +270,8 @@ class NeighbourProjection(CongestionProjection):
     class Options:
         region: Literal["auto", "full"] = option(
             "auto", "auto: the certified region around the congestion; full: every occupied cell")
-        flux_tol: float = option(1e-11, "fluxes below this (density units) are solver noise and dropped", positive)
+        flux_tol: float = option(1e-11, "fluxes of a QP back-end below this (density units) are its noise and "
+                                        "dropped (newton's zeros are exact)", positive)
         neighbourhood: Literal[4, 8] = option(
             8, "8: fluxes to the 3^d - 1 cells sharing a face, an edge or a vertex (the paper's); 4: to the 2d "
                "cells sharing a face only (4 in 2D, 6 in 3D; the same 2 in 1D)")

@@ -111,7 +111,8 @@ class NeighbourQPProjection(NeighbourProjection):
             self._guess = np.zeros(self.grid.size)
         self._guess[problem.cells] = result.capacity_multipliers  # the next region round starts here
         solution = backends.QPSolution(result.fluxes, None, NEWTON, "converged", result.iterations, result.wall_time,
-                                       attempts + [f"{NEWTON}: converged"], primal_residual=result.residual)
+                                       attempts + [f"{NEWTON}: converged"], primal_residual=result.residual,
+                                       exact_zeros=True)
         return result.fluxes, result.capacity_multipliers, solution
 
     @staticmethod

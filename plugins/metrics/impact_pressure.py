@@ -55,6 +55,19 @@ def poisson_on_boxes(grid, boxes, interface_x, interface_y, w):
     return p, cells
 
 
+def jet_speed(grid, p, cells):
+    """Largest |∂p/∂y| on the cell faces: the fastest sideways velocity u⁺ − u⁻ = −∇p that the exact
+    impulse gives (on a face of ∂D, 2p/h: the Dirichlet ghost value is −p). Near the ends of the
+    contact line p grows like r ln r, so this grows like (2/π) ln(1/h) under refinement: the model's
+    jet has no finite top speed."""
+    inside = np.zeros(grid.size, bool)
+    inside[cells] = True
+    field = np.pad(p.reshape(grid.shape), 1)
+    faces = np.pad(inside.reshape(grid.shape), 1)
+    jump = np.abs(np.diff(field, axis=1)) * np.where(np.diff(faces.astype(int), axis=1) != 0, 2.0, 1.0)
+    return float(jump.max() / grid.h)
+
+
 class ImpactPressure(Metric):
     name = "impact-pressure"
     summary = "Σπ/τ of the collision vs the Poisson problem -Δp = w δ_Γ on the blocks at contact: peak, L2, total"
@@ -90,6 +103,7 @@ class ImpactPressure(Metric):
             "outside_fraction": float(np.delete(discrete, cells).sum() / discrete.sum()),
             "peak_exact": float(exact.max()),
             "collision_steps": int((case.pressure[1:].max(axis=1) > 0).sum()),
+            **({"jet_exact": jet_speed(grid, exact, cells)} if grid.dim == 2 else {}),
         }
 
 

@@ -59,6 +59,7 @@ class QPSolution:
     dual_residual: float = np.nan  # |P x + q + Gᵀz - z_lb|∞ (z_lb estimated where not reported)
     duality_gap: float = np.nan  # |xᵀPx + qᵀx + hᵀz - lbᵀz_lb|
     z_lb: np.ndarray | None = field(default=None, repr=False)
+    exact_zeros: bool = False  # the solver's zeros are exact and its small values real (no noise to clean)
 
 
 def residuals(problem: Problem, x: np.ndarray, z, z_lb) -> tuple[float, float, float]:
