@@ -4,7 +4,14 @@
 # they leave at -e and +e, with kinetic energy e^2 times the initial 0.25. cloud-velocities:
 # the centre-of-mass velocity of the mass on each side of x = 0 and the restitution its
 # separation implies; mass squirts out sideways at the contact (2D), so the law cannot hold
-# exactly: the table says by how much it misses.
+# exactly: the table says by how much it misses. The 1D law is not the model's in 2D: at impact
+# the model's law u+ = u- - (1 + e) grad p, -lap p = 2 delta_Gamma on the two squares (p = 0 on
+# their boundary), takes from each square only the fraction
+#   int_Gamma p / (|A| w / 2) = (16 H / (pi^3 L)) sum_{n odd} tanh(n pi L / (2 H)) / n^3 = 0.2704
+# of its momentum (squares: L = 2H; the sine series of the impact-pressure tests; it tends to 1
+# for thin blocks, the 1D law), so right after the impact each square's centre of mass still
+# moves inwards at 1 - 0.2704 (1 + e): 0.730 (e = 0), 0.594 (0.5), 0.459 (1); the rest of the
+# momentum leaves in the sideways flow over the following steps.
 title: "The restitution law in 2D: head-on squares"
 base:
   domain: {lower: [-1.6, -1.2], upper: [1.6, 1.2], h: 0.04}

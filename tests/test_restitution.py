@@ -18,25 +18,32 @@ BLOCKS = [(-0.6, -0.1, 1.0), (0.1, 0.3, -1.0)]
 MASSES = [0.5, 0.2]
 
 
-def grid_config(e):
-    """The grid scheme with the exact 1D projections (isotonic Step 1, isotonic-1d Step 3): momentum is
-    kept to round-off, so the law's momentum balance can be checked to 1e-12."""
+EXACT_1D = {"velocity_projection": {"plugin": "isotonic"}, "congestion_projection": {"plugin": "isotonic-1d"}}
+# the projections of any dimension with the centre of mass kept: neighbour-qp's Step 3 would add its
+# centre-of-mass shift (× (1 + e)) to the momentum, 6.6e-3 here
+ANY_DIMENSION = {"velocity_projection": {"plugin": "pairwise-qp"}, "congestion_projection": {"plugin": "neighbour-qp-com"}}
+
+
+def grid_config(e, projections=EXACT_1D):
+    """The grid scheme with projections that keep momentum to round-off (the exact 1D ones by default),
+    so that the law's momentum balance can be checked to 1e-12."""
     return {"domain": {"lower": [-2.0], "upper": [2.0], "h": 0.01},
             "time": {"tau": 0.0025, "t_end": 0.5, "output_every": 0.05},
             "initial": [{"shape": "box", "lower": [lo], "upper": [hi], "density": 1.0, "velocity": [v]}
                         for lo, hi, v in BLOCKS],
-            "scheme": {"velocity_projection": {"plugin": "isotonic"}, "congestion_projection": {"plugin": "isotonic-1d"},
-                       "transport": {"plugin": "lagrangian", "outflow": "remove"},
+            "scheme": {**projections, "transport": {"plugin": "lagrangian", "outflow": "remove"},
                        "reconstruction": {"plugin": "momentum", "restitution": e}}}
 
 
+@pytest.mark.parametrize("projections", [EXACT_1D, ANY_DIMENSION], ids=["exact-1d", "pairwise-qp+neighbour-qp-com"])
 @pytest.mark.parametrize("e", [0.5, 1.0])
-def test_grid_scheme_gives_the_restitution_law(e):
+def test_grid_scheme_gives_the_restitution_law(e, projections):
     """The whole impulse of the collision (Steps 1 and 3 over its steps) is scaled by 1 + e once.
-    Tolerance: 10 % of each block's velocity jump (1 + e)|v − V| (measured 4.4 % to 5 %): the grid
-    transport mixes the two blocks' mass in the cells at their interface, which leave with the
-    mass-averaged impulse, and the last 1 % of the impulse (QUIET) arrives after the release."""
-    result = run(grid_config(e), progress=False)
+    Tolerance: 10 % of each block's velocity jump (1 + e)|v − V| (measured 4.4 % to 5 % with the exact
+    1D projections, 2.7 % to 5.2 % with pairwise-qp and neighbour-qp-com): the grid transport mixes the
+    two blocks' mass in the cells at their interface, which leave with the mass-averaged impulse, and
+    the last 1 % of the impulse (QUIET) arrives after the release."""
+    result = run(grid_config(e, projections), progress=False)
     d = result.diagnostics
     assert np.abs(d["momentum_x"] - d["momentum_x"][0]).max() <= 1e-12
     assert d["max_density"].max() <= 1 + 1e-9
