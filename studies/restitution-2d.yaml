@@ -11,7 +11,8 @@
 # of its momentum (squares: L = 2H; the sine series of the impact-pressure tests; it tends to 1
 # for thin blocks, the 1D law), so right after the impact each square's centre of mass still
 # moves inwards at 1 - 0.2704 (1 + e): 0.730 (e = 0), 0.594 (0.5), 0.459 (1); the rest of the
-# momentum leaves in the sideways flow over the following steps.
+# momentum leaves in the sideways flow over the following steps. The scheme gives that law at e = 0
+# (one step after the contact: 0.690 at this h, 0.720 at h = 0.02; tests/test_collisions.py).
 title: "The restitution law in 2D: head-on squares"
 base:
   domain: {lower: [-1.6, -1.2], upper: [1.6, 1.2], h: 0.04}

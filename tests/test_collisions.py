@@ -144,6 +144,29 @@ def test_two_squares_head_on_2d():
     assert 0 <= u[:half, :, 0].sum() * 0.05**2 <= 0.2 * 0.25
 
 
+def test_two_squares_lose_the_momentum_of_the_2d_impact_law():
+    """At impact the model's law u⁺ = u⁻ − ∇p, −Δp = 2δ_Γ on the two squares at contact (p = 0 on their
+    boundary), takes from each square only ∫_Γ p / (|A| w/2) = (8/π³) Σ_{n odd} tanh(nπ)/n³ = 0.2704
+    of its momentum (the sine series of the Figure 1 Poisson test, L = 2H); the rest goes into the
+    sideways flow over the following steps. The scheme, one step after the contact (t = 0.105, h = 0.02):
+    the left square's centre of mass moves at 0.720 (0.690 at h = 0.04), the law 0.7296. Tolerance
+    0.03: Step 1 has already slowed the last cells before the contact (0.922 at t = 0.1)."""
+    n = np.arange(1, 20001, 2)
+    law = 1 - 8 / np.pi**3 * np.sum(np.tanh(n * np.pi) / n**3)
+    config = {"domain": {"lower": [-1.6, -1.2], "upper": [1.6, 1.2], "h": 0.02},
+              "time": {"tau": 0.005, "t_end": 0.105, "output_every": 0.105},
+              "scheme": {"transport": {"outflow": "remove"}},
+              "initial": [{"shape": "box", "lower": [-0.6, -0.25], "upper": [-0.1, 0.25], "density": 1.0,
+                           "velocity": [1.0, 0.0]},
+                          {"shape": "box", "lower": [0.1, -0.25], "upper": [0.6, 0.25], "density": 1.0,
+                           "velocity": [-1.0, 0.0]}]}
+    result = schemelab.run(config)
+    left = result.grid.flat_centres[:, 0].reshape(result.grid.shape) < 0
+    rho, ux = result.density[-1], result.momentum[-1][..., 0]
+    assert law == pytest.approx(0.7296, abs=1e-4)
+    assert (ux * left).sum() / (rho * left).sum() == pytest.approx(law, abs=0.03)
+
+
 def test_paper_example2_coarse_completes():
     result = schemelab.run("studies/paper-example2-coarse.yaml", overrides=["time.t_end=0.9"])
     d = result.diagnostics

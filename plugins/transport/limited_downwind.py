@@ -18,16 +18,19 @@ with u the cell's density, u_u its upstream neighbour's, m = min(u_u, u), M = ma
 intervals contain u (the upwind choice, Remark 3's split), so the fraction ν u*/u lies in [0, 1].
 A partly filled front cell behind a full one (u_u = 1, u_d = 0) sends nothing until the
 translation overfills it, so mass enters an empty cell only when the material reaches it: a
-front moves at the flow's speed and the lab's 1D box translates exactly (cell averages of the
-translated box, to round-off, at any ν ≤ 1). Inside a uniform region u_u = u = u_d and the
-split is Remark 3's.
+front moves at the flow's speed, and a box translates exactly (the cell averages of the
+translated box, to round-off, in 1D and 2D for ν up to 0.9: tests). Inside a uniform region
+u_u = u = u_d and the split is Remark 3's.
 
 The bounds assume the upstream neighbour feeds the cell. With cell velocities that vary it
-may not (it is empty, at rest, or moving away along k); then m = M = u and the split is Remark
-3's, so a cell that nothing refills is never held back. Each axis is limited on its own and
-the 2^d weights are the products of the axes' fractions. Shifts of one cell or more along an
-axis keep Remark 3's split along it. Mass and momentum are conserved exactly (every parcel
-keeps its velocity); like any anti-dissipative scheme it steepens smooth slopes into steps.
+may not (it is empty, at rest, or moving away along k); it is then taken as empty (u_u = 0),
+and the cell sends at least Remark 3's share (more when the cell ahead is denser: the trailing
+edge of a body stays sharp), so a cell that nothing refills is never held back. Each axis is
+limited on its own and the 2^d weights are the products of the axes' fractions. Shifts of one
+cell or more along an axis keep Remark 3's split along it. Mass and momentum are conserved
+exactly (every parcel keeps its velocity), but the mass no longer moves by exactly τṽ in each
+step (a lone cell at ν = 0.3 spreads over three cells and lags by 0.08 h after 200 steps); like
+any anti-dissipative scheme it steepens smooth slopes into steps.
 """
 
 from dataclasses import dataclass
