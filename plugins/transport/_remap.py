@@ -9,15 +9,24 @@ otherwise. Mass that leaves the domain stops the run or is removed, per ``outflo
 from __future__ import annotations
 
 import itertools
+from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
 from schemelab.errors import DomainExit
+from schemelab.options import option
 from schemelab.steps import TransportResult
 
 SNAP = 1e-10  # sub-cell shifts within SNAP (in cells) of an integer are round-off: snapped
 ROUND_OFF_OUTFLOW = 1e-12  # outflow below this fraction of the mass is dust or round-off: removed in any mode
 DUST = 1e-14  # a cell left with a density below this (round-off next to ρ ≤ 1) is emptied
+
+
+@dataclass
+class OutflowOptions:
+    outflow: Literal["error", "remove"] = option(
+        "error", "mass leaving the domain: error (stop the run) or remove (recorded as mass_removed)")
 
 
 def split_shift(shift: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

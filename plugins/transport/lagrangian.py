@@ -11,16 +11,12 @@ defeat interior-point back-ends. Cells left below ``DUST`` are emptied and their
 counted in ``mass_removed`` with the mass that left the domain (``_remap.DUST``).
 """
 
-from dataclasses import dataclass
-from typing import Literal
-
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.options import option
 from schemelab.steps import Transport
 
-from schemelab_plugins.transport._remap import remap, split_shift
+from schemelab_plugins.transport._remap import OutflowOptions, remap, split_shift
 
 
 class LagrangianTransport(Transport):
@@ -28,10 +24,7 @@ class LagrangianTransport(Transport):
     summary = "rigid translation of each cell by τṽ_i, mass and momentum split over 2^d cells (Remark 3)"
     diagnostics = ("mass_removed",)
 
-    @dataclass
-    class Options:
-        outflow: Literal["error", "remove"] = option(
-            "error", "mass leaving the domain: error (stop the run) or remove (recorded as mass_removed)")
+    Options = OutflowOptions
 
     def transport(self, density, velocity, ctx, carried=None):
         occupied = np.flatnonzero(density > 0)

@@ -33,16 +33,12 @@ step (a lone cell at ν = 0.3 spreads over three cells and lags by 0.08 h after 
 any anti-dissipative scheme it steepens smooth slopes into steps.
 """
 
-from dataclasses import dataclass
-from typing import Literal
-
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.options import option
 from schemelab.steps import Transport
 
-from schemelab_plugins.transport._remap import remap, split_shift
+from schemelab_plugins.transport._remap import OutflowOptions, remap, split_shift
 
 
 def limited_fraction(u, upstream, downstream, nu):
@@ -68,10 +64,7 @@ class LimitedDownwindTransport(Transport):
                "fronts move at the flow's speed, no geometric tails")
     diagnostics = ("mass_removed",)
 
-    @dataclass
-    class Options:
-        outflow: Literal["error", "remove"] = option(
-            "error", "mass leaving the domain: error (stop the run) or remove (recorded as mass_removed)")
+    Options = OutflowOptions
 
     def transport(self, density, velocity, ctx, carried=None):
         grid = self.grid
