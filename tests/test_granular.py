@@ -49,9 +49,9 @@ def impact(q, u):
 @pytest.mark.parametrize("e", [0.0, 0.5, 1.0])
 @pytest.mark.parametrize("kind", ["head-on", "oblique"])
 def test_two_discs_follow_newtons_law(e, kind):
-    q = np.array([[-0.5, 0.0], [0.5, 0.0]]) if kind == "head-on" else np.array([[-0.5, -0.06], [0.5, 0.06]])
+    q = np.array([[-0.2, 0.0], [0.2, 0.0]]) if kind == "head-on" else np.array([[-0.2, -0.06], [0.2, 0.06]])
     u = np.array([[1.0, 0.0], [-1.0, 0.0]]) if kind == "head-on" else np.array([[1.0, 0.3], [-1.0, 0.1]])
-    result = run(config(q.tolist(), u.tolist(), restitution=e))
+    result = run(config(q.tolist(), u.tolist(), restitution=e, t_end=0.2))  # impact near t = 0.1
     assert result.summary["status"] == "completed"
     n, _ = impact(q, u)
     before, after = u[1] - u[0], result.velocities[-1][1] - result.velocities[-1][0]
