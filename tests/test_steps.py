@@ -199,6 +199,26 @@ def test_limited_downwind_holds_back_no_cell_that_nothing_refills():
     assert ours.density[8] == pytest.approx(0.2 * 0.5)
 
 
+def test_limited_downwind_is_continuous_in_the_upstream_velocity():
+    """Velocities that vanish by symmetry come out of the other steps as ±1e-17. The limiter's weight on
+    the upstream neighbour is continuous in its velocity, so the sign of such round-off changes the
+    transported density by round-off only (a yes/no test on the direction changed it by O(1) and broke
+    Example 2's mirror symmetry)."""
+    grid = Grid([-0.5, -0.5], [0.5, 0.5], 0.1)
+    density = np.zeros(grid.shape)
+    density[3:7, 5] = 1.0  # the centre row
+    density[3:7, 6] = 0.3  # the partly filled row above it, moving up
+    velocity = np.zeros((*grid.shape, 2))
+    velocity[3:7, 6, 1] = 0.8
+    moved = []
+    for centre in (1e-17, -1e-17):
+        velocity[3:7, 5, 1] = centre
+        moved.append(LimitedDownwindTransport(grid=grid).transport(density.ravel(), velocity.reshape(-1, 2),
+                                                                   StepContext(1, 0.0, 0.05)).density)
+    assert np.abs(moved[0] - moved[1]).max() <= 1e-14
+    assert moved[0].reshape(grid.shape)[3:7, 7].min() > 0.1  # the upper row is not fed: it moves on
+
+
 def test_limited_downwind_keeps_a_front_behind_which_mass_follows():
     """A partly filled front cell fed by a saturated one sends nothing into the empty cell ahead until
     the translation overfills it (Després–Lagoutière's bounds), and then only the overflow."""

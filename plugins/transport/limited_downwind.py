@@ -22,10 +22,14 @@ front moves at the flow's speed, and a box translates exactly (the cell averages
 translated box, to round-off, in 1D and 2D for ν up to 0.9: tests). Inside a uniform region
 u_u = u = u_d and the split is Remark 3's.
 
-The bounds assume the upstream neighbour feeds the cell. With cell velocities that vary it
-may not (it is empty, at rest, or moving away along k); it is then taken as empty (u_u = 0),
-and the cell sends at least Remark 3's share (more when the cell ahead is denser: the trailing
-edge of a body stays sharp), so a cell that nothing refills is never held back. Each axis is
+The bounds assume the upstream neighbour feeds the cell at the cell's own speed. With cell
+velocities that vary it may not: u_u is weighted by clip(ν_u/ν, 0, 1), ν_u the upstream's
+shift towards the cell (0 if it is empty, at rest or moving away along k, where the cell sends
+at least Remark 3's share, more when the cell ahead is denser: the trailing edge of a body stays
+sharp), so a cell that nothing refills is never held back. The weight is continuous in the
+velocities: a yes/no test on the upstream's direction turned the round-off signs of velocities
+that vanish by symmetry into O(1) differences (Example 2 at h = 0.3 lost its mirror symmetry,
+density differences 0.6). Each axis is
 limited on its own and the 2^d weights are the products of the axes' fractions. Shifts of one
 cell or more along an axis keep Remark 3's split along it. Mass and momentum are conserved
 exactly (every parcel keeps its velocity), but the mass no longer moves by exactly τṽ in each
@@ -80,10 +84,10 @@ class LimitedDownwindTransport(Transport):
             up, down = cells[limited].copy(), cells[limited].copy()
             up[:, k] -= sign
             down[:, k] += sign
-            upstream = padded[tuple(up.T)]
-            fed = np.sign(moving[(*up.T, np.full(len(limited), k))]) == sign
+            nu = np.abs(shift[limited, k])
+            feed = np.clip(sign * ctx.tau * moving[(*up.T, np.full(len(limited), k))] / grid.h / nu, 0.0, 1.0)
             u = density[occupied[limited]]
-            sent = limited_fraction(u, np.where(fed, upstream, 0.0), padded[tuple(down.T)], np.abs(shift[limited, k]))
+            sent = limited_fraction(u, feed * padded[tuple(up.T)], padded[tuple(down.T)], nu)
             frac[limited, k] = np.where(sign > 0, sent, 1.0 - sent)
         return remap(grid, density, velocity, carried, occupied, base, frac, ctx, self.options.outflow)
 
