@@ -46,6 +46,7 @@ metrics:
   - {metric: dust, times: [0.99]}
   - striping
   - kinetic-energy
+  - {metric: symmetry, axes: [0, 1]}
   - wall-time
 report:
   tables:
@@ -53,7 +54,8 @@ report:
       columns: [resolution, model, variant, macro-micro.l1_max, macro-micro.w2_max, macro-micro.l1@1.02,
                 macro-micro.w2@1.02, macro-micro.kinetic_energy_macro@1.02, macro-micro.kinetic_energy_micro@1.02,
                 macro-micro.saturated_area_macro@1.02, macro-micro.saturated_area_micro@1.02, macro-micro.com_velocity_gap_max,
-                conservation.momentum_drift, dust.max, dust.max_speed, dust.walls, striping.max, wall-time.total]
+                conservation.momentum_drift, symmetry.density, dust.max, dust.max_speed, dust.walls, striping.max,
+                wall-time.total]
   plots:
     - {x: variant, y: macro-micro.w2@1.02, group: resolution, kind: bar, where: {model: macro},
        title: "W2 to the grains at t = 1.02", file: w2.png}

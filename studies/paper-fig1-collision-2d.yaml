@@ -3,7 +3,8 @@
 # 0.5 x 0.5 squares, bottom: the pressure solves -Δp = 2 δ_Γ on the two squares with p = 0 on
 # their outer boundary). Issue 14's variants beside the paper's: the 2d face neighbours only
 # (neighbour-qp-4), the centre of mass kept (neighbour-qp-com), and two other Step 4s (averaged,
-# subcell: its impulse is not where the pressure pushes, README *Fidelity in 2D*).
+# subcell: its impulse is not where the pressure pushes, README *Fidelity in 2D*), each with Remark
+# 3's transport and with limited-downwind.
 # impact-pressure compares the scheme's impulse Σπ/τ with that Poisson
 # problem, solved independently with scipy.sparse on the same cells: ratio of the peaks and of
 # the totals, relative L2 distance, and the fraction of the discrete impulse outside the blocks.
@@ -33,14 +34,17 @@ cases:
     - {name: neighbour-qp-com, scheme.congestion_projection.plugin: neighbour-qp-com}
     - {name: neighbour-qp+averaged, scheme.reconstruction.plugin: averaged}
     - {name: neighbour-qp+subcell, scheme.reconstruction.plugin: subcell}
+  transport:
+    - {name: lagrangian}
+    - {name: limited-downwind, scheme.transport.plugin: limited-downwind}
 exclude: [{geometry: 2d, projector: isotonic-1d}, {geometry: 1d, projector: neighbour-qp-4}]
 metrics: [impact-pressure, conservation, kinetic-energy]
 report:
   tables:
     - title: Impulse pressure against the Poisson solution
-      columns: [geometry, projector, impact-pressure.peak_ratio, impact-pressure.total_ratio,
+      columns: [geometry, projector, transport, impact-pressure.peak_ratio, impact-pressure.total_ratio,
                 impact-pressure.l2_relative, impact-pressure.outside_fraction, impact-pressure.collision_steps,
                 kinetic-energy.final]
   plots:
-    - {x: projector, y: [impact-pressure.peak_ratio, impact-pressure.total_ratio], group: geometry, kind: bar,
+    - {x: projector, y: [impact-pressure.peak_ratio, impact-pressure.total_ratio], group: transport, kind: bar,
        title: "discrete / exact impulse pressure", file: pressure-ratios.png}

@@ -267,11 +267,14 @@ def test_subcell_throws_no_dust_in_the_head_on_squares():
     assert 1 - paper.diagnostics["mass"][-1] / paper.diagnostics["mass"][0] > 0.01
 
 
-def test_without_the_transport_tails_no_mass_reaches_the_walls():
-    """Issue 14's check: with the limited-downwind transport (no geometric tails) and subcell, the
-    squares complete to t = 1 with ``outflow: error`` (any loss above 1e-12 of the mass stops the
-    run), mirror symmetric and with zero total momentum to 1e-12."""
-    result = head_on_squares("subcell", transport="limited-downwind", outflow="error")
+@pytest.mark.parametrize("reconstruction", ["averaged", "subcell"])
+def test_without_the_transport_tails_no_mass_reaches_the_walls(reconstruction):
+    """Issue 14's check: with the limited-downwind transport (no geometric tails), neighbour-qp-com and
+    averaged (the recommended combination) or subcell, the squares complete to t = 1 with
+    ``outflow: error`` (any loss above 1e-12 of the mass stops the run), mirror symmetric and with
+    zero total momentum to 1e-12. (With averaged only just: its jet, the model's, flies at 1.63 U₀
+    and has 1.5 to go.)"""
+    result = head_on_squares(reconstruction, transport="limited-downwind", outflow="error")
     rho, d = result.density, result.diagnostics
     assert result.times[-1] == pytest.approx(1.0)
     assert d["mass"][-1] == pytest.approx(d["mass"][0], rel=1e-13)
