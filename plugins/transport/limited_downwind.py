@@ -4,8 +4,9 @@ Remark 3's transport splits the translated cell i over its neighbours in proport
 overlapped volume: along axis k it sends the fraction ν = τ|ṽ_ik|/h of its mass to its
 downstream neighbour whatever that neighbour holds. Repeated, this gives every front a
 geometric tail that advances one cell per step, at h/τ, whatever the flow's speed: at h = 0.1,
-τ = 0.05 the two head-on squares of issue 14 put 1e-10 of mass on walls that their mass,
-squirting sideways at speed ≤ 1, is still 0.5 from.
+τ = 0.05 the two head-on squares of issue 14 (with the subcell Step 4, whose mass squirts
+sideways at speed ≤ 1) put 2.5e-10 of mass on walls by t = 0.85 that the mass itself is still
+0.5 from.
 
 This variant chooses the fraction as the limited downwind scheme of Després and Lagoutière
 (2001) does for u_t + a u_x = 0: the mass sent is ν u* h^d, with the interface value u* as close
