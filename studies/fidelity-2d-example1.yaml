@@ -3,15 +3,18 @@
 # Step 4 combinations of fidelity-2d that keep the symmetry, against the granular model (500 +
 # 12500 discs of radius 0.1, e = 0, tau = 0.03; paper-example1-micro) coarse-grained on the same
 # grid, in blocks of 5 cells (the distances over time in each case's macro-micro.csv; snapshots at
-# the outputs nearest the paper's times 0.96, 2.04, 5.04, 9.96, 12). striping: the saturated crescent's alternating rows (issue 14). The paper's h = 0.3 is left
-# out: its Step 1 QP takes 90-106 s per step late in the run (README, shipped studies).
+# the outputs nearest the paper's times 0.96, 2.04, 5.04, 9.96, 12). striping: the saturated
+# crescent's alternating rows (issue 14). At the paper's h = 0.3 only the recommended combination
+# (com-averaged+ld, 4 min) is run: the paper's scheme reaches t = 8.8 in 25 min, then its Step 1 QP
+# takes 90-106 s per step (README, shipped studies); so do the variants with its Step 4.
 # Tens of minutes (the grains about 8 min per resolution): python -m pytest -m slow.
-title: "Example 1: Step 3 x Step 4 combinations against the grains, h = 1.2 and 0.6"
+title: "Example 1: Step 3 x Step 4 combinations against the grains, h = 1.2, 0.6 (and 0.3)"
 base: paper-example1-coarse.yaml
 cases:
   resolution:
     - {name: h1.2, domain.h: 1.2, time.tau: 0.06}
     - {name: h0.6, domain.h: 0.6, time.tau: 0.03}
+    - {name: h0.3, domain.h: 0.3, time.tau: 0.015}
   model:
     - {name: macro, time.output_every: 0.12}
     - name: micro
@@ -40,6 +43,9 @@ cases:
        scheme.reconstruction.plugin: averaged, scheme.transport.plugin: limited-downwind}
     - {name: com-subcell+ld, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
        scheme.reconstruction.plugin: subcell, scheme.transport.plugin: limited-downwind}
+exclude:
+  - {resolution: h0.3, model: macro, variant: [paper, averaged, subcell, 4-neighbours, com, com-averaged, com-subcell,
+                                               com-subcell+ld]}
 metrics:
   - {metric: macro-micro, reference: {model: micro}, split: -25.5, block: 5, times: [0, 0.96, 2.04, 5.04, 9.96, 12]}
   - conservation

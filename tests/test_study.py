@@ -105,6 +105,13 @@ def test_dask_local_cluster_gives_the_same_results(tmp_path):
             assert row[column] == by_case[row["case"]][column], column
 
 
+def test_exclude_takes_a_list_of_alternatives(tmp_path):
+    """``exclude: [{key: [a, b]}]`` leaves out the cases at a or b, as a report's ``where`` reads a list."""
+    cases = load_study(write_study(tmp_path, exclude=[{"domain.h": [0.01, 0.5]}])).cases
+    assert cases and all(c.parameters["domain.h"] != 0.01 for c in cases)
+    assert len(cases) == len(load_study(write_study(tmp_path)).cases) / 2
+
+
 def test_study_file_errors_name_the_key(tmp_path):
     with pytest.raises(ConfigError, match=r"sweep\.product\.domain\.h: expected a non-empty list"):
         load_study(write_study(tmp_path, sweep={"product": {"domain.h": 0.1}}))

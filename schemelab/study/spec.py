@@ -71,10 +71,17 @@ class Study:
 
 
 def matches(case: Case, selector) -> bool:
-    """A case name, or a mapping of parameter values (numbers compared to 1e-12) the case has."""
+    """A case name, or a mapping of parameter values (numbers compared to 1e-12) the case has; a list
+    given for a parameter whose value is not a list is a list of alternatives, as in a report's ``where``."""
     if isinstance(selector, str):
         return case.name == selector
-    return all(key in case.parameters and same_value(case.parameters[key], value) for key, value in selector.items())
+
+    def has(value, wanted) -> bool:
+        if isinstance(wanted, list) and not isinstance(value, list):
+            return any(same_value(value, w) for w in wanted)
+        return same_value(value, wanted)
+
+    return all(key in case.parameters and has(case.parameters[key], value) for key, value in selector.items())
 
 
 def same_value(a, b) -> bool:
