@@ -48,28 +48,36 @@ def remap(grid, density, velocity, carried, occupied, base, frac, ctx, outflow) 
     origin = grid.flat_index[occupied] + base
     mass = density[occupied]
     values = velocity[occupied] if carried is None else np.concatenate([velocity, carried], axis=1)[occupied]
-    targets, weights, sources = [], [], []
-    for corner in itertools.product((0, 1), repeat=grid.dim):
-        corner = np.array(corner)
-        weight = np.prod(np.where(corner, frac, 1 - frac), axis=1)
+    shape = np.array(grid.shape)
+    strides = np.append(np.cumprod(shape[:0:-1])[::-1], 1)  # C order
+    corner_weights = [(1 - frac[:, k], frac[:, k]) for k in range(grid.dim)]
+    corner_inside = [((origin[:, k] >= 0) & (origin[:, k] < shape[k]), (origin[:, k] >= -1) & (origin[:, k] < shape[k] - 1))
+                     for k in range(grid.dim)]
+    origin_flat = origin @ strides
+    kept, moved, source, lost, lost_source = [], [], [], [], []
+    for corner in itertools.product((0, 1), repeat=grid.dim):  # entries in corner order, then cell order
+        weight = corner_weights[0][corner[0]]
+        inside = corner_inside[0][corner[0]]
+        for k in range(1, grid.dim):
+            weight = weight * corner_weights[k][corner[k]]
+            inside = inside & corner_inside[k][corner[k]]
         used = weight > 0
-        targets.append(origin[used] + corner)
-        weights.append(weight[used] * mass[used])
-        sources.append(np.flatnonzero(used))
-    target = np.concatenate(targets)
-    moved = np.concatenate(weights)
-    source = np.concatenate(sources)
-    outside = np.any((target < 0) | (target >= np.array(grid.shape)), axis=1)
-    removed = moved[outside].sum() * grid.cell_volume
+        keep, out = np.flatnonzero(used & inside), np.flatnonzero(used & ~inside)
+        kept.append(origin_flat[keep] + np.dot(corner, strides))
+        moved.append(weight[keep] * mass[keep])
+        source.append(keep)
+        lost.append(weight[out] * mass[out])
+        lost_source.append(out)
+    lost, lost_source = np.concatenate(lost), np.concatenate(lost_source)
+    removed = lost.sum() * grid.cell_volume
     if removed > ROUND_OFF_OUTFLOW * mass.sum() * grid.cell_volume and outflow == "error":
-        first = grid.flat_centres[occupied[source[outside][np.argmax(moved[outside])]]]
+        first = grid.flat_centres[occupied[lost_source[np.argmax(lost)]]]
         raise DomainExit(
             f"transport at step {ctx.step} (t = {ctx.t:g}): mass {removed:.3g} leaves the domain "
             f"(most from the cell at x = {first.tolist()}); enlarge domain.lower/upper, or set "
             f"scheme.transport.outflow: remove to discard it"
         )
-    target, moved, source = target[~outside], moved[~outside], source[~outside]
-    flat = np.ravel_multi_index(tuple(target.T), grid.shape)
+    flat, moved, source = np.concatenate(kept), np.concatenate(moved), np.concatenate(source)
     new_density = np.bincount(flat, weights=moved, minlength=grid.size)
     pushed = np.stack(
         [np.bincount(flat, weights=moved * values[source, k], minlength=grid.size) for k in range(values.shape[1])],
