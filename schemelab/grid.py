@@ -112,7 +112,18 @@ class Grid:
     def neighbourhood(self, cells: np.ndarray) -> np.ndarray:
         """Sorted flat indices of the given cells and all their neighbours."""
         _, tgt, _ = self.neighbours(cells)
-        return np.union1d(cells, tgt)
+        return self.union(cells, tgt)
+
+    def union(self, *cells: np.ndarray) -> np.ndarray:
+        """Sorted distinct flat indices found in any of ``cells`` (np.union1d's result): through a mask
+        over the grid when the arrays are not much smaller than it, which costs no sort."""
+        total = sum(np.size(c) for c in cells)
+        if 16 * total < self.size:
+            return np.unique(np.concatenate([np.asarray(c, dtype=np.int64).ravel() for c in cells]))
+        mask = np.zeros(self.size, dtype=bool)
+        for c in cells:
+            mask[c] = True
+        return np.flatnonzero(mask)
 
     def components(self, mask: np.ndarray) -> np.ndarray:
         """Labels 0, 1, ... of the connected components of the cells in ``mask`` (3^d - 1 adjacency), -1 off it."""
@@ -151,7 +162,4 @@ class State:
 
 def velocity_of(density: np.ndarray, momentum: np.ndarray) -> np.ndarray:
     """Velocity E / rho where rho > 0, 0 elsewhere."""
-    velocity = np.zeros_like(momentum)
-    occupied = density > 0
-    velocity[occupied] = momentum[occupied] / density[occupied, None]
-    return velocity
+    return np.divide(momentum, density[:, None], out=np.zeros_like(momentum), where=density[:, None] > 0)

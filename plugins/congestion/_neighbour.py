@@ -125,8 +125,9 @@ NeighbourSolver = Callable[[NeighbourProblem, StepContext], tuple[np.ndarray, np
 def attached_zone(labels: np.ndarray, cells: np.ndarray) -> np.ndarray:
     """``cells`` together with every saturated component (labels of :meth:`Grid.components`) they touch."""
     touched = np.unique(labels[cells])
-    touched = touched[touched >= 0]
-    return np.union1d(cells, np.flatnonzero(np.isin(labels, touched)))
+    zone = np.isin(labels, touched[touched >= 0])
+    zone[cells] = True
+    return np.flatnonzero(zone)
 
 
 def assemble(grid: Grid, density: np.ndarray, region: np.ndarray, offsets: np.ndarray | None = None,
@@ -138,7 +139,7 @@ def assemble(grid: Grid, density: np.ndarray, region: np.ndarray, offsets: np.nd
     """
     sources = region[density[region] > 0]
     src, tgt, off = grid.neighbours(sources, offsets)
-    cells = np.union1d(grid.neighbourhood(region), tgt) if capacity else np.zeros(0, int)  # tgt: wider offsets
+    cells = grid.union(grid.neighbourhood(region), tgt) if capacity else np.zeros(0, int)  # tgt: wider offsets
     return NeighbourProblem(sources, cells, src, tgt, off, density, capacity)
 
 
@@ -182,7 +183,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     if region_mode == "full":
         region = np.flatnonzero(occupied)
     else:
-        region = with_attached_zone(np.flatnonzero(over) if seed is None else np.union1d(np.flatnonzero(over), seed))
+        region = with_attached_zone(np.flatnonzero(over) if seed is None else grid.union(np.flatnonzero(over), seed))
 
     def grow(region):
         bigger = with_attached_zone(grid.neighbourhood(region))
@@ -240,7 +241,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
         newly_saturated = rim[projected[rim] >= 1 - SAT_TOL]
         if newly_saturated.size == 0:
             break
-        region = with_attached_zone(np.union1d(region, newly_saturated))
+        region = with_attached_zone(grid.union(region, newly_saturated))
 
     worst = projected.max()
     info.update(region_cells=int(problem.sources.size), backend=solution.backend, status=solution.status,
