@@ -162,4 +162,7 @@ class State:
 
 def velocity_of(density: np.ndarray, momentum: np.ndarray) -> np.ndarray:
     """Velocity E / rho where rho > 0, 0 elsewhere."""
-    return np.divide(momentum, density[:, None], out=np.zeros_like(momentum), where=density[:, None] > 0)
+    occupied = np.flatnonzero(density > 0)  # integer gathers: half the time of boolean ones or divide(where=)
+    velocity = np.zeros_like(momentum)
+    velocity[occupied] = momentum[occupied] / density[occupied, None]
+    return velocity
