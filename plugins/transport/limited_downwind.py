@@ -30,12 +30,13 @@ at least Remark 3's share, more when the cell ahead is denser: the trailing edge
 sharp), so a cell that nothing refills is never held back. The weight is continuous in the
 velocities: a yes/no test on the upstream's direction turned the round-off signs of velocities
 that vanish by symmetry into O(1) differences (Example 2 at h = 0.3 lost its mirror symmetry,
-density differences 0.6). Each axis is
-limited on its own and the 2^d weights are the products of the axes' fractions. Shifts of one
-cell or more along an axis keep Remark 3's split along it. Mass and momentum are conserved
-exactly (every parcel keeps its velocity), but the mass no longer moves by exactly τṽ in each
-step (a lone cell at ν = 0.3 spreads over three cells and lags by 0.08 h after 200 steps); like
-any anti-dissipative scheme it steepens smooth slopes into steps.
+density differences 0.6).
+
+Each axis is limited on its own and the 2^d weights are the products of the axes' fractions.
+Shifts of one cell or more along an axis keep Remark 3's split along it. Mass and momentum are
+conserved exactly (every parcel keeps its velocity), but the mass no longer moves by exactly τṽ
+in each step (a lone cell at ν = 0.3 spreads over three cells and lags by 0.08 h after 200
+steps); like any anti-dissipative scheme it steepens smooth slopes into steps.
 """
 
 import numpy as np
