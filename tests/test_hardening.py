@@ -72,13 +72,14 @@ def test_sigterm_is_an_interruption_with_outputs_flushed(tmp_path):
         time.sleep(0.05)
     while time.time() < deadline and (out / "diagnostics.csv").read_text().count("\n") < 30:
         time.sleep(0.05)
+    recorded = (out / "diagnostics.csv").read_text().count("\n") - 2  # the last step written (a header, step 0)
     process.send_signal(signal.SIGTERM)
     _, stderr = process.communicate(timeout=60)
     assert process.returncode == 143 and "terminated" in stderr and "Traceback" not in stderr
     summary = summary_of(out)
-    assert summary["status"] == "interrupted" and summary["steps"] >= 29
+    assert recorded >= 28 and summary["status"] == "interrupted" and summary["steps"] >= recorded
     assert not (out / LOCK).exists()
-    steps = summary["steps"] + 20  # the interrupted run may be anywhere past step 29
+    steps = summary["steps"] + 20  # the interrupted run may be anywhere past the steps recorded
     resumed = schemelab.run(config, out, resume=True,
                             overrides=[f"time.t_end={steps * 0.001!r}", "scheme.transport.outflow=remove"])
     assert resumed.summary["status"] == "completed" and resumed.summary["steps"] == steps
