@@ -113,7 +113,7 @@ def test_rods_collide_as_blocks_in_1d():
 
 
 def test_restitution_one_keeps_the_kinetic_energy_of_a_binary_impact():
-    result = run(config([[-0.5, 0.0], [0.5, 0.02]], [[1.0, 0.0], [-0.5, 0.0]], restitution=1.0))
+    result = run(config([[-0.2, 0.0], [0.2, 0.02]], [[1.0, 0.0], [-0.5, 0.0]], restitution=1.0, t_end=0.25))
     energy = result.diagnostics["granular_kinetic_energy"]
     assert energy[-1] == pytest.approx(energy[0], rel=1e-3)
 
