@@ -21,7 +21,8 @@ MASSES = [0.5, 0.2]
 EXACT_1D = {"velocity_projection": {"plugin": "isotonic"}, "congestion_projection": {"plugin": "isotonic-1d"}}
 # the projections of any dimension with the centre of mass kept: neighbour-qp's Step 3 would add its
 # centre-of-mass shift (× (1 + e)) to the momentum, 6.6e-3 here
-ANY_DIMENSION = {"velocity_projection": {"plugin": "pairwise-qp"}, "congestion_projection": {"plugin": "neighbour-qp-com"}}
+ANY_DIMENSION = {"velocity_projection": {"plugin": "pairwise-qp"},
+                 "congestion_projection": {"plugin": "neighbour-qp-com"}}
 
 
 def grid_config(e, projections=EXACT_1D):

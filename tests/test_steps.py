@@ -14,6 +14,7 @@ from schemelab_plugins.velocity.isotonic import IsotonicVelocityProjection
 from schemelab_plugins.velocity.pairwise_qp import PairwiseQPVelocityProjection
 
 from schemelab.grid import Grid
+from schemelab.initial import box_fraction
 from schemelab.steps import StepContext
 
 FACTOR = int(os.environ.get("SCHEMELAB_FUZZ_FACTOR", "1"))
@@ -147,16 +148,6 @@ def test_integer_shift_is_an_exact_translation():
     assert np.array_equal(moved.density, expected.ravel())
 
 
-def box_averages(grid, lower, upper, value):
-    """Exact cell averages of value · 1_[lower, upper) (a box of any position) on ``grid``."""
-    weight = np.ones(grid.size)
-    for k in range(grid.dim):
-        lo = np.clip(grid.flat_centres[:, k] - grid.h / 2, lower[k], upper[k])
-        hi = np.clip(grid.flat_centres[:, k] + grid.h / 2, lower[k], upper[k])
-        weight *= (hi - lo) / grid.h
-    return value * weight
-
-
 def advect(transport, density, velocity, tau, steps):
     for step in range(steps):
         moved = transport.transport(density, velocity, StepContext(step, 0.0, tau))
@@ -174,10 +165,10 @@ def test_limited_downwind_translates_a_box_exactly(velocity, nu):
     dim = len(velocity)
     grid = Grid([-1.0] * dim, [5.0] * dim, 0.05)
     lower, upper = np.array([1.213, 1.6][:dim]), np.array([1.88, 2.01][:dim])
-    density = box_averages(grid, lower, upper, 0.7)
+    density = 0.7 * box_fraction(grid, lower, upper)
     moving = np.where(density[:, None] > 0, np.array(velocity), 0.0)
     tau = nu * grid.h / np.abs(velocity).max()
-    exact = box_averages(grid, lower + 40 * tau * np.array(velocity), upper + 40 * tau * np.array(velocity), 0.7)
+    exact = 0.7 * box_fraction(grid, lower + 40 * tau * np.array(velocity), upper + 40 * tau * np.array(velocity))
     ours = advect(LimitedDownwindTransport(grid=grid), density, moving, tau, 40)
     assert np.abs(ours - exact).sum() * grid.cell_volume <= 1e-13
     assert np.count_nonzero(ours) == np.count_nonzero(exact)

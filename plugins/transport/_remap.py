@@ -48,11 +48,10 @@ def remap(grid, density, velocity, carried, occupied, base, frac, ctx, outflow) 
     origin = grid.flat_index[occupied] + base
     mass = density[occupied]
     values = velocity[occupied] if carried is None else np.concatenate([velocity, carried], axis=1)[occupied]
-    shape = np.array(grid.shape)
-    strides = np.append(np.cumprod(shape[:0:-1])[::-1], 1)  # C order
+    shape, strides = grid.shape, grid.strides
     corner_weights = [(1 - frac[:, k], frac[:, k]) for k in range(grid.dim)]
-    corner_inside = [((origin[:, k] >= 0) & (origin[:, k] < shape[k]), (origin[:, k] >= -1) & (origin[:, k] < shape[k] - 1))
-                     for k in range(grid.dim)]
+    corner_inside = [((origin[:, k] >= 0) & (origin[:, k] < shape[k]),
+                      (origin[:, k] >= -1) & (origin[:, k] < shape[k] - 1)) for k in range(grid.dim)]
     origin_flat = origin @ strides
     kept, moved, source, lost, lost_source = [], [], [], [], []
     for corner in itertools.product((0, 1), repeat=grid.dim):  # entries in corner order, then cell order
