@@ -40,6 +40,12 @@ cases:
        scheme.reconstruction.plugin: averaged, scheme.transport.plugin: limited-downwind}
     - {name: com-subcell+ld, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-qp-com,
        scheme.reconstruction.plugin: subcell, scheme.transport.plugin: limited-downwind}
+    - {name: neighbour-lp, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-lp}
+    - {name: lp-averaged, only: {model: macro}, scheme.congestion_projection.plugin: neighbour-lp,
+       scheme.reconstruction.plugin: averaged}
+    - {name: exact-ot, only: {model: macro}, scheme.congestion_projection.plugin: exact-ot}
+    - {name: exact-ot-averaged, only: {model: macro}, scheme.congestion_projection.plugin: exact-ot,
+       scheme.reconstruction.plugin: averaged}
 metrics:
   - {metric: macro-micro, reference: {model: micro}, split: 0.0, block: 5, times: [0, 0.51, 0.99]}
   - conservation

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from schemelab import backends as qp_backends
 from schemelab import run
 from schemelab.config import load_config
-from schemelab.errors import ConfigError
+from schemelab.errors import ConfigError, StepError
 from schemelab.grid import Grid
 from schemelab_plugins.models._coarse_grain import coarse_grain
 from schemelab_plugins.models._contact_solver import Tolerance, kkt_residual, project
@@ -46,12 +46,17 @@ def impact(q, u):
     return n / np.linalg.norm(n), t
 
 
-@pytest.mark.parametrize("e", [0.0, 0.5, 1.0])
-@pytest.mark.parametrize("kind", ["head-on", "oblique"])
-def test_two_discs_follow_newtons_law(e, kind):
+# the lab's two solvers: projected Gauss-Seidel everywhere, the interior point on a subset (it costs more
+# per step on two discs, and the physics checked is the same)
+SOLVERS = pytest.mark.parametrize("solver", ["pgs", "ipm"])
+
+
+@pytest.mark.parametrize("e, kind, solver", [(e, kind, "pgs") for e in (0.0, 0.5, 1.0) for kind in ("head-on", "oblique")]
+                         + [(0.0, "head-on", "ipm"), (0.5, "oblique", "ipm")])
+def test_two_discs_follow_newtons_law(e, kind, solver):
     q = np.array([[-0.2, 0.0], [0.2, 0.0]]) if kind == "head-on" else np.array([[-0.2, -0.06], [0.2, 0.06]])
     u = np.array([[1.0, 0.0], [-1.0, 0.0]]) if kind == "head-on" else np.array([[1.0, 0.3], [-1.0, 0.1]])
-    result = run(config(q.tolist(), u.tolist(), restitution=e, t_end=0.2))  # impact near t = 0.1
+    result = run(config(q.tolist(), u.tolist(), restitution=e, t_end=0.2, backend=solver))  # impact near t = 0.1
     assert result.summary["status"] == "completed"
     n, _ = impact(q, u)
     before, after = u[1] - u[0], result.velocities[-1][1] - result.velocities[-1][0]
@@ -64,21 +69,24 @@ def test_two_discs_follow_newtons_law(e, kind):
         assert np.linalg.norm(positions[1] - positions[0]) - 2 * R >= -1e-9 * R
 
 
-@pytest.mark.parametrize("e", [0.0, 0.5, 1.0])
-def test_a_disc_against_a_wall(e):
-    result = run(config([[-1.0, 0.3]], [[-2.0, 0.5]], restitution=e, tau=1e-3))
+@pytest.mark.parametrize("e, solver", [(0.0, "pgs"), (0.5, "pgs"), (1.0, "pgs"), (0.5, "ipm")])
+def test_a_disc_against_a_wall(e, solver):
+    result = run(config([[-1.0, 0.3]], [[-2.0, 0.5]], restitution=e, tau=1e-3, backend=solver))
     v = result.velocities[-1][0]
-    assert v[0] == pytest.approx(2.0 * e, abs=1e-9)  # normal: -e times; the wall is at x = -2
+    # normal: -e times (the wall is at x = -2); Gauss-Seidel solves a lone contact exactly, the interior
+    # point to the accepted residual (its constraints are relaxed by half of it)
+    assert v[0] == pytest.approx(2.0 * e, abs=1e-9 if solver == "pgs" else accepted(1e-9, 1e-3))
     assert v[1] == pytest.approx(0.5, abs=1e-12)  # tangential unchanged
     assert (result.positions[:, 0, 0] + 2.0 - R).min() >= -1e-9 * R
 
 
-def test_a_struck_line_of_touching_discs_moves_as_one():
+@SOLVERS
+def test_a_struck_line_of_touching_discs_moves_as_one(solver):
     """e = 0: a disc hitting a line of five touching discs at rest; all six leave at 1/6."""
     line = [[0.2 * k, 0.0] for k in range(5)]
     tau, tolerance = 1e-3, 1e-12
     result = run(config([[-0.5, 0.0], *line], [[1.0, 0.0]] + [[0.0, 0.0]] * 5, t_end=0.5, tau=tau,
-                        tolerance=tolerance))
+                        tolerance=tolerance, backend=solver))
     v = result.velocities[-1]
     # a step is accepted when each of the 5 contacts' normal relative velocity is within ACCEPTED of its
     # constraint: the velocities are exact to 5 times that
@@ -87,7 +95,8 @@ def test_a_struck_line_of_touching_discs_moves_as_one():
     assert result.diagnostics["granular_min_gap"].min() >= -1e-9 * R
 
 
-def test_a_jammed_square_lattice_stays_at_rest():
+@SOLVERS
+def test_a_jammed_square_lattice_stays_at_rest(solver):
     """Discs touching each other and the walls of [-1, 1]² (a 10 x 10 square lattice) with one of them
     pushed: nothing can move."""
     axis = -1 + R + 2 * R * np.arange(10)
@@ -95,7 +104,7 @@ def test_a_jammed_square_lattice_stays_at_rest():
     velocities = [[0.0, 0.0]] * len(points)
     velocities[45] = [1.0, -0.5]
     tau, tolerance = 1e-3, 1e-9
-    result = run(config(points, velocities, half=1.0, tau=tau, t_end=0.01, tolerance=tolerance))
+    result = run(config(points, velocities, half=1.0, tau=tau, t_end=0.01, tolerance=tolerance, backend=solver))
     assert result.summary["status"] == "completed"
     # at rest to the accepted residual of the contacts around the pushed disc
     assert np.abs(result.velocities[-1]).max() < 4 * accepted(tolerance, tau)
@@ -103,11 +112,12 @@ def test_a_jammed_square_lattice_stays_at_rest():
     assert result.diagnostics["granular_min_gap"].min() >= -1e-9 * R
 
 
-def test_rods_collide_as_blocks_in_1d():
+@SOLVERS
+def test_rods_collide_as_blocks_in_1d(solver):
     """Two trains of touching rods, e = 0: they stick and move at the momentum-conserving velocity."""
     left = [[-0.5 + 2 * R * k] for k in range(3)]
     right = [[0.3 + 2 * R * k] for k in range(2)]
-    result = run(config(left + right, [[1.0]] * 3 + [[-1.0]] * 2, dim=1, tau=1e-3, t_end=0.4))
+    result = run(config(left + right, [[1.0]] * 3 + [[-1.0]] * 2, dim=1, tau=1e-3, t_end=0.4, backend=solver))
     assert np.abs(result.velocities[-1][:, 0] - (3 - 2) / 5).max() < 4 * accepted(1e-9, 1e-3)
     assert result.momentum[-1].sum() * 0.5 == pytest.approx(result.momentum[0].sum() * 0.5, abs=1e-12)
 
@@ -170,31 +180,34 @@ def random_packing(seed: int, count: int):
 @example(seed=3553, count=38)  # 210 contacts, the largest velocity gap seen (0.41 m/τ)
 def test_projection_of_random_dense_packings_agrees_with_a_qp_backend(seed, count):
     """One step of a converging packing: no overlap after the move, the KKT conditions within the
-    tolerance, pgs and clarabel agree on the velocities, and the kinetic energy does not increase."""
+    tolerance, pgs, ipm and clarabel agree on the velocities, and the kinetic energy does not increase."""
     q, u = random_packing(seed, count)
     tau, m = 0.01, 1e-6 * R
     lower, upper = np.array([-1.0, -1.0]), np.array([1.0, 1.0])
     contacts = find_contacts(q, R, lower, upper, 2 * tau * np.linalg.norm(u, axis=1).max() + m)
     c = contacts.rhs(u, tau, 0.0, m)
     tolerance = Tolerance((0.5 * contacts.targets(m) + MISS * R) / tau, 0.5 * m / tau)
-    ours = project(contacts, c, u, np.zeros(contacts.size), ["pgs"], tolerance, 10**6)
-    assert kkt_residual(contacts, c, ours.lam, ours.v, tolerance) <= 1
-    moved = q + tau * ours.v
-    distance = np.linalg.norm(moved[:, None] - moved[None], axis=-1) + np.eye(count) * 10
-    assert distance.min() - 2 * R >= -1e-9 * R
-    assert np.minimum(moved - lower, upper - moved).min() - R >= -1e-9 * R
     # the independent solver: clarabel on the primal QP, taken as it comes (its interior-point
     # answer is not held to our tolerance: its complementarity gap is its own)
     theirs = qp_backends.solve_qp(sp.identity(2 * count, format="csc"), -u.ravel(), -contacts.matrix(count),
                                   -c, backends="clarabel")
     v2, lam2 = theirs.x.reshape(count, 2), np.maximum(theirs.z, 0.0)
-    # v1 - v2 = Gᵀ(λ1 - λ2), so |v1 - v2|² = (λ1 - λ2)·(w1 - w2) ≤ λ1·w1 + λ2·w2 + λ1·(w2)₋ + λ2·(w1)₋
-    w1, w2 = contacts.apply(ours.v) - c, contacts.apply(v2) - c
-    bound = ours.lam @ w1 + lam2 @ w2 + ours.lam @ np.maximum(-w2, 0) + lam2 @ np.maximum(-w1, 0)
-    assert np.sum((ours.v - v2) ** 2) <= bound + 1e-12 * np.sum(u**2)
-    # and they agree to the accuracy the tolerance promises: every velocity to m/τ
-    assert np.linalg.norm(ours.v - v2, axis=1).max() <= m / tau
-    assert np.sum(ours.v**2) <= np.sum(u**2) * (1 + 1e-12)
+    w2 = contacts.apply(v2) - c
+    for solver in ("pgs", "ipm"):
+        ours = project(contacts, c, u, np.zeros(contacts.size), [solver], tolerance, 10**6)
+        assert ours.backend == solver
+        assert kkt_residual(contacts, c, ours.lam, ours.v, tolerance) <= 1
+        moved = q + tau * ours.v
+        distance = np.linalg.norm(moved[:, None] - moved[None], axis=-1) + np.eye(count) * 10
+        assert distance.min() - 2 * R >= -1e-9 * R
+        assert np.minimum(moved - lower, upper - moved).min() - R >= -1e-9 * R
+        # v1 - v2 = Gᵀ(λ1 - λ2), so |v1 - v2|² = (λ1 - λ2)·(w1 - w2) ≤ λ1·w1 + λ2·w2 + λ1·(w2)₋ + λ2·(w1)₋
+        w1 = contacts.apply(ours.v) - c
+        bound = ours.lam @ w1 + lam2 @ w2 + ours.lam @ np.maximum(-w2, 0) + lam2 @ np.maximum(-w1, 0)
+        assert np.sum((ours.v - v2) ** 2) <= bound + 1e-12 * np.sum(u**2)
+        # and they agree to the accuracy the tolerance promises: every velocity to m/τ
+        assert np.linalg.norm(ours.v - v2, axis=1).max() <= m / tau
+        assert np.sum(ours.v**2) <= np.sum(u**2) * (1 + 1e-12)
 
 
 def test_grains_plot_colours_the_discs_by_group(tmp_path):
@@ -214,3 +227,35 @@ def test_grains_plot_colours_the_discs_by_group(tmp_path):
         rgb = np.asarray(image.convert("RGB"), dtype=int).reshape(-1, 3)
     for colour in ((31, 119, 180), (255, 127, 14)):  # tab10: blue, orange
         assert np.sum(np.all(np.abs(rgb - colour) <= 2, axis=1)) > 500
+
+
+def jammed_packing(n=300):
+    """A jittered lattice at area fraction 0.8 compressed from all sides (u = -2q): Gauss-Seidel's hard
+    case, the impulses must cross the whole packing within each step."""
+    from schemelab_plugins.models._grain_groups import place_group
+
+    half = 0.5 * math.sqrt(n * math.pi * R**2 / 0.8)
+    q, _ = place_group({"shape": "box", "lower": [-half, -half], "upper": [half, half], "count": n,
+                        "velocity": [0.0, 0.0], "seed": 0}, R, np.empty((0, 2)), "jam")
+    return q, -2.0 * q, half + 2 * R
+
+
+@pytest.mark.parametrize("retry_every", [4, 1000])
+def test_a_jam_that_gauss_seidel_cannot_cross_falls_back_to_the_interior_point(retry_every):
+    """pgs alone stops at its sweep limit; the default chain hands those steps to ipm, starts the next
+    ones from it and tries pgs first again every retry_every steps."""
+    q, u, wall = jammed_packing()
+    settings = {"max_sweeps": 200, "retry_every": retry_every}
+    base = {"domain": {"lower": [-wall, -wall], "upper": [wall, wall], "h": wall / 4}, "time": {"tau": 0.003, "t_end": 0.036, "output_every": 0.036}}
+    with pytest.raises(StepError, match="pgs: not converged"):
+        run({**base, "model": "granular", "granular": {"radius": R, "backend": "pgs", **settings,
+                                                       "groups": [{"shape": "points", "positions": q.tolist(), "velocities": u.tolist()}]}})
+    result = run({**base, "model": "granular", "granular": {"radius": R, **settings,
+                  "groups": [{"shape": "points", "positions": q.tolist(), "velocities": u.tolist()}]}})
+    assert result.summary["status"] == "completed"
+    solver = np.asarray(result.diagnostics["granular_solver"][1:], dtype=int)
+    assert set(solver) <= {0, 1} and 1 in solver
+    first = int(np.argmax(solver == 1))
+    if retry_every >= solver.size:  # never retried: every later step starts from ipm
+        assert (solver[first:] == 1).all()
+    assert result.diagnostics["granular_min_gap"].min() >= -1e-9 * R

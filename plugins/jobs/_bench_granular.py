@@ -51,11 +51,13 @@ def time_steps(q, u, half, backend, steps: int, warmup: int, tau: float = 0.003)
             "final_velocities": result.velocities[-1]}
 
 
-def example2() -> dict:
-    """The paper's Example 2 with 2 × 5220 discs of radius 0.1 (τ = 0.003) to t = 1, timed."""
+def example2(backend: str | list[str] | None = None, **granular) -> dict:
+    """The paper's Example 2 with 2 × 5220 discs of radius 0.1 (τ = 0.003) to t = 1, timed, with the
+    projection's solver chain ``backend`` (the model's default when None) and other ``granular`` options."""
+    solver = ({} if backend is None else {"backend": backend}) | granular
     config = {"model": "granular", "domain": {"lower": [-40.0, -40.0], "upper": [40.0, 40.0], "h": 0.3},
               "time": {"tau": 0.003, "t_end": 1.0, "output_every": 0.25},
-              "granular": {"radius": 0.1, "max_fraction": 0.82, "groups": [
+              "granular": {"radius": 0.1, "max_fraction": 0.82, **solver, "groups": [
                   {"shape": "box", "lower": [0.5, -10.0], "upper": [20.5, 10.0], "count": 5220,
                    "velocity": [-10.0, 0.0], "seed": 1},
                   {"shape": "box", "lower": [-20.5, -10.0], "upper": [-0.5, 10.0], "count": 5220,
@@ -63,6 +65,8 @@ def example2() -> dict:
     start = time.perf_counter()
     result = run(config, progress=False)
     d = result.diagnostics
-    return {"case": "example2-granular", "n_particles": 10440, "steps": int(result.summary["steps"]),
+    return {"case": "example2-granular", "n_particles": 10440, "backend": backend or "default",
+            "steps": int(result.summary["steps"]),
             "wall_s": time.perf_counter() - start, "projection_s": float(d["time_projection"].sum()),
-            "max_iterations": float(d["granular_iterations"].max()), "max_active": float(d["granular_active"].max())}
+            "max_iterations": float(d["granular_iterations"].max()), "max_active": float(d["granular_active"].max()),
+            "steps_by_solver": np.bincount(np.asarray(d["granular_solver"], dtype=int)).tolist()}

@@ -23,7 +23,10 @@ must cross the whole jammed cluster within one step while a sweep carries it one
 Newton-type methods on the faces of λ ≥ 0 (primal–dual active set, projected Newton with a line
 search, Gauss–Seidel smoothing plus a Newton correction) were tried on that state: G_S G_Sᵀ is
 singular on the faces of the hyperstatic packing, the active-set iteration cycles (30 rounds, tens
-of contacts in and out) and projected Newton needs 51 factorisations (0.33 s).
+of contacts in and out) and projected Newton needs 51 factorisations (0.33 s). An augmented
+Lagrangian on the primal (semismooth Newton on I + σ G_Aᵀ G_A) needs either many outer rounds
+(σ = 100) or many line-searched inner steps (σ ≥ 1e4: the active set flips). ``ipm``
+(:mod:`._contact_ipm`) is the one that works there: 13–17 iterations whatever the jam.
 """
 
 from __future__ import annotations
@@ -36,9 +39,11 @@ import scipy.sparse as sp
 from schemelab import backends as qp_backends
 from schemelab.errors import SolverError
 
+from ._contact_ipm import IPM, solve_ipm
 from ._contacts import Contacts
 
 PGS = "pgs"
+OWN = (PGS, IPM)  # the lab's own solvers; any other name is a qpsolvers back-end
 
 
 @dataclass
@@ -62,8 +67,12 @@ class Tolerance:
 
 
 def kkt_residual(contacts: Contacts, c, lam, v, tolerance: Tolerance) -> float:
-    """The largest violation measured against the tolerance (≤ 1: within it)."""
+    """The largest violation measured against the tolerance (≤ 1: within it; inf for non-finite
+    impulses or velocities, which the comparisons of the kernel would let through)."""
     from ._pgs_kernels import scaled_residual  # numba is imported on the first solve, not with the plugin
+
+    if not (np.isfinite(lam).all() and np.isfinite(v).all()):
+        return np.inf
 
     return float(scaled_residual(contacts.a, contacts.b, np.ascontiguousarray(contacts.normal), c, lam,
                            np.ascontiguousarray(v), tolerance.allowed, tolerance.slack))
@@ -81,6 +90,13 @@ def solve_pgs(contacts: Contacts, c, u, lam0, tolerance: Tolerance, max_sweeps) 
     if residual <= 1:
         return Projection(v, lam, PGS, done, residual), "converged"
     return None, f"not converged (scaled residual {residual:.3g} > 1 after {done} sweeps)"
+
+
+def solve_interior_point(contacts: Contacts, c, u, lam0, tolerance: Tolerance) -> tuple[Projection | None, str]:
+    v, lam, iterations, status = solve_ipm(contacts, c, u, lam0, tolerance)
+    if v is None:
+        return None, status
+    return Projection(v, lam, IPM, iterations, kkt_residual(contacts, c, lam, v, tolerance)), status
 
 
 def solve_qp(contacts: Contacts, c, u, name, tolerance: Tolerance, ctx) -> tuple[Projection | None, str]:
@@ -104,6 +120,8 @@ def project(contacts: Contacts, c, u, lam0, chain, tolerance: Tolerance, max_swe
         try:
             if name == PGS:
                 result, status = solve_pgs(contacts, c, u, lam0, tolerance, max_sweeps)
+            elif name == IPM:
+                result, status = solve_interior_point(contacts, c, u, lam0, tolerance)
             else:
                 result, status = solve_qp(contacts, c, u, name, tolerance, ctx)
         except SolverError as exc:

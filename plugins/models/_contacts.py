@@ -43,6 +43,10 @@ class Contacts:
         relative = v[self.b] - np.where(self.a[:, None] >= 0, v[np.maximum(self.a, 0)], 0.0)
         return np.einsum("kd,kd->k", self.normal, relative)
 
+    def subset(self, index: np.ndarray) -> "Contacts":
+        """The contacts ``index`` (an integer array, in order)."""
+        return Contacts(self.a[index], self.b[index], self.normal[index], self.gap[index], self.key[index])
+
     def matrix(self, n_bodies: int) -> sp.csr_matrix:
         """G as a sparse (K, N·d) matrix on the flattened velocities."""
         k, d = self.normal.shape

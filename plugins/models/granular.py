@@ -9,8 +9,10 @@ the candidates being the pairs closer than 2r + reach (scipy's cKDTree) and the 
 r + reach to a wall, reach = τ times the largest relative speed (2 max|u|, enlarged and the step
 redone when the projected velocities are faster: then no other pair can meet within the step).
 The projection is solved through its dual on the contact impulses λ (:mod:`._contact_solver`:
-projected Gauss–Seidel ``pgs``, warm-started from the previous step's impulses, qpsolvers back-ends
-as fallbacks). m = ``tolerance``·r is the largest gap the solver aims at: a contact's target is t_k = min(m, D_k),
+projected Gauss–Seidel ``pgs``, warm-started from the previous step's impulses; after ``max_sweeps``
+the interior point ``ipm`` of :mod:`._contact_ipm`; qpsolvers back-ends as the last fallbacks; the
+steps after a fall-back start from the solver that took over, from the first again every
+``retry_every`` steps). m = ``tolerance``·r is the largest gap the solver aims at: a contact's target is t_k = min(m, D_k),
 and a solution is accepted when no gap ends more than t_k/2 + 1e-12 r below its target (so no overlap
 beyond round-off) and complementarity holds to ½m/τ (a pushing contact ends below t_k + m/2, velocities
 are right to about m/τ). Restitution e (``restitution``) is Newton's impact law on the contacts the free flight would
@@ -40,7 +42,7 @@ from schemelab.model import Model
 from schemelab.options import in_closed_interval, in_open_interval, option, positive
 
 from ._coarse_grain import coarse_grain, footprint
-from ._contact_solver import PGS, Tolerance, kkt_residual, project
+from ._contact_solver import IPM, OWN, PGS, Tolerance, kkt_residual, project
 from ._contacts import find_contacts, wall_gaps
 from ._grain_groups import PlacementError, place_group
 
@@ -53,9 +55,9 @@ REACH_ROUNDS = 4  # times a step is redone with a longer reach before it fails
 
 def check_solvers(value) -> str | None:
     names = [value] if isinstance(value, str) else value
-    others = [name for name in names if name != PGS]
+    others = [name for name in names if name not in OWN]
     problem = backends.check_backend(others, "qp") if others else None
-    return None if problem is None else f"{problem}; or {PGS}, the lab's own"
+    return None if problem is None else f"{problem}; or the lab's own {' or '.join(OWN)}"
 
 
 @dataclass
@@ -63,15 +65,18 @@ class GranularOptions:
     radius: float = option(0.1, "radius r of every grain (rods: half their length)", positive)
     restitution: float = option(0.0, "restitution coefficient e in [0, 1] (Newton's law per contact)",
                                 in_closed_interval(0.0, 1.0))
-    backend: str | list[str] = option([PGS, "piqp", "clarabel"], "the projection's solver or fallback chain: "
-                                      "pgs (projected Gauss-Seidel on the impulses) or qpsolvers back-ends",
-                                      check_solvers)
+    backend: str | list[str] = option([PGS, IPM, "piqp", "clarabel"], "the projection's solver or fallback chain: "
+                                      "pgs (projected Gauss-Seidel on the impulses), ipm (interior point on the "
+                                      "normal equations) or qpsolvers back-ends", check_solvers)
     max_fraction: float = option(1.0, "area fraction that the coarse-grained density 1 stands for",
                                  in_open_interval(0.0, 1.0 + 1e-12))
     tolerance: float = option(1e-4, "the gap m kept at the end of a step, in units of r (the solver's KKT "
                                     "residual is held below m/(2 tau): gaps end within [m/2, 1.5m])",
                               in_open_interval(0.0, 0.1))
-    max_sweeps: int = option(200_000, "Gauss-Seidel sweeps before pgs gives way to the next solver", positive)
+    max_sweeps: int = option(2000, "Gauss-Seidel sweeps before pgs gives way to the next solver", positive)
+    retry_every: int = option(20, "steps after which a chain that fell back starts from its first solver again "
+                                  "(until then each step starts from the solver that solved the previous one)",
+                              positive)
     groups: list[dict] = option([], "the grains: box, disc (count, velocity, seed) or points (positions, "
                                     "velocities) groups")
 
@@ -213,14 +218,28 @@ class Granular(Model):
         grains = self.settings.grains
         self.q, self.u, self.group = grains.positions.copy(), grains.velocities.copy(), grains.group.copy()
         self.warm_keys, self.warm_impulses = np.empty(0, dtype=np.int64), np.empty(0)
+        self.fallback = np.array([0, 0])  # (index in the chain the steps start from, steps since it was chosen)
 
     def internal_state(self) -> dict:
         return {"positions": self.q, "velocities": self.u, "group": self.group,
-                "warm_keys": self.warm_keys, "warm_impulses": self.warm_impulses}
+                "warm_keys": self.warm_keys, "warm_impulses": self.warm_impulses, "fallback": self.fallback}
 
     def restore(self, arrays: dict) -> None:
         self.q, self.u, self.group = arrays["positions"], arrays["velocities"], arrays["group"]
         self.warm_keys, self.warm_impulses = arrays["warm_keys"], arrays["warm_impulses"]
+        self.fallback = np.asarray(arrays.get("fallback", [0, 0]))
+
+    def _first_solver(self) -> int:
+        """Where in the chain this step starts: at the solver that solved the previous step, and at the
+        first one again every ``retry_every`` steps. A jam that Gauss-Seidel cannot cross within
+        max_sweeps lasts many steps; paying those sweeps on each of them before the fallback would
+        double their cost."""
+        first, since = (int(k) for k in self.fallback)
+        return 0 if since >= self.options.retry_every else first
+
+    def _solved_by(self, first: int, name: str) -> None:
+        solver = self.chain.index(name)
+        self.fallback = np.array([solver, self.fallback[1] + 1 if first and solver else 0])
 
     def initial_fields(self):
         return coarse_grain(self.grid, self.q, self.u, self.options.radius, self.options.max_fraction)
@@ -259,7 +278,7 @@ class Granular(Model):
         return {"positions": self.q, "velocities": self.u, "group": self.group}
 
     def versions(self):
-        return backends.backend_versions([name for name in self.chain if name != PGS])
+        return backends.backend_versions([name for name in self.chain if name not in OWN])
 
     def _warm_start(self, keys: np.ndarray) -> np.ndarray:
         """The previous step's impulses of the same contacts (0 for new ones)."""
@@ -282,7 +301,8 @@ class Granular(Model):
             tol = Tolerance((0.5 * contacts.targets(margin) + MISS * r) / tau, 0.5 * margin / tau)
             begin = time.perf_counter()
             try:
-                solution = project(contacts, c, self.u, self._warm_start(contacts.key), self.chain, tol,
+                first = self._first_solver()
+                solution = project(contacts, c, self.u, self._warm_start(contacts.key), self.chain[first:], tol,
                                    opts.max_sweeps, ctx)
             except SolverError as exc:
                 raise StepError(f"{ctx.where('granular projection')}: {exc}") from None
@@ -298,11 +318,12 @@ class Granular(Model):
         gaps = self._gaps(contacts, q)
         residual = kkt_residual(contacts, c, solution.lam, solution.v, tol)
         worst = float(gaps.min()) if gaps.size else self._smallest_gap(q)
-        if worst < -OVERLAP_TOL * r or residual > 1:
+        if not (worst >= -OVERLAP_TOL * r and residual <= 1 and np.isfinite(solution.v).all()):  # NaN fails too
             raise StepError(f"{ctx.where('granular projection')}: verification failed (smallest gap "
                             f"{worst:.3g} = {worst / r:.3g} r, KKT residual {residual:.3g} times the tolerance; "
                             f"{solution.backend})")
         self.warm_keys, self.warm_impulses = contacts.key, solution.lam
+        self._solved_by(first, solution.backend)
         self.q, self.u = q, solution.v
         fields_start = time.perf_counter()
         density, momentum = coarse_grain(self.grid, q, self.u, r, opts.max_fraction)
