@@ -51,7 +51,8 @@ def impact(q, u):
 SOLVERS = pytest.mark.parametrize("solver", ["pgs", "ipm"])
 
 
-@pytest.mark.parametrize("e, kind, solver", [(e, kind, "pgs") for e in (0.0, 0.5, 1.0) for kind in ("head-on", "oblique")]
+@pytest.mark.parametrize("e, kind, solver",
+                         [(e, kind, "pgs") for e in (0.0, 0.5, 1.0) for kind in ("head-on", "oblique")]
                          + [(0.0, "head-on", "ipm"), (0.5, "oblique", "ipm")])
 def test_two_discs_follow_newtons_law(e, kind, solver):
     q = np.array([[-0.2, 0.0], [0.2, 0.0]]) if kind == "head-on" else np.array([[-0.2, -0.06], [0.2, 0.06]])
@@ -245,13 +246,13 @@ def test_a_jam_that_gauss_seidel_cannot_cross_falls_back_to_the_interior_point(r
     """pgs alone stops at its sweep limit; the default chain hands those steps to ipm, starts the next
     ones from it and tries pgs first again every retry_every steps."""
     q, u, wall = jammed_packing()
-    settings = {"max_sweeps": 200, "retry_every": retry_every}
-    base = {"domain": {"lower": [-wall, -wall], "upper": [wall, wall], "h": wall / 4}, "time": {"tau": 0.003, "t_end": 0.036, "output_every": 0.036}}
+    grains = [{"shape": "points", "positions": q.tolist(), "velocities": u.tolist()}]
+    settings = {"radius": R, "max_sweeps": 200, "retry_every": retry_every, "groups": grains}
+    base = {"model": "granular", "domain": {"lower": [-wall, -wall], "upper": [wall, wall], "h": wall / 4},
+            "time": {"tau": 0.003, "t_end": 0.036, "output_every": 0.036}}
     with pytest.raises(StepError, match="pgs: not converged"):
-        run({**base, "model": "granular", "granular": {"radius": R, "backend": "pgs", **settings,
-                                                       "groups": [{"shape": "points", "positions": q.tolist(), "velocities": u.tolist()}]}})
-    result = run({**base, "model": "granular", "granular": {"radius": R, **settings,
-                  "groups": [{"shape": "points", "positions": q.tolist(), "velocities": u.tolist()}]}})
+        run({**base, "granular": {**settings, "backend": "pgs"}})
+    result = run({**base, "granular": settings})
     assert result.summary["status"] == "completed"
     solver = np.asarray(result.diagnostics["granular_solver"][1:], dtype=int)
     assert set(solver) <= {0, 1} and 1 in solver

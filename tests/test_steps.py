@@ -69,6 +69,27 @@ def test_auto_pairs_equal_all_pairs(rng):
     np.testing.assert_allclose(auto.velocity, full.velocity, atol=1e-6)
 
 
+def test_the_working_set_poses_only_the_colliding_pairs(rng, monkeypatch):
+    """A full support at rest with two small colliding patches: the QP is posed on the pairs near the
+    patches only (not on the whole connected support), and its result is the all-pairs optimum."""
+    import schemelab_plugins.velocity.pairwise_qp as pairwise_qp
+
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+    density = rng.uniform(0.2, 1.0, grid.size)
+    velocity = np.zeros((grid.size, 2))
+    x = grid.flat_centres
+    for centre, sign in (([-0.5, 0.3], 1.0), ([0.4, -0.6], -1.0)):
+        patch = np.linalg.norm(x - centre, axis=1) < 0.2
+        velocity[patch, 0] = sign * np.where(x[patch, 0] < centre[0], 3.0, -3.0)
+    step = PairwiseQPVelocityProjection(qp_options(pairs="neighbours"), grid)
+    posed = step.project(density, velocity, CTX)
+    monkeypatch.setattr(pairwise_qp, "WORKING_MARGIN", np.inf)  # every pair in the set: the whole support
+    whole = step.project(density, velocity, CTX)
+    assert posed.info["qp_pairs"] * 5 < whole.info["qp_pairs"]
+    assert posed.info["polished"] == whole.info["polished"] == 1
+    np.testing.assert_allclose(posed.velocity, whole.velocity, atol=1e-9)
+
+
 @pytest.mark.parametrize("dim", [1, 2, 3])
 def test_the_stencil_check_sees_what_the_pair_list_sees(rng, dim):
     """Step 1's first check on shifted grid arrays: the same pairs and the same largest violation as

@@ -15,8 +15,9 @@ a hyperstatic (jammed) packing, which make the dual's Hessian G Gᵀ singular an
 projected Newton methods on λ, cost nothing here. The pattern of I + GᵀG is fixed for a solve, so it is
 built once with the slot of every contact's entries and factorised by sparse LDLᵀ (qdldl: one symbolic
 analysis, then numeric refactorisations). The iteration count does not grow with the size of the
-jammed cluster the impulses must cross within a step (Gauss–Seidel's weakness): 7–16 iterations on
-the paper's Example 2, against 80–4000 Gauss–Seidel sweeps.
+jammed cluster the impulses must cross within a step (Gauss–Seidel's weakness): 8–13 iterations on
+states of the paper's Example 2 (24 when a second working set is needed), where Gauss–Seidel needs
+80–4000 sweeps.
 
 The constraints solved are relaxed by half what the tolerance allows, G v ≥ c - ½·allowed: the
 relaxed set has an interior (v = 0 is strictly inside it when c ≤ 0), so the impulses stay bounded,
@@ -30,9 +31,9 @@ the free flight would close if their approach were faster by ``WORKING_SPEED`` t
 the discs they touch are the unknowns. The restricted problem is a relaxation, so its solution is the
 projection as soon as it satisfies every candidate contact; the contacts it violates join the set and
 the problem is solved again. After each iteration the impulses' velocities u + Gᵀλ are tested against
-the model's tolerance (:class:`~._contact_solver.Tolerance`), so the solution returned is consistent
-to round-off: v = u + Gᵀλ, λ ≥ 0; the impulses on the inactive side of complementarity are then set
-to exact zeros (kept if still within the tolerance), as Gauss–Seidel leaves them.
+the model's tolerance (:class:`~._contact_solver.Tolerance`) with the impulses on the inactive side
+of complementarity set to exact zeros, as Gauss–Seidel leaves them, so the solution returned is
+consistent to round-off: v = u + Gᵀλ, λ ≥ 0.
 """
 
 from __future__ import annotations
@@ -50,7 +51,6 @@ RELAXATION = 0.5  # the constraints solved are G v ≥ c - RELAXATION·allowed (
 TO_BOUNDARY = 0.99  # fraction of the step to the boundary of s, λ ≥ 0
 WARM_FLOOR = 0.1  # the start's smallest impulse and slack, in units of max(|u|, |c|): 13 iterations instead
 # of 16 from λ = s = max(|u|, |c|) on Example 2's jam, not fewer with a lower floor (poorly centred)
-CLEANING_RATIOS = (1.0, 1e-2)  # λ_k < ratio·w_k: the impulses tried as exact zeros
 
 
 class NormalEquations:
@@ -145,22 +145,17 @@ def interior_point(contacts: Contacts, c, u, lam0, accept) -> tuple[np.ndarray |
     return None, MAX_ITERATIONS
 
 
-def _without_interior_impulses(contacts, c, lam, v, everything, residual):
-    """An interior point keeps every λ_k > 0; on the contacts whose gap residual w_k exceeds their
-    impulse (the inactive side of λ·w = 0; failing that, those with λ_k < w_k/100) the impulse is set
-    to 0, kept if the result is still within the tolerance. Otherwise a disc leaving a wall or a
-    neighbour would be pushed by up to the complementarity slack at every step, a drift that adds up
-    over the steps."""
-    gap_residual = contacts.apply(v) - c
-    for ratio in CLEANING_RATIOS:
-        inactive = lam < ratio * gap_residual
-        if not inactive.any():
-            break
-        cleaned = np.where(inactive, 0.0, lam)
-        worst, v_cleaned = residual(everything, cleaned)
-        if worst <= 1:
-            return v_cleaned, cleaned
-    return v, lam
+def _without_interior_impulses(contacts, c, lam, u, normal):
+    """λ with exact zeros on the inactive side of complementarity (λ_k < w_k at v = u + Gᵀλ).
+
+    An interior point keeps every λ_k > 0; left so, a disc leaving a wall or a neighbour would be
+    pushed by up to the complementarity slack at every step (a drift that adds up over the steps),
+    and the next step's working set, which takes the contacts that pushed, would grow to every
+    contact once seen. An iterate is accepted only once these zeros keep it within the tolerance."""
+    from ._pgs_kernels import velocities
+
+    gap_residual = contacts.apply(velocities(contacts.a, contacts.b, normal, lam, u)) - c
+    return np.where(lam < gap_residual, 0.0, lam)
 
 
 def working_set(contacts: Contacts, c, u, lam0) -> np.ndarray:
@@ -187,15 +182,20 @@ def solve_ipm(contacts: Contacts, c, u, lam0, tolerance) -> tuple[np.ndarray | N
     relaxed = c - RELAXATION * tolerance.allowed
     everything = np.ones(contacts.size, bool)
     iterations = 0
+    start = lam0  # then the previous round's impulses
     for _ in range(MAX_ROUNDS):
         lam = np.zeros(contacts.size)
         index = np.flatnonzero(work)
         if index.size:
             def accept(candidate):
                 lam[index] = np.maximum(candidate, 0.0)
-                return residual(work, lam)[0] <= 1
+                cleaned = _without_interior_impulses(contacts, c, lam, u, normal)
+                if residual(work, cleaned)[0] > 1:
+                    return False
+                lam[:] = cleaned
+                return True
 
-            found, done = interior_point(contacts.subset(index), relaxed[index], u, lam0[index], accept)
+            found, done = interior_point(contacts.subset(index), relaxed[index], u, start[index], accept)
             iterations += done
             if found is None:
                 return None, None, iterations, (f"not converged (scaled residual {residual(work, lam)[0]:.3g} > 1 "
@@ -203,6 +203,7 @@ def solve_ipm(contacts: Contacts, c, u, lam0, tolerance) -> tuple[np.ndarray | N
                                                 f"not finite)")
         worst, v = residual(everything, lam)
         if worst <= 1:
-            return (*_without_interior_impulses(contacts, c, lam, v, everything, residual), iterations, "converged")
+            return v, lam, iterations, "converged"
         work |= contacts.apply(v) - c < 0.5 * tolerance.allowed  # the violated ones, and those near it
+        start = lam
     return None, None, iterations, f"the working set kept growing ({MAX_ROUNDS} rounds)"

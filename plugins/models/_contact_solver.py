@@ -26,7 +26,7 @@ singular on the faces of the hyperstatic packing, the active-set iteration cycle
 of contacts in and out) and projected Newton needs 51 factorisations (0.33 s). An augmented
 Lagrangian on the primal (semismooth Newton on I + σ G_Aᵀ G_A) needs either many outer rounds
 (σ = 100) or many line-searched inner steps (σ ≥ 1e4: the active set flips). ``ipm``
-(:mod:`._contact_ipm`) is the one that works there: 13–17 iterations whatever the jam.
+(:mod:`._contact_ipm`) is the one that works there: 8–26 iterations on Example 2's states.
 """
 
 from __future__ import annotations
@@ -73,7 +73,6 @@ def kkt_residual(contacts: Contacts, c, lam, v, tolerance: Tolerance) -> float:
 
     if not (np.isfinite(lam).all() and np.isfinite(v).all()):
         return np.inf
-
     return float(scaled_residual(contacts.a, contacts.b, np.ascontiguousarray(contacts.normal), c, lam,
                            np.ascontiguousarray(v), tolerance.allowed, tolerance.slack))
 
@@ -89,7 +88,7 @@ def solve_pgs(contacts: Contacts, c, u, lam0, tolerance: Tolerance, max_sweeps) 
     residual = kkt_residual(contacts, c, lam, v, tolerance)
     if residual <= 1:
         return Projection(v, lam, PGS, done, residual), "converged"
-    return None, f"not converged (scaled residual {residual:.3g} > 1 after {done} sweeps)"
+    return None, f"not converged (scaled residual {residual:.3g} > 1 after {done} sweeps, granular.max_sweeps)"
 
 
 def solve_interior_point(contacts: Contacts, c, u, lam0, tolerance: Tolerance) -> tuple[Projection | None, str]:

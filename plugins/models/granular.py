@@ -278,7 +278,9 @@ class Granular(Model):
         return {"positions": self.q, "velocities": self.u, "group": self.group}
 
     def versions(self):
-        return backends.backend_versions([name for name in self.chain if name not in OWN])
+        packages = {"numba"} if PGS in self.chain else set()  # what the lab's own solvers compute with
+        packages |= {"qdldl"} if IPM in self.chain else set()
+        return backends.backend_versions(sorted(packages) + [name for name in self.chain if name not in OWN])
 
     def _warm_start(self, keys: np.ndarray) -> np.ndarray:
         """The previous step's impulses of the same contacts (0 for new ones)."""

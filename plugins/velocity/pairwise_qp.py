@@ -34,6 +34,8 @@ from schemelab.steps import VelocityProjection, VelocityResult
 
 VIOLATION_TOL = 1e-10  # relative to (1 - c)|x_i - x_j|/τ: below it a constraint counts as satisfied
 MAX_STENCIL = 64  # grid offsets up to which the first check runs on shifted grid arrays, not on a pair list
+WORKING_MARGIN = 0.5  # pairs whose relative violation at v exceeds -WORKING_MARGIN start in the working set
+MAX_WORKING_SETS = 20  # working sets tried before the projection gives up
 
 
 def half_stencil(dim: int, reach: float) -> np.ndarray:
@@ -76,7 +78,7 @@ def stencil_violation(grid, density: np.ndarray, velocity: np.ndarray, offsets: 
 class PairwiseQPVelocityProjection(VelocityProjection):
     name = "pairwise-qp"
     summary = "Step 1 as a sparse QP over pairs of occupied cells (all, neighbours or auto)"
-    diagnostics = ("pairs", "solved_cells", "rounds", "iterations", "max_violation", "backend", "polished")
+    diagnostics = ("pairs", "qp_pairs", "solved_cells", "rounds", "iterations", "max_violation", "backend", "polished")
 
     @dataclass
     class Options:
@@ -112,7 +114,8 @@ class PairwiseQPVelocityProjection(VelocityProjection):
 
     def solve(self, density, velocity, ctx):
         occupied = np.flatnonzero(density > 0)
-        info = {"pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0, "backend": "",
+        info = {"pairs": 0, "qp_pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0,
+                "backend": "",
                 "polished": 0}
         x, v, rho = self.grid.flat_centres[occupied], velocity[occupied], density[occupied]
         slope = (1 - self.options.c) / ctx.tau
@@ -156,6 +159,25 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         return VelocityResult(projected, info)
 
     def _solve(self, v, rho, i, j, normal, bound, violated, info, ctx):
+        """The optimum for the pairs (i, j), by working sets: the QP is posed on the violated pairs and
+        those within WORKING_MARGIN of their bound (at v), on the components of their graph that hold
+        a violated pair; it is a relaxation, so its solution is the optimum as soon as it satisfies
+        every pair, and the pairs it violates join the set otherwise. Where pairs are many and
+        collisions local (the paper's Example 1 at h = 0.3: 117 000 pairs over one connected support),
+        the QP shrinks to the colliding zones."""
+        work = violated | (self._violation(v, i, j, normal, bound) > -WORKING_MARGIN)
+        for _ in range(MAX_WORKING_SETS):
+            result, polished = self._solve_set(v, rho, i[work], j[work], normal[work], bound[work],
+                                               violated[work], info, ctx)
+            missed = (self._violation(result, i, j, normal, bound) > VIOLATION_TOL) & ~work
+            if not missed.any():
+                info["polished"] += int(polished)  # rounds whose solution carries a KKT certificate
+                return result
+            work |= missed
+        raise SolverError(f"velocity projection at step {ctx.step} (t = {ctx.t:g}): the working set of pairs "
+                          f"kept growing ({MAX_WORKING_SETS} sets, {int(work.sum())} of {i.size} pairs)")
+
+    def _solve_set(self, v, rho, i, j, normal, bound, violated, info, ctx):
         """Solve for δ = ṽ - v on the components of the pair graph that hold a violated pair."""
         n, d = v.shape
         graph = sp.coo_matrix((np.ones(i.size), (i, j)), shape=(n, n))
@@ -185,15 +207,14 @@ class PairwiseQPVelocityProjection(VelocityProjection):
             raise SolverError(f"velocity projection at step {ctx.step} (t = {ctx.t:g}) on {cells.size} cells "
                               f"and {i.size} pairs: {exc}") from None
         info["backend"] = solution.backend
-        delta = solution.x
+        delta, polished = solution.x, False
         if self.options.polish:
             delta, polished = backends.polish_diagonal_qp(P.diagonal(), G, h, delta, solution.z, scale=bound.max())
-            info["polished"] += int(polished)  # rounds whose solution carries a KKT certificate
-        info["solved_cells"] = int(cells.size)
+        info["solved_cells"], info["qp_pairs"] = int(cells.size), int(i.size)
         info["iterations"] += max(solution.iterations, 0)
         result = v.copy()
         result[cells] += delta.reshape(cells.size, d)
-        return result
+        return result, polished
 
 
 @hookimpl
