@@ -1,14 +1,12 @@
 # Issue 14, the paper's Example 1 (a disc of density 0.2 thrown at (10, 0) into a disc of density
-# 0.2 at rest) at h = 1.2 and 0.6 (tau |v| / h = 1/2 as in the paper), to t = 12, with the Step 3 x
-# Step 4 combinations of fidelity-2d that keep the symmetry, against the granular model (500 +
+# 0.2 at rest) at h = 1.2, 0.6 and 0.3 (tau |v| / h = 1/2 as in the paper), to t = 12, with the Step 3
+# x Step 4 combinations of fidelity-2d (Step 3 also neighbour-lp and exact-ot), against the granular model (500 +
 # 12500 discs of radius 0.1, e = 0, tau = 0.03; paper-example1-micro) coarse-grained on the same
 # grid, in blocks of 5 cells (the distances over time in each case's macro-micro.csv; snapshots at
 # the outputs nearest the paper's times 0.96, 2.04, 5.04, 9.96, 12). striping: the saturated
-# crescent's alternating rows (issue 14). At the paper's h = 0.3 the combinations with a Step 4 that
-# keeps dust away (averaged, com-averaged, com-averaged+ld, com-subcell+ld: 1.3 to 6.6 min each) are
-# run; not the paper's scheme nor the others with its Step 4: the paper's scheme reaches t = 8.8 in
-# 25 min, then its Step 1 QP takes 90-106 s per step on the dust's pairs (README, shipped studies),
-# and subcell's impulse is wrong (README).
+# crescent's alternating rows (issue 14). Every combination runs at the paper's h = 0.3 too since
+# Step 1 poses its QP on working sets of pairs (before, the paper's scheme reached t = 8.8 in 25 min,
+# then its Step 1 QP took 90-106 s per step on the 117 000 pairs of the connected support).
 # Tens of minutes (the grains about 8 min per resolution): python -m pytest -m slow.
 title: "Example 1: Step 3 x Step 4 combinations against the grains, h = 1.2, 0.6 and 0.3"
 base: paper-example1-coarse.yaml
@@ -51,9 +49,6 @@ cases:
     - {name: exact-ot, only: {model: macro}, scheme.congestion_projection.plugin: exact-ot}
     - {name: exact-ot-averaged, only: {model: macro}, scheme.congestion_projection.plugin: exact-ot,
        scheme.reconstruction.plugin: averaged}
-exclude:
-  - {resolution: h0.3, model: macro, variant: [paper, subcell, 4-neighbours, com, com-subcell, neighbour-lp,
-                                               lp-averaged, exact-ot, exact-ot-averaged]}
 metrics:
   - {metric: macro-micro, reference: {model: micro}, split: -25.5, block: 5, times: [0, 0.96, 2.04, 5.04, 9.96, 12]}
   - conservation

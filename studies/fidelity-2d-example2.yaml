@@ -1,6 +1,7 @@
 # Issue 14, the paper's Example 2 (two square clouds of density 0.5 thrown against each other at
 # +-10) at h = 0.6 and 0.3 (tau |v| / h = 1/4 as in the paper), to t = 1.02, with the Step 3 x
-# Step 4 combinations of fidelity-2d that keep the symmetry, against the granular model (2 x 5220
+# Step 4 combinations of fidelity-2d (Step 3 also neighbour-lp and exact-ot, whose vertex solutions
+# break the symmetry: symmetry.density), against the granular model (2 x 5220
 # discs of radius 0.1, e = 0, tau = 0.003; paper-example2-micro) coarse-grained on the same grid,
 # in blocks of 5 cells, outputs every 0.03 (the distances over time are in each case's
 # macro-micro.csv and .png; the table gives the largest and the last). Example 2 ejects dust at h/tau = 40 with the paper's
