@@ -86,8 +86,8 @@ def test_a_struck_line_of_touching_discs_moves_as_one(solver):
     """e = 0: a disc hitting a line of five touching discs at rest; all six leave at 1/6."""
     line = [[0.2 * k, 0.0] for k in range(5)]
     tau, tolerance = 1e-3, 1e-12
-    result = run(config([[-0.5, 0.0], *line], [[1.0, 0.0]] + [[0.0, 0.0]] * 5, t_end=0.5, tau=tau,
-                        tolerance=tolerance, backend=solver))
+    result = run(config([[-0.5, 0.0], *line], [[1.0, 0.0]] + [[0.0, 0.0]] * 5, t_end=0.4, tau=tau,
+                        tolerance=tolerance, backend=solver))  # impact at t = 0.3
     v = result.velocities[-1]
     # a step is accepted when each of the 5 contacts' normal relative velocity is within ACCEPTED of its
     # constraint: the velocities are exact to 5 times that
@@ -118,7 +118,8 @@ def test_rods_collide_as_blocks_in_1d(solver):
     """Two trains of touching rods, e = 0: they stick and move at the momentum-conserving velocity."""
     left = [[-0.5 + 2 * R * k] for k in range(3)]
     right = [[0.3 + 2 * R * k] for k in range(2)]
-    result = run(config(left + right, [[1.0]] * 3 + [[-1.0]] * 2, dim=1, tau=1e-3, t_end=0.4, backend=solver))
+    # the trains meet at t = 0.1 (gap 0.2 at closing speed 2)
+    result = run(config(left + right, [[1.0]] * 3 + [[-1.0]] * 2, dim=1, tau=1e-3, t_end=0.2, backend=solver))
     assert np.abs(result.velocities[-1][:, 0] - (3 - 2) / 5).max() < 4 * accepted(1e-9, 1e-3)
     assert result.momentum[-1].sum() * 0.5 == pytest.approx(result.momentum[0].sum() * 0.5, abs=1e-12)
 
