@@ -172,7 +172,7 @@ def solve_ipm(contacts: Contacts, c, u, lam0, tolerance) -> tuple[np.ndarray | N
     on v = u + Gᵀλ after every iteration; λ = 0 outside the working set."""
     from ._pgs_kernels import scaled_residual, velocities
 
-    def residual(mask, lam):
+    def residual(lam, mask=slice(None)):  # the scaled KKT residual on the contacts ``mask``, and v
         v = velocities(contacts.a, contacts.b, normal, lam, u)
         return scaled_residual(contacts.a[mask], contacts.b[mask], normal[mask], c[mask], lam[mask], v,
                                tolerance.allowed[mask], tolerance.slack), v
@@ -180,7 +180,6 @@ def solve_ipm(contacts: Contacts, c, u, lam0, tolerance) -> tuple[np.ndarray | N
     normal = np.ascontiguousarray(contacts.normal)
     work = working_set(contacts, c, u, lam0)
     relaxed = c - RELAXATION * tolerance.allowed
-    everything = np.ones(contacts.size, bool)
     iterations = 0
     start = lam0  # then the previous round's impulses
     for _ in range(MAX_ROUNDS):
@@ -190,7 +189,7 @@ def solve_ipm(contacts: Contacts, c, u, lam0, tolerance) -> tuple[np.ndarray | N
             def accept(candidate):
                 lam[index] = np.maximum(candidate, 0.0)
                 cleaned = _without_interior_impulses(contacts, c, lam, u, normal)
-                if residual(work, cleaned)[0] > 1:
+                if residual(cleaned, work)[0] > 1:
                     return False
                 lam[:] = cleaned
                 return True
@@ -198,10 +197,10 @@ def solve_ipm(contacts: Contacts, c, u, lam0, tolerance) -> tuple[np.ndarray | N
             found, done = interior_point(contacts.subset(index), relaxed[index], u, start[index], accept)
             iterations += done
             if found is None:
-                return None, None, iterations, (f"not converged (scaled residual {residual(work, lam)[0]:.3g} > 1 "
+                return None, None, iterations, (f"not converged (scaled residual {residual(lam, work)[0]:.3g} > 1 "
                                                 f"after {done} iterations on {index.size} contacts, or an iterate "
                                                 f"not finite)")
-        worst, v = residual(everything, lam)
+        worst, v = residual(lam)
         if worst <= 1:
             return v, lam, iterations, "converged"
         work |= contacts.apply(v) - c < 0.5 * tolerance.allowed  # the violated ones, and those near it
