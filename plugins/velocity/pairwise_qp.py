@@ -78,7 +78,8 @@ def stencil_violation(grid, density: np.ndarray, velocity: np.ndarray, offsets: 
 class PairwiseQPVelocityProjection(VelocityProjection):
     name = "pairwise-qp"
     summary = "Step 1 as a sparse QP over pairs of occupied cells (all, neighbours or auto)"
-    diagnostics = ("pairs", "qp_pairs", "solved_cells", "rounds", "iterations", "max_violation", "backend", "polished")
+    diagnostics = ("pairs", "qp_pairs", "solved_cells", "rounds", "iterations", "max_violation", "backend",
+                   "polished")
 
     @dataclass
     class Options:
@@ -133,10 +134,10 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         while True:
             i, j, normal, bound = self._constraints(x, radius, slope)
             info["pairs"] = int(i.size)
-            bad = self._violation(v, i, j, normal, bound) > VIOLATION_TOL
-            if not bad.any():
+            at_v = self._violation(v, i, j, normal, bound)
+            if not (at_v > VIOLATION_TOL).any():
                 break
-            result = self._solve(v, rho, i, j, normal, bound, bad, info, ctx)
+            result = self._solve(v, rho, i, j, normal, bound, at_v, info, ctx)
             info["rounds"] += 1
             violation = float(max(self._violation(result, i, j, normal, bound).max(), 0.0))
             info["max_violation"] = violation
@@ -158,14 +159,15 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         projected[occupied] = result
         return VelocityResult(projected, info)
 
-    def _solve(self, v, rho, i, j, normal, bound, violated, info, ctx):
+    def _solve(self, v, rho, i, j, normal, bound, at_v, info, ctx):
         """The optimum for the pairs (i, j), by working sets: the QP is posed on the violated pairs and
         those within WORKING_MARGIN of their bound (at v), on the components of their graph that hold
         a violated pair; it is a relaxation, so its solution is the optimum as soon as it satisfies
         every pair, and the pairs it violates join the set otherwise. Where pairs are many and
         collisions local (the paper's Example 1 at h = 0.3: 117 000 pairs over one connected support),
         the QP shrinks to the colliding zones."""
-        work = violated | (self._violation(v, i, j, normal, bound) > -WORKING_MARGIN)
+        violated = at_v > VIOLATION_TOL  # at_v: each pair's relative violation at v
+        work = violated | (at_v > -WORKING_MARGIN)
         for _ in range(MAX_WORKING_SETS):
             result, polished = self._solve_set(v, rho, i[work], j[work], normal[work], bound[work],
                                                violated[work], info, ctx)
