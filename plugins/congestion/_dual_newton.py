@@ -103,7 +103,9 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     group, n_groups = problem.edge_group, problem.n_groups
     n_bounded = nc + ns
     # a_e = e_{p_i} - e_{p_j} - e_{q_i} (- o_e on λ_k): column and coefficient of each of its entries
-    columns = np.column_stack([np.searchsorted(cells, problem.edge_source), np.searchsorted(cells, problem.edge_target),
+    position = np.empty(density.size, dtype=np.int64)
+    position[cells] = np.arange(nc)
+    columns = np.column_stack([position[problem.edge_source], position[problem.edge_target],
                                nc + np.searchsorted(sources, problem.edge_source)])
     coefficients = np.tile([1.0, -1.0, -1.0], (columns.shape[0], 1))
     if n_groups:
@@ -111,9 +113,13 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         balance = n_bounded + d * np.maximum(group, 0)[:, None] + np.arange(d)
         columns = np.column_stack([columns, balance])
         coefficients = np.column_stack([coefficients, np.where(grouped[:, None], -problem.edge_offset, 0.0)])
-    squared = coefficients**2
     w = density[problem.edge_source] / (2.0 * np.sum(problem.edge_offset**2, axis=1))
     linear = np.concatenate([1.0 - density[cells], density[sources], np.zeros(d * n_groups)])
+    m, width = columns.shape
+    rows = np.arange(0, m * width + 1, width)
+    A = sp.csr_matrix((coefficients.ravel(), columns.ravel(), rows), shape=(m, linear.size))
+    At = A.T  # CSC views: Aᵀy and (A∘A)ᵀy are products with no transposition
+    At_squared = sp.csr_matrix((coefficients.ravel() ** 2, columns.ravel(), rows), shape=A.shape).T
     bound = d * density[sources].sum()
     bounded = np.arange(linear.size) < n_bounded
 
@@ -123,12 +129,9 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         return y
 
     def objective(x):
-        s = np.einsum("ek,ek->e", coefficients, x[columns])
+        s = A @ x
         pos = np.maximum(s, 0.0)
         return 0.5 * w @ pos**2 + linear @ x, s
-
-    def adjoint(y):  # Aᵀy
-        return np.bincount(columns.ravel(), (coefficients * y[:, None]).ravel(), linear.size)
 
     def search(x, f, gradient, step):
         """Armijo backtracking along the projection arc x(α) = max(x + α step, 0): (x(α), f, s) or None."""
@@ -150,7 +153,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     system = None
     for iteration in range(max_iterations + 1):
         flux = w * np.maximum(s, 0.0)
-        gradient = adjoint(flux) + linear
+        gradient = At @ flux + linear
         residual = float(np.abs(x - project(x - gradient)).max(initial=0.0))
         if residual <= tol:
             break
@@ -162,7 +165,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
                               f"(projected gradient {residual:.3g} > {tol:g})")
         # Exact ties count half: at a cold start every flux sits at its switching point.
         weight = w * np.where(s > 0, 1.0, np.where(s == 0, 0.5, 0.0))
-        curvature = np.bincount(columns.ravel(), (squared * weight[:, None]).ravel(), x.size)
+        curvature = At_squared @ weight
         regularisation = max(float(curvature.max(initial=0.0)), 1.0) * REGULARISATION
         # Bertsekas's ε-active set, in the units of x: a variable that the scaled gradient step
         # -∇f/curvature would take to its bound is held there. A saturated cell (gradient
@@ -179,7 +182,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
             if system is None or not system.fits(held):
                 system = NewtonSystem(columns, coefficients, held, nc, n_bounded)
             newton = ~held[system.variables]
-            step[system.variables[newton]] = -system.solve(weight, held, regularisation, gradient)[newton]
+            step[system.variables[newton]] = -system.solve(weight, curvature, held, regularisation, gradient)[newton]
             blocked = at_bound & ~held & (step < 0)
             if not blocked.any():
                 break
@@ -218,45 +221,43 @@ class NewtonSystem:
         index = np.full(held.size, -1)
         index[self.variables] = np.arange(n)
         self.local = index[columns]  # -1 for a held stay multiplier
-        on = self.local >= 0
-        self.diagonal_variable = self.local[on]  # the diagonal terms weight_e c²: variable, edge, c²
-        self.diagonal_edge = np.nonzero(on)[0]
-        self.diagonal_coefficient = (coefficients**2)[on]
         m = columns.shape[0]
         present = [k for k in range(columns.shape[1]) if (self.local[:, k] >= 0).any()]  # no held-only column
         pairs = [(a, b) for i, a in enumerate(present) for b in present[i + 1:]]
         u = np.concatenate([self.local[:, a] for a, _ in pairs])
         v = np.concatenate([self.local[:, b] for _, b in pairs])
-        self.edge = np.tile(np.arange(m), len(pairs))
-        self.sign = np.concatenate([coefficients[:, a] * coefficients[:, b] for a, b in pairs])
-        kept = (u >= 0) & (v >= 0) & (u != v) & (self.sign != 0)
-        self.edge, self.sign, u, v = self.edge[kept], self.sign[kept], u[kept], v[kept]
-        self.rows, self.cols = np.minimum(u, v), np.maximum(u, v)
-        keys, self.slot = np.unique(self.cols * n + self.rows, return_inverse=True)  # by column, then row
+        edge = np.tile(np.arange(m), len(pairs))
+        sign = np.concatenate([coefficients[:, a] * coefficients[:, b] for a, b in pairs])
+        kept = (u >= 0) & (v >= 0) & (u != v) & (sign != 0)
+        edge, sign, u, v = edge[kept], sign[kept], u[kept], v[kept]
+        keys, slot = np.unique(np.maximum(u, v) * n + np.minimum(u, v), return_inverse=True)  # by column, then row
         key_cols = keys // n
         # upper-triangular CSC: each column's off-diagonal rows, then its diagonal
         per_column = np.bincount(key_cols, minlength=n) + 1
         self.indptr = np.concatenate([[0], np.cumsum(per_column)]).astype(np.int32)
         offdiagonal = np.arange(keys.size) + key_cols  # shifted by the diagonals of the columns before
         self.diagonal_slot = self.indptr[1:] - 1
-        self.slot = offdiagonal[self.slot]
         self.indices = np.empty(self.indptr[-1], dtype=np.int32)
         self.indices[offdiagonal] = keys % n
         self.indices[self.diagonal_slot] = np.arange(n)
+        self.slot_column = np.repeat(np.arange(n), per_column)
+        # the off-diagonal entries Σ_e weight_e c c', as a matrix on the edge weights
+        self.offdiagonal = sp.csr_matrix((sign, (offdiagonal[slot], edge)), shape=(self.indices.size, m))
         self.solver = None
 
     def fits(self, held: np.ndarray) -> bool:
         return np.array_equal(np.flatnonzero(~held[self.n_capacity:self.n_bounded]) + self.n_capacity, self.free_stay)
 
-    def solve(self, weight: np.ndarray, held: np.ndarray, regularisation: float, gradient: np.ndarray) -> np.ndarray:
+    def solve(self, weight: np.ndarray, curvature: np.ndarray, held: np.ndarray, regularisation: float,
+              gradient: np.ndarray) -> np.ndarray:
+        """The Newton step's solution for the edge weights ``weight``, whose diagonal Σ_e weight_e a_e²
+        is ``curvature`` (both over every variable of x)."""
         import qdldl
 
         free = ~held[self.variables]
-        n = self.variables.size
-        data = np.bincount(self.slot, weight[self.edge] * self.sign * (free[self.rows] & free[self.cols]),
-                           self.indices.size)
-        diagonal = np.bincount(self.diagonal_variable, weight[self.diagonal_edge] * self.diagonal_coefficient, n)
-        data[self.diagonal_slot] = np.where(free, diagonal + regularisation, 1.0)
+        data = self.offdiagonal @ weight
+        data *= free[self.indices] & free[self.slot_column]
+        data[self.diagonal_slot] = np.where(free, curvature[self.variables] + regularisation, 1.0)
         H = sp.csc_matrix((data, self.indices, self.indptr), shape=(self.variables.size,) * 2)
         if self.solver is None:
             self.solver = qdldl.Solver(H, upper=True)
