@@ -16,6 +16,8 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
+from . import vectors
+
 
 @dataclass(frozen=True)
 class Grid:
@@ -162,7 +164,4 @@ class State:
 
 def velocity_of(density: np.ndarray, momentum: np.ndarray) -> np.ndarray:
     """Velocity E / rho where rho > 0, 0 elsewhere."""
-    occupied = np.flatnonzero(density > 0)  # integer gathers: half the time of boolean ones or divide(where=)
-    velocity = np.zeros_like(momentum)
-    velocity[occupied] = momentum[occupied] / density[occupied, None]
-    return velocity
+    return vectors.divided(momentum, density, np.flatnonzero(density > 0))  # integer rows: half the time of a mask

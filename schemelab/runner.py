@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import checkpoint, rundir
+from . import checkpoint, rundir, vectors
 from .config import RunConfig, load_config
 from .errors import ConfigError, StepError
 from .grid import Grid, State
@@ -35,11 +35,11 @@ def columns_of(dim: int, model) -> list[str]:
 def state_diagnostics(grid: Grid, state: State) -> dict:
     """Mass Σρh^d, momentum ΣEh^d, kinetic energy ½Σ|E|²/ρ h^d, max density, occupied cells."""
     vol = grid.cell_volume
-    occupied = state.density > 0
-    momentum = state.momentum.sum(axis=0) * vol
-    energy = 0.5 * np.sum(np.sum(state.momentum[occupied] ** 2, axis=1) / state.density[occupied]) * vol
+    occupied = np.flatnonzero(state.density > 0)
+    momentum = vectors.sums(state.momentum) * vol
+    energy = 0.5 * np.sum(vectors.norms(state.momentum[occupied]) ** 2 / state.density[occupied]) * vol
     row = {"t": state.t, "mass": state.density.sum() * vol, "kinetic_energy": energy,
-           "max_density": state.density.max(initial=0.0), "active_cells": int(occupied.sum())}
+           "max_density": state.density.max(initial=0.0), "active_cells": occupied.size}
     row.update({f"momentum_{axis}": momentum[k] for k, axis in enumerate("xyz"[: grid.dim])})
     return row
 

@@ -28,6 +28,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from . import vectors
 from .errors import SolverError
 from .grid import Grid
 
@@ -148,7 +149,7 @@ class VelocityProjection(StepVariant):
         if not self.enforces_constraint:
             return
         before, after = density @ velocity, density @ result.velocity
-        scale = float(density @ np.linalg.norm(velocity, axis=1)) + np.finfo(float).tiny
+        scale = float(density @ vectors.norms(velocity)) + np.finfo(float).tiny
         if np.abs(after - before).max() > self.MOMENTUM_TOL * scale:
             raise SolverError(f"{where}: the projection changed the total momentum by "
                               f"{np.abs(after - before).max() / scale:.3g} (relative) > {self.MOMENTUM_TOL:g} "

@@ -27,7 +27,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from schemelab import backends, hookimpl
+from schemelab import backends, hookimpl, vectors
 from schemelab.errors import SolverError
 from schemelab.options import in_open_interval, option
 from schemelab.steps import VelocityProjection, VelocityResult
@@ -98,8 +98,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         return found[:, 0], found[:, 1]
 
     def _velocity_radius(self, v: np.ndarray, tau: float) -> float:
-        centre = 0.5 * (v.max(axis=0) + v.min(axis=0))
-        return 2 * tau * np.linalg.norm(v - centre, axis=1).max() / (1 - self.options.c)
+        return 2 * tau * vectors.norms(v - vectors.midrange(v)).max() / (1 - self.options.c)
 
     def _constraints(self, x, radius, slope):
         """Pairs (i, j), unit normals n_ij and bounds (1 - c)|x_i - x_j|/τ of -<ṽ_i - ṽ_j, n_ij>."""

@@ -1,0 +1,37 @@
+"""Per-cell vectors: arrays of shape (n, d), d ≤ 3, worked on column by column.
+
+numpy's reductions and broadcasts along a last axis of length 2 or 3 run element by element: on the
+71 000 × 2 velocity of Example 2 at h = 0.3, ``np.linalg.norm(v, axis=1)`` takes 6 ms and
+``v.max(axis=0)`` 6 ms where the same arithmetic on the d columns takes 0.5 and 0.3 ms (numpy 2.4).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def norms(x: np.ndarray) -> np.ndarray:
+    """|x_i| for each row of ``x``."""
+    squares = x[:, 0] ** 2
+    for k in range(1, x.shape[1]):
+        squares += x[:, k] ** 2
+    return np.sqrt(squares)
+
+
+def sums(x: np.ndarray) -> np.ndarray:
+    """Σ_i x_i, shape (d,)."""
+    return np.array([x[:, k].sum() for k in range(x.shape[1])])
+
+
+def midrange(x: np.ndarray) -> np.ndarray:
+    """The centre of the bounding box of the rows, ½(max + min) per column, shape (d,)."""
+    return np.array([0.5 * (x[:, k].max() + x[:, k].min()) for k in range(x.shape[1])])
+
+
+def divided(x: np.ndarray, by: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """x_i / by_i on the (integer) ``rows``, 0 elsewhere."""
+    out = np.zeros_like(x)
+    divisor = by[rows]
+    for k in range(x.shape[1]):
+        out[rows, k] = x[rows, k] / divisor
+    return out
