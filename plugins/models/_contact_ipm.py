@@ -49,6 +49,9 @@ MAX_ROUNDS = 10  # working sets tried before the method gives up
 WORKING_SPEED = 0.4  # the working set's margin on the approach speed, in units of max|u|
 RELAXATION = 0.5  # the constraints solved are G v ≥ c - RELAXATION·allowed (see the module docstring)
 TO_BOUNDARY = 0.99  # fraction of the step to the boundary of s, λ ≥ 0
+MAX_CORRECTORS = 2  # Gondzio's correctors per iteration (Colombo & Gondzio 2008)
+CORRECTOR_REACH = 0.4  # how much longer a step the correctors aim at (0.1: 247, 0.2: 227, 0.4: 222, 0.7: 240
+# iterations on 14 states of Example 2, 292 without correctors)
 WARM_FLOOR = 0.1  # the start's smallest impulse and slack, in units of max(|u|, |c|): 13 iterations instead
 # of 16 from λ = s = max(|u|, |c|) on Example 2's jam, not fewer with a lower floor (poorly centred)
 
@@ -133,8 +136,22 @@ def interior_point(contacts: Contacts, c, u, lam0, accept) -> tuple[np.ndarray |
 
         dv, dlam, ds = direction(lam * s)  # the affine-scaling predictor
         mu_affine = (s + _to_boundary(s, ds) * ds) @ (lam + _to_boundary(lam, dlam) * dlam) / k
-        dv, dlam, ds = direction(lam * s + ds * dlam - (mu_affine / mu) ** 3 * mu)
-        step = TO_BOUNDARY * min(_to_boundary(s, ds), _to_boundary(lam, dlam))
+        target = (mu_affine / mu) ** 3 * mu
+        rhs = lam * s + ds * dlam - target
+        dv, dlam, ds = direction(rhs)
+        alpha = min(_to_boundary(s, ds), _to_boundary(lam, dlam))
+        for _ in range(MAX_CORRECTORS):  # Gondzio's centrality correctors, on the same factorisation
+            if alpha >= 1.0:
+                break
+            wanted = min(1.0, alpha + CORRECTOR_REACH)
+            products = (s + wanted * ds) * (lam + wanted * dlam)
+            rhs_corrected = rhs - (np.clip(products, 0.1 * target, 10.0 * target) - products).clip(-10.0 * target)
+            trial = direction(rhs_corrected)
+            alpha_trial = min(_to_boundary(s, trial[2]), _to_boundary(lam, trial[1]))
+            if alpha_trial < alpha + 0.1 * CORRECTOR_REACH:
+                break
+            (dv, dlam, ds), alpha, rhs = trial, alpha_trial, rhs_corrected
+        step = TO_BOUNDARY * alpha
         v += step * dv
         s += step * ds
         lam += step * dlam

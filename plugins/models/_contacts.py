@@ -40,8 +40,12 @@ class Contacts:
 
     def apply(self, v: np.ndarray) -> np.ndarray:
         """G v: the normal relative velocities n_k·(v_b - v_a)."""
-        relative = v[self.b] - np.where(self.a[:, None] >= 0, v[np.maximum(self.a, 0)], 0.0)
-        return np.einsum("kd,kd->k", self.normal, relative)
+        pair, a = self.a >= 0, np.maximum(self.a, 0)
+        out = np.zeros(self.size)
+        for x in range(self.normal.shape[1]):  # by component: 6 times faster than on (K, d) arrays
+            component = v[:, x]
+            out += self.normal[:, x] * (component[self.b] - np.where(pair, component[a], 0.0))
+        return out
 
     def subset(self, index: np.ndarray) -> "Contacts":
         """The contacts ``index`` (an integer array, in order)."""
