@@ -5,7 +5,10 @@ The step's projection (unit masses, :mod:`._contact_solver`)
     min ½|v - u|²   subject to   G v - s = c,   s ≥ 0,
 
 with multipliers λ ≥ 0 (the contact impulses), is solved by Mehrotra's predictor–corrector
-(Nocedal & Wright, Algorithm 16.4, for this QP). Eliminating the slacks and the impulses from the
+(Nocedal & Wright, Algorithm 16.4, for this QP) with up to two of Gondzio's centrality correctors
+(Colombo & Gondzio 2008): each aims at a longer step by pushing the complementarity products that
+would leave [0.1 σμ, 10 σμ] back into it, and is kept if the step grows; they reuse the iteration's
+factorisation (a quarter fewer iterations on Example 2's jam). Eliminating the slacks and the impulses from the
 Newton system leaves the normal equations
 
     (I + Gᵀ W G) δv = r,   W = diag(λ / s),
@@ -15,9 +18,9 @@ a hyperstatic (jammed) packing, which make the dual's Hessian G Gᵀ singular an
 projected Newton methods on λ, cost nothing here. The pattern of I + GᵀG is fixed for a solve, so it is
 built once with the slot of every contact's entries and factorised by sparse LDLᵀ (qdldl: one symbolic
 analysis, then numeric refactorisations). The iteration count does not grow with the size of the
-jammed cluster the impulses must cross within a step (Gauss–Seidel's weakness): 8–13 iterations on
-states of the paper's Example 2 (24 when a second working set is needed), where Gauss–Seidel needs
-80–4000 sweeps.
+jammed cluster the impulses must cross within a step (Gauss–Seidel's weakness): 9–21 iterations on
+states of the paper's Example 2 with 4 500 to 19 900 contacts in the working set (32 when a second
+working set is needed), where Gauss–Seidel needs 80–9000 sweeps.
 
 The constraints solved are relaxed by half what the tolerance allows, G v ≥ c - ½·allowed: the
 relaxed set has an interior (v = 0 is strictly inside it when c ≤ 0), so the impulses stay bounded,
