@@ -10,12 +10,17 @@ from __future__ import annotations
 import numpy as np
 
 
-def norms(x: np.ndarray) -> np.ndarray:
-    """|x_i| for each row of ``x``."""
+def squared_norms(x: np.ndarray) -> np.ndarray:
+    """|x_i|² for each row of ``x``."""
     squares = x[:, 0] ** 2
     for k in range(1, x.shape[1]):
         squares += x[:, k] ** 2
-    return np.sqrt(squares)
+    return squares
+
+
+def norms(x: np.ndarray) -> np.ndarray:
+    """|x_i| for each row of ``x``."""
+    return np.sqrt(squared_norms(x))
 
 
 def sums(x: np.ndarray) -> np.ndarray:

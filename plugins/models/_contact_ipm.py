@@ -8,8 +8,8 @@ with multipliers λ ≥ 0 (the contact impulses), is solved by Mehrotra's predic
 (Nocedal & Wright, Algorithm 16.4, for this QP) with up to two of Gondzio's centrality correctors
 (Colombo & Gondzio 2008): each aims at a longer step by pushing the complementarity products that
 would leave [0.1 σμ, 10 σμ] back into it, and is kept if the step grows; they reuse the iteration's
-factorisation (a quarter fewer iterations on Example 2's jam). Eliminating the slacks and the impulses from the
-Newton system leaves the normal equations
+factorisation (a quarter fewer iterations on Example 2's jam). Eliminating the slacks and the
+impulses from the Newton system leaves the normal equations
 
     (I + Gᵀ W G) δv = r,   W = diag(λ / s),
 
