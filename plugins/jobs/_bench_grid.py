@@ -20,6 +20,7 @@ import numpy as np
 
 from schemelab import backends
 from schemelab.errors import SolverError
+from schemelab.grid import velocity_of
 from schemelab.steps import Observer, StepContext
 from schemelab_plugins.congestion._neighbour import assemble
 from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
@@ -87,7 +88,7 @@ def run_case(h: float, directory, naive_times=(0.5,)) -> tuple[dict, list]:
         if n + 1 in observer.captured:
             density = result.density[k].reshape(-1)
             momentum = result.momentum[k].reshape(density.size, -1)
-            velocity = np.divide(momentum, density[:, None], out=np.zeros_like(momentum), where=density[:, None] > 0)
+            velocity = velocity_of(density, momentum)
             transported, pressure = observer.captured[n + 1]
             states.append((n + 1, float(result.times[k]), density, velocity, pressure, transported))
     return row, states

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from schemelab import backends, hookimpl
+from schemelab import backends, hookimpl, vectors
 from schemelab.errors import did_you_mean
 from schemelab.grid import State
 from schemelab.model import Model
@@ -118,8 +118,7 @@ class SplitScheme(Model):
         start = time.perf_counter()
         carried = None
         if self.restitution > 0:  # Step 1's impulse ṽ - v and the impulses so far, a, move with the mass
-            so_far = np.divide(self.accumulated, state.density[:, None], out=np.zeros_like(self.accumulated),
-                               where=state.density[:, None] > 0)
+            so_far = vectors.divided(self.accumulated, state.density, np.flatnonzero(state.density > 0))
             carried = np.concatenate([projected.velocity - state.velocity(), so_far], axis=1)
         moved = steps["transport"].transport(state.density, projected.velocity, ctx, carried)
         timings["transport"] = time.perf_counter() - start
