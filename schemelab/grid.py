@@ -98,7 +98,10 @@ class Grid:
         cells = np.asarray(cells, dtype=np.int64)
         reach = np.abs(offsets).max(axis=0, initial=0)
         coordinates = self.flat_index[cells]
-        near_edge = np.flatnonzero(np.any((coordinates < reach) | (coordinates >= np.array(self.shape) - reach), axis=1))
+        near = np.zeros(cells.size, dtype=bool)
+        for k, n in enumerate(self.shape):  # by axis: any(axis=1) on (n, d) is ten times slower
+            near |= (coordinates[:, k] < reach[k]) | (coordinates[:, k] >= n - reach[k])
+        near_edge = np.flatnonzero(near)
         target = cells[:, None] + offsets @ self.strides
         if near_edge.size == 0:  # the usual case: every neighbour exists, no masks
             return (np.repeat(cells, offsets.shape[0]), target.ravel(),
