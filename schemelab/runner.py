@@ -37,7 +37,7 @@ def state_diagnostics(grid: Grid, state: State) -> dict:
     vol = grid.cell_volume
     occupied = np.flatnonzero(state.density > 0)
     momentum = vectors.sums(state.momentum) * vol
-    energy = 0.5 * np.sum(vectors.squared_norms(state.momentum[occupied]) / state.density[occupied]) * vol
+    energy = 0.5 * np.sum(vectors.squared_norms(vectors.rows(state.momentum, occupied)) / state.density[occupied]) * vol
     row = {"t": state.t, "mass": state.density.sum() * vol, "kinetic_energy": energy,
            "max_density": state.density.max(initial=0.0), "active_cells": occupied.size}
     row.update({f"momentum_{axis}": momentum[k] for k, axis in enumerate("xyz"[: grid.dim])})

@@ -2,7 +2,8 @@
 
 numpy's reductions and broadcasts along a last axis of length 2 or 3 run element by element: on the
 71 000 × 2 velocity of Example 2 at h = 0.3, ``np.linalg.norm(v, axis=1)`` takes 6 ms and
-``v.max(axis=0)`` 6 ms where the same arithmetic on the d columns takes 0.5 and 0.3 ms (numpy 2.4).
+``v.max(axis=0)`` 6 ms where the same arithmetic on the d columns takes 0.5 and 0.3 ms (numpy 2.4),
+and the rows ``v[index]`` of a third of its cells 0.85 ms where ``np.take`` takes 0.11 ms.
 """
 
 from __future__ import annotations
@@ -21,6 +22,11 @@ def squared_norms(x: np.ndarray) -> np.ndarray:
 def norms(x: np.ndarray) -> np.ndarray:
     """|x_i| for each row of ``x``."""
     return np.sqrt(squared_norms(x))
+
+
+def rows(x: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """``x[index]`` for an integer ``index``, through ``np.take`` (eight times faster on (n, 2) arrays)."""
+    return np.take(x, index, axis=0)
 
 
 def sums(x: np.ndarray) -> np.ndarray:

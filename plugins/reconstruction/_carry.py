@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from schemelab import vectors
 from schemelab.grid import Grid, velocity_of
 from schemelab.options import in_closed_interval, option
 from schemelab.steps import Plan, ReconstructionResult
@@ -20,7 +21,7 @@ class RestitutionOptions:
 def carry_momentum(grid: Grid, density: np.ndarray, momentum: np.ndarray, plan: Plan,
                    displacement: np.ndarray, tau: float) -> ReconstructionResult:
     """ρ_j = Σ_i ζ_ij and E_j = Σ_i ζ_ij (Ẽ_i/ρ̃_i + d_k/τ), d_k the given displacement of plan entry k."""
-    velocity = velocity_of(density, momentum)[plan.source] + displacement / tau
+    velocity = vectors.rows(velocity_of(density, momentum), plan.source) + displacement / tau
     new_density = np.bincount(plan.target, weights=plan.mass, minlength=grid.size)
     new_momentum = np.stack(
         [np.bincount(plan.target, weights=plan.mass * velocity[:, k], minlength=grid.size)

@@ -8,7 +8,7 @@ applied by the grid scheme across steps.
 
 import numpy as np
 
-from schemelab import hookimpl
+from schemelab import hookimpl, vectors
 from schemelab_plugins.reconstruction._carry import RestitutionOptions, carry_momentum
 from schemelab.steps import Reconstruction
 
@@ -26,7 +26,7 @@ class AveragedReconstruction(Reconstruction):
         held = np.bincount(plan.source, weights=plan.mass, minlength=grid.size)
         mean = np.zeros_like(total)
         mean[held > 0] = total[held > 0] / held[held > 0, None]
-        return carry_momentum(grid, density, momentum, plan, mean[plan.source], ctx.tau)
+        return carry_momentum(grid, density, momentum, plan, vectors.rows(mean, plan.source), ctx.tau)
 
 
 @hookimpl

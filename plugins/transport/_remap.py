@@ -14,6 +14,7 @@ from typing import Literal
 
 import numpy as np
 
+from schemelab import vectors
 from schemelab.errors import DomainExit
 from schemelab.options import option
 from schemelab.steps import TransportResult
@@ -45,9 +46,9 @@ def remap(grid, density, velocity, carried, occupied, base, frac, ctx, outflow) 
     ``occupied`` are the flat indices of the cells with mass, ``base`` and ``frac`` their (n, d)
     integer shifts and fractions; ``outflow`` is ``"error"`` or ``"remove"``.
     """
-    origin = grid.flat_index[occupied] + base
+    origin = vectors.rows(grid.flat_index, occupied) + base
     mass = density[occupied]
-    values = velocity[occupied] if carried is None else np.concatenate([velocity, carried], axis=1)[occupied]
+    values = vectors.rows(velocity if carried is None else np.concatenate([velocity, carried], axis=1), occupied)
     shape, strides = grid.shape, grid.strides
     corner_weights = [(1 - frac[:, k], frac[:, k]) for k in range(grid.dim)]
     corner_inside = [((origin[:, k] >= 0) & (origin[:, k] < shape[k]),

@@ -13,7 +13,7 @@ counted in ``mass_removed`` with the mass that left the domain (``_remap.DUST``)
 
 import numpy as np
 
-from schemelab import hookimpl
+from schemelab import hookimpl, vectors
 from schemelab.steps import Transport
 
 from schemelab_plugins.transport._remap import OutflowOptions, remap, split_shift
@@ -28,7 +28,7 @@ class LagrangianTransport(Transport):
 
     def transport(self, density, velocity, ctx, carried=None):
         occupied = np.flatnonzero(density > 0)
-        base, frac = split_shift(ctx.tau * velocity[occupied] / self.grid.h)
+        base, frac = split_shift(ctx.tau * vectors.rows(velocity, occupied) / self.grid.h)
         return remap(self.grid, density, velocity, carried, occupied, base, frac, ctx, self.options.outflow)
 
 

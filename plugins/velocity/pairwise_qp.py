@@ -117,7 +117,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         info = {"pairs": 0, "qp_pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0,
                 "backend": "",
                 "polished": 0}
-        x, v, rho = self.grid.flat_centres[occupied], velocity[occupied], density[occupied]
+        x, v, rho = vectors.rows(self.grid.flat_centres, occupied), vectors.rows(velocity, occupied), density[occupied]
         slope = (1 - self.options.c) / ctx.tau
         neighbour_radius = np.sqrt(self.grid.dim) * self.grid.h * (1 + 1e-9)
         radius = neighbour_radius
