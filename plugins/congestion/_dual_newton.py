@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from schemelab import vectors
 from schemelab.errors import SolverError
 from schemelab.steps import CongestionProjection
 
@@ -113,7 +114,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         balance = n_bounded + d * np.maximum(group, 0)[:, None] + np.arange(d)
         columns = np.column_stack([columns, balance])
         coefficients = np.column_stack([coefficients, np.where(grouped[:, None], -problem.edge_offset, 0.0)])
-    w = density[problem.edge_source] / (2.0 * np.sum(problem.edge_offset**2, axis=1))
+    w = density[problem.edge_source] / (2.0 * vectors.squared_norms(problem.edge_offset))
     linear = np.concatenate([1.0 - density[cells], density[sources], np.zeros(d * n_groups)])
     m, width = columns.shape
     rows = np.arange(0, m * width + 1, width)

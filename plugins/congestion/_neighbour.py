@@ -36,7 +36,7 @@ from typing import Literal
 import numpy as np
 import scipy.sparse as sp
 
-from schemelab import backends
+from schemelab import backends, vectors
 from schemelab.errors import InfeasibleProjection, SolverError
 from schemelab.grid import Grid
 from schemelab.options import option, positive
@@ -253,7 +253,8 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     source = np.concatenate([problem.edge_source[moving], stay_cells[keep]])
     target = np.concatenate([problem.edge_target[moving], stay_cells[keep]])
     mass = np.concatenate([fluxes[moving], stay[keep]])
-    displacement = np.concatenate([problem.edge_offset[moving] * grid.h, np.zeros((keep.sum(), grid.dim))])
+    displacement = np.concatenate([vectors.rows(problem.edge_offset, np.flatnonzero(moving)) * grid.h,
+                                   np.zeros((keep.sum(), grid.dim))])
     pressure = None
     if multipliers is not None:
         pressure = np.zeros(grid.size)
