@@ -21,17 +21,9 @@ def test_every_study_file_loads():
         assert study.cases and study.description, path.name
 
 
-# studies that run for hours today; what they measured so far is in the README
-TOO_LONG = {"paper-example1-micro": "its macroscopic case at h = 0.3 reaches t = 8.8 in 25 min, then Step 1 solves "
-                                    "the whole 19 800-cell pairwise QP (117 000 pairs) in 90-106 s every few steps "
-                                    "(issue 13)"}
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("path", SHIPPED, ids=[p.stem for p in SHIPPED])
 def test_shipped_study_completes(path, tmp_path):
-    if path.stem in TOO_LONG:
-        pytest.skip(TOO_LONG[path.stem])
     result = run_study(path, tmp_path / path.stem, jobs=2, progress=False, log=lambda *a: None)
     failed = [(r["case"], r["error"]) for r in result.rows if r["status"] != "completed"]
     assert not failed

@@ -32,11 +32,6 @@ def write_study(tmp_path, **changes):
     return path
 
 
-def study_cli(*args):
-    return subprocess.run([sys.executable, "-m", "schemelab.cli", "study", *args], capture_output=True, text=True,
-                          check=False)
-
-
 def read_csv(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
@@ -46,9 +41,9 @@ NUMBERS = ("conservation.mass_drift", "exact.l1_density@0.2", "exact.l1_momentum
            "reference-distance.l1@0.2", "reference-distance.w2@0.2")
 
 
-def test_sweep_runs_in_parallel_then_skips_finished_cases(tmp_path):
+def test_sweep_runs_in_parallel_then_skips_finished_cases(tmp_path, cli):
     path, out = write_study(tmp_path), tmp_path / "out"
-    done = study_cli(str(path), "-o", str(out), "--jobs", "2", "-q")
+    done = cli("study", str(path), "-o", str(out), "--jobs", "2", "-q")
     assert done.returncode == 0, done.stderr
     rows = read_csv(out / "results.csv")
     assert len(rows) == 4 and {r["status"] for r in rows} == {"completed"}
@@ -59,28 +54,27 @@ def test_sweep_runs_in_parallel_then_skips_finished_cases(tmp_path):
     assert float(finest[0]["reference-distance.l1@0.2"]) == 0.0
     assert (out / "report.md").read_text().count("| neighbour-qp |") == 2
     (out / "plots" / "plot-1.png").unlink()
-    replot = subprocess.run([sys.executable, "-m", "schemelab.cli", "plot", str(out)], capture_output=True, text=True,
-                            check=False)
+    replot = cli("plot", str(out))
     assert replot.returncode == 0, replot.stderr
     _check_image(out / "plots" / "plot-1.png")  # schemelab plot redraws a study's plots from results.csv
 
-    again = study_cli(str(path), "-o", str(out), "-q")
+    again = cli("study", str(path), "-o", str(out), "-q")
     assert again.returncode == 0 and "4 already finished (skipped), 0 to run" in again.stdout
     assert read_csv(out / "results.csv") == rows
 
     shutil.rmtree(out / "cases" / rows[1]["case"])
-    third = study_cli(str(path), "-o", str(out), "-q")
+    third = cli("study", str(path), "-o", str(out), "-q")
     assert third.returncode == 0 and "3 already finished (skipped), 1 to run" in third.stdout
     after = read_csv(out / "results.csv")
     for a, b in zip(rows, after):
         assert a["case"] == b["case"] and all(a[c] == b[c] for c in NUMBERS)
 
 
-def test_a_failing_case_is_recorded_and_the_others_complete(tmp_path):
+def test_a_failing_case_is_recorded_and_the_others_complete(tmp_path, cli):
     sweep = {"product": {"scheme.congestion_projection.plugin": ["neighbour-qp", "no-such-projector"],
                          "domain.h": [0.02]}}
     path, out = write_study(tmp_path, sweep=sweep, metrics=["conservation"], report={}), tmp_path / "out"
-    done = study_cli(str(path), "-o", str(out), "-q")
+    done = cli("study", str(path), "-o", str(out), "-q")
     assert done.returncode == 3
     rows = {r["scheme.congestion_projection.plugin"]: r for r in read_csv(out / "results.csv")}
     assert rows["neighbour-qp"]["status"] == "completed"
@@ -155,11 +149,12 @@ def test_plot_writes_valid_non_blank_pictures_and_an_animation(tmp_path, dim, cl
         _check_image(tmp_path / "run" / name)
     video = (tmp_path / "run" / "density.mp4").read_bytes()
     assert video[4:8] == b"ftyp" and len(video) > 2000
-    (tmp_path / "run" / "density.gif").unlink()
-    assert cli("plot", tmp_path / "run", "--no-gif").returncode == 0
-    assert not (tmp_path / "run" / "density.gif").exists()
-    bad = cli("plot", tmp_path / "run", "--times", "0,x")
-    assert bad.returncode == 2 and "not a comma-separated list of numbers" in bad.stderr
+    if dim == 1:  # the options' handling does not depend on the dimension
+        (tmp_path / "run" / "density.gif").unlink()
+        assert cli("plot", tmp_path / "run", "--no-gif").returncode == 0
+        assert not (tmp_path / "run" / "density.gif").exists()
+        bad = cli("plot", tmp_path / "run", "--times", "0,x")
+        assert bad.returncode == 2 and "not a comma-separated list of numbers" in bad.stderr
 
 
 def test_snapshot_times_are_the_nearest_outputs():
@@ -191,7 +186,7 @@ def test_an_overshoot_shows_in_red(tmp_path):
     assert red_pixels(tmp_path / "over.png") > red_pixels(tmp_path / "ok.png") + 500
 
 
-def test_ctrl_c_keeps_the_finished_cases(tmp_path):
+def test_ctrl_c_keeps_the_finished_cases(tmp_path, cli):
     import signal
     import time
 
@@ -213,13 +208,13 @@ def test_ctrl_c_keeps_the_finished_cases(tmp_path):
     assert process.returncode == 130, stderr
     finished = read_csv(out / "results.csv")
     assert 1 <= len(finished) < 5 and {r["status"] for r in finished} == {"completed"}
-    again = study_cli(str(path), "-o", str(out), "-q")
+    again = cli("study", str(path), "-o", str(out), "-q")
     assert again.returncode == 0
     assert f"{len(finished)} already finished (skipped), {5 - len(finished)} to run" in again.stdout
     assert {r["case"] for r in finished} <= {r["case"] for r in read_csv(out / "results.csv")}
 
 
-def test_a_reference_matching_several_cases_is_the_one_on_the_same_grid(tmp_path):
+def test_a_reference_matching_several_cases_is_the_one_on_the_same_grid(tmp_path, cli):
     """``reference: {projector: isotonic-1d}`` matches both grids: each case is compared to the
     isotonic-1d case of its own ``domain.h`` (the parameter those two differ in), so the reference
     cases are at distance 0 from themselves; a table's ``where`` keeps the matching rows only."""
@@ -227,7 +222,7 @@ def test_a_reference_matching_several_cases_is_the_one_on_the_same_grid(tmp_path
     report = {"tables": [{"title": "fine", "where": {"domain.h": [0.01]},
                           "columns": ["scheme.congestion_projection.plugin", "domain.h", "reference-distance.l1@0.2"]}]}
     path, out = write_study(tmp_path, metrics=metrics, report=report), tmp_path / "out"
-    assert study_cli(str(path), "-o", str(out), "-q").returncode == 0
+    assert cli("study", str(path), "-o", str(out), "-q").returncode == 0
     rows = read_csv(out / "results.csv")
     for row in rows:
         distance = float(row["reference-distance.l1@0.2"])
