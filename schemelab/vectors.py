@@ -1,4 +1,4 @@
-"""Per-cell vectors: arrays of shape (n, d), d ≤ 3, worked on column by column.
+"""Per-cell vectors: arrays of shape (n, d), d ≤ 3, worked on column by column (rows through np.take).
 
 numpy's reductions and broadcasts along a last axis of length 2 or 3 run element by element: on the
 71 000 × 2 velocity of Example 2 at h = 0.3, ``np.linalg.norm(v, axis=1)`` takes 6 ms and
@@ -39,10 +39,10 @@ def midrange(x: np.ndarray) -> np.ndarray:
     return np.array([0.5 * (x[:, k].max() + x[:, k].min()) for k in range(x.shape[1])])
 
 
-def divided(x: np.ndarray, by: np.ndarray, rows: np.ndarray) -> np.ndarray:
-    """x_i / by_i on the (integer) ``rows``, 0 elsewhere."""
+def divided(x: np.ndarray, by: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """x_i / by_i on the rows of the integer ``index``, 0 elsewhere."""
     out = np.zeros_like(x)
-    divisor = by[rows]
+    divisor = by[index]
     for k in range(x.shape[1]):
-        out[rows, k] = x[rows, k] / divisor
+        out[index, k] = x[index, k] / divisor
     return out
