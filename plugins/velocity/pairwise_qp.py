@@ -114,9 +114,7 @@ class PairwiseQPVelocityProjection(VelocityProjection):
 
     def solve(self, density, velocity, ctx):
         occupied = np.flatnonzero(density > 0)
-        info = {"pairs": 0, "qp_pairs": 0, "solved_cells": 0, "rounds": 0, "iterations": 0, "max_violation": 0.0,
-                "backend": "",
-                "polished": 0}
+        info = {key: 0 for key in self.diagnostics} | {"max_violation": 0.0, "backend": ""}
         x, v, rho = vectors.rows(self.grid.flat_centres, occupied), vectors.rows(velocity, occupied), density[occupied]
         slope = (1 - self.options.c) / ctx.tau
         neighbour_radius = np.sqrt(self.grid.dim) * self.grid.h * (1 + 1e-9)
