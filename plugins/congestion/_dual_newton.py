@@ -17,7 +17,7 @@ whose gradient is ∂f/∂p_j = 1 - ρ_j(ζ) and ∂f/∂q_i = ρ̃_i - Σ_{e fr
 residuals), and whose generalised Hessian Σ_{e active} w_e a_e a_eᵀ (a_e = e_{p_i} - e_{p_j} - e_{q_i})
 is a weighted graph Laplacian on the saturated zone: a discrete obstacle problem for the impulse
 pressure p (Lemma 2.3). Projected Newton (Bertsekas 1982): the variables at their bound with a
-positive gradient are held there, a Newton step (sparse LDLᵀ, qdldl) is taken on the others, and an
+positive gradient are held there, a Newton step (sparse LDLᵀ, :mod:`schemelab.ldl`) is taken on the others, and an
 Armijo search along the projection arc keeps the decrease (along the scaled gradient arc when the
 Newton arc has none). On a piecewise-quadratic dual it ends in finitely many steps once the active
 edges are found, with exact zeros on the inactive fluxes.
@@ -122,6 +122,8 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     At = A.T  # CSC views: Aᵀy and (A∘A)ᵀy are products with no transposition
     At_squared = sp.csr_matrix((coefficients.ravel() ** 2, columns.ravel(), rows), shape=A.shape).T
     bound = d * density[sources].sum()
+    points = np.column_stack(np.unravel_index(np.concatenate([cells, sources]), problem.grid_shape))  # of p, q
+    reach = int(np.abs(problem.edge_offset).max(initial=1))
     bounded = np.arange(linear.size) < n_bounded
 
     def project(x):
@@ -181,7 +183,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
             if held.all():
                 break
             if system is None or not system.fits(held):
-                system = NewtonSystem(columns, coefficients, held, nc, n_bounded)
+                system = NewtonSystem(columns, coefficients, held, nc, n_bounded, points, reach)
             newton = ~held[system.variables]
             step[system.variables[newton]] = -system.solve(weight, curvature, held, regularisation, gradient)[newton]
             blocked = at_bound & ~held & (step < 0)
@@ -204,20 +206,25 @@ class NewtonSystem:
     the centre-of-mass multipliers.
 
     H = Σ_e weight_e a_e a_eᵀ, assembled as an upper triangle on a pattern fixed by the edges (every
-    edge's block), so that only the numerical factorisation is redone when the active edges or the
-    held variables change: held variables keep their row and column with zero coupling and a unit
-    diagonal. A stay multiplier enters the system only while it is free (rarely: the stay bounds were
-    never active on the paper's examples); when the set of free ones changes, the pattern is rebuilt.
-    The centre-of-mass multipliers (after ``n_bounded``) are always free: each is a dense row over its
-    cluster, which the fill-reducing ordering puts last.
+    edge's block), in the order of elimination: the capacity and free stay multipliers by nested
+    dissection of their cells (:mod:`schemelab.ldl`; a multiplier couples cells at most ``reach``
+    apart), then the centre-of-mass multipliers, each a dense row over its cluster. Held variables keep
+    their row and column with zero coupling and a unit diagonal; the factorisation leaves the zero
+    couplings out (the held variables' and the inactive edges'), so the pattern is rebuilt only when
+    the set of free stay multipliers changes (rarely: the stay bounds were never active on the paper's
+    examples).
     """
 
     def __init__(self, columns: np.ndarray, coefficients: np.ndarray, held: np.ndarray, n_capacity: int,
-                 n_bounded: int):
+                 n_bounded: int, points: np.ndarray, reach: int):
+        from schemelab import ldl
+
         self.n_capacity = n_capacity
         self.n_bounded = n_bounded
         self.free_stay = np.flatnonzero(~held[n_capacity:n_bounded]) + n_capacity
-        self.variables = np.concatenate([np.arange(n_capacity), self.free_stay, np.arange(n_bounded, held.size)])
+        located = np.concatenate([np.arange(n_capacity), self.free_stay])
+        located = located[ldl.nested_dissection(points[located], reach)]
+        self.variables = np.concatenate([located, np.arange(n_bounded, held.size)])
         n = self.variables.size
         index = np.full(held.size, -1)
         index[self.variables] = np.arange(n)
@@ -231,20 +238,11 @@ class NewtonSystem:
         sign = np.concatenate([coefficients[:, a] * coefficients[:, b] for a, b in pairs])
         kept = (u >= 0) & (v >= 0) & (u != v) & (sign != 0)
         edge, sign, u, v = edge[kept], sign[kept], u[kept], v[kept]
-        keys, slot = np.unique(np.maximum(u, v) * n + np.minimum(u, v), return_inverse=True)  # by column, then row
-        key_cols = keys // n
-        # upper-triangular CSC: each column's off-diagonal rows, then its diagonal
-        per_column = np.bincount(key_cols, minlength=n) + 1
-        self.indptr = np.concatenate([[0], np.cumsum(per_column)]).astype(np.int32)
-        offdiagonal = np.arange(keys.size) + key_cols  # shifted by the diagonals of the columns before
+        self.indptr, self.indices, by_entry, order = ldl.upper_pattern(np.minimum(u, v), np.maximum(u, v), n)
         self.diagonal_slot = self.indptr[1:] - 1
-        self.indices = np.empty(self.indptr[-1], dtype=np.int32)
-        self.indices[offdiagonal] = keys % n
-        self.indices[self.diagonal_slot] = np.arange(n)
-        self.slot_column = np.repeat(np.arange(n), per_column)
+        self.slot_column = np.repeat(np.arange(n), np.diff(self.indptr))
         # the off-diagonal entries Σ_e weight_e c c', as a matrix on the edge weights
-        self.offdiagonal = sp.csr_matrix((sign, (offdiagonal[slot], edge)), shape=(self.indices.size, m))
-        self.solver = None
+        self.offdiagonal = sp.csr_matrix((sign[order], edge[order], by_entry), shape=(self.indices.size, m))
 
     def fits(self, held: np.ndarray) -> bool:
         return np.array_equal(np.flatnonzero(~held[self.n_capacity:self.n_bounded]) + self.n_capacity, self.free_stay)
@@ -253,15 +251,11 @@ class NewtonSystem:
               gradient: np.ndarray) -> np.ndarray:
         """The Newton step's solution for the edge weights ``weight``, whose diagonal Σ_e weight_e a_e²
         is ``curvature`` (both over every variable of x)."""
-        import qdldl
+        from schemelab import ldl
 
         free = ~held[self.variables]
         data = self.offdiagonal @ weight
         data *= free[self.indices] & free[self.slot_column]
         data[self.diagonal_slot] = np.where(free, curvature[self.variables] + regularisation, 1.0)
-        H = sp.csc_matrix((data, self.indices, self.indptr), shape=(self.variables.size,) * 2)
-        if self.solver is None:
-            self.solver = qdldl.Solver(H, upper=True)
-        else:
-            self.solver.update(H, upper=True)
-        return self.solver.solve(np.where(free, gradient[self.variables], 0.0))
+        factor = ldl.Factor(self.indptr, self.indices, data)
+        return factor.solve(np.where(free, gradient[self.variables], 0.0))

@@ -67,6 +67,7 @@ class NeighbourProblem:
     edge_target: np.ndarray
     edge_offset: np.ndarray  # (m, d), in cells
     density: np.ndarray  # ρ̃ on the whole grid
+    grid_shape: tuple[int, ...]  # of the grid whose flat cells the indices are (C order)
     capacity: bool = True  # with the capacity rows ρ_j ≤ 1
     edge_group: np.ndarray | None = None  # per edge, its centre-of-mass constraint Σ_{e ∈ k} ζ_e o_e = 0 (-1: none)
 
@@ -140,7 +141,7 @@ def assemble(grid: Grid, density: np.ndarray, region: np.ndarray, offsets: np.nd
     sources = region[density[region] > 0]
     src, tgt, off = grid.neighbours(sources, offsets)
     cells = grid.union(grid.neighbourhood(region), tgt) if capacity else np.zeros(0, int)  # tgt: wider offsets
-    return NeighbourProblem(sources, cells, src, tgt, off, density, capacity)
+    return NeighbourProblem(sources, cells, src, tgt, off, density, grid.shape, capacity)
 
 
 def feasible(problem: NeighbourProblem) -> bool:

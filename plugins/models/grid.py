@@ -38,7 +38,7 @@ DEFAULT_VARIANTS = {
 }
 STEP_ORDER = tuple(DEFAULT_VARIANTS)
 
-SOLVER_PACKAGES = {"newton": "qdldl"}  # the package a step's own solver factorises with
+SOLVER_PACKAGES = {"newton": "numba"}  # the package a step's own solver is compiled with
 
 
 @dataclass
