@@ -13,8 +13,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
+from scipy import ndimage
 
 from . import vectors
 
@@ -131,18 +130,10 @@ class Grid:
         return np.flatnonzero(mask)
 
     def components(self, mask: np.ndarray) -> np.ndarray:
-        """Labels 0, 1, ... of the connected components of the cells in ``mask`` (3^d - 1 adjacency), -1 off it."""
-        cells = np.flatnonzero(mask)
-        labels = np.full(self.size, -1)
-        if cells.size == 0:
-            return labels
-        src, tgt, _ = self.neighbours(cells)
-        keep = mask[tgt]
-        local = np.full(self.size, -1)
-        local[cells] = np.arange(cells.size)
-        graph = sp.coo_matrix((np.ones(keep.sum()), (local[src[keep]], local[tgt[keep]])), shape=(cells.size,) * 2)
-        _, labels[cells] = connected_components(graph, directed=False)
-        return labels
+        """Labels 0, 1, ... of the connected components of the cells in ``mask`` (3^d - 1 adjacency), -1 off it,
+        numbered in the order of their first cell."""
+        labels, _ = ndimage.label(self.unflatten(mask), structure=np.ones((3,) * self.dim, dtype=bool))
+        return labels.ravel().astype(np.int64) - 1
 
 
 @dataclass
