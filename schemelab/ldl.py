@@ -1,11 +1,14 @@
 """Sparse LDLᵀ of symmetric quasi-definite matrices, ordered by geometric nested dissection.
 
-The Newton systems of the lab's own solvers are graph Laplacians whose unknowns sit at points of
-the domain (cells, discs) and couple only points within a distance ``reach``. Such a graph is cut
+Step 3's Newton systems (:mod:`schemelab_plugins.congestion._dual_newton`) are graph Laplacians whose
+unknowns sit at cells and couple only cells within a distance ``reach``. Such a graph is cut
 by a slab of width ``reach``: the points on either side of it never touch. Ordering the two halves
-first (recursively) and the slab last (George 1973, nested dissection) bounds the fill of the factor;
-on the Step 3 systems of the paper's Example 2 it is 15 % below that of AMD, and it costs a
-partition of the points instead of a graph elimination.
+first (recursively) and the slab last (George 1973, nested dissection) bounds the fill of the factor,
+and costs a partition of the points instead of a graph elimination. On Step 3's systems of the
+paper's Example 2 (h = 0.3, 1 900–4 800 unknowns) the factor has 31 000–99 000 entries where qdldl
+(AMD, with the zero couplings in its pattern) has 36 000–119 000. It is no good for disc packings:
+there the slab one contact wide holds too many discs, and the factor of the granular normal
+equations had twice AMD's entries and three times its flops.
 
 The factorisation is QDLDL's up-looking algorithm (Goulart, Stellato et al., the factoriser of OSQP),
 compiled with numba, with its symbolic analysis (elimination tree and column counts) redone on
@@ -99,6 +102,8 @@ def nested_dissection(points: np.ndarray, reach: float, leaf: int = LEAF) -> np.
     ndarray, shape (n,)
         ``order[k]`` is the unknown eliminated k-th.
     """
+    if not reach > 0:
+        raise ValueError(f"nested_dissection: reach must be positive, got {reach}")
     return _dissect(np.ascontiguousarray(points, dtype=float), float(reach), int(leaf))
 
 

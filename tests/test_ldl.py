@@ -121,3 +121,8 @@ def test_upper_pattern_sums_the_contributions_as_a_coo_matrix_does():
     for j in range(n):  # rows sorted, the diagonal present and last
         column = indices[indptr[j]:indptr[j + 1]]
         assert np.all(np.diff(column) > 0) and column[-1] == j
+
+
+def test_nested_dissection_needs_a_positive_reach():
+    with pytest.raises(ValueError, match="reach must be positive, got 0"):
+        ldl.nested_dissection(np.zeros((2, 2)), reach=0)
