@@ -113,6 +113,8 @@ def _upper_pattern(row, col, n):
     :func:`upper_pattern`."""
     starts = np.zeros(n + 1, np.int64)
     for k in range(col.size):
+        if not 0 <= row[k] <= col[k] < n:
+            raise ValueError("upper_pattern: a contribution is not in the upper triangle (0 <= row <= col < n)")
         starts[col[k] + 1] += 1
     for j in range(n):
         starts[j + 1] += starts[j]
@@ -176,7 +178,8 @@ def upper_pattern(row: np.ndarray, col: np.ndarray, n: int) -> tuple[np.ndarray,
 @numba.njit(cache=True)
 def _factorise(Ap, Ai, Ax):
     """QDLDL's elimination tree, column counts and up-looking factorisation of the upper triangle
-    (Ap, Ai, Ax), exact zeros off the diagonal left out. Returns (Lp, Li, Lx, D, failed column or -1).
+    (Ap, Ai, Ax), exact zeros off the diagonal left out. Returns (Lp, Li, Lx, D, status): status -1, or
+    the column of the first zero pivot, or -2 when an entry lies below the diagonal.
 
     Every index is unsigned (a root of the elimination tree has the parent n)."""
     n = Ap.size - 1
@@ -184,6 +187,8 @@ def _factorise(Ap, Ai, Ax):
     keep = np.empty(Ap[n], np.bool_)  # the entries kept: the diagonal and the non-zeros above it
     for j in range(root):
         for p in range(Ap[j], Ap[j + 1]):
+            if Ai[p] > j:  # the factorisation would write past the columns it sized
+                return Ap, Ai, Ax, np.zeros(n), np.int64(-2)
             keep[p] = Ai[p] == j or Ax[p] != 0.0
     etree = np.full(n, root)
     counts = np.zeros(n, _INDEX)
@@ -293,6 +298,8 @@ class Factor:
     ------
     SolverError
         When a pivot D_k is exactly zero (A singular on the pattern).
+    ValueError
+        When an entry lies below the diagonal.
     """
 
     def __init__(self, indptr: np.ndarray, indices: np.ndarray, data: np.ndarray):
@@ -300,6 +307,8 @@ class Factor:
         self.Lp, self.Li, self.Lx, self.D, failed = _factorise(
             _unsigned(indptr), _unsigned(indices),
             np.ascontiguousarray(data, dtype=float))
+        if failed == -2:
+            raise ValueError("ldl.Factor: an entry lies below the diagonal; give the upper triangle only")
         if failed >= 0:
             raise SolverError(f"sparse LDLᵀ: zero pivot in column {failed} of {self.n}")
 

@@ -126,3 +126,16 @@ def test_upper_pattern_sums_the_contributions_as_a_coo_matrix_does():
 def test_nested_dissection_needs_a_positive_reach():
     with pytest.raises(ValueError, match="reach must be positive, got 0"):
         ldl.nested_dissection(np.zeros((2, 2)), reach=0)
+
+
+def test_an_entry_below_the_diagonal_is_refused():
+    full = sp.csc_matrix(np.array([[2.0, 1.0], [1.0, 2.0]]))
+    with pytest.raises(ValueError, match="below the diagonal"):
+        ldl.Factor(full.indptr, full.indices, full.data)
+
+
+def test_upper_pattern_refuses_a_contribution_below_the_diagonal():
+    with pytest.raises(ValueError, match="not in the upper triangle"):
+        ldl.upper_pattern(np.array([1]), np.array([0]), 2)
+    with pytest.raises(ValueError, match="not in the upper triangle"):
+        ldl.upper_pattern(np.array([0]), np.array([2]), 2)
