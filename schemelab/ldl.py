@@ -320,5 +320,7 @@ class Factor:
     def solve(self, b: np.ndarray) -> np.ndarray:
         """A⁻¹ b."""
         x = np.array(b, dtype=float)
+        if x.shape != (self.n,):
+            raise ValueError(f"ldl.Factor.solve: b has shape {x.shape}, the matrix is {self.n} × {self.n}")
         _solve(self.Lp, self.Li, self.Lx, self.D, x)
         return x

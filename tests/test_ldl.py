@@ -132,6 +132,9 @@ def test_an_entry_below_the_diagonal_is_refused():
     full = sp.csc_matrix(np.array([[2.0, 1.0], [1.0, 2.0]]))
     with pytest.raises(ValueError, match="below the diagonal"):
         ldl.Factor(full.indptr, full.indices, full.data)
+    upper = sp.triu(full, format="csc")
+    with pytest.raises(ValueError, match=r"b has shape \(3,\), the matrix is 2 × 2"):
+        ldl.Factor(upper.indptr, upper.indices, upper.data).solve(np.ones(3))
 
 
 def test_upper_pattern_refuses_a_contribution_below_the_diagonal():
