@@ -128,7 +128,7 @@ def test_nested_dissection_needs_a_positive_reach():
         ldl.nested_dissection(np.zeros((2, 2)), reach=0)
 
 
-def test_an_entry_below_the_diagonal_is_refused():
+def test_a_lower_triangle_or_a_right_hand_side_of_the_wrong_length_is_refused():
     full = sp.csc_matrix(np.array([[2.0, 1.0], [1.0, 2.0]]))
     with pytest.raises(ValueError, match="below the diagonal"):
         ldl.Factor(full.indptr, full.indices, full.data)
