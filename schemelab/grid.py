@@ -96,7 +96,7 @@ class Grid:
         offsets = self.neighbour_offsets() if offsets is None else offsets
         cells = np.asarray(cells, dtype=np.int64)
         reach = np.abs(offsets).max(axis=0, initial=0)
-        coordinates = self.flat_index[cells]
+        coordinates = vectors.rows(self.flat_index, cells)
         near = np.zeros(cells.size, dtype=bool)
         for k, n in enumerate(self.shape):  # by axis: any(axis=1) on (n, d) is ten times slower
             near |= (coordinates[:, k] < reach[k]) | (coordinates[:, k] >= n - reach[k])

@@ -223,7 +223,7 @@ class NewtonSystem:
         self.n_bounded = n_bounded
         self.free_stay = np.flatnonzero(~held[n_capacity:n_bounded]) + n_capacity
         located = np.concatenate([np.arange(n_capacity), self.free_stay])
-        located = located[ldl.nested_dissection(points[located], reach)]
+        located = located[ldl.nested_dissection(vectors.rows(points, located), reach)]
         self.variables = np.concatenate([located, np.arange(n_bounded, held.size)])
         n = self.variables.size
         index = np.full(held.size, -1)
