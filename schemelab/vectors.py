@@ -34,6 +34,12 @@ def sums(x: np.ndarray) -> np.ndarray:
     return np.array([x[:, k].sum() for k in range(x.shape[1])])
 
 
+def grouped_sums(index: np.ndarray, x: np.ndarray, n: int, weights: np.ndarray | None = None) -> np.ndarray:
+    """Σ_{e : index_e = i} w_e x_e for i < n (w = 1 without ``weights``), shape (n, d): one bincount per column."""
+    return np.stack([np.bincount(index, weights=x[:, k] if weights is None else weights * x[:, k], minlength=n)
+                     for k in range(x.shape[1])], axis=1)
+
+
 def midrange(x: np.ndarray) -> np.ndarray:
     """The centre of the bounding box of the rows, ½(max + min) per column, shape (d,)."""
     return np.array([0.5 * (x[:, k].max() + x[:, k].min()) for k in range(x.shape[1])])

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from schemelab import hookimpl
+from schemelab import hookimpl, vectors
 from schemelab.errors import SolverError
 from schemelab.options import option
 from schemelab_plugins.congestion._neighbour import feasible
@@ -98,9 +98,8 @@ def _balance_residual(problem, fluxes) -> float:
     if not problem.n_groups:
         return 0.0
     grouped = problem.edge_group >= 0
-    d = problem.edge_offset.shape[1]
-    shift = np.stack([np.bincount(problem.edge_group[grouped], fluxes[grouped] * problem.edge_offset[grouped, a],
-                                  problem.n_groups) for a in range(d)], axis=1)
+    shift = vectors.grouped_sums(problem.edge_group[grouped], problem.edge_offset[grouped], problem.n_groups,
+                                 weights=fluxes[grouped])
     return float(np.abs(shift).max())
 
 

@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from schemelab import vectors
 from schemelab.grid import Grid
 
 
@@ -50,6 +51,5 @@ def coarse_grain(grid: Grid, positions: np.ndarray, velocities: np.ndarray, radi
     scale = area / (grid.cell_volume * max_fraction)
     flat, mass = index.ravel(), (weight * scale).ravel()
     density = np.bincount(flat, weights=mass, minlength=grid.size)
-    momentum = np.stack([np.bincount(flat, weights=mass * np.repeat(velocities[:, axis], index.shape[1]),
-                                     minlength=grid.size) for axis in range(grid.dim)], axis=1)
+    momentum = vectors.grouped_sums(flat, np.repeat(velocities, index.shape[1], axis=0), grid.size, weights=mass)
     return density, momentum

@@ -48,9 +48,7 @@ QUIET = 1e-2  # a cluster's collision is over when its step impulse Σρ|J| is b
 def push_per_mass(grid: Grid, plan, density: np.ndarray, carried: np.ndarray) -> np.ndarray:
     """Σ_i ζ_ij C̃_i / ρ̃_i: Step 3's plan moving a mass-weighted field C̃ (size, k) with the mass."""
     per_mass = vectors.divided(carried, density, np.flatnonzero(density > 0))
-    weights = plan.mass[:, None] * vectors.rows(per_mass, plan.source)
-    return np.stack([np.bincount(plan.target, weights=weights[:, k], minlength=grid.size)
-                     for k in range(carried.shape[1])], axis=1)
+    return vectors.grouped_sums(plan.target, vectors.rows(per_mass, plan.source), grid.size, weights=plan.mass)
 
 
 def release(grid: Grid, density: np.ndarray, momentum: np.ndarray, impulse: np.ndarray, accumulated: np.ndarray,

@@ -20,7 +20,7 @@ from typing import Literal
 import numpy as np
 import scipy.sparse as sp
 
-from schemelab import backends, hookimpl
+from schemelab import backends, hookimpl, vectors
 from schemelab.errors import SolverError
 from schemelab.grid import State
 from schemelab.model import Model
@@ -97,8 +97,7 @@ class JKOTransport(Model):
             raise SolverError(f"JKO step {ctx.step}: density {new_density.min():.3g} < 0 after the solve")
         if self.settings.congestion and new_density.max() > 1 + CAPACITY_TOL:
             raise SolverError(f"JKO step {ctx.step}: density {new_density.max():.12g} > 1 after the solve")
-        momentum = np.stack([np.bincount(tgt, weights=flux * displacement[:, k] / tau, minlength=grid.size)
-                             for k in range(grid.dim)], axis=1)
+        momentum = vectors.grouped_sums(tgt, displacement, grid.size, weights=flux / tau)
         info = {"jko_moved_mass": float(flux.sum() * grid.cell_volume), "jko_backend": solution.backend,
                 "jko_stay_violation": stay_violation}
         return State(ctx.t + tau, np.maximum(new_density, 0.0), momentum), info  # round-off below 0 only

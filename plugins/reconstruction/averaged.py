@@ -21,8 +21,7 @@ class AveragedReconstruction(Reconstruction):
 
     def reconstruct(self, density, momentum, plan, ctx):
         grid = self.grid
-        total = np.stack([np.bincount(plan.source, weights=plan.mass * plan.displacement[:, k],
-                                      minlength=grid.size) for k in range(grid.dim)], axis=1)
+        total = vectors.grouped_sums(plan.source, plan.displacement, grid.size, weights=plan.mass)
         held = np.bincount(plan.source, weights=plan.mass, minlength=grid.size)
         mean = np.zeros_like(total)
         mean[held > 0] = total[held > 0] / held[held > 0, None]

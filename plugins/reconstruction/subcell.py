@@ -35,7 +35,7 @@ README *Fidelity in 2D*). A dust-free Step 4 whose impulse is the pressure's is 
 
 import numpy as np
 
-from schemelab import hookimpl
+from schemelab import hookimpl, vectors
 from schemelab_plugins.reconstruction._carry import RestitutionOptions, carry_momentum
 from schemelab.steps import Reconstruction
 
@@ -64,8 +64,8 @@ class SubcellReconstruction(Reconstruction):
         if moving.any():
             n = int(cluster.max()) + 1
             inside = cluster >= 0
-            left_out = (plan.mass * (1.0 - fraction))[inside, None] * plan.displacement[inside]
-            deficit = np.stack([np.bincount(cluster[inside], left_out[:, k], n) for k in range(grid.dim)], axis=1)
+            deficit = vectors.grouped_sums(cluster[inside], plan.displacement[inside], n,
+                                           weights=(plan.mass * (1.0 - fraction))[inside])
             cluster_mass = np.bincount(cluster[inside], plan.mass[inside], n)
             displacement[inside] += deficit[cluster[inside]] / cluster_mass[cluster[inside], None]
         return carry_momentum(grid, density, momentum, plan, displacement, ctx.tau)

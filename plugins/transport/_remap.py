@@ -79,10 +79,7 @@ def remap(grid, density, velocity, carried, occupied, base, frac, ctx, outflow) 
         )
     flat, moved, source = np.concatenate(kept), np.concatenate(moved), np.concatenate(source)
     new_density = np.bincount(flat, weights=moved, minlength=grid.size)
-    pushed = np.stack(
-        [np.bincount(flat, weights=moved * values[source, k], minlength=grid.size) for k in range(values.shape[1])],
-        axis=1,
-    )
+    pushed = vectors.grouped_sums(flat, vectors.rows(values, source), grid.size, weights=moved)
     dust = (new_density > 0) & (new_density < DUST)
     removed += new_density[dust].sum() * grid.cell_volume
     new_density[dust] = 0.0
