@@ -25,6 +25,8 @@ MAX_SNAPSHOTS = 12
 MAX_GRAIN_ROWS = 6  # rows of density beside grains, when the times are not given
 OVERSHOOT = 1 + 1e-9  # densities above this are drawn as an overshoot
 QUIVER_ARROWS = 18  # arrows per axis at most
+PANEL_WIDTH = 3.2  # inches, of each map of a 2D domain
+PANEL_GAP = 0.85  # inches between two maps: the tick labels and the axis label of the next, or a title
 
 
 def _velocity(rho, momentum):
@@ -59,6 +61,32 @@ def choose_outputs(times: np.ndarray, wanted=None, most: int = MAX_SNAPSHOTS) ->
 
 def _extent(grid):
     return (grid.lower[0], grid.upper[0], grid.lower[1], grid.upper[1])
+
+
+def _panels(grid: Grid, rows: int, cols: int, gap: float = PANEL_GAP, right: float = PANEL_GAP):
+    """A figure of rows × cols maps of the domain, PANEL_WIDTH inches wide and as tall as the domain's
+    aspect makes them, ``gap`` inches apart across and PANEL_GAP down, with ``right`` inches on the
+    right for a colour bar. A fixed geometry instead of constrained layout, whose measuring of every
+    tick label took 2.7 of the 4.3 s that Example 2's ten snapshots took to draw."""
+    width = PANEL_WIDTH
+    height = float(np.clip(width * (grid.upper[1] - grid.lower[1]) / (grid.upper[0] - grid.lower[0]),
+                           0.5 * width, 1.5 * width))
+    left, bottom, top = 0.75, 0.55, 0.8
+    fig_width = left + cols * width + (cols - 1) * gap + right
+    fig_height = bottom + rows * height + (rows - 1) * PANEL_GAP + top
+    fig = plt.figure(figsize=(fig_width, fig_height))
+    cells = fig.add_gridspec(rows, cols, left=left / fig_width, right=1 - right / fig_width, bottom=bottom / fig_height,
+                             top=1 - top / fig_height, wspace=gap / width, hspace=PANEL_GAP / height)
+    return fig, np.array([[fig.add_subplot(cells[i, j]) for j in range(cols)] for i in range(rows)])
+
+
+def _bar_beside(fig, axes, mappable, **kwargs):
+    """A colour bar 0.15 inch right of the column ``axes`` (top to bottom), 0.2 inch wide."""
+    top, bottom = axes[0].get_position(), axes[-1].get_position()
+    fig_width = fig.get_figwidth()
+    height = 0.8 * (top.y1 - bottom.y0)
+    bar = fig.add_axes((top.x1 + 0.15 / fig_width, bottom.y0 + 0.1 * (top.y1 - bottom.y0), 0.2 / fig_width, height))
+    return fig.colorbar(mappable, cax=bar, **kwargs)
 
 
 def _quiver(ax, grid, rho, momentum):
@@ -107,8 +135,7 @@ def plot_snapshots(grid: Grid, times, density, momentum, path, wanted=None, titl
         n = len(times)
         cols = min(n, 4)
         rows = -(-n // cols)
-        fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols + 1, 3.4 * rows), squeeze=False,
-                                 layout="constrained")
+        fig, axes = _panels(grid, rows, cols, right=1.4)
         for ax, t, rho, flow in zip(axes.flat, times, images, flows):
             image = ax.imshow(rho.T, origin="lower", extent=_extent(grid), vmin=0, vmax=OVERSHOOT,
                               cmap=_density_map(), interpolation="nearest")
@@ -118,8 +145,8 @@ def plot_snapshots(grid: Grid, times, density, momentum, path, wanted=None, titl
             ax.set_ylabel("y")
         for ax in list(axes.flat)[n:]:
             ax.axis("off")
-        fig.colorbar(image, ax=axes, shrink=0.8, extend="max",
-                     label="density ρ" + (" (z-average)" if grid.dim == 3 else "") + "; red: ρ > 1")
+        _bar_beside(fig, axes[:, -1], image, extend="max",
+                    label="density ρ" + (" (z-average)" if grid.dim == 3 else "") + "; red: ρ > 1")
         fig.suptitle(title or "density (arrows: velocity where ρ > 0.05)")
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -176,7 +203,7 @@ def plot_grains(grid: Grid, times, density, positions, velocities, radius: float
         fig.colorbar(rods, ax=ax_rods, label="velocity u")
     else:
         rows = len(chosen)
-        fig, axes = plt.subplots(rows, 2, figsize=(9.5, 3.9 * rows), squeeze=False, layout="constrained")
+        fig, axes = _panels(grid, rows, 2, gap=2.0, right=1.4)
         ticks = None
         if group is None:
             values, cmap = np.linalg.norm(velocities[chosen], axis=-1), "plasma"
@@ -197,8 +224,8 @@ def plot_grains(grid: Grid, times, density, positions, velocities, radius: float
             ax_grains.set_title(f"t = {times[k]:.3g}: {positions.shape[1]} grains", fontsize="small")
             for ax in (ax_rho, ax_grains):
                 ax.set(xlabel="x", ylabel="y")
-        fig.colorbar(image, ax=axes[:, 0], shrink=0.6, extend="max", label="density; red: > 1")
-        bar = fig.colorbar(discs, ax=axes[:, 1], shrink=0.6, label=label)
+        _bar_beside(fig, axes[:, 0], image, extend="max", label="density; red: > 1")
+        bar = _bar_beside(fig, axes[:, 1], discs, label=label)
         if ticks is not None:
             bar.set_ticks(range(ticks.size), labels=[str(n) for n in ticks])
     fig.suptitle(title or "coarse-grained density and grains")
