@@ -6,6 +6,7 @@ Variants come only from entry points of the group ``schemelab`` (see
 
 from __future__ import annotations
 
+import importlib.metadata
 from dataclasses import dataclass, field
 
 import pluggy
@@ -67,9 +68,20 @@ class Registry:
 
 
 def _provider_names(pm: pluggy.PluginManager) -> dict[int, str]:
+    """``id(plugin)`` -> "project (entry point 'name')", or the plugin's name when it has no entry point.
+
+    Each distribution's metadata is parsed once: pluggy's ``list_plugin_distinfo`` parses it again for
+    every entry point (0.3 s for the lab's 39)."""
     names = {id(plugin): pm.get_name(plugin) for plugin in pm.get_plugins()}
-    for plugin, dist in pm.list_plugin_distinfo():
-        names[id(plugin)] = f"{dist.project_name} (entry point {pm.get_name(plugin)!r})"
+    named = set()
+    for dist in importlib.metadata.distributions():
+        entry_points = [ep.name for ep in dist.entry_points if ep.group == hookspecs.ENTRY_POINT_GROUP]
+        project = dist.metadata["Name"] if entry_points else None
+        for name in entry_points:
+            plugin = pm.get_plugin(name)
+            if plugin is not None and id(plugin) not in named:  # the first distribution, as pluggy loaded it
+                names[id(plugin)] = f"{project} (entry point {name!r})"
+                named.add(id(plugin))
     return names
 
 

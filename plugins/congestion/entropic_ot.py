@@ -31,8 +31,6 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-from scipy.optimize import minimize
-from scipy.special import logsumexp
 
 from schemelab import hookimpl
 from schemelab.errors import InfeasibleProjection, SolverError
@@ -45,6 +43,8 @@ PLAN_FLOOR = 1e-15  # plan entries below this fraction of their row's mass are d
 
 def log_convolve(values: np.ndarray, axis: int, epsilon: float, radius: int) -> np.ndarray:
     """LSE_k (values[.., j + k, ..] - k²/ε) for |k| ≤ radius along ``axis`` (outside the grid: -inf)."""
+    from scipy.special import logsumexp  # scipy.special takes 0.3 s to import
+
     moved = np.moveaxis(values, axis, -1)
     n = moved.shape[-1]
     padded = np.full(moved.shape[:-1] + (n + 2 * radius,), -np.inf)
@@ -185,6 +185,8 @@ class EntropicOTProjection(CongestionProjection):
         are not lost to round-off in the line search), and restarted from the new point when the
         line search stalls before the columns are within ``tolerance``.
         """
+        from scipy.optimize import minimize  # scipy.optimize takes 0.4 s to import
+
         occupied, shape = np.isfinite(log_a), psi.shape
 
         def centred_at(reference):

@@ -21,7 +21,6 @@ displacement Y - X of each piece. Pressure: r = Id + π', r(Y(m)) = X(m), so on 
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import isotonic_regression
 
 from schemelab import hookimpl
 from schemelab.errors import InfeasibleProjection, SolverError
@@ -84,6 +83,8 @@ class Isotonic1DProjection(CongestionProjection):
 
     def _pools(self, density: np.ndarray, ctx, where: str):
         """The refined pieces, the level g at both ends of each piece, and the diagnostics."""
+        from scipy.optimize import isotonic_regression  # scipy.optimize takes 0.4 s to import
+
         grid = self.grid
         lower, upper, h = float(grid.lower[0]), float(grid.upper[0]), grid.h
         total = density.sum() * h

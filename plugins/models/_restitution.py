@@ -37,7 +37,6 @@ gives them an intermediate velocity), not to round-off.
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
 from schemelab import vectors
 from schemelab.grid import Grid
@@ -55,6 +54,8 @@ def release(grid: Grid, density: np.ndarray, momentum: np.ndarray, impulse: np.n
             restitution: float) -> tuple[np.ndarray, np.ndarray, int, int]:
     """``(momentum, accumulated, clusters released, of which capped)`` after the law: ``impulse`` and
     ``accumulated`` are ρJ and ρa of this step (size, d), a already including J."""
+    from scipy import ndimage  # 0.1–0.6 s to import: not with the plugin
+
     occupied = density > 0
     labels, count = ndimage.label(occupied.reshape(grid.shape), structure=np.ones((3,) * grid.dim))
     labels = labels.ravel()

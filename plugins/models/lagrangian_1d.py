@@ -40,7 +40,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import isotonic_regression
 
 from schemelab import hookimpl
 from schemelab.grid import State
@@ -130,6 +129,8 @@ class Lagrangian1D(Model):
                 "lagrangian_com", "lagrangian_collided"]
 
     def step(self, state, ctx):
+        from scipy.optimize import isotonic_regression  # scipy.optimize takes 0.4 s to import
+
         e, tau, c = self.elements, self.tau, self.settings.c
         lower, upper = float(self.grid.lower[0]), float(self.grid.upper[0])
         w = e.v + (1 - c) * e.x / tau

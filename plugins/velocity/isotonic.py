@@ -9,7 +9,6 @@ exactly in O(N) by the pool-adjacent-violators algorithm; ṽ = w̃ - (1 - c) x 
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import isotonic_regression
 
 from schemelab import hookimpl
 from schemelab.options import in_open_interval, option
@@ -27,6 +26,8 @@ class IsotonicVelocityProjection(VelocityProjection):
         c: float = option(0.1, "minimal relative distance kept between particles, in (0, 1)", in_open_interval(0, 1))
 
     def solve(self, density, velocity, ctx):
+        from scipy.optimize import isotonic_regression  # scipy.optimize takes 0.4 s to import
+
         occupied = np.flatnonzero(density > 0)
         x = self.grid.flat_centres[occupied, 0]
         slope = (1 - self.options.c) / ctx.tau
