@@ -71,7 +71,7 @@ def _provider_names(pm: pluggy.PluginManager) -> dict[int, str]:
     """``id(plugin)`` -> "project (entry point 'name')", or the plugin's name when it has no entry point.
 
     Each distribution's metadata is parsed once: pluggy's ``list_plugin_distinfo`` parses it again for
-    every entry point (0.3 s for the lab's 39)."""
+    every entry point (96 against 11 ms for the lab's 39)."""
     names = {id(plugin): pm.get_name(plugin) for plugin in pm.get_plugins()}
     named = set()
     for dist in importlib.metadata.distributions():
