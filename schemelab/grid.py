@@ -131,7 +131,7 @@ class Grid:
     def components(self, mask: np.ndarray) -> np.ndarray:
         """Labels 0, 1, ... of the connected components of the cells in ``mask`` (3^d - 1 adjacency), -1 off it,
         numbered in the order of their first cell."""
-        from scipy import ndimage  # 0.6 s to import: only the grid model's Step 3 needs it
+        from scipy import ndimage  # 0.6 s to import: paid only by the runs that label clusters
 
         labels, _ = ndimage.label(self.unflatten(mask), structure=np.ones((3,) * self.dim, dtype=bool))
         return labels.ravel().astype(np.int64) - 1

@@ -23,7 +23,5 @@ def carry_momentum(grid: Grid, density: np.ndarray, momentum: np.ndarray, plan: 
     """ρ_j = Σ_i ζ_ij and E_j = Σ_i ζ_ij (Ẽ_i/ρ̃_i + d_k/τ), d_k the given displacement of plan entry k."""
     velocity = vectors.rows(velocity_of(density, momentum), plan.source) + displacement / tau
     new_density = np.bincount(plan.target, weights=plan.mass, minlength=grid.size)
-    new_momentum = np.stack(
-        [np.bincount(plan.target, weights=plan.mass * velocity[:, k], minlength=grid.size)
-         for k in range(grid.dim)], axis=1)
+    new_momentum = vectors.grouped_sums(plan.target, velocity, grid.size, weights=plan.mass)
     return ReconstructionResult(new_density, new_momentum)
