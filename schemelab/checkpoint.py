@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import rundir
 from .errors import ConfigError
 from .grid import Grid, State
 from .output import DamagedOutput
@@ -23,18 +24,25 @@ class Checkpoint:
     n_outputs: int  # output records written when the checkpoint was taken
     first: dict  # the step-0 diagnostics the drifts are measured from
     model_state: dict = field(default_factory=dict)  # Model.internal_state(), saved as model_<key>
+    run_id: str | None = None  # the run's identity (schemelab.rundir); None in a checkpoint of before 0.2
+    rows_crc: int | None = None  # the CRC-32 of diagnostics.csv's rows 0..step (output.rows_digest)
+    wall_time: float = 0.0  # seconds of computing that produced the state, over every part of the run
 
 
 def save(directory, checkpoint: Checkpoint) -> None:
-    path = Path(directory) / NAME
-    tmp = path.with_name("checkpoint.tmp.npz")
+    path = rundir.target(Path(directory) / NAME)
+    tmp = path.with_name(rundir.temporary_name(NAME))
     state = checkpoint.state
     first_keys = sorted(checkpoint.first)
-    np.savez(tmp, step=checkpoint.step, t=state.t, density=state.density, momentum=state.momentum,
-             pressure=state.pressure if state.pressure is not None else np.array([]),
-             n_outputs=checkpoint.n_outputs, first_keys=np.array(first_keys),
-             first_values=np.array([float(checkpoint.first[k]) for k in first_keys]),
-             **{f"model_{key}": value for key, value in checkpoint.model_state.items()})
+    identity = {} if checkpoint.run_id is None else {"run_id": np.array(checkpoint.run_id)}
+    digest = {} if checkpoint.rows_crc is None else {"rows_crc": np.array(checkpoint.rows_crc, dtype=np.int64)}
+    with rundir.open_new(tmp, "wb") as file:
+        np.savez(file, step=checkpoint.step, t=state.t, density=state.density, momentum=state.momentum,
+                 pressure=state.pressure if state.pressure is not None else np.array([]),
+                 n_outputs=checkpoint.n_outputs, first_keys=np.array(first_keys),
+                 first_values=np.array([float(checkpoint.first[k]) for k in first_keys]),
+                 wall_time=checkpoint.wall_time, **identity, **digest,
+                 **{f"model_{key}": value for key, value in checkpoint.model_state.items()})
     os.replace(tmp, path)
 
 
@@ -47,7 +55,8 @@ def load(directory, grid: Grid | None = None) -> Checkpoint:
     """
     path = Path(directory) / NAME
     if not path.is_file():
-        raise ConfigError(("--resume", f"no checkpoint in {directory}; run without --resume to start afresh"))
+        raise ConfigError(("--resume", f"the run in {directory} has no checkpoint ({NAME}) to continue from; "
+                                       "start it afresh with --overwrite"))
     try:
         with open(path, "rb") as file, np.load(file) as data:
             pressure = data["pressure"] if data["pressure"].size else None
@@ -55,7 +64,10 @@ def load(directory, grid: Grid | None = None) -> Checkpoint:
                           None if pressure is None else pressure.copy())
             first = dict(zip(data["first_keys"].tolist(), data["first_values"].tolist()))
             model_state = {key[6:]: data[key].copy() for key in data.files if key.startswith("model_")}
-            loaded = Checkpoint(int(data["step"]), state, int(data["n_outputs"]), first, model_state)
+            loaded = Checkpoint(int(data["step"]), state, int(data["n_outputs"]), first, model_state,
+                                str(data["run_id"]) if "run_id" in data.files else None,
+                                int(data["rows_crc"]) if "rows_crc" in data.files else None,
+                                float(data["wall_time"]) if "wall_time" in data.files else 0.0)
     except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as exc:
         raise DamagedOutput(f"{path} is damaged ({type(exc).__name__}: {exc}); it cannot be continued from: "
                             "start the run afresh with --overwrite") from None

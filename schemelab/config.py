@@ -19,7 +19,7 @@ from .errors import ConfigError, PluginNotFound, did_you_mean
 from .grid import Grid
 from .initial import box_fraction, disc_fraction
 from .registry import MODEL_KIND, Registry, get_registry
-from .yamlio import load_yaml, read_yaml_file
+from .yamlio import check_numbers, load_yaml, read_yaml_file
 
 DEFAULT_MODEL = "grid"
 COMMON_SECTIONS = ("model", "domain", "time", "initial")
@@ -49,7 +49,10 @@ class RunConfig:
 def read_source(source) -> dict:
     """A configuration mapping from a dict, or a path to a YAML file (loaded safely)."""
     if isinstance(source, dict):
+        check_numbers(source)
         return copy.deepcopy(source)
+    if isinstance(source, str) and not source:
+        raise ConfigError(("", "the configuration path is empty; give a YAML file or a mapping"))
     path = Path(source)
     data = read_yaml_file(path, "configuration file")
     if not isinstance(data, dict):
@@ -58,8 +61,13 @@ def read_source(source) -> dict:
 
 
 def apply_overrides(raw: dict, overrides) -> dict:
-    """Apply ``key.path=value`` overrides; values are parsed as YAML (numbers, lists, ...)."""
+    """Apply ``key.path=value`` overrides (a sequence of them, or one string); values are parsed as
+    YAML (numbers, lists, ...)."""
+    if isinstance(overrides, str):
+        overrides = [overrides]
     for item in overrides:
+        if not isinstance(item, str):
+            raise ConfigError(("--set", f"got {item!r}; expected a key.path=value string"))
         if "=" not in item:
             raise ConfigError(("--set", f"{item!r} is not of the form key.path=value"))
         key, text = item.split("=", 1)
@@ -76,8 +84,11 @@ def set_path(raw: dict, key: str, value) -> None:
     last = parts[-1]
     if isinstance(node, list):
         node[_list_index(node, last, key)] = value
-    else:
+    elif isinstance(node, dict):
         node[last] = value
+    else:
+        raise ConfigError((key, f"{'.'.join(parts[:-1])} is {node!r}, not a mapping: there is no key {last!r} "
+                                "to set inside it"))
 
 
 def _list_index(node: list, part: str, path: str) -> int:
@@ -90,7 +101,8 @@ def _child(node, part, path, create):
     if isinstance(node, list):
         return node[_list_index(node, part, path)]
     if not isinstance(node, dict):
-        raise ConfigError((path, "cannot set a key inside a value that is not a mapping"))
+        parent = path.rpartition(".")[0]
+        raise ConfigError((path, f"{parent} is {node!r}, not a mapping: there is no key {part!r} to set inside it"))
     if part not in node or node[part] is None:
         node[part] = {}
     return node[part]
@@ -216,6 +228,17 @@ def _parse_time(raw, check: _Checker):
     return tau, n_steps * tau, n_steps, stride, {"tau": tau, "t_end": n_steps * tau, "output_every": stride * tau}
 
 
+def check_reach(problems: list, path: str, velocity, tau: float, grid: Grid) -> None:
+    """Refuse a velocity that carries mass across the whole domain in one step, τ|v| > diam(Ω): the
+    steps' neighbour searches reach |v|τ/h cells, which would then exceed the grid (and overflow for
+    huge |v|)."""
+    speed = float(np.sqrt(np.sum(np.square(np.asarray(velocity, dtype=float) / 2.0**500)))) * 2.0**500
+    diameter = float(np.linalg.norm(grid.upper - grid.lower))
+    if not np.isfinite(speed) or tau * speed > diameter:
+        problems.append((path, f"|v| = {speed:.3g} moves mass tau|v| = {tau * speed:.3g} in one step, more than the "
+                               f"domain's diameter {diameter:.3g}; lower the velocity or time.tau"))
+
+
 def _stand_in_grid(raw) -> Grid | None:
     """A unit grid of the configuration's dimension, to check the other sections of a configuration
     whose domain is invalid (every problem is reported at once); None when the dimension is unknown."""
@@ -331,6 +354,9 @@ def load_config(source, overrides=(), registry: Registry | None = None) -> RunCo
     if model_cls is not None and checked_on is not None:
         settings, model_sections, problems = model_cls.parse(raw, checked_on, registry)
         check.problems.extend(problems)
+    if timing is not None and initial is not None and initial[2] is not None:
+        for n, patch in enumerate(initial[2]):
+            check_reach(check.problems, f"initial[{n}].velocity", patch["velocity"], timing[0], grid)
     if check.problems:
         raise ConfigError(check.problems)
     tau, t_end, n_steps, stride, time_section = timing

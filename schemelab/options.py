@@ -9,11 +9,15 @@ A variant declares ``class Options:`` as a dataclass; each field's type is check
 from __future__ import annotations
 
 import dataclasses
+import math
+import sys
 import types
 import typing
 from typing import Any, Literal
 
 from .errors import did_you_mean
+
+MAX_FLOAT = sys.float_info.max
 
 
 def option(default: Any, doc: str, check=None):
@@ -49,13 +53,23 @@ def _matches(value, tp) -> bool:
     if origin is list:
         (item,) = typing.get_args(tp)
         return isinstance(value, list) and len(value) > 0 and all(_matches(v, item) for v in value)
-    if tp is float:
-        return isinstance(value, (int, float)) and not isinstance(value, bool)
+    if tp is float:  # finite: no option means "infinitely many" or "not a number"
+        return (isinstance(value, (int, float)) and not isinstance(value, bool) and abs(value) <= MAX_FLOAT
+                and math.isfinite(value))
     if tp is int:
-        return isinstance(value, int) and not isinstance(value, bool)
+        return isinstance(value, int) and not isinstance(value, bool) and abs(value) < 2**63
     if tp is type(None):
         return value is None
     return isinstance(value, tp)
+
+
+def _not_finite(value) -> bool:
+    """Whether ``value`` is, or a list holds, a number that is not a finite float (nan, inf, a huge int)."""
+    if isinstance(value, list):
+        return any(_not_finite(v) for v in value)
+    if isinstance(value, float):
+        return not math.isfinite(value)
+    return isinstance(value, int) and not isinstance(value, bool) and abs(value) > MAX_FLOAT
 
 
 def parse_options(options_cls, values: dict, path: str):
@@ -76,10 +90,11 @@ def parse_options(options_cls, values: dict, path: str):
         if name not in values:
             continue
         value = values[name]
-        if isinstance(value, int) and not isinstance(value, bool) and hints[name] is float:
+        if isinstance(value, int) and not isinstance(value, bool) and hints[name] is float and abs(value) <= MAX_FLOAT:
             value = float(value)
         if not _matches(value, hints[name]):
-            problems.append((f"{path}.{name}", f"got {value!r}; expected {describe_type(hints[name])}"))
+            finite = " (finite numbers only)" if _not_finite(value) else ""
+            problems.append((f"{path}.{name}", f"got {value!r}; expected {describe_type(hints[name])}{finite}"))
             continue
         check = f.metadata.get("check")
         message = check(value) if check else None

@@ -18,6 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from . import rundir
 from .grid import Grid
 
 MAX_FRAMES = 120
@@ -148,7 +149,7 @@ def plot_snapshots(grid: Grid, times, density, momentum, path, wanted=None, titl
         _bar_beside(fig, axes[:, -1], image, extend="max",
                     label="density ρ" + (" (z-average)" if grid.dim == 3 else "") + "; red: ρ > 1")
         fig.suptitle(title or "density (arrows: velocity where ρ > 0.05)")
-    fig.savefig(path, dpi=100)
+    fig.savefig(rundir.target(path), dpi=100)
     plt.close(fig)
     return path
 
@@ -229,7 +230,7 @@ def plot_grains(grid: Grid, times, density, positions, velocities, radius: float
         if ticks is not None:
             bar.set_ticks(range(ticks.size), labels=[str(n) for n in ticks])
     fig.suptitle(title or "coarse-grained density and grains")
-    fig.savefig(path, dpi=100)
+    fig.savefig(rundir.target(path), dpi=100)
     plt.close(fig)
     return path
 
@@ -257,7 +258,7 @@ def plot_macro_micro_curves(curves: dict[str, np.ndarray], path, title: str = ""
         ax.legend(fontsize="small")
         ax.grid(True, alpha=0.3)
     fig.suptitle(title or "macroscopic scheme against the granular model")
-    fig.savefig(path, dpi=100)
+    fig.savefig(rundir.target(path), dpi=100)
     plt.close(fig)
     return path
 
@@ -287,7 +288,7 @@ def plot_pressure(grid: Grid, times, pressure, tau: float, stride: int, path, wi
         ax.set_ylabel("y")
     ax.set_title(f"impulse pressure summed over t in [{t0:g}, {t1:g}] ({int(inside.sum())} outputs, {what})",
                  fontsize="small")
-    fig.savefig(path, dpi=100)
+    fig.savefig(rundir.target(path), dpi=100)
     plt.close(fig)
     return path
 
@@ -326,7 +327,7 @@ def plot_diagnostics(diagnostics: dict[str, np.ndarray], path, title: str = "") 
     axes[5].set_ylabel("wall time per step (s)")
     axes[5].set_xlabel("t")
     fig.suptitle(title or "diagnostics per step")
-    fig.savefig(path, dpi=100)
+    fig.savefig(rundir.target(path), dpi=100)
     plt.close(fig)
     return path
 
@@ -390,7 +391,7 @@ def animate_density(grid: Grid, times, density, path, fps: int = 10) -> Path:
                                         "'schemelab[video]'")) from None
         first = next(pictures)
         height, width = (first.shape[0] // 2) * 2, (first.shape[1] // 2) * 2  # H.264 wants even sizes
-        writer = imageio_ffmpeg.write_frames(str(path), (width, height), fps=fps, codec="libx264",
+        writer = imageio_ffmpeg.write_frames(str(rundir.target(path)), (width, height), fps=fps, codec="libx264",
                                              pix_fmt_out="yuv420p", macro_block_size=1, quality=7)
         writer.send(None)
         for picture in (first, *pictures):
@@ -399,7 +400,7 @@ def animate_density(grid: Grid, times, density, path, fps: int = 10) -> Path:
     else:
         images = [Image.fromarray(picture).quantize(colors=128, method=Image.Quantize.MEDIANCUT)
                   for picture in pictures]
-        images[0].save(path, save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
+        images[0].save(rundir.target(path), save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
     return path
 
 

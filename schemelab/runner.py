@@ -181,6 +181,11 @@ def run(config, output_dir=None, overrides=(), progress: bool | None = None,
         in summary.json (``failed`` with the error, or ``interrupted``) and raised again.
     """
     registry = get_registry()
+    if checkpoint_every is not None and (isinstance(checkpoint_every, bool) or not isinstance(checkpoint_every, int)
+                                         or checkpoint_every < 1):
+        raise ConfigError(("--checkpoint-every", f"got {checkpoint_every!r}; expected a positive whole number of steps"))
+    if output_dir is not None:
+        output_dir = rundir.output_directory(output_dir)
     cfg: RunConfig = load_config(config, overrides, registry)
     if resume and output_dir is None:
         raise ConfigError(("--resume", "needs the output directory of the run to continue"))
@@ -193,19 +198,23 @@ def run(config, output_dir=None, overrides=(), progress: bool | None = None,
     if output_dir is None:
         return _Controller(cfg, model, resolved, None, checkpoint_every, observer).run(progress, resume=False)
     directory = Path(output_dir)
-    with rundir.claim(directory, "resume" if resume else "overwrite" if overwrite else "new"):
+    with rundir.claim(directory, "resume" if resume else "overwrite" if overwrite else "new") as lock:
         if not resume:
             rundir.check_room(directory, _fields_bytes(cfg), "fields.nc")
-        return _Controller(cfg, model, resolved, directory, checkpoint_every, observer).run(progress, resume)
+        return _Controller(cfg, model, resolved, directory, checkpoint_every, observer,
+                           lock.run_id).run(progress, resume)
 
 
 class _Controller:
     """The time loop of one run: steps the model, records each step, writes outputs and checkpoints."""
 
     def __init__(self, cfg: RunConfig, model, resolved: dict, directory: Path | None, checkpoint_every,
-                 observer=None):
+                 observer=None, run_id: str | None = None):
         self.cfg, self.model, self.resolved, self.directory = cfg, model, resolved, directory
-        self.observer = observer
+        self.observer, self.run_id = observer, run_id
+        self.earlier_wall_time = 0.0  # computing time of the parts before a resume, from the checkpoint
+        self.started = time.perf_counter()
+        self.resumed_at: int | None = None
         self.grid = cfg.grid
         self.columns = columns_of(self.grid.dim, model)
         self.every = checkpoint_every or default_checkpoint_every(cfg.n_steps, cfg.output_stride)
@@ -225,10 +234,12 @@ class _Controller:
         """Set up the state, the writer and the rows; returns the first step to compute."""
         cfg, directory = self.cfg, self.directory
         if resume:
-            start = resume_from(directory, self.resolved, cfg, self.grid)
+            start = resume_from(directory, self.resolved, cfg, self.grid, self.run_id)
             self.model.restore(start.model_state)
             self.writer = RunWriter.reopen(directory, self.grid, self.columns, start.step, start.n_outputs,
-                                           self._attributes(), self.model.output_variables())
+                                           self._attributes(), self.model.output_variables(), self.run_id,
+                                           start.rows_crc)
+            self.earlier_wall_time, self.resumed_at = start.wall_time, start.step
             self.state, self.first, self.outputs = start.state, start.first, start.n_outputs
             self.rows = [row for row in read_diagnostics(directory) if row["step"] <= start.step]
             log.info("resuming %s from step %d (t = %g)", directory, start.step, start.state.t)
@@ -241,7 +252,7 @@ class _Controller:
         self.first = state_diagnostics(self.grid, self.state)
         if directory is not None:
             self.writer = RunWriter(directory, self.grid, self.columns, self._attributes(),
-                                    self.model.output_variables())
+                                    self.model.output_variables(), self.run_id)
             self.writer.write_config(self.resolved)
         self.record(0, self.model.initial_diagnostics())
         self.snapshot()
@@ -268,13 +279,16 @@ class _Controller:
 
     def save_checkpoint(self, step: int) -> None:
         if self.writer:
+            wall_time = self.earlier_wall_time + time.perf_counter() - self.started
             checkpoint.save(self.directory, checkpoint.Checkpoint(step, self.state, self.outputs, self.first,
-                                                                  self.model.internal_state()))
+                                                                  self.model.internal_state(), self.run_id,
+                                                                  self.writer.rows_crc, wall_time))
 
     def run(self, progress, resume: bool) -> Result:
         cfg = self.cfg
-        started = time.perf_counter()
+        self.started = started = time.perf_counter()
         status, error, n = "completed", None, 0
+        termination = None
         try:
             with sigterm_as_interrupt() as termination:
                 first_step = self._start(resume)
@@ -307,19 +321,27 @@ class _Controller:
                 error = str(exc)
             raise
         except BaseException as exc:  # any other failure, a plugin's bug or a MemoryError included
+            if termination is not None and termination.signal is not None:
+                # a signal that landed in compiled code (numba) surfaces as SystemError: an interruption
+                status, error = "interrupted", f"interrupted at step {n} (signal {termination.signal})"
+                termination.check()
             status, error = "failed", f"{type(exc).__name__} at step {n}: {exc}"
             raise
         finally:
             summary = self._finish(status, error, time.perf_counter() - started)
         return self._result(summary)
 
-    def _finish(self, status: str, error: str | None, wall_time: float) -> dict:
+    def _finish(self, status: str, error: str | None, part: float) -> dict:
+        """summary.json: ``wall_time`` is the computing time of the whole run (every part of it, up to
+        the checkpoint each resume continued from), ``wall_time_this_part`` this process's."""
         diagnostics = {key: np.array([row.get(key, 0) for row in self.rows]) for key in self.columns}
         self.diagnostics = diagnostics
         summary = {
             "status": status,
             "error": error,
-            "wall_time": wall_time,
+            "wall_time": self.earlier_wall_time + part,
+            "wall_time_this_part": part,
+            "resumed_from_step": self.resumed_at,
             "steps": max(len(self.rows) - 1, 0),
             "final": dict(self.rows[-1]) if self.rows else {},
             "largest_mass_drift": float(diagnostics["mass_drift"].max(initial=0.0)),

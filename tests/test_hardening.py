@@ -96,7 +96,7 @@ def test_repr_of_a_result_is_short():
 def test_a_directory_holding_a_run_is_refused_unless_overwrite_or_resume(tmp_path, cli):
     config, out = write_config(tmp_path), tmp_path / "run"
     assert cli("run", config, "-o", out, "--set", "time.t_end=0.05").returncode == 0
-    (out / "density.gif").write_bytes(b"an old picture")
+    assert cli("plot", out).returncode == 0 and (out / "density.gif").is_file()  # pictures the lab records
     again = cli("run", config, "-o", out, "--set", "time.t_end=0.05")
     assert again.returncode == 2 and "--overwrite" in one_error_line(again) and "--resume" in again.stderr
     replaced = cli("run", config, "-o", out, "--set", "time.t_end=0.1", "--overwrite", "--no-plot")

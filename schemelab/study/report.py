@@ -24,6 +24,9 @@ import math
 from datetime import datetime, timezone
 from pathlib import Path
 
+from .. import rundir
+from ..output import write_atomic
+
 
 REPORT = "report.md"
 
@@ -116,7 +119,7 @@ def plot(rows: list[dict], spec: dict, path: Path) -> Path:
         ax.legend(fontsize="small")
     ax.grid(True, alpha=0.3)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=100)
+    fig.savefig(rundir.target(path), dpi=100)
     plt.close(fig)
     return path
 
@@ -201,5 +204,5 @@ def write_report(title: str, description: str, report: dict, rows: list[dict], o
     if notes:
         parts += ["## Metrics that did not apply", "", _markdown_table(notes, ["case", "metric_errors"]), ""]
     path = output / REPORT
-    path.write_text("\n".join(parts))
+    write_atomic(path, "\n".join(parts))
     return path
