@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import sys
 import warnings
+from pathlib import Path
 
 from .errors import SchemelabError
 
@@ -111,6 +113,8 @@ def _numbers(option: str, least: int, most: int | None = None):
             values = [float(item) for item in text.split(",") if item.strip()]
         except ValueError:
             raise argparse.ArgumentTypeError(f"{text!r} is not a comma-separated list of numbers") from None
+        if not all(math.isfinite(v) for v in values):
+            raise argparse.ArgumentTypeError(f"{text!r}: expected finite numbers (no nan or inf)")
         if len(values) < least or (most is not None and len(values) > most):
             count = f"{least}" if most == least else f"at least {least}"
             raise argparse.ArgumentTypeError(f"{text!r}: expected {count} numbers")
@@ -124,8 +128,11 @@ def _bench(args) -> int:
 
     from .registry import JOB_KIND, get_registry
 
+    from .rundir import prepare
+
     job = get_registry().get(JOB_KIND, "bench")
-    job.execute(job.resolve({"large": args.large}, Path.cwd()), Path(args.output))
+    config = job.resolve({"large": args.large}, Path.cwd())
+    job.execute(config, prepare(args.output))
     return 0
 
 
@@ -202,8 +209,11 @@ def main(argv=None) -> int:
             print(f"error: {exc}", file=sys.stderr)
             return 2 if isinstance(exc, ValueError) else 1
         except (OSError, MemoryError) as exc:  # the disk, the file system or the memory, not a bug: one line
-            print(f"error: {type(exc).__name__}: {exc or 'out of memory'} (summary.json of a run says where it "
-                  "stopped)", file=sys.stderr)
+            where = ""
+            if args.command == "run" and args.output and (Path(args.output) / "summary.json").is_file():
+                where = f" ({Path(args.output) / 'summary.json'} says where the run stopped)"
+            detail = " ".join(str(exc).split()) or "out of memory"
+            print(f"error: {type(exc).__name__}: {detail}{where}", file=sys.stderr)
             return 1
         except Terminated:
             print("terminated: outputs written so far are kept", file=sys.stderr)

@@ -206,8 +206,12 @@ def test_ctrl_c_keeps_the_finished_cases(tmp_path, cli):
     process.send_signal(signal.SIGINT)
     _, stderr = process.communicate(timeout=60)
     assert process.returncode == 130, stderr
-    finished = read_csv(out / "results.csv")
-    assert 1 <= len(finished) < 5 and {r["status"] for r in finished} == {"completed"}
+    rows = read_csv(out / "results.csv")
+    finished = [r for r in rows if r["status"] == "completed"]
+    stopped = [r for r in rows if r["status"] != "completed"]
+    # the case that was running has its row, as interrupted; the queued ones were not started
+    assert 1 <= len(finished) < 5 and [r["status"] for r in stopped] == ["interrupted"], rows
+    assert "study interrupted: 1 case(s) stopped" in stderr and f"{4 - len(finished)} not started" in stderr
     again = cli("study", str(path), "-o", str(out), "-q")
     assert again.returncode == 0
     assert f"{len(finished)} already finished (skipped), {5 - len(finished)} to run" in again.stdout

@@ -114,18 +114,45 @@ def _lattice(group, radius, count, rng, others, path) -> np.ndarray:
     return sites
 
 
+def _overlap_within(positions: np.ndarray, radius: float) -> tuple[int, int, float] | None:
+    """The first pair of grains of one group closer than 2r (centres), with their distance, or None."""
+    if len(positions) < 2:
+        return None
+    distance, index = cKDTree(positions).query(positions, k=2)
+    close = np.flatnonzero(distance[:, 1] < 2 * radius * (1 - 1e-12))
+    if not close.size:
+        return None
+    first = int(close[0])
+    return first, int(index[first, 1]), float(distance[first, 1])
+
+
+def _area_fraction(group: dict, radius: float, count: int) -> float:
+    """The fraction of a 2D group's shape that ``count`` discs of radius r cover."""
+    area = (np.prod(np.asarray(group["upper"], float) - np.asarray(group["lower"], float)) if group["shape"] == "box"
+            else math.pi * group["radius"] ** 2)
+    return count * math.pi * radius**2 / area
+
+
 def place_group(group: dict, radius: float, others: np.ndarray, path: str) -> tuple[np.ndarray, np.ndarray]:
     """Positions (count, d) and velocities (count, d) of one validated group."""
     if group["shape"] == "points":
         positions = np.asarray(group["positions"], float)
         velocities = np.asarray(group["velocities"], float)
+        pair = _overlap_within(positions, radius)
+        if pair is not None:
+            i, j, distance = pair
+            raise PlacementError(f"{path}: grains {i} and {j} overlap (their centres are {distance:.6g} apart, less "
+                                 f"than 2r = {2 * radius:g}); grains must not overlap at t = 0")
         if not _clear_of(positions, others, radius).all():
             raise PlacementError(f"{path}: its grains overlap those of an earlier group")
         return positions, velocities
     rng = np.random.default_rng(group["seed"])
     count = group["count"]
     positions = None
-    if len(group.get("lower", group.get("center"))) == 2:
+    # beyond the densest packing's fraction random addition is not tried: its batch of 4·count candidates
+    # would conflict pairwise (10⁵ discs in a small box: ~10⁹ pairs, std::bad_alloc after 80 s); the
+    # lattice refuses at once, saying how many fit
+    if len(group.get("lower", group.get("center"))) == 2 and _area_fraction(group, radius, count) <= HEX_FRACTION:
         positions = _random_sequential(group, radius, count, rng, others)
     if positions is None:
         positions = _lattice(group, radius, count, rng, others, path)

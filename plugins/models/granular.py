@@ -29,6 +29,7 @@ footprint area over ``max_fraction``); positions and velocities are written at e
 from __future__ import annotations
 
 import math
+import os
 import time
 from dataclasses import dataclass, field
 
@@ -97,6 +98,8 @@ class GranularSettings:
     resolved_groups: list[dict] = field(default_factory=list)
 
 
+#: Largest number of grains a granular run accepts (the environment variable raises it).
+MAX_GRAINS = int(os.environ.get("SCHEMELAB_MAX_GRAINS", 1_000_000))
 GROUP_KEYS = {"box": ("shape", "lower", "upper", "count", "velocity", "seed"),
               "disc": ("shape", "center", "radius", "count", "velocity", "seed"),
               "points": ("shape", "positions", "velocities")}
@@ -148,6 +151,9 @@ def _check_group(group, path: str, dim: int, grid, radius: float) -> tuple[dict 
     count = group.get("count")
     if not isinstance(count, int) or isinstance(count, bool) or count < 1:
         problems.append((f"{path}.count", f"got {count!r}; expected a positive integer"))
+    elif count > MAX_GRAINS:
+        problems.append((f"{path}.count", f"got {count}; more than the limit of {MAX_GRAINS:.3g} grains "
+                                          "(SCHEMELAB_MAX_GRAINS raises it)"))
     out["count"] = count
     velocity = group.get("velocity", [0.0] * dim)
     if not _vector(velocity, dim):
@@ -186,6 +192,12 @@ class Granular(Model):
         if not options.groups:
             return None, {}, [("granular.groups", "missing: give at least one group of grains")]
         resolved, positions, velocities, owner = [], [], [], []
+        total = sum(g.get("count", 0) if isinstance(g, dict) and isinstance(g.get("count"), int) else
+                    len(g.get("positions") or []) if isinstance(g, dict) and isinstance(g.get("positions"), list) else 0
+                    for g in options.groups)
+        if total > MAX_GRAINS:
+            return None, {}, [("granular.groups", f"{total} grains in all, more than the limit of {MAX_GRAINS:.3g} "
+                                                  "(SCHEMELAB_MAX_GRAINS raises it)")]
         for n, group in enumerate(options.groups):
             path = f"granular.groups[{n}]"
             checked, found = _check_group(group, path, grid.dim, grid, options.radius)

@@ -21,14 +21,15 @@ from tqdm import tqdm
 
 from ..errors import ConfigError
 from ..output import write_atomic
-from ..rundir import claim
+from ..rundir import claim, output_directory
 from ..runner import sigterm_as_interrupt
-from .jobs import CASE_FILE, execute_case
+from .jobs import CASE_FILE, execute_case, worker_case
 from .report import write_report
 from .results import case_dir, outcome_of, result_rows, write_results
 from .spec import Case, Study, load_study
 
 STUDY_COPY = "study.yaml"
+WORKER_GRACE = 30.0  # seconds a terminated worker has to record its case before it is killed
 
 
 @dataclass
@@ -56,6 +57,12 @@ def _end_with_parent(parent: int) -> None:
     import threading
     import time
 
+    from ..runner import Terminated
+
+    def terminate(signum, frame):  # outside a run too (the case's set-up): the case records it
+        raise Terminated(f"terminated by signal {signum}")
+
+    signal.signal(signal.SIGTERM, terminate)
     try:
         libc = ctypes.CDLL(None, use_errno=True)
         libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
@@ -82,16 +89,23 @@ def _local(cases, output, jobs):
                                initializer=_end_with_parent, initargs=(os.getpid(),))
     finished = False
     try:
-        pending = {pool.submit(execute_case, c.job, c.config, str(case_dir(output, c))): c for c in cases}
+        pending = {pool.submit(worker_case, c.job, c.config, str(case_dir(output, c))): c for c in cases}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for future in done:
                 yield pending.pop(future), future.result()
         finished = True
     finally:
-        if not finished:  # interrupted (Ctrl-C, SIGTERM) or failed: the running cases stop too
-            for process in list((pool._processes or {}).values()):
+        if not finished:  # interrupted (Ctrl-C, SIGTERM) or failed: nothing new starts, the running cases stop
+            for future in pending:
+                future.cancel()
+            processes = list((pool._processes or {}).values())
+            for process in processes:  # each records its case as interrupted and exits (worker_case)
                 process.terminate()
+            for process in processes:
+                process.join(WORKER_GRACE)
+                if process.is_alive():
+                    process.kill()
         pool.shutdown(wait=True, cancel_futures=True)
 
 
@@ -122,15 +136,17 @@ def _dask(cases, output, address):
 def run_study(study_path, output, jobs: int = 1, dask_scheduler: str | None = None,
               progress: bool | None = None, log=print) -> StudyResult:
     """Run every case of the study that has no completed outcome in ``output``; write the report."""
+    output = output_directory(output)
     study: Study = load_study(study_path)
-    output = Path(output)
     with claim(output, "study"), sigterm_as_interrupt() as termination:
         return _run_claimed(study, output, jobs, dask_scheduler, progress, log, termination)
 
 
 def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log, termination) -> StudyResult:
     (output / "cases").mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(study.path, output / STUDY_COPY)
+    copy = output / STUDY_COPY
+    if not (copy.exists() and os.path.samefile(study.path, copy)):  # the study file may be the copy itself
+        write_atomic(copy, study.path.read_text(encoding="utf-8"))
     todo: list[Case] = []
     skipped = 0
     for case in study.cases:
@@ -149,6 +165,7 @@ def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log
         f"{len(todo)} to run" + (f" on {dask_scheduler}" if dask_scheduler else f" with {jobs} job(s)"))
     runner = _dask(todo, output, dask_scheduler) if dask_scheduler else _local(todo, output, jobs)
     bar = tqdm(total=len(todo), disable=(None if progress is None else not progress), unit="case", desc="study")
+    interrupted = False
     try:
         with bar:
             for case, outcome in runner:
@@ -159,10 +176,21 @@ def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log
                     tqdm.write(f"case {case.case_id} failed: {outcome['error'].splitlines()[0]}", file=sys.stderr)
                 write_results(study, output, result_rows(study, output, with_reference=False))
                 termination.check()
+    except KeyboardInterrupt:
+        interrupted = True
+        raise
     finally:
-        rows = result_rows(study, output)
+        if interrupted:
+            runner.close()  # the workers end before anything is written
+        # after a signal only the metrics already cached are written: none is computed anew
+        rows = result_rows(study, output, compute=not interrupted)
         write_results(study, output, rows)
         write_report(study.title, study.description, study.report, rows, output, study.parameter_keys,
                      study.path.name)
+        if interrupted:
+            stopped = [case.case_id for case in todo if (outcome_of(output, case) or {}).get("status") == "interrupted"]
+            waiting = [case for case in todo if outcome_of(output, case) is None]
+            print(f"study interrupted: {len(stopped)} case(s) stopped ({', '.join(stopped) or 'none'}), "
+                  f"{len(waiting)} not started; the same command continues it", file=sys.stderr)
     failed = sum(1 for r in rows if r["status"] != "completed")
     return StudyResult(output, rows, len(todo), skipped, failed)

@@ -97,12 +97,30 @@ def execute_case(job: str, config: dict, directory: str) -> dict:
         cls = job_class(job)
         if not cls.writes_config:
             versions = {"schemelab": metadata.version("schemelab")}
-            (directory / "config.yaml").write_text(yaml.safe_dump({**config, "versions": versions}, sort_keys=False))
+            write_atomic(directory / "config.yaml", yaml.safe_dump({**config, "versions": versions}, sort_keys=False))
         cls.execute(config, directory)
     except SchemelabError as exc:
         status, error = "failed", str(exc)
     except Exception as exc:  # noqa: BLE001 - a crash in one case is that case's failure, reported in full
         status, error = "failed", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=5)}"
+    except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM: the case's record says so, and the study stops
+        outcome = {"status": "interrupted", "error": f"interrupted ({exc or type(exc).__name__})",
+                   "wall_time": time.perf_counter() - start}
+        write_atomic(directory / CASE_FILE, json.dumps(outcome, indent=2))
+        raise
     outcome = {"status": status, "error": error, "wall_time": time.perf_counter() - start}
     write_atomic(directory / CASE_FILE, json.dumps(outcome, indent=2))
     return outcome
+
+
+def worker_case(job: str, config: dict, directory: str) -> dict:
+    """:func:`execute_case` in a worker process of a study: an interrupted case ends the worker (its
+    record written), so that the pool cannot hand it a queued case afterwards."""
+    try:
+        return execute_case(job, config, directory)
+    except KeyboardInterrupt:
+        import os
+        import sys
+
+        sys.stderr.flush()
+        os._exit(143)

@@ -46,8 +46,10 @@ def find_reference(study: Study, selector, case: Case | None = None) -> Case:
     return found[0]
 
 
-def case_metrics(study: Study, output: Path, case: Case, with_reference: bool) -> tuple[dict, list[str]]:
-    """The metric columns of a completed case, and the errors of metrics that do not apply."""
+def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
+                 compute: bool = True) -> tuple[dict, list[str]]:
+    """The metric columns of a completed case, and the errors of metrics that do not apply; with
+    ``compute`` False only the values cached in metrics.json are given (after a signal)."""
     directory = case_dir(output, case)
     cache_path = directory / "metrics.json"
     cache = json.loads(cache_path.read_text()) if cache_path.is_file() else {}
@@ -68,6 +70,8 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool) -
         key = _cache_key(spec, reference)
         entry = cache.get(spec.label)
         if entry is None or entry.get("key") != key:
+            if not compute:
+                continue
             try:
                 ref_outputs = CaseOutputs(case_dir(output, reference), reference.parameters) if reference else None
                 entry = {"key": key, "values": spec.metric.compute(outputs, ref_outputs), "error": None}
@@ -88,7 +92,7 @@ def _cache_key(spec: MetricSpec, reference: Case | None) -> str:
                    "reference": reference.case_id if reference else None})
 
 
-def result_rows(study: Study, output: Path, with_reference: bool = True) -> list[dict]:
+def result_rows(study: Study, output: Path, with_reference: bool = True, compute: bool = True) -> list[dict]:
     """A row per case that has an outcome (finished or failed); cases not run yet are left out."""
     rows = []
     for case in study.cases:
@@ -99,7 +103,7 @@ def result_rows(study: Study, output: Path, with_reference: bool = True) -> list
                "error": (outcome["error"] or "").splitlines()[0] if outcome["error"] else "",
                "wall_time": outcome["wall_time"], **{k: _cell(v) for k, v in case.parameters.items()}}
         if outcome["status"] == "completed":
-            values, errors = case_metrics(study, output, case, with_reference)
+            values, errors = case_metrics(study, output, case, with_reference, compute)
             row.update(values)
             if errors:
                 row["metric_errors"] = "; ".join(errors)

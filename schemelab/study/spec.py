@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..config import read_source, set_path
-from ..errors import ConfigError, PluginNotFound, SchemelabError
+from ..errors import ConfigError, PluginNotFound, SchemelabError, did_you_mean
 from ..metrics import Metric
 from ..options import parse_options
 from ..registry import JOB_KIND, METRIC_KIND, get_registry
@@ -164,12 +164,39 @@ def _allowed(combo, groups) -> bool:
     return True
 
 
+def _check_only(groups: dict, problems) -> None:
+    """Every ``only:`` names groups of the study and entries of those groups."""
+    for group, entries in groups.items():
+        for n, (_, entry) in enumerate(entries):
+            only = entry.get("only")
+            if only is None:
+                continue
+            path = f"cases.{group}[{n}].only"
+            if not isinstance(only, dict):
+                problems.append((path, f"expected a mapping of group names to entry names, got {only!r}"))
+                continue
+            for other, names in only.items():
+                if other not in groups or other == group:
+                    accepted = ", ".join(g for g in groups if g != group) or "none"
+                    problems.append((f"{path}.{other}", f"unknown group{did_you_mean(other, groups)}; accepted: "
+                                                        f"{accepted}"))
+                    continue
+                known = [name for name, _ in groups[other]]
+                for name in [names] if isinstance(names, str) else names if isinstance(names, list) else [names]:
+                    if name not in known:
+                        problems.append((f"{path}.{other}", f"{name!r} is not an entry of group {other}"
+                                                            f"{did_you_mean(name, known)}; accepted: {', '.join(known)}"))
+
+
 def _case_overrides(cases, problems) -> list[tuple[str, dict, dict]]:
     """``(name, labels, overrides)`` per case: a list of cases, or named groups of them combined as a product."""
     if cases is None:
         return [("", {}, {})]
     if isinstance(cases, dict):
         groups = {group: _case_list(entries, f"cases.{group}", problems) for group, entries in cases.items()}
+        _check_only(groups, problems)
+        if problems:
+            return []
         out = []
         for combo in itertools.product(*groups.values()):
             if not _allowed(combo, groups):
@@ -243,6 +270,63 @@ def _report(report, problems) -> dict:
     return report
 
 
+REPORT_SPEC_KEYS = {
+    "tables": ("title", "columns", "where", "ratio"),
+    "orders": ("title", "x", "y", "group"),
+    "plots": ("title", "x", "y", "group", "where", "kind", "logx", "logy", "file"),
+    "snapshots": ("times", "where"),
+    "figures": ("title", "file", "where"),
+}
+PLOT_KINDS = ("line", "bar")
+CASE_COLUMNS = ("case", "name", "status", "error", "wall_time", "metric_errors")
+PICTURE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]*\.(png|svg|pdf)")
+
+
+def _report_columns(report: dict, parameters: list[str], labels: list[str]) -> list[tuple[str, str]]:
+    """Problems with the report's columns, kinds and file names, once the study's parameters and
+    metric labels are known: a column is a case column, a parameter, or ``<metric label>.<value>``."""
+    problems = []
+
+    def column(path, name):
+        if isinstance(name, str) and (name in CASE_COLUMNS or name in parameters
+                                      or any(name.startswith(f"{label}.") for label in labels)):
+            return
+        known = [*CASE_COLUMNS, *parameters, *(f"{label}.<value>" for label in labels)]
+        problems.append((path, f"unknown column {name!r}{did_you_mean(name, [*CASE_COLUMNS, *parameters])}; "
+                               f"accepted: {', '.join(known)}"))
+
+    for kind, accepted in REPORT_SPEC_KEYS.items():
+        for n, spec in enumerate(report.get(kind) or []):
+            path = f"report.{kind}[{n}]"
+            for key in spec:
+                if key not in accepted:
+                    problems.append((f"{path}.{key}", f"unknown key{did_you_mean(key, accepted)}; accepted: "
+                                                      f"{', '.join(accepted)}"))
+            for key in ("x", "y", "group", "columns"):
+                for name in ([] if key not in spec else spec[key] if isinstance(spec[key], list) else [spec[key]]):
+                    column(f"{path}.{key}", name)
+            for name in (spec.get("where") or {}) if isinstance(spec.get("where") or {}, dict) else ["where"]:
+                column(f"{path}.where", name)
+            ratio = spec.get("ratio")
+            if ratio is not None:
+                if not isinstance(ratio, dict) or "column" not in ratio:
+                    problems.append((f"{path}.ratio", f"expected {{column, to: {{parameter: value}}}}, got {ratio!r}"))
+                else:
+                    column(f"{path}.ratio.column", ratio["column"])
+                    for name in ratio.get("to") or {}:
+                        column(f"{path}.ratio.to", name)
+            if kind == "plots" and spec.get("kind", "line") not in PLOT_KINDS:
+                problems.append((f"{path}.kind", f"got {spec['kind']!r}; accepted: {', '.join(PLOT_KINDS)}"))
+            if kind == "plots" and "file" in spec and not (isinstance(spec["file"], str)
+                                                           and PICTURE_NAME.fullmatch(spec["file"])):
+                problems.append((f"{path}.file", f"got {spec['file']!r}; expected a file name in plots/ (letters, "
+                                                 "digits, . _ -, no folder) ending in .png, .svg or .pdf"))
+            if kind == "figures" and isinstance(spec.get("file"), str) and not PICTURE_NAME.fullmatch(spec["file"]):
+                problems.append((f"{path}.file", f"got {spec['file']!r}; expected the name of a picture in each "
+                                                 "case's directory (no folder), e.g. macro-micro.png"))
+    return problems
+
+
 def load_study(path) -> Study:
     """Read and validate a study file; raises ConfigError listing every problem with its key."""
     path = Path(path)
@@ -297,6 +381,9 @@ def load_study(path) -> Study:
             error = str(exc)
         case_id = f"{slug(name, point)}-{digest(resolved if resolved is not None else config)}"
         cases.append(Case(case_id, name, parameters, resolved if resolved is not None else config, job, error))
+    problems = _report_columns(report, keys, [spec.label for spec in metrics])
+    if problems:
+        raise ConfigError(problems)
     ids = [c.case_id for c in cases]
     duplicates = sorted({i for i in ids if ids.count(i) > 1})
     if duplicates:
