@@ -210,6 +210,9 @@ def _is_study(directory: Path) -> bool:
 
 
 def _check_run_directory(directory: Path, mode: str, found: dict | None) -> None:
+    for name in RUN_FILES + PICTURES:
+        refuse_link(directory / name)
+        refuse_link(directory / temporary_name(name))
     if _is_study(directory):
         raise ConfigError(("-o", f"{directory} holds a study (results.csv, cases/); give a run its own directory"))
     if mode == "new" and found is not None and _names_in(directory, found["files"]):
@@ -236,6 +239,8 @@ def claim(directory, mode: str) -> DirectoryLock:
         if mode == "study":
             _claim_study(directory)
             return lock
+        refuse_link(directory / MANIFEST)
+        refuse_link(directory / temporary_name(MANIFEST))
         found = manifest(directory)
         _check_run_directory(directory, mode, found)
         if mode == "overwrite" and found is not None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import json
 import logging
 import signal
 import threading
@@ -16,7 +17,7 @@ from . import checkpoint, rundir, vectors
 from .config import RunConfig, load_config
 from .errors import ConfigError, StepError
 from .grid import Grid, State
-from .output import RunWriter, read_diagnostics, read_fields
+from .output import RunWriter, read_diagnostics, read_fields, write_atomic
 from .provenance import package_versions, provenance
 from .registry import get_registry
 from .resume import resume_from
@@ -92,6 +93,7 @@ class TerminationRequest:
 
 
 _active: TerminationRequest | None = None  # the request of the outermost block in this process
+signalled: int | None = None  # the first signal any block of this process received
 
 
 @contextlib.contextmanager
@@ -104,7 +106,9 @@ def sigterm_as_interrupt():
     study under load, which then ran to the end), so the handlers also record the request, and the
     time loop and the study loop check it after every step and case (:meth:`TerminationRequest.check`).
     SIGINT is taken over only from Python's default handler. Nested blocks (a study's runs) share
-    the outer block's request, so a signal lost inside a run still stops the study.
+    the outer block's request, so a signal lost inside a run still stops the study. A signal repeated
+    after the first is recorded only: it would otherwise cut short the writing of the run's records
+    (a killed study's workers received SIGTERM twice, the second during summary.json).
     """
     global _active
     if _active is not None:
@@ -116,7 +120,10 @@ def sigterm_as_interrupt():
         return
 
     def handler(signum, frame):
-        request.signal = signum
+        global signalled
+        if request.signal is not None:  # already stopping: a repeated signal must not cut the records short
+            return
+        request.signal = signalled = signum
         request.check()
 
     previous = {signal.SIGTERM: signal.signal(signal.SIGTERM, handler)}
@@ -215,6 +222,7 @@ class _Controller:
         self.earlier_wall_time = 0.0  # computing time of the parts before a resume, from the checkpoint
         self.started = time.perf_counter()
         self.resumed_at: int | None = None
+        self.resuming = False
         self.grid = cfg.grid
         self.columns = columns_of(self.grid.dim, model)
         self.every = checkpoint_every or default_checkpoint_every(cfg.n_steps, cfg.output_stride)
@@ -286,6 +294,7 @@ class _Controller:
 
     def run(self, progress, resume: bool) -> Result:
         cfg = self.cfg
+        self.resuming = resume
         self.started = started = time.perf_counter()
         status, error, n = "completed", None, 0
         termination = None
@@ -348,9 +357,12 @@ class _Controller:
             "largest_momentum_drift": float(diagnostics["momentum_drift"].max(initial=0.0)),
             "largest_max_density": float(diagnostics["max_density"].max(initial=0.0)),
         }
-        if self.writer:  # none when a resume failed its checks: the interrupted run's summary stays
+        if self.writer:
             self.writer.write_summary(summary)
             self.writer.close()
+        elif self.directory is not None and not self.resuming:  # stopped while its files were being created
+            write_atomic(self.directory / "summary.json", json.dumps(summary, indent=2, default=float))
+        # (a resume that failed its checks writes none: the interrupted run's summary stays)
         return summary
 
     def _result(self, summary: dict) -> Result:

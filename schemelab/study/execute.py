@@ -57,17 +57,19 @@ def _end_with_parent(parent: int) -> None:
     import threading
     import time
 
-    from ..runner import Terminated
+    from .. import runner
 
-    def terminate(signum, frame):  # outside a run too (the case's set-up): the case records it
-        raise Terminated(f"terminated by signal {signum}")
+    def terminate(signum, frame):  # in a case's set-up: the case records it; between cases: the worker ends
+        if runner.signalled is None:  # once only: a repeated signal must not cut the case's record short
+            runner.signalled = signum
+            raise runner.Terminated(f"terminated by signal {signum}")
 
     signal.signal(signal.SIGTERM, terminate)
     try:
         libc = ctypes.CDLL(None, use_errno=True)
-        libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+        armed = libc.prctl(1, signal.SIGTERM) == 0  # PR_SET_PDEATHSIG
     except (OSError, AttributeError):
-        pass
+        armed = False
     if os.getppid() != parent:  # the parent died before the call above took effect
         os.kill(os.getpid(), signal.SIGTERM)
 
@@ -76,7 +78,8 @@ def _end_with_parent(parent: int) -> None:
             time.sleep(1.0)
         os.kill(os.getpid(), signal.SIGTERM)
 
-    threading.Thread(target=watch, daemon=True).start()
+    if not armed:  # the kernel does not signal the worker: watch the parent
+        threading.Thread(target=watch, daemon=True).start()
 
 
 def _local(cases, output, jobs):

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import abc
 import json
+import os
 import time
 import traceback
 import warnings
@@ -113,14 +114,24 @@ def execute_case(job: str, config: dict, directory: str) -> dict:
     return outcome
 
 
+_worker_stopping = False  # set in a study's worker process once it was told to stop
+
+
+def stop_worker(*_) -> None:
+    """End this worker process now (exit status 143, as for SIGTERM)."""
+    global _worker_stopping
+    _worker_stopping = True
+    os._exit(143)
+
+
 def worker_case(job: str, config: dict, directory: str) -> dict:
     """:func:`execute_case` in a worker process of a study: an interrupted case ends the worker (its
-    record written), so that the pool cannot hand it a queued case afterwards."""
+    record written), and a worker told to stop runs no case, so that the pool cannot hand it a queued
+    case afterwards (a second SIGTERM once landed between the two and the worker went on)."""
+    if _worker_stopping:
+        stop_worker()
     try:
         return execute_case(job, config, directory)
-    except KeyboardInterrupt:
-        import os
-        import sys
-
-        sys.stderr.flush()
-        os._exit(143)
+    except BaseException:
+        stop_worker()
+        raise
