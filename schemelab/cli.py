@@ -12,6 +12,8 @@ from pathlib import Path
 
 from .errors import SchemelabError
 
+MAX_JOBS = 1024  # local processes of a study (a larger number overflows multiprocessing's queue)
+
 
 def _run(args) -> int:
     from .runner import run
@@ -37,10 +39,11 @@ def _run(args) -> int:
 def _study(args) -> int:
     from .study import run_study
 
-    if args.jobs < 1:
+    if not 1 <= args.jobs <= MAX_JOBS:
         from .errors import ConfigError
 
-        raise ConfigError(("--jobs", f"got {args.jobs}; expected a positive number of processes"))
+        shown = args.jobs if abs(args.jobs) < 10**12 else f"a number of {len(str(abs(args.jobs)))} digits"
+        raise ConfigError(("--jobs", f"got {shown}; expected a number of processes from 1 to {MAX_JOBS}"))
     result = run_study(args.study, args.output, jobs=args.jobs, dask_scheduler=args.dask_scheduler,
                        progress=None if not args.quiet else False)
     print(f"{result.ran} cases run, {result.skipped} skipped (already finished), {result.failed} failed; "

@@ -239,6 +239,14 @@ def check_reach(problems: list, path: str, velocity, tau: float, grid: Grid) -> 
                                f"domain's diameter {diameter:.3g}; lower the velocity or time.tau"))
 
 
+def raw_tau(raw: dict) -> float | None:
+    """τ as the configuration gives it, when it is a positive finite number (for a model's own checks
+    that need it before the time section is validated), else None."""
+    tau = raw.get("time", {}).get("tau") if isinstance(raw.get("time"), dict) else None
+    ok = isinstance(tau, (int, float)) and not isinstance(tau, bool) and math.isfinite(tau) and tau > 0
+    return float(tau) if ok else None
+
+
 def _stand_in_grid(raw) -> Grid | None:
     """A unit grid of the configuration's dimension, to check the other sections of a configuration
     whose domain is invalid (every problem is reported at once); None when the dimension is unknown."""

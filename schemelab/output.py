@@ -212,11 +212,19 @@ def _diagnostics_lines(path: Path) -> tuple[list[str], list[bytes]]:
     return header, lines[1:]
 
 
-def _parse_rows(path: Path, header: list[str], lines: list[bytes]) -> list[dict]:
+def _whole_rows(path: Path) -> tuple[list[dict], list[bytes]]:
+    """diagnostics.csv's rows (as strings) and their raw lines, without a torn last line (a row cut
+    short by a kill); a torn row before the last line, or a row that is not UTF-8 CSV, is damage."""
+    header, lines = _diagnostics_lines(path)
     try:
-        return list(csv.DictReader([line.decode("utf-8") for line in lines], fieldnames=header))
+        rows = list(csv.DictReader([line.decode("utf-8") for line in lines], fieldnames=header))
     except (UnicodeDecodeError, csv.Error) as exc:
         raise _damaged(str(path), f"has a row that is not UTF-8 CSV ({type(exc).__name__})") from None
+    whole = [None not in row.values() and None not in row for row in rows]
+    if not all(whole[:-1]):
+        raise _damaged(str(path), f"has a torn row (line {whole.index(False) + 2}) before its last line")
+    kept = len(rows) - (not whole[-1] if rows else 0)
+    return rows[:kept], lines[:kept]
 
 
 def read_diagnostics(directory) -> list[dict]:
@@ -227,13 +235,8 @@ def read_diagnostics(directory) -> list[dict]:
         except (TypeError, ValueError):
             return value
 
-    path = Path(directory) / DIAGNOSTICS
-    header, lines = _diagnostics_lines(path)
-    rows = _parse_rows(path, header, lines)
-    whole = [None not in row.values() and None not in row for row in rows]
-    if not all(whole[:-1]):  # the last line may be torn by a kill; any other is damage
-        raise _damaged(str(path), f"has a torn row (line {whole.index(False) + 2}) before its last line")
-    return [{key: parse(value) for key, value in row.items()} for row in rows[: len(rows) - (not whole[-1] if rows else 0)]]
+    rows, _ = _whole_rows(Path(directory) / DIAGNOSTICS)
+    return [{key: parse(value) for key, value in row.items()} for row in rows]
 
 
 def rows_digest(lines, crc: int = 0) -> int:
@@ -251,14 +254,9 @@ def verified_rows(directory, last_step: int, digest: int | None = None) -> list[
     Only the file's last line may be torn (a row cut short by a kill, after the checkpoint).
     """
     path = Path(directory) / DIAGNOSTICS
-    header, lines = _diagnostics_lines(path)
-    rows = _parse_rows(path, header, lines)
-    whole = [None not in row.values() and None not in row for row in rows]
-    if not all(whole[:-1]):
-        bad = whole.index(False)
-        raise _damaged(str(path), f"has a torn row (line {bad + 2}) before its last line")
+    rows, lines = _whole_rows(path)
     kept, steps = [], []
-    for row, line in zip(rows[: len(rows) - (not whole[-1] if rows else 0)], lines):
+    for row, line in zip(rows, lines):
         try:
             step = int(row["step"])
         except (TypeError, ValueError):

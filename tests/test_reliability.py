@@ -484,3 +484,15 @@ def test_overrides_given_as_one_string_are_one_override():
     assert schemelab.load_config(CONFIG, "time.tau=0.02").tau == 0.02
     with pytest.raises(ConfigError, match="--set: got 3; expected a key.path=value string"):
         schemelab.load_config(CONFIG, [3])
+
+
+def test_a_granular_velocity_crossing_the_domain_in_one_step_is_refused():
+    group = {"shape": "box", "lower": [-0.5, -0.5], "upper": [0.5, 0.5], "count": 6, "velocity": [1e300, 0.0]}
+    with pytest.raises(ConfigError, match=r"granular.groups\[0\].velocity: \|v\| = 1e\+300"):
+        schemelab.load_config({**GRAINS, "granular": {"groups": [group]}})
+
+
+def test_study_jobs_are_bounded(tmp_path, cli, config_file):
+    study = study_file(tmp_path, config_file)
+    refused(cli("study", study, "-o", tmp_path / "o", "--jobs", "1" + "0" * 400), "--jobs: got a number of 401 digits")
+    refused(cli("study", study, "-o", tmp_path / "o", "--jobs", "0"), "--jobs: got 0")

@@ -37,6 +37,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from schemelab import backends, hookimpl
+from schemelab.config import check_reach, raw_tau
 from schemelab.errors import SolverError, StepError
 from schemelab.grid import State
 from schemelab.model import Model
@@ -192,6 +193,7 @@ class Granular(Model):
         if not options.groups:
             return None, {}, [("granular.groups", "missing: give at least one group of grains")]
         resolved, positions, velocities, owner = [], [], [], []
+        tau = raw_tau(raw)
         total = sum(g.get("count", 0) if isinstance(g, dict) and isinstance(g.get("count"), int) else
                     len(g.get("positions") or []) if isinstance(g, dict) and isinstance(g.get("positions"), list) else 0
                     for g in options.groups)
@@ -210,6 +212,10 @@ class Granular(Model):
             except PlacementError as exc:
                 problems.append((path, str(exc).removeprefix(f"{path}: ")))
                 continue
+            if tau is not None and len(u):
+                fastest = int(np.argmax(np.einsum("kd,kd->k", u / 2.0**500, u / 2.0**500)))
+                check_reach(problems, f"{path}.{'velocities' if checked['shape'] == 'points' else 'velocity'}",
+                            u[fastest], tau, grid)
             resolved.append(checked)
             positions.append(q)
             velocities.append(u)

@@ -14,7 +14,6 @@ written is ρ times the velocity of the mass actually moved, Σ_j ζ_ij (x_j - x
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -22,7 +21,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from schemelab import backends, hookimpl, vectors
-from schemelab.config import check_reach
+from schemelab.config import check_reach, raw_tau
 from schemelab.errors import SolverError
 from schemelab.grid import State
 from schemelab.model import Model
@@ -50,9 +49,8 @@ class JKOTransport(Model):
         options, problems = cls.options_section(raw, "jko", JKOOptions)
         if options is not None and len(options.velocity) != grid.dim:
             problems.append(("jko.velocity", f"got {len(options.velocity)} components; the domain is {grid.dim}D"))
-        tau = (raw.get("time") or {}).get("tau") if isinstance(raw.get("time"), dict) else None
-        if options is not None and not problems and isinstance(tau, (int, float)) and not isinstance(tau, bool) \
-                and math.isfinite(tau) and tau > 0:
+        tau = raw_tau(raw)
+        if options is not None and not problems and tau is not None:
             check_reach(problems, "jko.velocity", options.velocity, tau, grid)
         if problems:
             return None, {}, problems
