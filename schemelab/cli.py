@@ -58,14 +58,17 @@ def _plot(args) -> int:
 
     directory = Path(args.directory)
     if (directory / "results.csv").is_file():
-        import yaml
-
         from .study.execute import STUDY_COPY
         from .study.report import plot_all
         from .study.results import read_results
+        from .study.spec import check_report
+        from .yamlio import read_yaml_file
 
-        report = (yaml.safe_load((directory / STUDY_COPY).read_text()) or {}).get("report") or {}
-        paths = [path for _, path in plot_all(read_results(directory), report, directory)]
+        study = read_yaml_file(directory / STUDY_COPY, "the study's copy")
+        rows = read_results(directory)
+        report = check_report(study.get("report") if isinstance(study, dict) else None,
+                              list(dict.fromkeys(k for row in rows for k in row)))
+        paths = [path for _, path in plot_all(rows, report, directory)]
     elif (directory / "fields.nc").is_file():
         from .plot import plot_run
 

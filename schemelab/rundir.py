@@ -86,7 +86,10 @@ def manifest(directory) -> dict | None:
     if not path.is_file() or path.is_symlink():
         return None
     data = _read_json(path)
-    if data is None or not isinstance(data.get("run_id"), str) or not isinstance(data.get("files"), list):
+    files = data.get("files") if data is not None else None
+    plain = isinstance(files, list) and all(isinstance(name, str) and name not in ("", ".", "..")
+                                            and Path(name).name == name for name in files)
+    if data is None or not isinstance(data.get("run_id"), str) or not plain:  # names only: never a path out
         raise ConfigError(("-o", f"{path} is damaged; remove the run's files by hand (and {MANIFEST}) to reuse "
                                  f"{directory}"))
     return data

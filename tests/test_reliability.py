@@ -496,3 +496,72 @@ def test_study_jobs_are_bounded(tmp_path, cli, config_file):
     study = study_file(tmp_path, config_file)
     refused(cli("study", study, "-o", tmp_path / "o", "--jobs", "1" + "0" * 400), "--jobs: got a number of 401 digits")
     refused(cli("study", study, "-o", tmp_path / "o", "--jobs", "0"), "--jobs: got 0")
+
+
+def test_plot_of_a_study_checks_its_report_like_the_study(tmp_path, cli, config_file):
+    study, out = study_file(tmp_path, config_file, metrics=["conservation"]), tmp_path / "s"
+    assert cli("study", study, "-o", out, "-q").returncode == 0
+    copy = yaml.safe_load((out / "study.yaml").read_text())
+    copy["report"] = {"plots": [{"x": "time.tau", "y": "wall_time", "file": "../../escape.png"}]}
+    write(out / "study.yaml", copy)
+    refused(cli("plot", out), "report.plots[0].file")
+    assert not (tmp_path.parent / "escape.png").exists()
+
+
+def test_an_edited_manifest_cannot_point_overwrite_outside(finished, tmp_path, cli, config_file):
+    (tmp_path / "precious.txt").write_text("keep")
+    record = json.loads((finished / MANIFEST).read_text())
+    record["files"].append("../precious.txt")
+    (finished / MANIFEST).write_text(json.dumps(record))
+    refused(cli("run", config_file, "-o", finished, "--overwrite"), MANIFEST, "damaged")
+    assert (tmp_path / "precious.txt").read_text() == "keep"
+
+
+@pytest.mark.slow
+@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture],
+          phases=[Phase.explicit, Phase.reuse, Phase.generate])
+@given(sig=st.sampled_from([signal.SIGTERM, signal.SIGINT, signal.SIGKILL]), jobs=st.sampled_from([1, 2]),
+       delay=st.floats(0.0, 4.0))
+def test_random_signals_during_a_study(tmp_path_factory, sig, jobs, delay):
+    """A signal at a random moment of a study: the study ends, no process of it outlives it, every case
+    record says completed or interrupted (SIGKILL of a study in one process: the running case has none),
+    and the same command then finishes the study with the results of an uninterrupted one."""
+    import csv
+
+    import psutil
+
+    base = tmp_path_factory.mktemp("signals")
+    config = write(base / "run.yaml", {**CONFIG, "time": {"tau": 0.002, "t_end": 1.0, "output_every": 0.25},
+                                       "scheme": {"transport": {"outflow": "remove"}}})
+    study = write(base / "study.yaml", {"title": "t", "base": str(config), "metrics": ["conservation"],
+                                        "cases": [{"time.tau": tau} for tau in (0.002, 0.0025, 0.004)]})
+    out = base / "s"
+    command = [sys.executable, "-m", "schemelab", "study", str(study), "-o", str(out), "--jobs", str(jobs), "-q"]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    time.sleep(delay)
+    family = [process.pid]
+    try:
+        family += [child.pid for child in psutil.Process(process.pid).children(recursive=True)]
+    except psutil.NoSuchProcess:
+        pass
+    process.send_signal(sig)
+    process.communicate(timeout=120)
+    alive = [pid for pid in family if psutil.pid_exists(pid) and psutil.Process(pid).status() != psutil.STATUS_ZOMBIE]
+    assert not psutil.wait_procs([psutil.Process(pid) for pid in alive], timeout=30)[1]
+    for case in (out / "cases").glob("*") if (out / "cases").is_dir() else []:
+        record = case / "case.json"
+        if record.is_file():
+            assert json.loads(record.read_text())["status"] in ("completed", "interrupted")
+        else:
+            assert sig == signal.SIGKILL and jobs == 1
+    done = subprocess.run(command, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    straight = base / "straight"
+    assert subprocess.run([*command[:6], str(straight), "-q"], capture_output=True, timeout=300).returncode == 0
+
+    def scores(directory):
+        rows = csv.DictReader(open(directory / "results.csv"))
+        return {row["case"]: {k: v for k, v in row.items() if k.startswith("conservation.")} for row in rows}
+
+    assert scores(out) == scores(straight)

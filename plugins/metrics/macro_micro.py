@@ -25,6 +25,7 @@ gap between the centre-of-mass velocities.
 from __future__ import annotations
 
 import csv
+import io
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,6 +34,7 @@ from schemelab import hookimpl
 from schemelab.distances import block_means, l1_between, w2_between
 from schemelab.grid import Grid
 from schemelab.metrics import Metric, MetricError, time_label
+from schemelab.output import write_atomic
 from schemelab.options import in_closed_interval, option, positive
 from schemelab_plugins.metrics.cloud_velocities import cloud_velocities
 
@@ -119,10 +121,11 @@ class MacroMicro(Metric):
     def _write(self, case, reference, curves: dict, ia, ib) -> None:
         from schemelab.plot import plot_grains, plot_macro_micro_curves
 
-        with open(case.directory / CURVES, "w", newline="") as f:
-            writer = csv.writer(f)
-            writer.writerow(list(curves))
-            writer.writerows(zip(*(np.asarray(c).tolist() for c in curves.values())))
+        text = io.StringIO()
+        writer = csv.writer(text)
+        writer.writerow(list(curves))
+        writer.writerows(zip(*(np.asarray(c).tolist() for c in curves.values())))
+        write_atomic(case.directory / CURVES, text.getvalue())
         plot_macro_micro_curves(curves, case.directory / CURVES_PLOT,
                                 title=f"{case.directory.name} against {reference.directory.name}")
         grid = case.grid

@@ -75,11 +75,13 @@ def resolve_source(job: type[Job], keys: tuple[str, ...], config: dict, base_dir
 
 def write_csv(path: Path, rows: list[dict]) -> None:
     import csv
+    import io
 
-    with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
+    text = io.StringIO()
+    writer = csv.DictWriter(text, fieldnames=list(rows[0]))
+    writer.writeheader()
+    writer.writerows(rows)
+    write_atomic(path, text.getvalue())
 
 
 def job_class(name: str) -> type[Job]:

@@ -327,6 +327,17 @@ def _report_columns(report: dict, parameters: list[str], labels: list[str]) -> l
     return problems
 
 
+def check_report(report, columns: list[str], labels: list[str] = ()) -> dict:
+    """A study's ``report`` checked as :func:`load_study` checks it, given the columns it may name
+    (``schemelab plot`` on a study directory: those of its results.csv); raises ConfigError."""
+    problems = []
+    report = _report(report, problems)
+    problems += [] if problems else _report_columns(report, columns, list(labels))
+    if problems:
+        raise ConfigError(problems)
+    return report
+
+
 def load_study(path) -> Study:
     """Read and validate a study file; raises ConfigError listing every problem with its key."""
     path = Path(path)
