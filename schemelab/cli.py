@@ -45,7 +45,7 @@ def _study(args) -> int:
         shown = args.jobs if abs(args.jobs) < 10**12 else f"a number of {len(str(abs(args.jobs)))} digits"
         raise ConfigError(("--jobs", f"got {shown}; expected a number of processes from 1 to {MAX_JOBS}"))
     result = run_study(args.study, args.output, jobs=args.jobs, dask_scheduler=args.dask_scheduler,
-                       progress=None if not args.quiet else False)
+                       progress=None if not args.quiet else False, rerun_stale=args.rerun_stale)
     print(f"{result.ran} cases run, {result.skipped} skipped (already finished), {result.failed} failed; "
           f"{result.output}/results.csv and {result.output}/report.md")
     return 0 if result.ok else 3
@@ -174,6 +174,8 @@ def build_parser() -> argparse.ArgumentParser:
     study_p.add_argument("--jobs", type=int, default=1, help="cases run in parallel local processes (default 1)")
     study_p.add_argument("--dask-scheduler", metavar="ADDRESS",
                          help="run the cases on this Dask distributed scheduler (e.g. tcp://host:8786)")
+    study_p.add_argument("--rerun-stale", action="store_true",
+                         help="compute again the finished cases that another schemelab version or commit computed")
     study_p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     study_p.set_defaults(func=_study)
     plot_p = sub.add_parser("plot", help="pictures of a run (snapshots, pressure, diagnostics, GIF) or a study's plots")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import hashlib
 import platform
 import subprocess
 import sys
@@ -26,19 +27,28 @@ def package_versions(names=RECORDED) -> dict[str, str]:
 
 @functools.lru_cache(maxsize=1)
 def git_commit() -> str | None:
-    """The commit of the schemelab checkout this code runs from (``+dirty`` with local changes), or None
-    when schemelab is installed from a wheel or git is not available."""
+    """The commit of the schemelab checkout this code runs from, or None when schemelab is installed
+    from a wheel or git is not available. With local changes to tracked files it is followed by
+    ``+dirty.`` and the first 8 hex digits of the SHA-1 of ``git diff HEAD``, so that two different
+    sets of changes on one commit are told apart."""
     root = Path(__file__).resolve().parents[1]
     if not (root / ".git").exists():
         return None
     try:
-        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
-                                timeout=5, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True, timeout=5, check=True).stdout.strip()
+        def git(*args) -> bytes:
+            return subprocess.run(["git", "-C", str(root), *args], capture_output=True, timeout=10, check=True).stdout
+
+        commit = git("rev-parse", "HEAD").decode().strip()
+        diff = git("diff", "HEAD", "--no-ext-diff", "--binary")
     except (OSError, subprocess.SubprocessError):
         return None
-    return commit + ("+dirty" if dirty else "")
+    return commit + (f"+dirty.{hashlib.sha1(diff).hexdigest()[:8]}" if diff.strip() else "")
+
+
+def code_identity() -> dict[str, str | None]:
+    """What computed a result: the schemelab version and :func:`git_commit` (a study case records it,
+    so that cases cached from other code are known)."""
+    return {"schemelab": metadata.version("schemelab"), "commit": git_commit()}
 
 
 def provenance(overrides, command_line: list[str] | None = None) -> dict:

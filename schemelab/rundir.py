@@ -95,11 +95,6 @@ def manifest(directory) -> dict | None:
     return data
 
 
-def run_id(directory) -> str | None:
-    found = manifest(directory)
-    return None if found is None else found["run_id"]
-
-
 def target(path) -> Path:
     """The path of a file about to be written: refused when it (or its temporary name) is a link; in a
     run directory, recorded in the manifest first, so that ``--overwrite`` knows it."""

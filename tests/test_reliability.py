@@ -565,3 +565,28 @@ def test_random_signals_during_a_study(tmp_path_factory, sig, jobs, delay):
         return {row["case"]: {k: v for k, v in row.items() if k.startswith("conservation.")} for row in rows}
 
     assert scores(out) == scores(straight)
+
+
+# --- stale results are visible (issue 27's item 8) --------------------------------------------------------
+
+
+def test_cases_computed_by_other_code_are_counted_and_rerun_on_request(tmp_path, cli, config_file):
+    from schemelab.provenance import code_identity
+
+    study, out = study_file(tmp_path, config_file, metrics=["conservation"]), tmp_path / "s"
+    assert cli("study", study, "-o", out, "-q").returncode == 0
+    identity = code_identity()
+    records = sorted((out / "cases").glob("*/case.json"))
+    assert all({k: json.loads(r.read_text())[k] for k in identity} == identity for r in records)
+    old = json.loads(records[0].read_text())
+    write(records[0], json.dumps({**old, "schemelab": "0.0.1", "commit": "f" * 40}))
+    again = cli("study", study, "-o", out, "-q")
+    assert again.returncode == 0 and "2 already finished (skipped), 0 to run" in again.stdout
+    assert "1 of the 2 finished cases were computed by other code (1 by schemelab 0.0.1 at ffffffffffff" in again.stdout
+    rows = {r["case"]: r for r in __import__("csv").DictReader(open(out / "results.csv"))}
+    assert rows[records[0].parent.name]["schemelab_version"] == "0.0.1"
+    assert "Computed by schemelab 0.0.1 at ffffffffffff (1 case); schemelab" in (out / "report.md").read_text()
+    rerun = cli("study", study, "-o", out, "-q", "--rerun-stale")
+    assert rerun.returncode == 0 and "1 already finished (skipped), 1 to run" in rerun.stdout
+    assert "computing them again (--rerun-stale)" in rerun.stdout
+    assert {k: json.loads(records[0].read_text())[k] for k in identity} == identity

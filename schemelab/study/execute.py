@@ -23,7 +23,8 @@ from ..errors import ConfigError
 from ..output import write_atomic
 from ..rundir import claim, output_directory
 from ..runner import sigterm_as_interrupt
-from .jobs import CASE_FILE, execute_case, worker_case
+from ..provenance import code_identity
+from .jobs import CASE_FILE, describe_identity, execute_case, identity_of, worker_case
 from .report import write_report
 from .results import case_dir, outcome_of, result_rows, write_results
 from .spec import Case, Study, load_study
@@ -137,25 +138,43 @@ def _dask(cases, output, address):
 
 
 def run_study(study_path, output, jobs: int = 1, dask_scheduler: str | None = None,
-              progress: bool | None = None, log=print) -> StudyResult:
-    """Run every case of the study that has no completed outcome in ``output``; write the report."""
+              progress: bool | None = None, log=print, rerun_stale: bool = False) -> StudyResult:
+    """Run every case of the study that has no completed outcome in ``output``; write the report.
+
+    A completed case computed by another schemelab version or commit (its case.json says which) is
+    kept and counted in the log, or computed again with ``rerun_stale``.
+    """
     output = output_directory(output)
     study: Study = load_study(study_path)
     with claim(output, "study"), sigterm_as_interrupt() as termination:
-        return _run_claimed(study, output, jobs, dask_scheduler, progress, log, termination)
+        return _run_claimed(study, output, jobs, dask_scheduler, progress, log, termination, rerun_stale)
 
 
-def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log, termination) -> StudyResult:
+def _stale_note(stale: dict, finished: int, current: tuple, rerun: bool) -> str:
+    sources = ", ".join(f"{count} by {describe_identity(identity)}" for identity, count in stale.items())
+    return (f"{sum(stale.values())} of the {finished} finished cases were computed by other code ({sources}; this "
+            f"is {describe_identity(current)}): " + ("computing them again (--rerun-stale)" if rerun else
+                                                     "kept; --rerun-stale computes them again"))
+
+
+def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log, termination,
+                 rerun_stale: bool = False) -> StudyResult:
     (output / "cases").mkdir(parents=True, exist_ok=True)
     copy = output / STUDY_COPY
     if not (copy.exists() and os.path.samefile(study.path, copy)):  # the study file may be the copy itself
         write_atomic(copy, study.path.read_text(encoding="utf-8"))
     todo: list[Case] = []
     skipped = 0
+    current = identity_of(code_identity())
+    stale: dict[tuple, int] = {}
     for case in study.cases:
-        if (outcome_of(output, case) or {}).get("status") == "completed":
-            skipped += 1
-            continue
+        outcome = outcome_of(output, case) or {}
+        if outcome.get("status") == "completed":
+            if identity_of(outcome) != current:
+                stale[identity_of(outcome)] = stale.get(identity_of(outcome), 0) + 1
+            if identity_of(outcome) == current or not rerun_stale:
+                skipped += 1
+                continue
         directory = case_dir(output, case)
         if directory.exists():  # a failed or interrupted attempt: start that case afresh
             shutil.rmtree(directory)
@@ -166,6 +185,8 @@ def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log
         todo.append(case)
     log(f"study {study.title}: {len(study.cases)} cases, {skipped} already finished (skipped), "
         f"{len(todo)} to run" + (f" on {dask_scheduler}" if dask_scheduler else f" with {jobs} job(s)"))
+    if stale:
+        log(_stale_note(stale, skipped + (sum(stale.values()) if rerun_stale else 0), current, rerun_stale))
     runner = _dask(todo, output, dask_scheduler) if dask_scheduler else _local(todo, output, jobs)
     bar = tqdm(total=len(todo), disable=(None if progress is None else not progress), unit="case", desc="study")
     interrupted = False

@@ -23,6 +23,7 @@ import yaml
 
 from ..errors import ConfigError, SchemelabError
 from ..output import write_atomic
+from ..provenance import code_identity
 
 CASE_FILE = "case.json"  # the outcome of a case; its presence with status completed means done
 DEFAULT_JOB = "run"
@@ -108,12 +109,23 @@ def execute_case(job: str, config: dict, directory: str) -> dict:
         status, error = "failed", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=5)}"
     except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM: the case's record says so, and the study stops
         outcome = {"status": "interrupted", "error": f"interrupted ({exc or type(exc).__name__})",
-                   "wall_time": time.perf_counter() - start}
+                   "wall_time": time.perf_counter() - start, **code_identity()}
         write_atomic(directory / CASE_FILE, json.dumps(outcome, indent=2))
         raise
-    outcome = {"status": status, "error": error, "wall_time": time.perf_counter() - start}
+    outcome = {"status": status, "error": error, "wall_time": time.perf_counter() - start, **code_identity()}
     write_atomic(directory / CASE_FILE, json.dumps(outcome, indent=2))
     return outcome
+
+
+def identity_of(outcome: dict) -> tuple[str, str]:
+    """``(schemelab version, commit)`` that computed a case ("unknown" for a record written before cases
+    recorded it; the commit "" for an installed wheel)."""
+    return str(outcome.get("schemelab", "unknown")), str(outcome.get("commit") or "")
+
+
+def describe_identity(identity: tuple[str, str]) -> str:
+    version, commit = identity
+    return f"schemelab {version}" + (f" at {commit[:12]}{commit[40:]}" if commit else "")
 
 
 _worker_stopping = False  # set in a study's worker process once it was told to stop

@@ -177,13 +177,22 @@ def write_report(title: str, description: str, report: dict, rows: list[dict], o
                  parameter_keys: list[str], study_file: str) -> Path:
     completed = [r for r in rows if r.get("status") == "completed"]
     failed = [r for r in rows if r.get("status") != "completed"]
-    fixed = {"case", "name", "status", "error", "wall_time", "metric_errors"}
-    metric_columns = [k for r in rows for k in r if k not in fixed and k not in parameter_keys]
+    from .jobs import describe_identity
+    from .spec import CASE_COLUMNS
+
+    metric_columns = [k for r in rows for k in r if k not in CASE_COLUMNS and k not in parameter_keys]
     metric_columns = list(dict.fromkeys(metric_columns))
     now = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    versions: dict[tuple, int] = {}
+    for row in completed:
+        identity = (str(row.get("schemelab_version", "unknown")), str(row.get("schemelab_commit", "")))
+        versions[identity] = versions.get(identity, 0) + 1
+    made_by = "; ".join(f"{describe_identity(identity)} ({count} case{'s' * (count != 1)})"
+                        for identity, count in versions.items())
     parts = [f"# {title}", "", description, "",
              f"Study `{study_file}`: {len(rows)} cases, {len(completed)} completed, {len(failed)} failed "
-             f"({now}). Every number is in results.csv; each case's outputs are in cases/<case>/.", ""]
+             f"({now}). Every number is in results.csv; each case's outputs are in cases/<case>/.", "",
+             f"Computed by {made_by or 'no completed case'}.", ""]
     tables = report.get("tables") or [{"title": "Results"}]
     for spec in tables:
         columns = list(spec.get("columns") or (["name"] if any(r.get("name") for r in rows) else [])

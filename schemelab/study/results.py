@@ -15,11 +15,11 @@ from pathlib import Path
 from ..errors import SchemelabError
 from ..metrics import CaseOutputs
 from ..output import write_atomic
-from .jobs import CASE_FILE
-from .spec import Case, MetricSpec, Study, digest, matches, same_value
+from .jobs import CASE_FILE, identity_of
+from .spec import CASE_COLUMNS, Case, MetricSpec, Study, digest, matches, same_value
 
 RESULTS = "results.csv"
-FIXED_COLUMNS = ("case", "name", "status", "error", "wall_time")
+FIXED_COLUMNS = CASE_COLUMNS[:-1]
 
 
 def case_dir(output: Path, case: Case) -> Path:
@@ -99,9 +99,11 @@ def result_rows(study: Study, output: Path, with_reference: bool = True, compute
         outcome = outcome_of(output, case)
         if outcome is None:
             continue
+        version, commit = identity_of(outcome)
         row = {"case": case.case_id, "name": case.name, "status": outcome["status"],
                "error": (outcome["error"] or "").splitlines()[0] if outcome["error"] else "",
-               "wall_time": outcome["wall_time"], **{k: _cell(v) for k, v in case.parameters.items()}}
+               "wall_time": outcome["wall_time"], "schemelab_version": version, "schemelab_commit": commit,
+               **{k: _cell(v) for k, v in case.parameters.items()}}
         if outcome["status"] == "completed":
             values, errors = case_metrics(study, output, case, with_reference, compute)
             row.update(values)
@@ -128,12 +130,15 @@ def write_results(study: Study, output: Path, rows: list[dict]) -> Path:
 
 
 def read_results(output: Path) -> list[dict]:
-    """results.csv with numbers parsed back (floats written with repr round-trip exactly)."""
-    def parse(value):
+    """results.csv with numbers parsed back (floats written with repr round-trip exactly; the case's
+    identifying columns stay text, a commit of digits included)."""
+    def parse(key, value):
+        if key in CASE_COLUMNS and key != "wall_time":
+            return value
         try:
             return float(value) if value not in ("", "True", "False") else value
         except ValueError:
             return value
 
     with open(Path(output) / RESULTS, newline="") as f:
-        return [{k: parse(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        return [{k: parse(k, v) for k, v in row.items()} for row in csv.DictReader(f)]

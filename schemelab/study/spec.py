@@ -278,7 +278,9 @@ REPORT_SPEC_KEYS = {
     "figures": ("title", "file", "where"),
 }
 PLOT_KINDS = ("line", "bar")
-CASE_COLUMNS = ("case", "name", "status", "error", "wall_time", "metric_errors")
+#: results.csv's columns of every case (metric_errors only where a metric did not apply)
+CASE_COLUMNS = ("case", "name", "status", "error", "wall_time", "schemelab_version", "schemelab_commit",
+                "metric_errors")
 PICTURE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]*\.(png|svg|pdf)")
 
 
