@@ -590,3 +590,45 @@ def test_cases_computed_by_other_code_are_counted_and_rerun_on_request(tmp_path,
     assert rerun.returncode == 0 and "1 already finished (skipped), 1 to run" in rerun.stdout
     assert "computing them again (--rerun-stale)" in rerun.stdout
     assert {k: json.loads(records[0].read_text())[k] for k in identity} == identity
+
+
+def test_a_metric_is_computed_again_when_its_reference_is_run_again(tmp_path, cli, config_file):
+    """A value cached against an earlier run of the reference must not be reported beside the new run
+    (a likely cause of issue 27's W2 of 0.981 and 0.994 "on the same two runs")."""
+    import csv
+    import shutil
+
+    metrics = [{"metric": "reference-distance", "reference": {"time.tau": 0.01}, "time": 0.2}]
+    study, out = study_file(tmp_path, config_file, metrics=metrics), tmp_path / "s"
+    assert cli("study", study, "-o", out, "-q").returncode == 0
+    rows = {r["time.tau"]: r for r in csv.DictReader(open(out / "results.csv"))}
+    reference = out / "cases" / rows["0.01"]["case"]
+    # the reference is run again by other code: here, another initial velocity under the same case id
+    config = yaml.safe_load((reference / "config.yaml").read_text())
+    config["initial"][0]["velocity"] = [0.5]
+    shutil.rmtree(reference)
+    schemelab.run({k: v for k, v in config.items() if k not in ("versions", "provenance")}, reference)
+    write(reference / "case.json", json.dumps({"status": "completed", "error": None, "wall_time": 0.1}))
+    assert cli("study", study, "-o", out, "-q").returncode == 0
+    again = {r["time.tau"]: r for r in csv.DictReader(open(out / "results.csv"))}
+    assert again["0.02"]["reference-distance.l1@0.2"] != rows["0.02"]["reference-distance.l1@0.2"]
+
+
+def test_w2_of_the_paper_s_size_is_the_same_number_twice():
+    """Two densities on Example 2's grid (h = 0.3, 267² cells, ~8500 occupied, summed into at most 3000
+    blocks for POT's emd): the same W2 (and bound) on two evaluations, from fresh copies of the arrays."""
+    from schemelab.distances import w2_between
+    from schemelab.grid import Grid
+
+    grid = Grid([-40.05, -40.05], [40.05, 40.05], 0.3)
+    x = grid.flat_centres
+    rng = np.random.default_rng(7)
+
+    def clouds(left, right):
+        rho = np.exp(-((x[:, 0] - left) ** 2 + x[:, 1] ** 2) / 30) + np.exp(-((x[:, 0] - right) ** 2 + x[:, 1] ** 2) / 50)
+        return np.minimum(rho, 1.0) * (rho > 0.05) * rng.uniform(0.8, 1.0, size=rho.size)
+
+    a, b = clouds(-10.0, 12.0), clouds(-9.0, 11.0)
+    first = w2_between(grid, a, grid, b)
+    second = w2_between(grid, a.copy(), grid, b.copy())
+    assert first == second and first[1] > 0  # blocks were needed: the bound is part of the answer

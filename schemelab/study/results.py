@@ -67,7 +67,7 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
             except SchemelabError as exc:
                 errors.append(f"{spec.label}: {exc}")
                 continue
-        key = _cache_key(spec, reference)
+        key = _cache_key(spec, output, case, reference)
         entry = cache.get(spec.label)
         if entry is None or entry.get("key") != key:
             if not compute:
@@ -87,9 +87,16 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
     return values, errors
 
 
-def _cache_key(spec: MetricSpec, reference: Case | None) -> str:
+def _cache_key(spec: MetricSpec, output: Path, case: Case, reference: Case | None) -> str:
+    """The metric, its options, and the outcomes (case.json) of the case and of its reference: a value
+    is computed again when either case was run again, not only when the reference changes (a value
+    cached against an earlier run of the reference was reported beside values of the new one)."""
+    def outcome(c: Case | None):
+        return None if c is None else outcome_of(output, c)
+
     return digest({"metric": spec.metric.name, "options": dataclasses.asdict(spec.metric.options),
-                   "reference": reference.case_id if reference else None})
+                   "reference": reference.case_id if reference else None,
+                   "outcomes": [outcome(case), outcome(reference)]})
 
 
 def result_rows(study: Study, output: Path, with_reference: bool = True, compute: bool = True) -> list[dict]:
