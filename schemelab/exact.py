@@ -10,6 +10,8 @@ law V − e (v − V) (the elastic instability of the paper's conclusion, e = 1)
 
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -52,11 +54,13 @@ def sticky_blocks(blocks: list[tuple[float, float, float]], t: float) -> tuple[l
 
     Returns the clusters at t (sorted) and the times of the collisions before t.
     """
+    if not math.isfinite(t):  # the loop below would never end
+        raise ValueError(f"the sticky-block solution needs a finite time, got {t!r}")
     clusters = sorted((Block(lo, hi, v) for lo, hi, v in blocks), key=lambda b: b.lower)
     now, collisions = 0.0, []
     while True:
         k, dt = _next_contact(clusters, 0.0)
-        if now + dt > t:
+        if not math.isfinite(dt) or now + dt > t:
             break
         clusters = _drift(clusters, dt)
         a, b = clusters[k], clusters[k + 1]

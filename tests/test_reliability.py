@@ -632,3 +632,13 @@ def test_w2_of_the_paper_s_size_is_the_same_number_twice():
     first = w2_between(grid, a, grid, b)
     second = w2_between(grid, a.copy(), grid, b.copy())
     assert first == second and first[1] > 0  # blocks were needed: the bound is part of the answer
+
+
+def test_the_sticky_block_solution_refuses_a_time_that_is_not_finite():
+    from schemelab.exact import sticky_blocks
+
+    blocks = [(-0.6, -0.2, 1.0), (0.1, 0.3, -1.0)]
+    with pytest.raises(ValueError, match="finite time"):
+        sticky_blocks(blocks, float("nan"))
+    clusters, collisions = sticky_blocks(blocks, 10.0)  # one collision, then no contact ever: it ends
+    assert len(clusters) == 1 and collisions == [pytest.approx(0.15)]
