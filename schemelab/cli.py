@@ -82,27 +82,20 @@ def _plot(args) -> int:
 
 def _plugins(args) -> int:
     from . import backends
-    from .config import DEFAULT_MODEL
-    from .options import describe_options
-    from .registry import JOB_KIND, METRIC_KIND, MODEL_KIND, get_registry
-    from .steps import STEP_KINDS
+    from .plugin_listing import listing, markdown
 
-    registry = get_registry()
-    defaults: dict[str, set] = {}  # kind -> the variants some model uses by default
-    for model in registry.names(MODEL_KIND):
-        for kind, name in registry.get(MODEL_KIND, model).default_variants.items():
-            defaults.setdefault(kind, set()).add(name)
-    for kind in (MODEL_KIND, *STEP_KINDS, METRIC_KIND, JOB_KIND):
+    entries = listing()
+    if args.format == "markdown":
+        print(markdown(entries), end="")
+        return 0
+    for kind, plugins in entries.items():
         print(f"{kind}:")
-        for name in registry.names(kind):
-            cls = registry.get(kind, name)
-            default = " (default)" if name in defaults.get(kind, ()) or (kind, name) == (MODEL_KIND, DEFAULT_MODEL) else ""
-            dims = ("" if kind in (MODEL_KIND, METRIC_KIND, JOB_KIND)
-                    else f" [{', '.join(f'{d}D' for d in cls.dimensions)}]")
-            print(f"  {name}{default}{dims}: {cls.summary}  <- {registry.provider(kind, name)}")
-            if kind not in (MODEL_KIND, JOB_KIND):
-                for option, type_name, value, doc in describe_options(cls.Options):
-                    print(f"      {option} = {value!r} ({type_name}): {doc}")
+        for plugin in plugins:
+            default = " (default)" if plugin["default"] else ""
+            dims = f" [{', '.join(f'{d}D' for d in plugin['dimensions'])}]" if plugin["dimensions"] else ""
+            print(f"  {plugin['name']}{default}{dims}: {plugin['summary']}  <- {plugin['provider']}")
+            for option, type_name, value, doc in plugin["options"]:
+                print(f"      {option} = {value!r} ({type_name}): {doc}")
     print("QP back-ends installed: " + ", ".join(backends.available_backends("qp")))
     print("LP back-ends installed: " + ", ".join(backends.available_backends("lp")))
     for name, backend in backends.REGISTRY.items():
@@ -191,6 +184,8 @@ def build_parser() -> argparse.ArgumentParser:
                         help="a granular run's grains.png: discs coloured by speed (default) or by group")
     plot_p.set_defaults(func=_plot)
     plugins_p = sub.add_parser("plugins", help="list registered variants, their options and the back-ends")
+    plugins_p.add_argument("--format", choices=("text", "markdown"), default="text",
+                           help="markdown: the reference page of the documentation (docs/reference/plugins.md)")
     plugins_p.set_defaults(func=_plugins)
     bench_p = sub.add_parser("bench", help="the speed benchmark (Example 2 per h against the naive QP baseline, "
                                            "the granular model): a table and DIR/bench.json")

@@ -1,5 +1,5 @@
 """The shape of the lab: a core that names no variant, templates that verify what variants return, a
-model's own outputs, observers instead of monkey-patching, the README's plugin from one file."""
+model's own outputs, observers instead of monkey-patching, the plugin guide's plugin from one file."""
 
 import re
 import textwrap
@@ -37,17 +37,18 @@ def test_jobs_are_plugins():
         assert get_registry().provider(JOB_KIND, name).startswith("schemelab (entry point")
 
 
-# --- the README's congestion projector, from one file ----------------------------------------------------
+# --- the plugin guide's congestion projector, from one file --------------------------------------------
 
 
 def readme_plugin_source() -> str:
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "plugins.md").read_text()
     return re.search(r"```python\n(# my_package/push_right.py\n[\s\S]*?)```", text).group(1)
 
 
 @pytest.fixture
 def push_right(tmp_path, monkeypatch):
-    """The README's plugin as a package with its own entry point (as a user installs one)."""
+    """The plugin guide's plugin (docs/plugins.md) as a package with its own entry point (as a user
+    installs one)."""
     (tmp_path / "push_right_plugin.py").write_text(readme_plugin_source())
     info = tmp_path / "push_right_plugin-0.1.dist-info"
     info.mkdir()

@@ -1,0 +1,29 @@
+"""The documentation's generated pages match the code, and the README stays a short newcomer's page."""
+
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_reference_page_is_what_the_registry_says():
+    """docs/reference/plugins.md is generated; regenerate it with
+    ``schemelab plugins --format markdown > docs/reference/plugins.md``."""
+    from schemelab.plugin_listing import listing, markdown
+
+    committed = (ROOT / "docs" / "reference" / "plugins.md").read_text()
+    assert committed == markdown(listing()), "regenerate: schemelab plugins --format markdown > docs/reference/plugins.md"
+
+
+def test_the_reference_page_follows_an_option_s_default():
+    """Changing a default without regenerating the page is caught."""
+    from schemelab.plugin_listing import listing, markdown
+
+    entries = listing()
+    option = entries["velocity_projection"][[p["name"] for p in entries["velocity_projection"]].index("pairwise-qp")]
+    name, type_name, value, doc = option["options"][0]
+    option["options"][0] = (name, type_name, 0.25, doc)
+    assert markdown(entries) != (ROOT / "docs" / "reference" / "plugins.md").read_text()
+
+
+def test_the_readme_is_short():
+    assert len((ROOT / "README.md").read_text().splitlines()) <= 200
