@@ -52,8 +52,6 @@ def _study(args) -> int:
 
 
 def _plot(args) -> int:
-    from pathlib import Path
-
     from .errors import ConfigError
 
     directory = Path(args.directory)
@@ -123,10 +121,7 @@ def _numbers(option: str, least: int, most: int | None = None):
 
 
 def _bench(args) -> int:
-    from pathlib import Path
-
     from .registry import JOB_KIND, get_registry
-
     from .rundir import prepare
 
     job = get_registry().get(JOB_KIND, "bench")

@@ -307,7 +307,10 @@ def _report_columns(report: dict, parameters: list[str], labels: list[str]) -> l
             for key in ("x", "y", "group", "columns"):
                 for name in ([] if key not in spec else spec[key] if isinstance(spec[key], list) else [spec[key]]):
                     column(f"{path}.{key}", name)
-            for name in (spec.get("where") or {}) if isinstance(spec.get("where") or {}, dict) else ["where"]:
+            where = spec.get("where") or {}
+            if not isinstance(where, dict):
+                problems.append((f"{path}.where", f"expected a mapping of parameters to values, got {where!r}"))
+            for name in where if isinstance(where, dict) else ():
                 column(f"{path}.where", name)
             ratio = spec.get("ratio")
             if ratio is not None:
@@ -315,7 +318,10 @@ def _report_columns(report: dict, parameters: list[str], labels: list[str]) -> l
                     problems.append((f"{path}.ratio", f"expected {{column, to: {{parameter: value}}}}, got {ratio!r}"))
                 else:
                     column(f"{path}.ratio.column", ratio["column"])
-                    for name in ratio.get("to") or {}:
+                    to = ratio.get("to") or {}
+                    if not isinstance(to, dict):
+                        problems.append((f"{path}.ratio.to", f"expected a mapping of parameters to values, got {to!r}"))
+                    for name in to if isinstance(to, dict) else ():
                         column(f"{path}.ratio.to", name)
             if kind == "plots" and spec.get("kind", "line") not in PLOT_KINDS:
                 problems.append((f"{path}.kind", f"got {spec['kind']!r}; accepted: {', '.join(PLOT_KINDS)}"))
