@@ -17,7 +17,7 @@ import numpy as np
 
 from .errors import ConfigError, PluginNotFound, did_you_mean
 from .grid import Grid
-from .initial import box_fraction, disc_fraction
+from .initial import box_cells, disc_cells
 from .registry import MODEL_KIND, Registry, get_registry
 from .yamlio import check_numbers, load_yaml, read_yaml_file
 
@@ -290,7 +290,7 @@ def _parse_initial(raw, grid: Grid, check: _Checker, on_grid: bool = True):
                 check.fail(f"{path}.upper", f"got {hi.tolist()}; must exceed lower {lo.tolist()}")
                 continue
             outside = on_grid and (np.any(lo < grid.lower - 1e-12) or np.any(hi > grid.upper + 1e-12))
-            fraction = None if outside or not on_grid else box_fraction(grid, lo, hi)
+            covered = None if outside or not on_grid else box_cells(grid, lo, hi)
             geometry_values = {"lower": lo.tolist(), "upper": hi.tolist()}
             bounds = (lo, hi)
         else:
@@ -303,7 +303,7 @@ def _parse_initial(raw, grid: Grid, check: _Checker, on_grid: bool = True):
                 continue
             bounds = (centre - radius, centre + radius)
             outside = on_grid and (np.any(bounds[0] < grid.lower - 1e-12) or np.any(bounds[1] > grid.upper + 1e-12))
-            fraction = None if outside or not on_grid else disc_fraction(grid, centre, radius)
+            covered = None if outside or not on_grid else disc_cells(grid, centre, radius)
             geometry_values = {"center": centre.tolist(), "radius": radius}
         if outside:
             check.fail(path, f"patch spans {bounds[0].tolist()} to {bounds[1].tolist()}, outside the domain "
@@ -311,12 +311,13 @@ def _parse_initial(raw, grid: Grid, check: _Checker, on_grid: bool = True):
             continue
         if rho is None or velocity is None or not on_grid:
             continue
+        cells, fraction = covered  # the patch's own cells: distinct indices, so += on them is exact
         if not fraction.any():
             check.fail(path, f"patch has zero mass on this grid (it covers no part of any cell of size "
                              f"{grid.h:g}); enlarge it or refine domain.h")
             continue
-        density += rho * fraction
-        momentum += (rho * fraction)[:, None] * velocity[None, :]
+        density[cells] += rho * fraction
+        momentum[cells] += (rho * fraction)[:, None] * velocity[None, :]
         resolved.append({"shape": shape, **geometry_values, "density": rho, "velocity": velocity.tolist()})
     if check.problems or not on_grid:
         return None

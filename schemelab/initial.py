@@ -20,17 +20,36 @@ def _snap(fraction: np.ndarray) -> np.ndarray:
     return np.where(fraction > 1 - ROUND_OFF, 1.0, fraction)
 
 
-def box_fraction(grid: Grid, lower, upper) -> np.ndarray:
-    """Volume fraction of each cell covered by the box [lower, upper] (flat)."""
-    fraction = np.ones(grid.shape)
+def _flat_indices(grid: Grid, ranges: list[np.ndarray]) -> np.ndarray:
+    """Flat indices (C order, as ``grid.unflatten``) of the product of per-axis index ranges."""
+    return np.ravel_multi_index(np.meshgrid(*ranges, indexing="ij"), grid.shape).reshape(-1)
+
+
+def box_cells(grid: Grid, lower, upper) -> tuple[np.ndarray, np.ndarray]:
+    """``(cells, fraction)``: the flat indices of the cells the box [lower, upper] may cover (its index
+    bounding box) and the volume fraction of each covered, so that a patch costs its own cells, not
+    the grid's (30 000 patches on Example 2's grid: 25 s of validation otherwise)."""
+    overlaps, ranges = [], []
     for k, axis in enumerate(grid.axes):
         lo = np.maximum(axis - grid.h / 2, lower[k])
         hi = np.minimum(axis + grid.h / 2, upper[k])
         overlap = _snap(np.clip(hi - lo, 0.0, None) / grid.h)
-        shape = [1] * grid.dim
-        shape[k] = -1
-        fraction = fraction * overlap.reshape(shape)
-    return fraction.reshape(-1)
+        nonzero = np.flatnonzero(overlap)
+        span = np.arange(nonzero[0], nonzero[-1] + 1) if nonzero.size else np.arange(0)
+        overlaps.append(overlap[span])
+        ranges.append(span)
+    fraction = overlaps[0]
+    for overlap in overlaps[1:]:
+        fraction = np.multiply.outer(fraction, overlap)
+    return _flat_indices(grid, ranges), np.asarray(fraction).reshape(-1)
+
+
+def box_fraction(grid: Grid, lower, upper) -> np.ndarray:
+    """Volume fraction of each cell covered by the box [lower, upper] (flat)."""
+    cells, values = box_cells(grid, lower, upper)
+    fraction = np.zeros(grid.size)
+    fraction[cells] = values
+    return fraction
 
 
 def _chord_primitive(u: np.ndarray, r: float) -> np.ndarray:
@@ -40,7 +59,16 @@ def _chord_primitive(u: np.ndarray, r: float) -> np.ndarray:
 
 
 def disc_fraction(grid: Grid, center, radius: float) -> np.ndarray:
-    """Area fraction of each cell covered by the disc |x - center| < radius (2D, flat).
+    """Area fraction of each cell covered by the disc |x - center| < radius (2D, flat)."""
+    cells, values = disc_cells(grid, center, radius)
+    fraction = np.zeros(grid.size)
+    fraction[cells] = values
+    return fraction
+
+
+def disc_cells(grid: Grid, center, radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(cells, fraction)``: the cells of the disc's index bounding box and the area fraction of each
+    covered by the disc |x - center| < radius (2D).
 
     For a cell [x0, x1] x [y0, y1] the covered area is the integral over x of
     clip(cy + s(x), y0, y1) - clip(cy - s(x), y0, y1), s(x) = sqrt(r^2 - (x - cx)^2).
@@ -51,8 +79,13 @@ def disc_fraction(grid: Grid, center, radius: float) -> np.ndarray:
         raise ValueError("disc patches need a 2D domain")
     cx, cy = (float(c) for c in center)
     r = float(radius)
-    x = grid.flat_centres[:, 0]
-    y = grid.flat_centres[:, 1]
+    ranges = []
+    for k, axis in enumerate(grid.axes):
+        inside = np.flatnonzero((axis + grid.h / 2 > (cx, cy)[k] - r) & (axis - grid.h / 2 < (cx, cy)[k] + r))
+        ranges.append(np.arange(inside[0], inside[-1] + 1) if inside.size else np.arange(0))
+    cells = _flat_indices(grid, ranges)
+    x = grid.flat_centres[cells, 0]
+    y = grid.flat_centres[cells, 1]
     half = grid.h / 2
     x0, x1, y0, y1 = x - half, x + half, y - half, y + half
     # Distances from the centre to the nearest and farthest points of each cell.
@@ -60,11 +93,11 @@ def disc_fraction(grid: Grid, center, radius: float) -> np.ndarray:
     dy_near = np.maximum(np.maximum(y0 - cy, cy - y1), 0.0)
     dx_far = np.maximum(np.abs(x0 - cx), np.abs(x1 - cx))
     dy_far = np.maximum(np.abs(y0 - cy), np.abs(y1 - cy))
-    fraction = np.zeros(grid.size)
+    fraction = np.zeros(cells.size)
     fraction[dx_far**2 + dy_far**2 <= r * r] = 1.0
     cut = np.flatnonzero((dx_near**2 + dy_near**2 < r * r) & (dx_far**2 + dy_far**2 > r * r))
     if cut.size == 0:
-        return fraction
+        return cells, fraction
     x0, x1, y0, y1 = x0[cut], x1[cut], y0[cut], y1[cut]
     breaks = [x0, x1, np.full_like(x0, cx - r), np.full_like(x0, cx + r)]
     for yb in (y0, y1):
@@ -86,4 +119,4 @@ def disc_fraction(grid: Grid, center, radius: float) -> np.ndarray:
 
     area = np.sum(clipped_integral(1.0) - clipped_integral(-1.0), axis=1)
     fraction[cut] = _snap(np.clip(area / grid.h**2, 0.0, 1.0))
-    return fraction
+    return cells, fraction

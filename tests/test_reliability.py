@@ -642,3 +642,32 @@ def test_the_sticky_block_solution_refuses_a_time_that_is_not_finite():
         sticky_blocks(blocks, float("nan"))
     clusters, collisions = sticky_blocks(blocks, 10.0)  # one collision, then no contact ever: it ends
     assert len(clusters) == 1 and collisions == [pytest.approx(0.15)]
+
+
+def test_a_patch_s_cells_are_those_of_the_whole_grid_computation():
+    """box_cells / disc_cells (a patch's own cells) give bitwise the fractions of the whole-grid
+    computation on those cells and cover every cell it covers (random boxes in 1D-3D, discs in 2D)."""
+    from schemelab.grid import Grid
+    from schemelab.initial import _snap, box_cells, disc_cells
+
+    rng = np.random.default_rng(11)
+    for dim, h in ((1, 0.05), (2, 0.05), (3, 0.1)):
+        grid = Grid([-1.0] * dim, [1.0] * dim, h)
+        for _ in range(40):
+            lower = rng.uniform(-1.0, 0.9, dim)
+            upper = lower + rng.uniform(0.01, 0.8, dim)
+            cells, fraction = box_cells(grid, lower, upper)
+            whole = np.ones(grid.shape)
+            for k, axis in enumerate(grid.axes):  # the product of 1D overlaps on every cell
+                overlap = _snap(np.clip(np.minimum(axis + h / 2, upper[k]) - np.maximum(axis - h / 2, lower[k]),
+                                        0.0, None) / h)
+                whole = whole * overlap.reshape([-1 if j == k else 1 for j in range(dim)])
+            whole = whole.reshape(-1)
+            assert np.array_equal(whole[cells], fraction) and not whole[np.setdiff1d(np.arange(grid.size), cells)].any()
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.05)
+    for _ in range(40):
+        centre, radius = rng.uniform(-0.5, 0.5, 2), rng.uniform(0.01, 0.5)
+        cells, fraction = disc_cells(grid, centre, radius)
+        assert fraction.sum() * grid.h**2 == pytest.approx(np.pi * radius**2, rel=1e-12)  # the exact area
+        inner = np.flatnonzero(np.linalg.norm(grid.flat_centres - centre, axis=1) < radius - grid.h)
+        assert np.isin(inner, cells).all()
