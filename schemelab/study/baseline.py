@@ -1,0 +1,117 @@
+"""Regression baselines of studies: key results.csv columns stored with their tolerances, so that a
+change that moves a study's findings fails a test instead of passing unnoticed.
+
+A baseline is ``tests/regression/<study>.yaml``::
+
+    study: paper-fig2-collision-1d
+    columns: [exact.inexact_outputs, exact.l1_density@0.3]
+    tolerance:                       # |now - baseline| <= abs + rel |baseline|, per column or default
+      default: {abs: 1.0e-9, rel: 1.0e-6, why: ...}
+      exact.inexact_outputs: {abs: 0, rel: 0, why: a count of steps}
+    cases:                           # by case name (or the case id without its hash)
+      neighbour-qp: {exact.inexact_outputs: 19, exact.l1_density@0.3: 0.0092359...}
+
+``python -m schemelab.study.baseline DIR`` compares a study directory's results.csv with its
+baseline and prints what moved; ``--write`` rewrites the baseline's values (keeping its columns and
+tolerances), for a change that moves them on purpose.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import re
+import sys
+from pathlib import Path
+
+import yaml
+
+from ..errors import ConfigError
+from ..yamlio import read_yaml_file
+from .results import read_results
+
+ROOT = Path(__file__).resolve().parents[2]
+BASELINES = ROOT / "tests" / "regression"
+
+
+def case_label(row: dict) -> str:
+    """A case's name, or its id without the hash of its resolved configuration (which any new default
+    would change)."""
+    return str(row.get("name") or re.sub(r"-[0-9a-f]{10}$", "", str(row["case"])))
+
+
+def tolerance_of(baseline: dict, column: str) -> tuple[float, float]:
+    spec = (baseline.get("tolerance") or {}).get(column) or (baseline.get("tolerance") or {}).get("default") or {}
+    return float(spec.get("abs", 0.0)), float(spec.get("rel", 0.0))
+
+
+def _number(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def compare(rows: list[dict], baseline: dict) -> list[str]:
+    """What moved beyond its tolerance, one line per case and column (empty: nothing)."""
+    by_label = {case_label(row): row for row in rows}
+    moved = []
+    for label, expected in (baseline.get("cases") or {}).items():
+        row = by_label.get(label)
+        if row is None or row.get("status") != "completed":
+            moved.append(f"{label}: {'missing' if row is None else row.get('status')} (the baseline has it completed)")
+            continue
+        for column, value in expected.items():
+            now = row.get(column)
+            absolute, relative = tolerance_of(baseline, column)
+            if not _number(now):
+                moved.append(f"{label} {column}: {now!r}, the baseline {value!r}")
+            elif abs(now - value) > absolute + relative * abs(value):
+                moved.append(f"{label} {column}: {now!r}, the baseline {value!r} (allowed ± {absolute:g} + "
+                             f"{relative:g}·|baseline|)")
+    return moved
+
+
+def with_values(rows: list[dict], baseline: dict) -> dict:
+    """The baseline with its columns' values taken from ``rows`` (every completed case)."""
+    cases = {case_label(row): {column: float(row[column]) for column in baseline["columns"] if _number(row.get(column))}
+             for row in rows if row.get("status") == "completed"}
+    return {**baseline, "cases": cases}
+
+
+def baseline_path(study_name: str) -> Path:
+    return BASELINES / f"{study_name}.yaml"
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m schemelab.study.baseline", description=__doc__.split("\n")[0])
+    parser.add_argument("directory", help="a study's output directory (its results.csv)")
+    parser.add_argument("--baseline", help="the baseline file (default: tests/regression/<study>.yaml)")
+    parser.add_argument("--write", action="store_true", help="rewrite the baseline's values from results.csv")
+    args = parser.parse_args(argv)
+    directory = Path(args.directory)
+    path = Path(args.baseline) if args.baseline else baseline_path(_study_name(directory))
+    baseline = read_yaml_file(path, "baseline")
+    rows = read_results(directory)
+    moved = compare(rows, baseline)
+    print("\n".join(moved) if moved else f"nothing moved beyond the tolerances of {path}")
+    if args.write:
+        path.write_text(_dump(with_values(rows, baseline)))
+        print(f"wrote {path}")
+    return 0 if not moved or args.write else 1
+
+
+def _study_name(directory: Path) -> str:
+    """The study file's name, from the header of the directory's report.md."""
+    report = directory / "report.md"
+    match = re.search(r"Study `([^`]+)\.yaml`", report.read_text()) if report.is_file() else None
+    if match:
+        return match.group(1)
+    raise ConfigError(("--baseline", f"cannot tell which study {directory} ran; give --baseline FILE"))
+
+
+def _dump(baseline: dict) -> str:
+    head = ["# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running",
+            f"# schemelab study studies/{baseline['study']}.yaml -o DIR, and say in the commit what moved and why."]
+    return "\n".join(head) + "\n" + yaml.safe_dump(baseline, sort_keys=False, width=110)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
