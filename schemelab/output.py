@@ -322,14 +322,14 @@ class RunWriter:
                                                     f"this run is {run_id})")
         lines = verified_rows(directory, last_step, rows_crc)
         states = read_fields(directory, grid, verify=n_outputs)
-        tmp = rundir.target(directory / rundir.temporary_name(DIAGNOSTICS))
+        tmp = directory / rundir.temporary_name(DIAGNOSTICS)  # open_new refuses a link, replaces a stale file
         with rundir.open_new(tmp, "wb") as f:
             header = io.StringIO()
             csv.writer(header).writerow(columns)
             f.write(header.getvalue().encode())
             f.writelines(line if line.endswith(b"\n") else line + b"\r\n" for line in lines)
         os.replace(tmp, directory / DIAGNOSTICS)
-        tmp = rundir.target(directory / rundir.temporary_name(FIELDS))
+        tmp = rundir.refuse_link(directory / rundir.temporary_name(FIELDS))
         tmp.unlink(missing_ok=True)
         attributes = {**(attributes or {}), **({"schemelab_run_id": run_id} if run_id else {})}
         ds = _create_fields(tmp, grid, attributes, extra)

@@ -671,3 +671,13 @@ def test_a_patch_s_cells_are_those_of_the_whole_grid_computation():
         assert fraction.sum() * grid.h**2 == pytest.approx(np.pi * radius**2, rel=1e-12)  # the exact area
         inner = np.flatnonzero(np.linalg.norm(grid.flat_centres - centre, axis=1) < radius - grid.h)
         assert np.isin(inner, cells).all()
+
+
+def test_a_temporary_left_by_a_killed_resume_is_replaced_not_refused(finished):
+    for name in ("diagnostics.csv.tmp", "fields.nc.tmp", "summary.json.tmp", "checkpoint.tmp.npz"):
+        (finished / name).write_text("left by a killed process")
+    resumed = schemelab.run(CONFIG, finished, resume=True)
+    assert resumed.summary["status"] == "completed"
+    assert not any((finished / name).exists() for name in ("diagnostics.csv.tmp", "fields.nc.tmp",
+                                                           "summary.json.tmp", "checkpoint.tmp.npz"))
+    assert not [n for n in json.loads((finished / MANIFEST).read_text())["files"] if ".tmp" in n]
