@@ -24,7 +24,7 @@ class Checkpoint:
     n_outputs: int  # output records written when the checkpoint was taken
     first: dict  # the step-0 diagnostics the drifts are measured from
     model_state: dict = field(default_factory=dict)  # Model.internal_state(), saved as model_<key>
-    run_id: str | None = None  # the run's identity (schemelab.rundir); None in a checkpoint of before 0.2
+    run_id: str | None = None  # the run's identity (schemelab.rundir); None in one written before runs had identities
     rows_crc: int | None = None  # the CRC-32 of diagnostics.csv's rows 0..step (output.rows_digest)
     wall_time: float = 0.0  # seconds of computing that produced the state, over every part of the run
 

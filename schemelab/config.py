@@ -232,7 +232,7 @@ def check_reach(problems: list, path: str, velocity, tau: float, grid: Grid) -> 
     """Refuse a velocity that carries mass across the whole domain in one step, τ|v| > diam(Ω): the
     steps' neighbour searches reach |v|τ/h cells, which would then exceed the grid (and overflow for
     huge |v|)."""
-    speed = float(np.sqrt(np.sum(np.square(np.asarray(velocity, dtype=float) / 2.0**500)))) * 2.0**500
+    speed = float(np.hypot.reduce(np.asarray(velocity, dtype=float)))  # no overflow for |v| near 1e300
     diameter = float(np.linalg.norm(grid.upper - grid.lower))
     if not np.isfinite(speed) or tau * speed > diameter:
         problems.append((path, f"|v| = {speed:.3g} moves mass tau|v| = {tau * speed:.3g} in one step, more than the "

@@ -188,9 +188,9 @@ def read_fields(directory, grid: Grid, verify: int | None = None) -> list[State]
                     raise _damaged(str(path), f"record {k} (t = {times[k]:g}) does not match its checksum: the file "
                                               "was truncated or altered")
                 states.append(State(float(times[k]), *(_from_file_layout(grid, layer) for layer in layers), own))
+        except DamagedOutput:
+            raise
         except (IndexError, KeyError, ValueError, RuntimeError) as exc:
-            if isinstance(exc, DamagedOutput):
-                raise
             raise _damaged(str(path), f"is not a schemelab fields file of this grid ({type(exc).__name__}: "
                                       f"{' '.join(str(exc).split())[:120]})") from None
     return states

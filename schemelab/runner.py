@@ -220,7 +220,6 @@ class _Controller:
         self.cfg, self.model, self.resolved, self.directory = cfg, model, resolved, directory
         self.observer, self.run_id = observer, run_id
         self.earlier_wall_time = 0.0  # computing time of the parts before a resume, from the checkpoint
-        self.started = time.perf_counter()
         self.resumed_at: int | None = None
         self.resuming = False
         self.grid = cfg.grid

@@ -93,10 +93,8 @@ def _lattice(group, radius, count, rng, others, path) -> np.ndarray:
         low, high = 2 * radius, 2 * radius * 64
         if len(_lattice_sites(group, radius, low)) < count:
             fit = len(_lattice_sites(group, radius, low))
-            area = np.prod(np.asarray(group["upper"]) - np.asarray(group["lower"])) if group["shape"] == "box" \
-                else math.pi * group["radius"] ** 2
             raise PlacementError(f"{path}: {count} discs of radius {radius:g} (area fraction "
-                                 f"{count * math.pi * radius**2 / area:.3g}) do not fit: at most {fit} do, on a "
+                                 f"{_area_fraction(group, radius, count):.3g}) do not fit: at most {fit} do, on a "
                                  f"triangular lattice")
         for _ in range(50):  # bisection on the spacing for the widest lattice with ≥ count sites
             mid = (low + high) / 2

@@ -213,7 +213,7 @@ class Granular(Model):
                 problems.append((path, str(exc).removeprefix(f"{path}: ")))
                 continue
             if tau is not None and len(u):
-                fastest = int(np.argmax(np.einsum("kd,kd->k", u / 2.0**500, u / 2.0**500)))
+                fastest = int(np.argmax(np.hypot.reduce(u, axis=1)))
                 check_reach(problems, f"{path}.{'velocities' if checked['shape'] == 'points' else 'velocity'}",
                             u[fastest], tau, grid)
             resolved.append(checked)

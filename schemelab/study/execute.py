@@ -13,6 +13,7 @@ import multiprocessing
 import os
 import shutil
 import sys
+from collections import Counter
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
@@ -150,7 +151,7 @@ def run_study(study_path, output, jobs: int = 1, dask_scheduler: str | None = No
         return _run_claimed(study, output, jobs, dask_scheduler, progress, log, termination, rerun_stale)
 
 
-def _stale_note(stale: dict, finished: int, current: tuple, rerun: bool) -> str:
+def _stale_note(stale: Counter, finished: int, current: tuple, rerun: bool) -> str:
     sources = ", ".join(f"{count} by {describe_identity(identity)}" for identity, count in stale.items())
     return (f"{sum(stale.values())} of the {finished} finished cases were computed by other code ({sources}; this "
             f"is {describe_identity(current)}): " + ("computing them again (--rerun-stale)" if rerun else
@@ -166,13 +167,15 @@ def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log
     todo: list[Case] = []
     skipped = 0
     current = identity_of(code_identity())
-    stale: dict[tuple, int] = {}
+    finished, stale = 0, Counter()  # completed cases; those of them that other code computed, by identity
     for case in study.cases:
         outcome = outcome_of(output, case) or {}
         if outcome.get("status") == "completed":
-            if identity_of(outcome) != current:
-                stale[identity_of(outcome)] = stale.get(identity_of(outcome), 0) + 1
-            if identity_of(outcome) == current or not rerun_stale:
+            finished += 1
+            identity = identity_of(outcome)
+            if identity != current:
+                stale[identity] += 1
+            if identity == current or not rerun_stale:
                 skipped += 1
                 continue
         directory = case_dir(output, case)
@@ -186,7 +189,7 @@ def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log
     log(f"study {study.title}: {len(study.cases)} cases, {skipped} already finished (skipped), "
         f"{len(todo)} to run" + (f" on {dask_scheduler}" if dask_scheduler else f" with {jobs} job(s)"))
     if stale:
-        log(_stale_note(stale, skipped + (sum(stale.values()) if rerun_stale else 0), current, rerun_stale))
+        log(_stale_note(stale, finished, current, rerun_stale))
     runner = _dask(todo, output, dask_scheduler) if dask_scheduler else _local(todo, output, jobs)
     bar = tqdm(total=len(todo), disable=(None if progress is None else not progress), unit="case", desc="study")
     interrupted = False

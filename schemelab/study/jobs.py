@@ -96,7 +96,7 @@ def execute_case(job: str, config: dict, directory: str) -> dict:
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
-    status, error = "completed", None
+    status, error, interrupted = "completed", None, None
     try:
         cls = job_class(job)
         if not cls.writes_config:
@@ -108,12 +108,11 @@ def execute_case(job: str, config: dict, directory: str) -> dict:
     except Exception as exc:  # noqa: BLE001 - a crash in one case is that case's failure, reported in full
         status, error = "failed", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=5)}"
     except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM: the case's record says so, and the study stops
-        outcome = {"status": "interrupted", "error": f"interrupted ({exc or type(exc).__name__})",
-                   "wall_time": time.perf_counter() - start, **code_identity()}
-        write_atomic(directory / CASE_FILE, json.dumps(outcome, indent=2))
-        raise
+        status, error, interrupted = "interrupted", f"interrupted ({exc or type(exc).__name__})", exc
     outcome = {"status": status, "error": error, "wall_time": time.perf_counter() - start, **code_identity()}
     write_atomic(directory / CASE_FILE, json.dumps(outcome, indent=2))
+    if interrupted is not None:
+        raise interrupted
     return outcome
 
 
@@ -128,24 +127,11 @@ def describe_identity(identity: tuple[str, str]) -> str:
     return f"schemelab {version}" + (f" at {commit[:12]}{commit[40:]}" if commit else "")
 
 
-_worker_stopping = False  # set in a study's worker process once it was told to stop
-
-
-def stop_worker(*_) -> None:
-    """End this worker process now (exit status 143, as for SIGTERM)."""
-    global _worker_stopping
-    _worker_stopping = True
-    os._exit(143)
-
-
 def worker_case(job: str, config: dict, directory: str) -> dict:
-    """:func:`execute_case` in a worker process of a study: an interrupted case ends the worker (its
-    record written), and a worker told to stop runs no case, so that the pool cannot hand it a queued
-    case afterwards (a second SIGTERM once landed between the two and the worker went on)."""
-    if _worker_stopping:
-        stop_worker()
+    """:func:`execute_case` in a worker process of a study: an interrupted case ends the worker process
+    (exit status 143, as for SIGTERM) once its record is written, so that the pool cannot hand it a
+    queued case afterwards (the pool's worker loop takes an exception for the task's result and goes on)."""
     try:
         return execute_case(job, config, directory)
-    except BaseException:
-        stop_worker()
-        raise
+    except BaseException:  # execute_case raises only KeyboardInterrupt (Ctrl-C, SIGTERM)
+        os._exit(143)

@@ -21,6 +21,7 @@
 from __future__ import annotations
 
 import math
+from collections import Counter
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -183,10 +184,8 @@ def write_report(title: str, description: str, report: dict, rows: list[dict], o
     metric_columns = [k for r in rows for k in r if k not in CASE_COLUMNS and k not in parameter_keys]
     metric_columns = list(dict.fromkeys(metric_columns))
     now = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    versions: dict[tuple, int] = {}
-    for row in completed:
-        identity = (str(row.get("schemelab_version", "unknown")), str(row.get("schemelab_commit", "")))
-        versions[identity] = versions.get(identity, 0) + 1
+    versions = Counter((str(row.get("schemelab_version", "unknown")), str(row.get("schemelab_commit", "")))
+                       for row in completed)
     made_by = "; ".join(f"{describe_identity(identity)} ({count} case{'s' * (count != 1)})"
                         for identity, count in versions.items())
     parts = [f"# {title}", "", description, "",
