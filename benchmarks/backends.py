@@ -16,7 +16,7 @@ import argparse
 import numpy as np
 
 from schemelab import backends
-from schemelab.capture import shifted_geometric_mean
+from schemelab_plugins.jobs.capture_job import shifted_geometric_mean
 from schemelab_plugins.jobs.qp_benchmark import capture, solve_all
 
 

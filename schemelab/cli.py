@@ -96,7 +96,7 @@ def _plugins(args) -> int:
                 print(f"      {option} = {value!r} ({type_name}): {doc}")
     print("QP back-ends installed: " + ", ".join(backends.available_backends("qp")))
     print("LP back-ends installed: " + ", ".join(backends.available_backends("lp")))
-    for name, backend in backends.REGISTRY.items():
+    for name, backend in backends.registered().items():
         reason = backend.unavailable()
         print(f"  {name} [{', '.join(k.upper() for k in backend.solves)}]: {backend.summary}"
               + (f" (unavailable: {reason})" if reason else ""))

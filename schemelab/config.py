@@ -21,8 +21,7 @@ from .initial import box_cells, disc_cells
 from .registry import MODEL_KIND, Registry, get_registry
 from .yamlio import check_numbers, load_yaml, read_yaml_file
 
-DEFAULT_MODEL = "grid"
-COMMON_SECTIONS = ("model", "domain", "time", "initial")
+COMMON_SECTIONS = ("model", "domain", "time", "initial", "restitution")
 DENSITY_TOL = 1e-12  # patches are averaged exactly; sums may exceed 1 by round-off only
 MIN_PATCH_DENSITY = 1e-12  # a patch below it is round-off: the transport empties cells under 1e-14
 #: Largest number of time steps and of grid cells a run accepts (environment variables raise them).
@@ -44,6 +43,7 @@ class RunConfig:
     momentum: np.ndarray  # initial, flat (size, d)
     model_cls: type
     model_settings: object
+    restitution: float = 0.0  # e of the top-level key ``restitution``, for every model
 
 
 def read_source(source) -> dict:
@@ -329,6 +329,31 @@ def _parse_initial(raw, grid: Grid, check: _Checker, on_grid: bool = True):
     return np.minimum(density, 1.0), momentum, resolved
 
 
+def _parse_restitution(raw, model_cls, check: _Checker) -> float | None:
+    """The top-level ``restitution: e`` in [0, 1] (default 0), the one key every model reads. A key
+    ``restitution`` inside a section (where it lived before) is refused, naming the new key, and removed
+    so that the section's own parser does not report it a second time."""
+    def moved(node, path):
+        if not isinstance(node, dict):
+            return
+        if "restitution" in node:
+            node.pop("restitution")
+            check.fail(f"{path}.restitution", "moved to the top-level key restitution (one coefficient e in [0, 1] "
+                                              "for every model): write restitution: e at the top of the file")
+        for key, value in node.items():
+            moved(value, f"{path}.{key}")
+
+    for key, section in raw.items():
+        moved(section, key)
+    e = raw.get("restitution", 0.0)
+    if isinstance(e, bool) or not isinstance(e, (int, float)) or not 0.0 <= e <= 1.0:
+        return check.fail("restitution", f"got {e!r}; expected a number e in [0, 1] (0: inelastic, 1: elastic)")
+    if e > 0 and model_cls is not None and not model_cls.supports_restitution:
+        return check.fail("restitution", f"got {e!r}; model {model_cls.name} has no restitution law (models with "
+                                         "one: those that say supports_restitution)")
+    return float(e)
+
+
 def load_config(source, overrides=(), registry: Registry | None = None) -> RunConfig:
     """Read, override and validate a run configuration; raises ConfigError listing every problem."""
     registry = registry or get_registry()
@@ -336,7 +361,7 @@ def load_config(source, overrides=(), registry: Registry | None = None) -> RunCo
     # an empty section is an absent one (so a study can remove one); an empty model name is an error
     raw = {key: value for key, value in raw.items() if value is not None or key == "model"}
     check = _Checker()
-    model_name = raw.get("model", DEFAULT_MODEL)
+    model_name = raw.get("model", registry.default(MODEL_KIND))
     try:
         model_cls = registry.get(MODEL_KIND, model_name, "model")
     except PluginNotFound as exc:
@@ -346,6 +371,7 @@ def load_config(source, overrides=(), registry: Registry | None = None) -> RunCo
     for key in raw:
         if key not in accepted and model_cls is not None:
             check.fail(key, f"unknown section{did_you_mean(key, accepted)}; accepted: {', '.join(accepted)}")
+    restitution = _parse_restitution(raw, model_cls, check)
     grid = _parse_domain(raw, check)
     timing = _parse_time(raw, check)
     checked_on = grid if grid is not None else _stand_in_grid(raw)
@@ -375,6 +401,7 @@ def load_config(source, overrides=(), registry: Registry | None = None) -> RunCo
         "domain": {"lower": grid.lower.tolist(), "upper": grid.upper.tolist(), "h": grid.h},
         "time": time_section,
         **({} if own_initial else {"initial": patches}),
+        "restitution": restitution,
         **model_sections,
     }
-    return RunConfig(resolved, grid, tau, t_end, n_steps, stride, density, momentum, model_cls, settings)
+    return RunConfig(resolved, grid, tau, t_end, n_steps, stride, density, momentum, model_cls, settings, restitution)

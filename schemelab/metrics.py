@@ -1,10 +1,6 @@
-"""Study metrics: named numbers computed from one case's outputs (and, for some, a reference case's).
+"""What study metrics read: a finished case's outputs (:class:`CaseOutputs`), and helpers metrics share.
 
-A metric subclasses :class:`Metric`, sets ``name`` and ``summary``, declares ``Options`` like a step
-variant (see :mod:`schemelab.options`) and implements :meth:`Metric.compute`, returning
-``{key: number}``; results.csv gets one column ``<label>.<key>`` per key (the label is the
-metric's name unless the study gives ``as:``). Metrics register through the hook
-``schemelab_register_metrics``; the built-ins live in plugins/metrics/.
+The metric interface itself is :class:`schemelab.metric.Metric` (re-exported here).
 """
 
 from __future__ import annotations
@@ -13,18 +9,15 @@ import json
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
-from typing import ClassVar
 
 import numpy as np
 import yaml
 
-from .errors import SchemelabError
 from .grid import Grid
+from .metric import Metric, MetricError
 from .output import read_diagnostics, read_fields
 
-
-class MetricError(SchemelabError):
-    """A metric does not apply to a case (wrong model, dimension, missing outputs)."""
+__all__ = ["CaseOutputs", "Metric", "MetricError", "series_summary", "time_label"]
 
 
 @dataclass
@@ -109,26 +102,6 @@ class CaseOutputs:
         _, density, momentum = self.fields
         k = self.output_index(t)
         return density[k], momentum[k]
-
-
-class Metric:
-    name: ClassVar[str]
-    summary: ClassVar[str] = ""
-    needs_reference: ClassVar[bool] = False
-
-    @dataclass
-    class Options:
-        pass
-
-    def __init__(self, options=None):
-        self.options = options if options is not None else self.Options()
-
-    def reference(self):
-        """Which case of the study is the reference: a case name, or parameter values to match."""
-        return None
-
-    def compute(self, case: CaseOutputs, reference: CaseOutputs | None) -> dict[str, float]:
-        raise NotImplementedError
 
 
 def time_label(t: float) -> str:

@@ -25,12 +25,21 @@ class Model:
     name: ClassVar[str]
     summary: ClassVar[str] = ""
     sections: ClassVar[tuple[str, ...]] = ()
-    #: step kind -> the variant a configuration gets when it names none (models built from steps)
-    default_variants: ClassVar[dict[str, str]] = {}
+    #: the model of a configuration that names none (one registered model at most says so)
+    default: ClassVar[bool] = False
     #: False for a model that makes its own initial state (:meth:`initial_fields`), without ``initial``
     uses_initial: ClassVar[bool] = True
+    #: whether the model has a restitution law for the top-level key ``restitution`` (e > 0 is refused
+    #: for a model that has none); the run's e is :attr:`restitution`, set before :meth:`start`/:meth:`restore`
+    supports_restitution: ClassVar[bool] = False
+    restitution: float = 0.0
     #: dotted keys of the model's sections that must not change when a run is resumed
     resume_keys: ClassVar[tuple[str, ...]] = ()
+
+    @classmethod
+    def default_variants(cls, registry) -> dict[str, str]:
+        """Step kind -> the variant a configuration gets when it names none (models built from steps)."""
+        return {}
 
     @staticmethod
     def section(raw: dict, key: str, expected: str) -> tuple[object, list[tuple[str, str]]]:

@@ -15,35 +15,36 @@ from .options import describe_options
 def listing() -> dict[str, list[dict]]:
     """kind -> one dict per registered plugin: name, summary, dimensions (step variants), default,
     provider and options (``(name, type, default, doc)``)."""
-    from .config import DEFAULT_MODEL
-    from .registry import JOB_KIND, METRIC_KIND, MODEL_KIND, get_registry
+    from .registry import JOB_KIND, METRIC_KIND, MODEL_KIND, PRESET_KIND, get_registry
     from .steps import STEP_KINDS
 
     registry = get_registry()
-    defaults: dict[str, set] = {MODEL_KIND: {DEFAULT_MODEL}}  # kind -> the variants some model uses by default
+    # kind -> the plugins that are a default: the marked model, job and preset, the default steps of models
+    defaults: dict[str, set] = {kind: {registry.default(kind)} for kind in (MODEL_KIND, JOB_KIND, PRESET_KIND)}
     for model in registry.names(MODEL_KIND):
-        for kind, name in registry.get(MODEL_KIND, model).default_variants.items():
+        for kind, name in registry.get(MODEL_KIND, model).default_variants(registry).items():
             defaults.setdefault(kind, set()).add(name)
     out = {}
-    for kind in (MODEL_KIND, *STEP_KINDS, METRIC_KIND, JOB_KIND):
+    for kind in (MODEL_KIND, *STEP_KINDS, PRESET_KIND, METRIC_KIND, JOB_KIND):
         out[kind] = []
         for name in registry.names(kind):
             cls = registry.get(kind, name)
             out[kind].append({
                 "name": name, "summary": cls.summary, "default": name in defaults.get(kind, ()),
-                "dimensions": () if kind in (MODEL_KIND, METRIC_KIND, JOB_KIND) else tuple(cls.dimensions),
+                "dimensions": tuple(cls.dimensions) if kind in STEP_KINDS else (),
                 "provider": registry.provider(kind, name),
-                "options": describe_options(cls.Options) if kind not in (MODEL_KIND, JOB_KIND) else [],
+                "options": describe_options(cls.Options) if kind in (*STEP_KINDS, METRIC_KIND) else [],
             })
     return out
 
 
 TITLES = {"model": "Models", "velocity_projection": "Step 1: velocity projection", "transport": "Step 2: transport",
           "congestion_projection": "Step 3: congestion projection", "reconstruction": "Step 4: reconstruction",
-          "metric": "Metrics (studies)", "job": "Jobs (studies)"}
+          "preset": "Scheme presets", "metric": "Metrics (studies)", "job": "Jobs (studies)"}
 KEYS = {"model": "`model: NAME`", "velocity_projection": "`scheme.velocity_projection.plugin: NAME`",
         "transport": "`scheme.transport.plugin: NAME`", "congestion_projection": "`scheme.congestion_projection.plugin: NAME`",
         "reconstruction": "`scheme.reconstruction.plugin: NAME`", "metric": "`metrics: [{metric: NAME, ...}]`",
+        "preset": "`scheme: {preset: NAME}` (any step named beside it replaces the preset's)",
         "job": "`base: {job: NAME, ...}`"}
 
 
@@ -81,5 +82,5 @@ def markdown(entries: dict[str, list[dict]]) -> str:
               "`schemelab plugins` says which are installed.", "",
               "| name | solves | summary |", "| --- | --- | --- |"]
     lines += [f"| `{name}` | {', '.join(k.upper() for k in backend.solves)} | {_cell(backend.summary)} |"
-              for name, backend in backends.REGISTRY.items()]
+              for name, backend in backends.registered().items()]
     return "\n".join(lines) + "\n"

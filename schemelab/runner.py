@@ -199,6 +199,7 @@ def run(config, output_dir=None, overrides=(), progress: bool | None = None,
     if resume and overwrite:
         raise ConfigError(("--overwrite", "and --resume exclude each other: continue the run or replace it"))
     model = cfg.model_cls(cfg.grid, cfg.tau, cfg.model_settings, registry)
+    model.restitution = cfg.restitution
     resolved = dict(cfg.resolved)
     resolved["versions"] = {**package_versions(), **model.versions()}
     resolved["provenance"] = provenance(overrides, command_line)

@@ -19,14 +19,15 @@ base:
   time: {tau: 0.00125, t_end: 1.0, output_every: 0.05}
   scheme:
     transport: {plugin: lagrangian, outflow: remove}
-    reconstruction: {plugin: momentum, restitution: 1.0}
+    reconstruction: {plugin: momentum}
+  restitution: 1.0   # every model's: the one key reaches the grid scheme, the elements and the grains
 cases:
   model:
     - name: grid-exact-1d
       scheme.velocity_projection: {plugin: isotonic}
       scheme.congestion_projection: {plugin: isotonic-1d}
-    - {name: lagrangian-1d, model: lagrangian-1d, scheme: null, lagrangian: {elements: 20000, restitution: 1.0}}
-    - {name: granular, model: granular, scheme: null, granular: {radius: 0.005, restitution: 1.0}}
+    - {name: lagrangian-1d, model: lagrangian-1d, scheme: null, lagrangian: {elements: 20000}}
+    - {name: granular, model: granular, scheme: null, granular: {radius: 0.005}}
   eps:
     - name: "single"
       only: {model: [grid-exact-1d, lagrangian-1d]}

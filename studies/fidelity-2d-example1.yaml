@@ -24,7 +24,6 @@ cases:
       time: {tau: 0.03, t_end: 12.0, output_every: 0.12}
       granular:
         radius: 0.1
-        restitution: 0.0
         max_fraction: 1.0
         groups:
           - {shape: disc, center: [-31.0, 0.0], radius: 5.0, count: 500, velocity: [10.0, 0.0], seed: 1}

@@ -25,7 +25,6 @@ cases:
       time: {tau: 0.004, t_end: 1.0, output_every: 0.2}
       granular:
         radius: 0.0125
-        restitution: 0.0
         max_fraction: 0.82
         groups:
           - {shape: box, lower: [-1.1, -0.5], upper: [-0.1, 0.5], count: 1670, velocity: [1.0, 0.0], seed: 1}

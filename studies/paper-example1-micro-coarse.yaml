@@ -21,7 +21,6 @@ cases:
       time: {tau: 0.15, t_end: 12.0, output_every: 0.3}
       granular:
         radius: 0.5
-        restitution: 0.0
         max_fraction: 1.0
         groups:
           - {shape: disc, center: [-31.0, 0.0], radius: 5.0, count: 20, velocity: [10.0, 0.0], seed: 1}

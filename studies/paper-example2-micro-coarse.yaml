@@ -15,7 +15,6 @@ cases:
       time: {tau: 0.015, t_end: 1.5, output_every: 0.15}
       granular:
         radius: 0.5
-        restitution: 0.0
         max_fraction: 0.82
         groups:
           - {shape: box, lower: [0.5, -10.0], upper: [20.5, 10.0], count: 209, velocity: [-10.0, 0.0], seed: 1}

@@ -20,7 +20,6 @@ cases:
       time: {tau: 0.003, t_end: 1.02, output_every: 0.03}
       granular:
         radius: 0.1
-        restitution: 0.0
         max_fraction: 0.82
         groups:
           - {shape: box, lower: [0.5, -10.0], upper: [20.5, 10.0], count: 5220, velocity: [-10.0, 0.0], seed: 1}

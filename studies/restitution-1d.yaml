@@ -45,21 +45,11 @@ cases:
         - {shape: box, lower: [-0.5], upper: [-0.1], count: 200, velocity: [1.0]}
         - {shape: box, lower: [0.1], upper: [0.5], count: 200, velocity: [-1.0]}
   e:
-    - {name: "0", only: {model: [grid, grid-exact-1d]}, scheme.reconstruction.restitution: 0.0}
-    - {name: "0.25", only: {model: [grid, grid-exact-1d]}, scheme.reconstruction.restitution: 0.25}
-    - {name: "0.5", only: {model: [grid, grid-exact-1d]}, scheme.reconstruction.restitution: 0.5}
-    - {name: "0.75", only: {model: [grid, grid-exact-1d]}, scheme.reconstruction.restitution: 0.75}
-    - {name: "1", only: {model: [grid, grid-exact-1d]}, scheme.reconstruction.restitution: 1.0}
-    - {name: "0", only: {model: lagrangian-1d}, lagrangian.restitution: 0.0}
-    - {name: "0.25", only: {model: lagrangian-1d}, lagrangian.restitution: 0.25}
-    - {name: "0.5", only: {model: lagrangian-1d}, lagrangian.restitution: 0.5}
-    - {name: "0.75", only: {model: lagrangian-1d}, lagrangian.restitution: 0.75}
-    - {name: "1", only: {model: lagrangian-1d}, lagrangian.restitution: 1.0}
-    - {name: "0", only: {model: granular}, granular.restitution: 0.0}
-    - {name: "0.25", only: {model: granular}, granular.restitution: 0.25}
-    - {name: "0.5", only: {model: granular}, granular.restitution: 0.5}
-    - {name: "0.75", only: {model: granular}, granular.restitution: 0.75}
-    - {name: "1", only: {model: granular}, granular.restitution: 1.0}
+    - {name: "0", restitution: 0.0}
+    - {name: "0.25", restitution: 0.25}
+    - {name: "0.5", restitution: 0.5}
+    - {name: "0.75", restitution: 0.75}
+    - {name: "1", restitution: 1.0}
 metrics:
   - {metric: block-velocities, as: law, times: [0.5]}
   - conservation

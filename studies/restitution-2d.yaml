@@ -23,7 +23,7 @@ base:
   scheme:
     transport: {plugin: lagrangian, outflow: remove}
 sweep:
-  product: {scheme.reconstruction.restitution: [0.0, 0.5, 1.0]}
+  product: {restitution: [0.0, 0.5, 1.0]}
 metrics:
   - {metric: cloud-velocities, as: clouds}
   - conservation
@@ -32,7 +32,7 @@ metrics:
 report:
   tables:
     - title: Separation of the squares against the 1D law (-e, +e; energy e^2 x 0.25)
-      columns: [scheme.reconstruction.restitution, clouds.ux_left@0.6, clouds.ux_right@0.6, clouds.e_effective@0.6,
+      columns: [restitution, clouds.ux_left@0.6, clouds.ux_right@0.6, clouds.e_effective@0.6,
                 kinetic-energy.initial, kinetic-energy.final, conservation.momentum_drift, max-density.max]
   snapshots:
     - {times: [0, 0.1, 0.2, 0.3, 0.6]}

@@ -34,7 +34,7 @@ def test_the_core_names_no_variant():
 def test_jobs_are_plugins():
     assert get_registry().names(JOB_KIND) == ["bench", "projector-benchmark", "qp-benchmark", "run"]
     for name in get_registry().names(JOB_KIND):
-        assert get_registry().provider(JOB_KIND, name).startswith("schemelab (entry point")
+        assert get_registry().provider(JOB_KIND, name).startswith("schemelab (module 'schemelab_plugins.jobs.")
 
 
 # --- the plugin guide's congestion projector, from one file --------------------------------------------
@@ -182,4 +182,103 @@ def test_backend_solutions_carry_residuals():
                                  np.array([1.0]), backends="clarabel")
     np.testing.assert_allclose(solution.x, [0.5, 0.5], atol=1e-8)
     assert solution.primal_residual <= 1e-9 and solution.dual_residual <= 1e-8 and solution.duality_gap <= 1e-8
-    assert textwrap.dedent(backends.REGISTRY["scipy-highs"].summary).startswith("scipy's linprog")
+    assert textwrap.dedent(backends.registered()["scipy-highs"].summary).startswith("scipy's linprog")
+
+
+# --- the import graph: interfaces are leaves, no circle, `schemelab run` stays light ----------------------
+
+INTERFACES = ("steps", "model", "metric", "job", "backend", "preset")
+LEAVES = {"errors", "options", "grid", "vectors", "hookspecs", *INTERFACES}
+
+
+def import_graph(package_root: Path, package: str) -> dict[str, set[str]]:
+    """module -> the project modules it imports, at module level or inside functions (a lazy import
+    that closes a circle is still a circle). Importing a package's own ancestors is not an edge."""
+    import ast
+
+    modules = {}
+    for path in package_root.rglob("*.py"):
+        parts = [package, *path.relative_to(package_root).with_suffix("").parts]
+        is_package = parts[-1] == "__init__"
+        if is_package:
+            parts = parts[:-1]
+        modules[".".join(parts)] = (path, parts if is_package else parts[:-1])
+    graph = {}
+    for name, (path, here) in modules.items():
+        targets = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                base = here[: len(here) - node.level + 1] if node.level else []
+                module = ".".join(base + ([node.module] if node.module else []))
+                targets.add(module)
+                targets.update(f"{module}.{alias.name}" for alias in node.names)
+            elif isinstance(node, ast.Import):
+                targets.update(alias.name for alias in node.names)
+        graph[name] = {t for t in targets if t in modules and t != name and not name.startswith(t + ".")}
+    return graph
+
+
+def circles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan)."""
+    index, low, stack, on_stack, found = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                component.append(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                found.append(sorted(component))
+
+    for v in graph:
+        if v not in index:
+            visit(v)
+    return found
+
+
+def test_no_import_circle():
+    graph = {**import_graph(ROOT / "schemelab", "schemelab"), **import_graph(ROOT / "plugins", "schemelab_plugins")}
+    assert circles(graph) == []
+
+
+def test_the_interfaces_are_leaves():
+    """The interfaces (step variants, Model, Metric, Job, Backend, Preset) import nothing of the lab but
+    errors, options, the grid and each other, so the registry and the config import them without
+    importing the runner or the study code."""
+    graph = import_graph(ROOT / "schemelab", "schemelab")
+    for name in INTERFACES:
+        above = {m.removeprefix("schemelab.") for m in graph[f"schemelab.{name}"]} - LEAVES
+        assert not above, f"schemelab.{name} imports {above}"
+    assert "schemelab.study" not in "".join(graph["schemelab.registry"] | graph["schemelab.config"])
+
+
+def test_a_config_error_imports_no_study_code_and_no_heavy_dependency(tmp_path):
+    """`python -X importtime -m schemelab run` on a bad configuration: neither the study runner nor a
+    plugin's heavy dependency (the solvers, POT, numba, matplotlib, xarray, netCDF) is imported."""
+    import subprocess
+    import sys
+
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("domain: {lower: [0], upper: [1], h: 0.1}\ntime: {tau: -1, t_end: 1}\n"
+                   "initial: [{shape: box, lower: [0], upper: [0.5], density: 0.5}]\n")
+    done = subprocess.run([sys.executable, "-X", "importtime", "-m", "schemelab", "run", str(bad), "-o",
+                           str(tmp_path / "out")], capture_output=True, text=True)
+    assert done.returncode == 2 and "time.tau: got -1; must be positive" in done.stderr
+    imported = {line.split("|")[-1].strip() for line in done.stderr.splitlines() if line.startswith("import time:")}
+    heavy = {"schemelab.study", "cvxpy", "ot", "numba", "qpsolvers", "piqp", "proxsuite", "clarabel", "osqp",
+             "highspy", "scs", "matplotlib", "xarray", "netCDF4", "pandas", "distributed", "qdldl"}
+    assert imported & heavy == set()
+    assert "schemelab.registry" in imported  # the check above did run on a real import trace

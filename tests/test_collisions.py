@@ -17,11 +17,11 @@ def exact_blocks(x, intervals):
     return sum(((x > lo - 1e-12) & (x < hi + 1e-12)).astype(float) for lo, hi in intervals)
 
 
-def run_symmetric(h=H, **scheme):
+def run_symmetric(h=H, restitution=0.0, **scheme):
     """Two identical saturated blocks, v = ±1, τ|v|/h = 1; they touch at t0 = 0.1 at x = 0."""
     config = blocks_1d([(-0.5, -0.1, 1.0, 1.0), (0.1, 0.5, 1.0, -1.0)], h=h, tau=h, t_end=0.4,
                        output_every=h, scheme=scheme)
-    return schemelab.run(config)
+    return schemelab.run({**config, "restitution": restitution})
 
 
 def l1_to_merged(result):
@@ -204,7 +204,7 @@ def test_two_cubes_collide_in_3d():
 
 @pytest.mark.parametrize("restitution", [0.5, 1.0])
 def test_restitution_keeps_symmetry_and_the_constraint(restitution):
-    result = run_symmetric(reconstruction={"plugin": "momentum", "restitution": restitution},
+    result = run_symmetric(restitution=restitution, reconstruction={"plugin": "momentum"},
                            transport={"outflow": "remove"})
     d = result.diagnostics
     assert np.abs(d["momentum_x"]).max() <= 1e-12

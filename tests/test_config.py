@@ -19,7 +19,8 @@ def test_defaults_fill_every_scheme_entry():
                                              "backend": ["piqp", "clarabel", "osqp"], "polish": True}
     assert scheme["transport"]["plugin"] == "lagrangian"
     assert scheme["congestion_projection"]["plugin"] == "neighbour-qp"
-    assert scheme["reconstruction"] == {"plugin": "momentum", "restitution": 0.0}
+    assert scheme["reconstruction"] == {"plugin": "momentum"}
+    assert cfg.resolved["restitution"] == 0.0 and cfg.restitution == 0.0
     assert cfg.n_steps == 100 and cfg.output_stride == 10
 
 
@@ -100,3 +101,26 @@ def test_yaml_is_loaded_safely(tmp_path):
     path.write_text("domain: !!python/object/apply:os.system ['echo pwned']\n")
     with pytest.raises(ConfigError, match="not valid YAML"):
         load_config(path)
+
+
+@pytest.mark.parametrize("model,path", [("grid", ("scheme", "reconstruction")), ("lagrangian-1d", ("lagrangian",)),
+                                        ("granular", ("granular",))])
+def test_the_old_restitution_keys_name_the_new_one(model, path):
+    """Restitution is one top-level key for every model; where it lived before, a one-line refusal says so."""
+    config = {k: v for k, v in BASE.items() if k != "scheme"}
+    config["model"] = model
+    node = config
+    for key in path:
+        node = node.setdefault(key, {} if key != "reconstruction" else {"plugin": "momentum"})
+    node["restitution"] = 0.5
+    with pytest.raises(ConfigError) as info:
+        load_config(config)
+    assert [p for p in info.value.problems if "restitution" in p[0]] == [
+        (f"{'.'.join(path)}.restitution", "moved to the top-level key restitution (one coefficient e in [0, 1] for "
+                                          "every model): write restitution: e at the top of the file")]
+
+
+def test_restitution_is_refused_for_a_model_without_a_law():
+    config = {"model": "jko-transport", "restitution": 0.5}
+    with pytest.raises(ConfigError, match=r"restitution: got 0.5; model jko-transport has no restitution law"):
+        load_config(config)

@@ -102,11 +102,10 @@ def test_congestion_projection_contract(name, dim):
 
 
 @pytest.mark.parametrize("name,dim", variants("reconstruction"))
-@pytest.mark.parametrize("restitution", [0.0, 0.5])
-def test_reconstruction_contract(name, dim, restitution):
+def test_reconstruction_contract(name, dim):
     """Step 4 conserves mass; its momentum change is mass × the plan's mean displacement / τ (Section 3.1)
-    whatever its ``restitution`` (the grid scheme applies that law across steps, from the whole
-    impulse), and the identity plan returns the transported momentum unchanged."""
+    (restitution is the grid scheme's, applied across steps from the whole impulse), and the identity
+    plan returns the transported momentum unchanged."""
     grid = GRIDS[dim]
     congestion = REGISTRY.get("congestion_projection", "neighbour-qp")
     density = over_congested(grid)
@@ -114,7 +113,7 @@ def test_reconstruction_contract(name, dim, restitution):
     momentum[:, 0] = density * np.where(grid.flat_centres[:, 0] < 0, 1.0, -1.0)
     plan = congestion(congestion.Options(), grid).project(density, CTX)
     cls = REGISTRY.get("reconstruction", name)
-    step = cls(cls.Options(restitution=restitution), grid)
+    step = cls(cls.Options(), grid)
     rebuilt = step.reconstruct(density, momentum, plan, CTX)
     np.testing.assert_allclose(rebuilt.density, plan.second_marginal(grid.size), atol=1e-14)
     expected = momentum.sum(0) + plan.mass @ plan.displacement / CTX.tau
@@ -182,4 +181,4 @@ def test_backends_declare_what_they_solve():
     assert "does not solve LPs" in backends.check_backend("proxqp", kind="lp")
     assert "did you mean 'piqp'" in backends.check_backend("pqip")
     assert backends.check_backend(["piqp", "clarabel"]) is None
-    assert backends.SCIPY_HIGHS in LP_BACKENDS and backends.SCIPY_HIGHS not in QP_BACKENDS
+    assert "scipy-highs" in LP_BACKENDS and "scipy-highs" not in QP_BACKENDS

@@ -9,6 +9,7 @@ import xarray as xr
 import schemelab
 from schemelab import backends
 from schemelab.errors import SolverError
+from schemelab.registry import BACKEND_KIND, Entry, get_registry
 from schemelab_plugins.models.grid import SplitScheme
 from tests.conftest import blocks_1d
 
@@ -20,7 +21,7 @@ def failing_backends(monkeypatch):
     """Make the named qpsolvers back-ends fail (as a status, not an exception) at step FAIL_AT."""
     import dataclasses
 
-    from schemelab.backends.base import RawResult
+    from schemelab.backend import RawResult
 
     current = {"step": 0}
     failing = set()
@@ -38,9 +39,11 @@ def failing_backends(monkeypatch):
         return solve
 
     monkeypatch.setattr(SplitScheme, "step", step)
-    for name, backend in list(backends.REGISTRY.items()):
-        monkeypatch.setitem(backends.REGISTRY, name,
-                            dataclasses.replace(backend, solve=failing_at_step(name, backend.solve)))
+    entries = get_registry().entries[BACKEND_KIND]
+    for name, entry in list(entries.items()):
+        backend = entry.obj
+        monkeypatch.setitem(entries, name, Entry(dataclasses.replace(backend, solve=failing_at_step(name, backend.solve)),
+                                                 entry.provider))
     return failing
 
 

@@ -105,6 +105,7 @@ BAD_VALUES = {
     ("scheme", "velocity_projection", "backend"): ["nosuch", [], ["piqp", "nosuch"], 3],
     ("scheme", "congestion_projection"): [{"plugin": "exact"}, {"region": "half"}, {"flux_tol": -1}, []],
     ("scheme", "reconstruction", "restitution"): [-0.1, 1.1, "elastic"],
+    ("restitution",): [-0.1, 1.1, "elastic", True, [0.5]],
     ("scheme", "velocity_projection", "plugin"): ["isotonic", "projection", 0, [1], {"a": 1}],  # isotonic: 1D
     ("scheme",): [[], "grid", 1],
     ("model",): ["granular", 3, None, ["grid"]],

@@ -26,8 +26,8 @@ def config(points, velocities, restitution=0.0, tau=2e-4, t_end=0.6, dim=2, tole
            half=2.0, **more):
     return {"model": "granular",
             "domain": {"lower": [-half] * dim, "upper": [half] * dim, "h": 0.5},
-            "time": {"tau": tau, "t_end": t_end, "output_every": t_end / 6},
-            "granular": {"radius": R, "restitution": restitution, "tolerance": tolerance, "backend": backend,
+            "time": {"tau": tau, "t_end": t_end, "output_every": t_end / 6}, "restitution": restitution,
+            "granular": {"radius": R, "tolerance": tolerance, "backend": backend,
                          "groups": [{"shape": "points", "positions": points, "velocities": velocities}], **more}}
 
 

@@ -93,7 +93,7 @@ def final_elements(blocks, restitution, tmp_path, t_end=0.3):
     cfg = config(blocks, elements=10_000, tau=0.0025, t_end=t_end)
     cfg["domain"] = {"lower": [-2.0], "upper": [2.0], "h": 0.01}
     cfg["time"]["output_every"] = 0.05
-    cfg["lagrangian"]["restitution"] = restitution
+    cfg["restitution"] = restitution
     result = schemelab.run(cfg, tmp_path / f"e{restitution}")
     with np.load(tmp_path / f"e{restitution}" / "checkpoint.npz") as data:
         return result, data["model_mass"], data["model_v"]
@@ -128,7 +128,7 @@ def test_restitution_zero_is_todays_inelastic_model_bit_for_bit(tmp_path):
 
 def test_restitution_against_a_wall(tmp_path):
     cfg = config([(0.5, 0.9, 1.0)], elements=2000, tau=0.005, t_end=0.3)
-    cfg["lagrangian"]["restitution"] = 0.5
+    cfg["restitution"] = 0.5
     result = schemelab.run(cfg, tmp_path / "wall")
     with np.load(tmp_path / "wall" / "checkpoint.npz") as data:
         np.testing.assert_allclose(data["model_v"], -0.5, rtol=0, atol=1e-9)

@@ -33,7 +33,8 @@ def grid_config(e, projections=EXACT_1D):
             "initial": [{"shape": "box", "lower": [lo], "upper": [hi], "density": 1.0, "velocity": [v]}
                         for lo, hi, v in BLOCKS],
             "scheme": {**projections, "transport": {"plugin": "lagrangian", "outflow": "remove"},
-                       "reconstruction": {"plugin": "momentum", "restitution": e}}}
+                       "reconstruction": {"plugin": "momentum"}},
+            "restitution": e}
 
 
 @pytest.mark.parametrize("projections", [EXACT_1D, ANY_DIMENSION], ids=["exact-1d", "pairwise-qp+neighbour-qp-com"])
@@ -74,7 +75,8 @@ def test_rods_give_the_restitution_law(e):
     7.8e-9); the energy for e = 1 is kept to 1e-7."""
     config = {"model": "granular", "domain": {"lower": [-2.0], "upper": [2.0], "h": 0.01},
               "time": {"tau": 0.0025, "t_end": 0.5, "output_every": 0.5},
-              "granular": {"radius": 0.002, "restitution": e, "tolerance": 1e-10, "groups": [
+              "restitution": e,
+              "granular": {"radius": 0.002, "tolerance": 1e-10, "groups": [
                   {"shape": "box", "lower": [lo], "upper": [hi], "count": round((hi - lo) / 0.004), "velocity": [v]}
                   for lo, hi, v in BLOCKS]}}
     result = run(config, progress=False)
@@ -108,7 +110,7 @@ def test_lagrangian_1d_resolves_the_cut_block_as_binary_collisions():
     blocks = [(-1.0, 0.0, 1.0), (0.0, 0.5, 0.0), (0.54, 1.04, 0.0)]
     config = {"model": "lagrangian-1d", "domain": {"lower": [-1.5], "upper": [3.0], "h": 0.002},
               "time": {"tau": 0.001, "t_end": 1.0, "output_every": 0.5},
-              "lagrangian": {"elements": 10000, "restitution": 1.0},
+              "lagrangian": {"elements": 10000}, "restitution": 1.0,
               "initial": [{"shape": "box", "lower": [lo], "upper": [hi], "density": 1.0, "velocity": [v]}
                           for lo, hi, v in blocks]}
     result = run(config, progress=False)

@@ -26,13 +26,14 @@ CONFIG_2D = {
                  "velocity": [1.0, 0.2]},
                 {"shape": "disc", "center": [0.3, 0.0], "radius": 0.25, "density": 1.0, "velocity": [-1.0, 0.0]}],
 }
-CONFIG_ELASTIC = {**CONFIG_1D, "scheme": {"transport": {"outflow": "remove"},
-                                          "reconstruction": {"plugin": "momentum", "restitution": 1.0}}}
+CONFIG_ELASTIC = {**CONFIG_1D, "scheme": {"transport": {"outflow": "remove"}, "reconstruction": {"plugin": "momentum"}},
+                  "restitution": 1.0}
 CONFIG_GRAINS = {
     "model": "granular",
     "domain": {"lower": [-3.0, -2.0], "upper": [3.0, 2.0], "h": 0.2},
     "time": {"tau": 0.01, "t_end": 3.0, "output_every": 0.1},
-    "granular": {"radius": 0.1, "restitution": 0.5, "groups": [
+    "restitution": 0.5,
+    "granular": {"radius": 0.1, "groups": [
         {"shape": "box", "lower": [0.2, -1.0], "upper": [2.2, 1.0], "count": 60, "velocity": [-1.0, 0.0], "seed": 3},
         {"shape": "disc", "center": [-1.5, 0.0], "radius": 1.0, "count": 60, "velocity": [2.0, 0.0], "seed": 4}]},
 }

@@ -151,7 +151,7 @@ def feasible(problem: NeighbourProblem) -> bool:
     """
     try:
         backends.solve_lp(np.zeros(problem.edge_source.size), problem.G, problem.h / problem.flux_scale,
-                          lb=np.zeros(problem.edge_source.size), backends=backends.SCIPY_HIGHS)
+                          lb=np.zeros(problem.edge_source.size), backends="scipy-highs")
         return True
     except SolverError:
         return False

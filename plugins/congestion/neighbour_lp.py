@@ -26,7 +26,7 @@ class NeighbourLPProjection(NeighbourProjection):
     @dataclass
     class Options(NeighbourProjection.Options):
         backend: str | list[str] = option(
-            backends.SCIPY_HIGHS, "LP back-end or fallback chain: scipy-highs (scipy's linprog), highs (HiGHS "
+            "scipy-highs", "LP back-end or fallback chain: scipy-highs (scipy's linprog), highs (HiGHS "
             "through qpsolvers), cvxpy or another qpsolvers name that solves LPs", _check_lp_backend)
 
     def solve_restricted(self, problem, ctx):

@@ -33,7 +33,7 @@ import numpy as np
 from schemelab import hookimpl
 from schemelab.errors import ConfigError
 from schemelab.output import write_atomic
-from schemelab.study.jobs import Job
+from schemelab.job import Job
 
 from . import _bench_granular, _bench_grid
 

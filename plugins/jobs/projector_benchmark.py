@@ -19,15 +19,14 @@ import warnings
 import numpy as np
 
 from schemelab import hookimpl
-from schemelab.capture import evenly, run_observed
 from schemelab.errors import ConfigError, SchemelabError
 from schemelab.registry import get_registry
 from schemelab.steps import Observer, StepContext
-from schemelab.study.jobs import Job, resolve_source, write_csv
 from schemelab.variants import parse_variant_entry
 
+from .capture_job import CaptureJob, evenly, run_observed
+
 KIND = "congestion_projection"
-KEYS = ("source", "set", "projector", "max_densities")
 
 
 class _DensityRecorder(Observer):
@@ -92,28 +91,28 @@ def measure(grid, tau, captured, entry: dict) -> list[dict]:
     return rows
 
 
-class ProjectorBenchmarkJob(Job):
+class ProjectorBenchmarkJob(CaptureJob):
     """Capture the over-congested ρ̃ of a run (``source`` with ``set``), project each with ``projector``."""
 
     name = "projector-benchmark"
     summary = "the over-congested densities of a source run projected by a congestion projector"
+    options = {"projector": None}
+    count_key, count_default, output = "max_densities", 10, "projections.csv"
 
     @classmethod
-    def resolve(cls, config, base_dir):
-        run, path, overrides, count = resolve_source(cls, KEYS, config, base_dir, "max_densities", 10)
-        _, _, entry, problems = parse_variant_entry(KIND, config.get("projector"), run.grid, get_registry(),
+    def check(cls, config, run):
+        _, _, entry, problems = parse_variant_entry(KIND, config["projector"], run.grid, get_registry(),
                                                     "projector", "neighbour-qp")
-        if problems:
-            raise ConfigError(problems)
-        return {"job": cls.name, "source": run.resolved, "source_path": path, "set": overrides,
-                "projector": entry, "max_densities": count}
+        return {"projector": entry}, problems
 
     @classmethod
-    def execute(cls, config, directory):
-        grid, tau, captured = capture(config["source"], max_densities=config["max_densities"])
-        if not captured:
-            raise SchemelabError("the source run has no over-congested density to project")
-        write_csv(directory / "projections.csv", measure(grid, tau, captured, config["projector"]))
+    def capture(cls, source, count):
+        grid, tau, captured = capture(source, max_densities=count)
+        return (grid, tau), captured
+
+    @classmethod
+    def measure(cls, context, captured, config):
+        return measure(*context, captured, config["projector"])
 
 
 @hookimpl

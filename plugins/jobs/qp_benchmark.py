@@ -17,12 +17,10 @@ import numpy as np
 import scipy.sparse as sp
 
 from schemelab import backends, hookimpl
-from schemelab.capture import evenly, run_observed
 from schemelab.errors import SolverError
 from schemelab.steps import Observer
-from schemelab.study.jobs import Job, resolve_source, write_csv
 
-KEYS = ("source", "set", "backend", "reference", "max_problems")
+from .capture_job import CaptureJob, evenly, run_observed
 
 
 @dataclass
@@ -88,30 +86,28 @@ def solve_all(problems: list[Problem], backend: str, reference: list[float] | No
     return rows
 
 
-class QPBenchmarkJob(Job):
+class QPBenchmarkJob(CaptureJob):
     """Capture the QPs of a run (``source`` with ``set`` overrides), solve them with ``backend``."""
 
     name = "qp-benchmark"
     summary = "the QPs of a source run solved by a back-end, against a high-accuracy reference"
+    options = {"backend": "piqp", "reference": "clarabel"}
+    count_key, count_default, output = "max_problems", 20, "problems.csv"
 
     @classmethod
-    def resolve(cls, config, base_dir):
-        def more(problems):
-            for key in ("backend", "reference"):
-                message = backends.check_backend(config.get(key, "clarabel"))
-                if message:
-                    problems.append((key, message))
-
-        run, path, overrides, count = resolve_source(cls, KEYS, config, base_dir, "max_problems", 20, more)
-        return {"job": cls.name, "source": run.resolved, "source_path": path, "set": overrides,
-                "backend": config.get("backend", "piqp"), "reference": config.get("reference", "clarabel"),
-                "max_problems": count}
+    def check(cls, config, run):
+        problems = [(key, message) for key in cls.options
+                    if (message := backends.check_backend(config[key])) is not None]
+        return config, problems  # the values checked are the values run
 
     @classmethod
-    def execute(cls, config, directory):
-        problems = capture(config["source"], max_problems=config["max_problems"])
-        reference = [row["objective"] for row in solve_all(problems, config["reference"])]
-        write_csv(directory / "problems.csv", solve_all(problems, config["backend"], reference))
+    def capture(cls, source, count):
+        return None, capture(source, max_problems=count)
+
+    @classmethod
+    def measure(cls, context, captured, config):
+        reference = [row["objective"] for row in solve_all(captured, config["reference"])]
+        return solve_all(captured, config["backend"], reference)
 
 
 @hookimpl

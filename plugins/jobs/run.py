@@ -4,11 +4,12 @@ import warnings
 
 from schemelab import hookimpl
 from schemelab.errors import SchemelabError
-from schemelab.study.jobs import Job
+from schemelab.job import Job
 
 
 class RunJob(Job):
     name = "run"
+    default = True  # the job of a study that names none
     summary = "a schemelab run of the case's configuration (the default)"
     writes_config = True
 

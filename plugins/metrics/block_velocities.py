@@ -5,8 +5,7 @@ along x; in 1D mass does not cross, so block k is the k-th slice of the mass coo
 velocity at time t is the mean velocity of that slice of the density (cells split where a slice
 ends). The exact velocities are those of the blocks colliding as rigid bodies, pair by pair, with
 Newton's law v' = V − e (v − V) (:func:`schemelab.exact.binary_collisions`; for two blocks, one
-collision), e the run's own restitution (``scheme.reconstruction``, ``lagrangian`` or ``granular``
-section) or the ``e`` option.
+collision), e the run's own restitution (the top-level key ``restitution``) or the ``e`` option.
 
 Columns: ``e``, ``v<k>@t`` (k = 1, 2, ...), ``exact<k>`` and ``error<k>@t`` (the last output's exact
 velocities), the kinetic energy before and at t (``kinetic_energy_0``, ``kinetic_energy@t``; a granular run's exact one),
@@ -25,12 +24,8 @@ from schemelab.options import option, positive
 
 
 def restitution_of(config: dict) -> float:
-    """The restitution coefficient a run was configured with (0 where its model has none)."""
-    model = config.get("model", "grid")
-    if model == "grid":
-        return float(((config.get("scheme") or {}).get("reconstruction") or {}).get("restitution", 0.0))
-    section = config.get({"lagrangian-1d": "lagrangian"}.get(model, model)) or {}
-    return float(section.get("restitution", 0.0)) if isinstance(section, dict) else 0.0
+    """The restitution coefficient a run was configured with (the top-level key; 0 when absent)."""
+    return float(config.get("restitution", 0.0))
 
 
 def slice_velocities(h: float, density: np.ndarray, momentum: np.ndarray, masses) -> np.ndarray:

@@ -4,7 +4,7 @@ import numpy as np
 
 from schemelab import hookimpl
 from schemelab.metrics import Metric
-from schemelab.capture import SHIFT, shifted_geometric_mean
+from schemelab_plugins.jobs.capture_job import SHIFT, shifted_geometric_mean
 
 
 class QPBenchmark(Metric):

@@ -41,7 +41,7 @@ from schemelab.config import check_reach, raw_tau
 from schemelab.errors import SolverError, StepError
 from schemelab.grid import State
 from schemelab.model import Model
-from schemelab.options import in_closed_interval, in_open_interval, option, positive
+from schemelab.options import in_open_interval, option, positive
 
 from ._coarse_grain import coarse_grain, footprint
 from ._contact_solver import IPM, OWN, PGS, Tolerance, kkt_residual, project
@@ -65,8 +65,6 @@ def check_solvers(value) -> str | None:
 @dataclass
 class GranularOptions:
     radius: float = option(0.1, "radius r of every grain (rods: half their length)", positive)
-    restitution: float = option(0.0, "restitution coefficient e in [0, 1] (Newton's law per contact)",
-                                in_closed_interval(0.0, 1.0))
     backend: str | list[str] = option([PGS, IPM, "piqp", "clarabel"], "the projection's solver or fallback chain: "
                                       "pgs (projected Gauss-Seidel on the impulses), ipm (interior point on the "
                                       "normal equations) or qpsolvers back-ends", check_solvers)
@@ -179,6 +177,7 @@ def _check_group(group, path: str, dim: int, grid, radius: float) -> tuple[dict 
 class Granular(Model):
     name = "granular"
     summary = "rigid discs (2D) or rods (1D), Maury's contact scheme, restitution e, coarse-grained fields"
+    supports_restitution = True  # Newton's impact law per contact
     sections = ("granular",)
     uses_initial = False
     resume_keys = ("granular.radius", "granular.groups", "granular.max_fraction")
@@ -317,7 +316,7 @@ class Granular(Model):
         solve_time = 0.0
         for _ in range(REACH_ROUNDS):
             contacts = self._contacts(reach + margin)
-            c = contacts.rhs(self.u, tau, opts.restitution, margin)
+            c = contacts.rhs(self.u, tau, self.restitution, margin)
             tol = Tolerance((0.5 * contacts.targets(margin) + MISS * r) / tau, 0.5 * margin / tau)
             begin = time.perf_counter()
             try:

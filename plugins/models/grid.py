@@ -5,12 +5,15 @@
     3. ζ = plan of P^{W2}_K(ρ̃)       congestion projection, K = {ρ ≤ 1} (13)
     4. ρ, E from ζ                    reconstruction (Step 4 of Section 3.1)
 
-With ``scheme.reconstruction.restitution`` = e > 0 the scheme also carries each collision's impulse
-with the mass and gives e times it once when the collision is over (:mod:`._restitution`).
+With ``restitution`` = e > 0 (the top-level key) the scheme also carries each collision's impulse
+with the mass and gives e times it once when the collision is over (:mod:`._restitution`), whichever
+Step 4 is configured: the law belongs to the reconstruction template, not to a variant's options.
 
-Each entry of the ``scheme`` section names a registered plugin and its options; the
-defaults are the paper's variants (:attr:`SplitScheme.default_variants`). The steps are found
-through the registry, as a third-party variant is.
+Each entry of the ``scheme`` section names a registered plugin and its options; ``scheme.preset``
+names a registered preset that gives every step not named (the default preset is the paper's
+scheme). An entry with options and no ``plugin`` takes the preset's plugin and its options, its own
+replacing theirs. The steps and presets are found through the registry, as a third party's are;
+config.yaml records the four resolved steps.
 """
 
 from __future__ import annotations
@@ -21,22 +24,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from schemelab import backends, hookimpl, vectors
-from schemelab.errors import did_you_mean
+from schemelab.errors import PluginNotFound, did_you_mean
 from schemelab.grid import State
 from schemelab.model import Model
-from schemelab.steps import STEP_KINDS, StepContext, StepVariant
+from schemelab.registry import PRESET_KIND
+from schemelab.steps import StepContext, StepVariant
 from schemelab.variants import parse_variant_entry
 
 from ._restitution import push_per_mass, release
 
-#: The variant each step uses when the configuration does not name one.
-DEFAULT_VARIANTS = {
-    "velocity_projection": "pairwise-qp",
-    "transport": "lagrangian",
-    "congestion_projection": "neighbour-qp",
-    "reconstruction": "momentum",
-}
-STEP_ORDER = tuple(DEFAULT_VARIANTS)
+STEP_ORDER = ("velocity_projection", "transport", "congestion_projection", "reconstruction")
 
 SOLVER_PACKAGES = {"newton": "numba"}  # the package a step's own solver is compiled with
 
@@ -52,7 +49,15 @@ class SplitScheme(Model):
     name = "grid"
     summary = "the four-step time-splitting scheme (11) on a uniform 1D/2D/3D grid"
     sections = ("scheme",)
-    default_variants = DEFAULT_VARIANTS
+    default = True  # the model of a configuration that names none
+    supports_restitution = True
+
+    @classmethod
+    def default_variants(cls, registry) -> dict[str, str]:
+        """Step kind -> the variant a configuration that names neither step nor preset gets."""
+        preset = registry.get(PRESET_KIND, registry.default(PRESET_KIND))
+        return {kind: preset.steps[kind] if isinstance(preset.steps[kind], str) else preset.steps[kind]["plugin"]
+                for kind in STEP_ORDER}
 
     @classmethod
     def parse(cls, raw, grid, registry):
@@ -60,13 +65,26 @@ class SplitScheme(Model):
         if problems:
             return None, {}, problems
         variants, resolved = {}, {}
+        accepted = ("preset", *STEP_ORDER)
         for key in section:
-            if key not in STEP_KINDS:
+            if key not in accepted:
                 problems.append((f"scheme.{key}",
-                                 f"unknown step{did_you_mean(key, STEP_ORDER)}; accepted: {', '.join(STEP_ORDER)}"))
+                                 f"unknown step{did_you_mean(key, accepted)}; accepted: {', '.join(accepted)}"))
+        default = registry.get(PRESET_KIND, registry.default(PRESET_KIND))
+        try:
+            preset = registry.get(PRESET_KIND, section.get("preset", default.name), "scheme.preset")
+        except PluginNotFound as exc:
+            return None, {}, problems + exc.problems
+        preset_steps = {**default.steps, **preset.steps}  # a preset may leave steps to the default's
         for kind in STEP_ORDER:
-            variant, options, entry, errs = parse_variant_entry(kind, section.get(kind), grid, registry,
-                                                                f"scheme.{kind}", DEFAULT_VARIANTS[kind])
+            given, preset_entry = section.get(kind), preset_steps[kind]
+            preset_entry = {"plugin": preset_entry} if isinstance(preset_entry, str) else dict(preset_entry)
+            if given is None:
+                given = preset_entry
+            elif isinstance(given, dict) and "plugin" not in given:
+                given = {**preset_entry, **given}
+            variant, options, entry, errs = parse_variant_entry(kind, given, grid, registry, f"scheme.{kind}",
+                                                                preset_entry.get("plugin"))
             problems += errs
             if variant is not None:
                 variants[kind] = (variant, options)
@@ -76,7 +94,6 @@ class SplitScheme(Model):
     def __init__(self, grid, tau, settings: SchemeSettings, registry):
         super().__init__(grid, tau, settings, registry)
         self.steps = {kind: variant(options, grid) for kind, (variant, options) in settings.variants.items()}
-        self.restitution = float(getattr(self.steps["reconstruction"].options, "restitution", 0.0))
 
     def start(self, resolved: dict) -> None:
         self.accumulated = np.zeros((self.grid.size, self.grid.dim))  # ρa, the collision impulses not yet released
@@ -105,7 +122,7 @@ class SplitScheme(Model):
             if backend is not None:
                 names.update([backend] if isinstance(backend, str) else backend)
         # a step's own solver (neighbour-qp's newton) is schemelab's code: record what it runs on
-        packages = {name if name in backends.REGISTRY else SOLVER_PACKAGES.get(name) for name in names}
+        packages = {name if name in backends.registered() else SOLVER_PACKAGES.get(name) for name in names}
         return backends.backend_versions(sorted((packages - {None}) | {"qpsolvers"}))
 
     def step(self, state: State, ctx: StepContext):

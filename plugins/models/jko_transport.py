@@ -81,7 +81,7 @@ class JKOTransport(Model):
         offset2 = np.sum(off**2, axis=1).astype(float)
         G, h = problem.G, problem.h
         if self.settings.cost == "straight":
-            solution = backends.solve_lp(gain + offset2, G, h, lb=np.zeros(m), backends=backends.SCIPY_HIGHS,
+            solution = backends.solve_lp(gain + offset2, G, h, lb=np.zeros(m), backends="scipy-highs",
                                          what="JKO transport LP", ctx=ctx)
             flux = solution.x
         else:  # in y = ζ / sqrt(ρ_i), so that nearly empty cells put no 1/ρ into the Hessian

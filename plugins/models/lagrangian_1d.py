@@ -11,7 +11,7 @@ mass coordinate of the centre M_k = Σ_{j<k} μ_j + μ_k/2), each with one veloc
    (μ_k + μ_{k+1})/2 apart (one unit of length per unit of mass) and inside the walls;
 4. Step 4: v = (Y - X)/τ, each element's whole displacement over the step.
 
-Restitution (``lagrangian.restitution`` = e > 0): a collision is a cluster of consecutive elements
+Restitution (the top-level ``restitution`` = e > 0): a collision is a cluster of consecutive elements
 that Step 1 or Step 3 pooled together in this step, whose velocities at the start of the step
 differ (or that Step 3 pressed against a wall), and whose velocities the step changed (by more
 than KICK_TOL of the largest speed: bodies left touching by an impact and separating are pooled
@@ -44,7 +44,7 @@ import numpy as np
 from schemelab import hookimpl
 from schemelab.grid import State
 from schemelab.model import Model
-from schemelab.options import in_closed_interval, in_open_interval, option, positive
+from schemelab.options import in_open_interval, option, positive
 
 
 SPREAD_TOL = 1e-10  # relative velocity spread below which a pooled cluster is one body, not a collision
@@ -59,8 +59,6 @@ class LagrangianOptions:
                            positive)
     c: float = option(0.1, "minimal relative distance kept between elements in Step 1, in (0, 1)",
                       in_open_interval(0, 1))
-    restitution: float = option(0.0, "restitution coefficient e in [0, 1]: colliding clusters leave with "
-                                     "V - e(v - V) (Newton's law)", in_closed_interval(0.0, 1.0))
 
 
 @dataclass
@@ -91,6 +89,7 @@ class Lagrangian1D(Model):
     name = "lagrangian-1d"
     summary = "scheme (11) in 1D on mass elements: isotonic Steps 1 and 3, exact transport, O(N) per step"
     sections = ("lagrangian",)
+    supports_restitution = True  # colliding clusters leave with V - e(v - V) (Newton's law)
 
     @classmethod
     def parse(cls, raw, grid, registry):
@@ -146,7 +145,7 @@ class Lagrangian1D(Model):
         room = np.minimum(np.append(spacing, np.inf), np.insert(spacing, 0, np.inf))
         length = np.maximum(e.mass, np.minimum(e.length, e.mass * room))
         velocity, collided = (y - e.x) / tau, 0
-        if self.settings.restitution > 0:
+        if self.restitution > 0:
             at_wall = moved & ((g <= lower) | (g >= upper - total))
             velocity, collided = self._restitution(e, velocity, w_iso != w, w_iso, moved, g, at_wall)
         self.elements = Elements(e.mass, y, velocity, length)
@@ -176,7 +175,7 @@ class Lagrangian1D(Model):
         kick = KICK_TOL * max(float(np.abs(e.v).max(initial=0.0)), np.finfo(float).tiny)
         kicked = np.maximum.reduceat(np.abs(velocity - e.v), starts) > kick
         hit = ((spread | into_wall) & kicked)[cluster] & (pooled | moved)
-        restitution = self.settings.restitution
+        restitution = self.restitution
         V_k = V[cluster]
         return np.where(hit, V_k - restitution * (e.v - V_k), velocity), int(hit.sum())
 

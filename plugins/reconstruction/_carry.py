@@ -2,20 +2,11 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from schemelab import vectors
 from schemelab.grid import Grid, velocity_of
-from schemelab.options import in_closed_interval, option
 from schemelab.steps import Plan, ReconstructionResult
-
-
-@dataclass
-class RestitutionOptions:
-    restitution: float = option(0.0, "restitution coefficient e in [0, 1]: each collision's whole impulse (Steps 1 "
-                                     "and 3, summed over its steps) scaled by 1 + e once", in_closed_interval(0.0, 1.0))
 
 
 def carry_momentum(grid: Grid, density: np.ndarray, momentum: np.ndarray, plan: Plan,

@@ -2,22 +2,20 @@
 
 D_i = Σ_j ζ_ij d_ij / ρ̃_i, then E_j = Σ_i ζ_ij (Ẽ_i/ρ̃_i + D_i/τ). Total
 momentum is the same as with ``momentum``; only how the impulse is distributed
-between the mass that moves and the mass that stays differs. ``restitution``: as in ``momentum``,
-applied by the grid scheme across steps.
+between the mass that moves and the mass that stays differs. Restitution (the top-level key) is
+applied by the grid scheme across steps, as with ``momentum``.
 """
 
 import numpy as np
 
 from schemelab import hookimpl, vectors
-from schemelab_plugins.reconstruction._carry import RestitutionOptions, carry_momentum
+from schemelab_plugins.reconstruction._carry import carry_momentum
 from schemelab.steps import Reconstruction
 
 
 class AveragedReconstruction(Reconstruction):
     name = "averaged"
     summary = "Step 4 with each source cell's mean projection displacement given to all its mass"
-
-    Options = RestitutionOptions
 
     def reconstruct(self, density, momentum, plan, ctx):
         grid = self.grid

@@ -23,7 +23,7 @@ connected component, 3^d - 1 adjacency), over all of its mass M_k:
     E_j = Σ_i ζ_ij (Ẽ_i/ρ̃_i + f_ij (x_j - x_i)/τ + δ_k(i)),
 
 so that Step 4 adds the same momentum as the paper's (exactly the plan's shift / τ per cluster:
-none with ``neighbour-qp-com`` off the walls). ``restitution``: as in ``momentum``.
+none with ``neighbour-qp-com`` off the walls). Restitution: as with ``momentum``.
 
 What it costs: inside a cluster the impulse no longer goes where the pressure pushes. In a head-on
 collision the deficit of each block is the opposite of the other's, so the cluster's common
@@ -36,7 +36,7 @@ README *Fidelity in 2D*). A dust-free Step 4 whose impulse is the pressure's is 
 import numpy as np
 
 from schemelab import hookimpl, vectors
-from schemelab_plugins.reconstruction._carry import RestitutionOptions, carry_momentum
+from schemelab_plugins.reconstruction._carry import carry_momentum
 from schemelab.steps import Reconstruction
 
 
@@ -49,8 +49,6 @@ class SubcellReconstruction(Reconstruction):
     name = "subcell"
     summary = ("Step 4 with each flux's sub-cell displacement, min(1, ζ(1 + 1/ρ̃_i)/2) of its offset, and the "
                "momentum this leaves out given back to its cluster")
-
-    Options = RestitutionOptions
 
     def reconstruct(self, density, momentum, plan, ctx):
         grid = self.grid

@@ -1,10 +1,10 @@
-"""The QP and LP back-ends: a registry filled at import, one module per back-end, and one door to them.
+"""The one door to the QP and LP back-ends, which are plugins (hook ``schemelab_register_backends``).
 
-Each module beside this one defines a :class:`~schemelab.backends.base.Backend` (``BACKEND``): its
-name in configurations, the packages it needs (found with :func:`importlib.util.find_spec`, so that
-nothing is imported before a problem is solved), whether it solves QPs, LPs or both, and the
-tolerances it is called with (high accuracy: the scheme's constraints are verified after every
-solve). :func:`solve_qp` and :func:`solve_lp` take a name or a fallback chain tried in order; when
+Each back-end is a :class:`~schemelab.backend.Backend` registered by a plugin module (the built-ins:
+plugins/backends/, one module each, as qpsolvers has one per solver): its name in configurations, the
+packages it needs (found with :func:`importlib.util.find_spec`, so that nothing is imported before a
+problem is solved), whether it solves QPs, LPs or both, and the tolerances it is called with (high
+accuracy: the scheme's constraints are verified after every solve). :func:`solve_qp` and :func:`solve_lp` take a name or a fallback chain tried in order; when
 every back-end fails, :class:`~schemelab.errors.SolverError` reports each one's status. Every
 solution carries its primal and dual residuals and duality gap.
 
@@ -15,43 +15,42 @@ from __future__ import annotations
 
 import logging
 import time
-from importlib import import_module, metadata
+from importlib import metadata
 
 import numpy as np
 import scipy.sparse as sp
 
+from ..backend import Backend, Problem, QPSolution, residuals
 from ..errors import SolverError, did_you_mean
-from .base import Backend, Problem, QPSolution, residuals
+from ..registry import BACKEND_KIND, get_registry
 from .polish import polish_diagonal_qp
 
 log = logging.getLogger(__name__)
 
-MODULES = ("piqp_", "proxqp_", "clarabel_", "osqp_", "highs_", "scs_", "cvxpy_", "scipy_highs")
-REGISTRY: dict[str, Backend] = {}
-for _module in MODULES:
-    _backend = import_module(f"{__name__}.{_module}").BACKEND
-    REGISTRY[_backend.name] = _backend
+__all__ = ["Backend", "Problem", "QPSolution", "available_backends", "backend_versions", "check_backend",
+           "polish_diagonal_qp", "registered", "solve_lp", "solve_qp"]
 
-SCIPY_HIGHS = "scipy-highs"
-CVXPY = "cvxpy"
 
-__all__ = ["Backend", "Problem", "QPSolution", "REGISTRY", "SCIPY_HIGHS", "available_backends", "backend_versions",
-           "check_backend", "polish_diagonal_qp", "solve_lp", "solve_qp"]
+def registered() -> dict[str, Backend]:
+    """Every registered back-end by name, in registration order (installed or not)."""
+    registry = get_registry()
+    return {name: registry.get(BACKEND_KIND, name) for name in registry.ordered(BACKEND_KIND)}
 
 
 def available_backends(kind: str = "qp") -> list[str]:
-    """Installed back-ends that solve ``kind`` ("qp" or "lp"), in registry order."""
-    return [name for name, b in REGISTRY.items() if kind in b.solves and b.unavailable() is None]
+    """Installed back-ends that solve ``kind`` ("qp" or "lp"), in registration order."""
+    return [name for name, b in registered().items() if kind in b.solves and b.unavailable() is None]
 
 
 def check_backend(value, kind: str = "qp") -> str | None:
     """Option check for ``backend``: a name or a non-empty list of installed names solving ``kind``."""
     names = [value] if isinstance(value, str) else value
     problems = []
+    table = registered()
     for name in names:
-        backend = REGISTRY.get(name)
+        backend = table.get(name)
         if backend is None:
-            problems.append(f"unknown back-end {name!r}{did_you_mean(name, REGISTRY)}")
+            problems.append(f"unknown back-end {name!r}{did_you_mean(name, table)}")
         elif kind not in backend.solves:
             problems.append(f"{name} does not solve {kind.upper()}s")
         elif backend.unavailable():
@@ -64,8 +63,9 @@ def check_backend(value, kind: str = "qp") -> str | None:
 def backend_versions(names) -> dict[str, str]:
     """Installed versions of the given back-ends' distributions (and of qpsolvers when named)."""
     versions = {}
+    table = registered()
     for name in names:
-        distribution = REGISTRY[name].distribution if name in REGISTRY else name
+        distribution = table[name].distribution if name in table else name
         try:
             versions[name] = metadata.version(distribution)
         except metadata.PackageNotFoundError:
@@ -79,8 +79,9 @@ def _run_chain(backends, problem: Problem, what: str, ctx) -> QPSolution:
         ctx.observer.qp(what, {"P": problem.P, "q": problem.q, "G": problem.G, "h": problem.h, "lb": problem.lb},
                         ctx)
     attempts = []
+    table = registered()
     for name in names:
-        backend = REGISTRY[name]
+        backend = table[name]
         start = time.perf_counter()
         try:
             raw = backend.solve(problem, backend.tolerances)
@@ -111,7 +112,7 @@ def solve_qp(P, q, G, h, lb=None, backends="piqp", what="QP", ctx=None) -> QPSol
                                         np.asarray(h, float), lb), what, ctx)
 
 
-def solve_lp(c, G, h, lb=None, backends=SCIPY_HIGHS, what="LP", ctx=None) -> QPSolution:
+def solve_lp(c, G, h, lb=None, *, backends, what="LP", ctx=None) -> QPSolution:
     """Solve the LP min cᵀx, Gx ≤ h, lb ≤ x with the first back-end of ``backends`` that succeeds."""
     return _run_chain(backends, Problem(None, np.asarray(c, float), sp.csc_matrix(G), np.asarray(h, float), lb),
                       what, ctx)

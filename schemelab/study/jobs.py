@@ -1,88 +1,31 @@
-"""What a study case does: a job, found in the registry like any plugin (hook ``schemelab_register_jobs``).
+"""Running a study case's job (the interface is :class:`schemelab.job.Job`, re-exported here).
 
 A :class:`Job` resolves a case's configuration in the study process (validation, defaults; the
 case id comes from the result) and executes it in a worker, writing into the case's directory.
 :func:`execute_case` returns ``{"status", "error", "wall_time"}``: a failure of any kind is
 returned, not raised, since one failed case must not stop the others. The built-in jobs are
-``run`` (the default), ``qp-benchmark`` and ``projector-benchmark`` (plugins/jobs/).
+in plugins/jobs/.
 """
 
 from __future__ import annotations
 
-import abc
 import json
 import os
 import time
 import traceback
-import warnings
 from importlib import metadata
 from pathlib import Path
-from typing import ClassVar
 
 import yaml
 
-from ..errors import ConfigError, SchemelabError
+from ..errors import SchemelabError
+from ..job import Job
 from ..output import write_atomic
 from ..provenance import code_identity
 
+__all__ = ["CASE_FILE", "Job", "describe_identity", "execute_case", "identity_of", "job_class", "worker_case"]
+
 CASE_FILE = "case.json"  # the outcome of a case; its presence with status completed means done
-DEFAULT_JOB = "run"
-
-
-class Job(abc.ABC):
-    """A kind of study case. ``name`` is what ``base.job`` says; ``writes_config``: whether
-    :meth:`execute` writes the case's config.yaml itself (a run does, with its versions)."""
-
-    name: ClassVar[str]
-    summary: ClassVar[str] = ""
-    writes_config: ClassVar[bool] = False
-
-    @classmethod
-    @abc.abstractmethod
-    def resolve(cls, config: dict, base_dir: Path) -> dict:
-        """The case's configuration with every default filled in; raises ConfigError on a bad one."""
-
-    @classmethod
-    @abc.abstractmethod
-    def execute(cls, config: dict, directory: Path) -> None:
-        """Do the case's work, writing its outputs into ``directory``; raise on failure."""
-
-
-def resolve_source(job: type[Job], keys: tuple[str, ...], config: dict, base_dir: Path, count_key: str,
-                   default: int, more=None):
-    """Check a benchmark job's keys; load its source run: ``(RunConfig, path, overrides, count)``."""
-    from ..config import load_config
-
-    problems = [(key, f"unknown key of a {job.name} job; accepted: {', '.join(keys)}")
-                for key in config if key not in keys]
-    source = config.get("source")
-    if not isinstance(source, str):
-        problems.append(("source", f"expected the path of a run configuration, got {source!r}"))
-    overrides = config.get("set", [])
-    if not isinstance(overrides, list) or not all(isinstance(o, str) for o in overrides):
-        problems.append(("set", f"expected a list of key.path=value strings, got {overrides!r}"))
-    count = config.get(count_key, default)
-    if not isinstance(count, int) or isinstance(count, bool) or count < 1:
-        problems.append((count_key, f"expected a positive integer, got {count!r}"))
-    if more:
-        more(problems)
-    if problems:
-        raise ConfigError(problems)
-    path = (base_dir / source).resolve()
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        return load_config(path, overrides), str(path), overrides, count
-
-
-def write_csv(path: Path, rows: list[dict]) -> None:
-    import csv
-    import io
-
-    text = io.StringIO()
-    writer = csv.DictWriter(text, fieldnames=list(rows[0]))
-    writer.writeheader()
-    writer.writerows(rows)
-    write_atomic(path, text.getvalue())
 
 
 def job_class(name: str) -> type[Job]:

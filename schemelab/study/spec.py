@@ -366,7 +366,7 @@ def load_study(path) -> Study:
         problems.append(("base", f"expected a mapping or a path to a YAML file, got {base!r}"))
         base = {}
     base = copy.deepcopy(base)
-    job = base.pop("job", jobs.DEFAULT_JOB)
+    job = base.pop("job", get_registry().default(JOB_KIND))
     job_cls = None
     try:
         job_cls = get_registry().get(JOB_KIND, job, "base.job")

@@ -1,6 +1,8 @@
 """Back-end ``clarabel``: Clarabel, an interior-point method (homogeneous embedding)."""
 
-from .base import Backend
+from schemelab import hookimpl
+from schemelab.backend import Backend
+
 from ._qpsolvers import solver
 
 BACKEND = Backend(
@@ -12,3 +14,8 @@ BACKEND = Backend(
     summary="Clarabel, an interior-point method (homogeneous embedding)",
     solve=solver("clarabel"),
 )
+
+
+@hookimpl
+def schemelab_register_backends(register):
+    register(BACKEND)

@@ -2,7 +2,8 @@
 
 import numpy as np
 
-from .base import Backend, Problem, RawResult
+from schemelab import hookimpl
+from schemelab.backend import Backend, Problem, RawResult
 
 TOLERANCES = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
 
@@ -22,3 +23,8 @@ def solve(problem: Problem, tolerances: dict) -> RawResult:
 BACKEND = Backend(name="scipy-highs", distribution="scipy", modules=("scipy",), solves=("lp",),
                   tolerances=TOLERANCES, summary="scipy's linprog with HiGHS (simplex or IPM), LPs only",
                   solve=solve)
+
+
+@hookimpl
+def schemelab_register_backends(register):
+    register(BACKEND)

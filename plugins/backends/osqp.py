@@ -1,6 +1,8 @@
 """Back-end ``osqp``: OSQP, ADMM with solution polishing."""
 
-from .base import Backend
+from schemelab import hookimpl
+from schemelab.backend import Backend
+
 from ._qpsolvers import solver
 
 BACKEND = Backend(
@@ -12,3 +14,8 @@ BACKEND = Backend(
     summary="OSQP, ADMM with solution polishing",
     solve=solver("osqp"),
 )
+
+
+@hookimpl
+def schemelab_register_backends(register):
+    register(BACKEND)

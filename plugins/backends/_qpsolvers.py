@@ -7,7 +7,8 @@ import warnings
 import numpy as np
 import scipy.sparse as sp
 
-from .base import Problem, RawResult, quiet_stdout
+from schemelab.backend import Problem, RawResult, quiet_stdout
+
 
 
 def _status_of(solution) -> tuple[str, int]:

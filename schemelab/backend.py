@@ -1,4 +1,4 @@
-"""What a back-end is, the problems it solves and what it returns.
+"""The QP/LP back-end interface: what a back-end is, the problems it solves and what it returns (a leaf).
 
 Problems are posed as
 

@@ -1,6 +1,8 @@
 """Back-end ``piqp``: PIQP, a proximal interior-point method (sparse)."""
 
-from .base import Backend
+from schemelab import hookimpl
+from schemelab.backend import Backend
+
 from ._qpsolvers import solver
 
 BACKEND = Backend(
@@ -12,3 +14,8 @@ BACKEND = Backend(
     summary="PIQP, a proximal interior-point method (sparse)",
     solve=solver("piqp"),
 )
+
+
+@hookimpl
+def schemelab_register_backends(register):
+    register(BACKEND)

@@ -1,6 +1,8 @@
 """Back-end ``highs``: HiGHS through qpsolvers (highspy), for QPs and LPs; the LP solver scipy calls is scipy-highs."""
 
-from .base import Backend
+from schemelab import hookimpl
+from schemelab.backend import Backend
+
 from ._qpsolvers import solver
 
 BACKEND = Backend(
@@ -12,3 +14,8 @@ BACKEND = Backend(
     summary="HiGHS through qpsolvers (highspy), for QPs and LPs; the LP solver scipy calls is scipy-highs",
     solve=solver("highs"),
 )
+
+
+@hookimpl
+def schemelab_register_backends(register):
+    register(BACKEND)

@@ -1,6 +1,8 @@
 """Back-end ``scs``: SCS, ADMM on the homogeneous self-dual embedding."""
 
-from .base import Backend
+from schemelab import hookimpl
+from schemelab.backend import Backend
+
 from ._qpsolvers import solver
 
 BACKEND = Backend(
@@ -12,3 +14,8 @@ BACKEND = Backend(
     summary="SCS, ADMM on the homogeneous self-dual embedding",
     solve=solver("scs"),
 )
+
+
+@hookimpl
+def schemelab_register_backends(register):
+    register(BACKEND)

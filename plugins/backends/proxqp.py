@@ -1,6 +1,8 @@
 """Back-end ``proxqp``: ProxQP (proxsuite), an augmented-Lagrangian method; fails LPs (P = 0): see the contract tests."""
 
-from .base import Backend
+from schemelab import hookimpl
+from schemelab.backend import Backend
+
 from ._qpsolvers import solver
 
 BACKEND = Backend(
@@ -12,3 +14,8 @@ BACKEND = Backend(
     summary="ProxQP (proxsuite), an augmented-Lagrangian method; fails LPs (P = 0): see the contract tests",
     solve=solver("proxqp"),
 )
+
+
+@hookimpl
+def schemelab_register_backends(register):
+    register(BACKEND)

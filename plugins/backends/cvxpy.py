@@ -3,7 +3,8 @@
 import numpy as np
 import scipy.sparse as sp
 
-from .base import Backend, Problem, RawResult
+from schemelab import hookimpl
+from schemelab.backend import Backend, Problem, RawResult
 
 TOLERANCES = {"solver": "CLARABEL", "tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10}
 
@@ -34,3 +35,8 @@ def solve(problem: Problem, tolerances: dict) -> RawResult:
 
 BACKEND = Backend(name="cvxpy", distribution="cvxpy", modules=("cvxpy",), solves=("qp", "lp"),
                   tolerances=TOLERANCES, summary="cvxpy's modelling layer calling Clarabel", solve=solve)
+
+
+@hookimpl
+def schemelab_register_backends(register):
+    register(BACKEND)

@@ -1,0 +1,1 @@
+"""The built-in QP/LP back-ends: one module each, registered through ``schemelab_register_backends``."""

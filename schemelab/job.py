@@ -1,0 +1,33 @@
+"""The study job interface: what a study case does (a run, a benchmark), ``base.job`` in a study file.
+
+Jobs register through the hook ``schemelab_register_jobs``; the built-ins live in plugins/jobs/. This
+module is a leaf: it imports nothing of the lab, so the registry can check a job class without
+importing the study runner.
+"""
+
+from __future__ import annotations
+
+import abc
+from pathlib import Path
+from typing import ClassVar
+
+
+class Job(abc.ABC):
+    """A kind of study case. ``name`` is what ``base.job`` says; ``writes_config``: whether
+    :meth:`execute` writes the case's config.yaml itself (a run does, with its versions)."""
+
+    name: ClassVar[str]
+    summary: ClassVar[str] = ""
+    writes_config: ClassVar[bool] = False
+    #: the job of a study that names none (one registered job at most says so)
+    default: ClassVar[bool] = False
+
+    @classmethod
+    @abc.abstractmethod
+    def resolve(cls, config: dict, base_dir: Path) -> dict:
+        """The case's configuration with every default filled in; raises ConfigError on a bad one."""
+
+    @classmethod
+    @abc.abstractmethod
+    def execute(cls, config: dict, directory: Path) -> None:
+        """Do the case's work, writing its outputs into ``directory``; raise on failure."""
