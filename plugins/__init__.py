@@ -25,7 +25,7 @@ schemelab_plugins = (
     "schemelab_plugins.models.grid",
     "schemelab_plugins.models.jko_transport",
     "schemelab_plugins.models.lagrangian_1d",
-    "schemelab_plugins.models.granular",
+    "schemelab_plugins.models.granular.model",
     "schemelab_plugins.metrics.conservation",
     "schemelab_plugins.metrics.max_density",
     "schemelab_plugins.metrics.kinetic_energy",

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import logging
 import math
 import sys
@@ -24,11 +25,14 @@ def _run(args) -> int:
     s = result.summary
     pictures = []
     if not args.no_plot:
-        from .plot import plot_density, plot_result_grains
+        from .plot import plot_density
+        from .registry import get_registry
 
         pictures.append(plot_density(result, result.output_dir / "density.png"))
-        if "positions" in result.outputs:
-            pictures.append(plot_result_grains(result, result.output_dir / "grains.png"))
+        model = get_registry().model_of(result.config)
+        if model.picture:
+            pictures.append(model.draw(result.grid, result.times, result.density, result.outputs, result.config,
+                                       result.output_dir / model.picture))
     print(f"{s['steps']} steps in {s['wall_time']:.2f} s; mass drift {s['largest_mass_drift']:.2e}, "
           f"momentum drift {s['largest_momentum_drift']:.2e}, max density {s['largest_max_density']:.12g}")
     print(f"outputs in {result.output_dir}/: config.yaml diagnostics.csv fields.nc summary.json"
@@ -71,7 +75,8 @@ def _plot(args) -> int:
         from .plot import plot_run
 
         paths = plot_run(directory, wanted=args.times, gif=not args.no_gif, mp4=args.mp4,
-                         pressure_window=args.pressure_window, grains_colour=args.grains_colour)
+                         pressure_window=args.pressure_window,
+                         **({} if args.grains_colour is None else {"colour": args.grains_colour}))
     else:
         raise ConfigError(("directory", f"{directory} holds neither a run (fields.nc) nor a study (results.csv)"))
     print("wrote " + (", ".join(str(p) for p in paths) if paths else "nothing (the study's report has no plots)"))
@@ -120,12 +125,12 @@ def _numbers(option: str, least: int, most: int | None = None):
     return parse
 
 
-def _bench(args) -> int:
-    from .registry import JOB_KIND, get_registry
+def _job_command(job, args) -> int:
+    """A job's own subcommand (:attr:`schemelab.job.Job.command`): its configuration from the
+    arguments, resolved as a study would, executed into the output directory."""
     from .rundir import prepare
 
-    job = get_registry().get(JOB_KIND, "bench")
-    config = job.resolve({"large": args.large}, Path.cwd())
+    config = job.resolve(job.config_from_arguments(args), Path.cwd())
     job.execute(config, prepare(args.output))
     return 0
 
@@ -175,24 +180,35 @@ def build_parser() -> argparse.ArgumentParser:
                         help="sum the impulse pressure over the outputs in [T0, T1] (default: the whole run)")
     plot_p.add_argument("--no-gif", action="store_true", help="do not write density.gif")
     plot_p.add_argument("--mp4", action="store_true", help="also write density.mp4 (ffmpeg from imageio-ffmpeg)")
-    plot_p.add_argument("--grains-colour", choices=("speed", "group"), default="speed",
-                        help="a granular run's grains.png: discs coloured by speed (default) or by group")
+    plot_p.add_argument("--grains-colour", default=None, metavar="BY",
+                        help="what the model's own picture colours its particles by (granular: speed, the "
+                             "default, or group)")
     plot_p.set_defaults(func=_plot)
     plugins_p = sub.add_parser("plugins", help="list registered variants, their options and the back-ends")
     plugins_p.add_argument("--format", choices=("text", "markdown"), default="text",
                            help="markdown: the reference page of the documentation (docs/reference/plugins.md)")
     plugins_p.set_defaults(func=_plugins)
-    bench_p = sub.add_parser("bench", help="the speed benchmark (Example 2 per h against the naive QP baseline, "
-                                           "the granular model): a table and DIR/bench.json")
-    bench_p.add_argument("-o", "--output", default="bench", help="output directory (default: bench)")
-    bench_p.add_argument("--large", action="store_true",
-                         help="also h = 0.15 and the granular Example 2 (2 x 5220 discs; minutes)")
-    bench_p.set_defaults(func=_bench)
+    from .registry import JOB_KIND, get_registry
+
+    registry = get_registry()
+    for name in registry.names(JOB_KIND):  # the jobs that have a subcommand of their own
+        job = registry.get(JOB_KIND, name)
+        if job.command:
+            job_p = sub.add_parser(job.command, help=job.command_help or job.summary)
+            job_p.add_argument("-o", "--output", default=job.command,
+                               help=f"output directory (default: {job.command})")
+            job.add_arguments(job_p)
+            job_p.set_defaults(func=functools.partial(_job_command, job))
     return parser
 
 
 def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
+    try:
+        parser = build_parser()
+    except SchemelabError as exc:  # a broken plugin (a name registered twice): one line, before any command
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    args = parser.parse_args(argv)
     args.argv = argv
     logging.basicConfig(format="%(levelname)s %(name)s: %(message)s",
                         level=(logging.WARNING, logging.INFO, logging.DEBUG)[min(args.verbose, 2)])

@@ -82,21 +82,11 @@ def sticky_blocks_fields(grid: Grid, blocks, t: float) -> tuple[np.ndarray, np.n
 
 
 def saturated_blocks(config: dict) -> list[tuple[float, float, float]] | None:
-    """``[(lower, upper, velocity), ...]`` of a 1D configuration made of saturated blocks, else None:
-    its initial boxes of density 1, or a granular run's box groups of rods filling their box
-    (count × 2r = its length, ``max_fraction`` 1)."""
-    if config.get("model") == "granular":
-        section = config["granular"]
-        r, groups = section["radius"], section["groups"]
-        if section["max_fraction"] != 1.0 or any(
-                g["shape"] != "box" or abs(g["count"] * 2 * r - (g["upper"][0] - g["lower"][0])) > 1e-9 * r
-                for g in groups):
-            return None
-        return [(g["lower"][0], g["upper"][0], g["velocity"][0]) for g in groups]
-    patches = config.get("initial") or []
-    if not patches or any(p["shape"] != "box" or p["density"] != 1.0 or len(p["lower"]) != 1 for p in patches):
-        return None
-    return [(p["lower"][0], p["upper"][0], p["velocity"][0]) for p in patches]
+    """``[(lower, upper, velocity), ...]`` of a 1D run made of saturated blocks, else None, as the run's
+    model reads its configuration (:meth:`schemelab.model.Model.saturated_blocks`)."""
+    from .registry import get_registry
+
+    return get_registry().model_of(config).saturated_blocks(config)
 
 
 def rigid_collision(mass_a: float, v_a: float, mass_b: float, v_b: float, e: float) -> tuple[float, float]:

@@ -22,6 +22,19 @@ class Job(abc.ABC):
     #: the job of a study that names none (one registered job at most says so)
     default: ClassVar[bool] = False
 
+    #: the subcommand of ``schemelab`` that runs this job outside a study (``schemelab bench``), or None
+    command: ClassVar[str | None] = None
+    command_help: ClassVar[str] = ""
+
+    @classmethod
+    def add_arguments(cls, parser) -> None:
+        """Add the subcommand's own arguments to its argparse ``parser`` (``-o/--output`` is the CLI's)."""
+
+    @classmethod
+    def config_from_arguments(cls, args) -> dict:
+        """The job's configuration (what a study's ``base`` would give) from the parsed arguments."""
+        return {}
+
     @classmethod
     @abc.abstractmethod
     def resolve(cls, config: dict, base_dir: Path) -> dict:

@@ -25,6 +25,8 @@ class Metric:
     name: ClassVar[str]
     summary: ClassVar[str] = ""
     needs_reference: ClassVar[bool] = False
+    #: whether a study that names no metrics computes this one (in registration order)
+    in_default_study: ClassVar[bool] = False
 
     @dataclass
     class Options:

@@ -32,6 +32,13 @@ class CaseOutputs:
         return yaml.safe_load((self.directory / "config.yaml").read_text())
 
     @cached_property
+    def model(self) -> type:
+        """The run's model class (from the registry, as config.yaml names it)."""
+        from .registry import get_registry
+
+        return get_registry().model_of(self.config)
+
+    @cached_property
     def summary(self) -> dict:
         return json.loads((self.directory / "summary.json").read_text())
 

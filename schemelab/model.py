@@ -35,6 +35,47 @@ class Model:
     restitution: float = 0.0
     #: dotted keys of the model's sections that must not change when a run is resumed
     resume_keys: ClassVar[tuple[str, ...]] = ()
+    #: file name of the model's own picture of a run (:meth:`draw`; grains.png of a particle model),
+    #: or "" when the common pictures (density, pressure, diagnostics) say everything
+    picture: ClassVar[str] = ""
+    picture_caption: ClassVar[str] = ""  # what the picture shows, for a study's report
+
+    @classmethod
+    def draw(cls, grid: Grid, times, density, outputs: dict, config: dict, path, wanted=None, title: str = "",
+             **style):
+        """Draw the model's own picture of a run into ``path`` and return it.
+
+        Parameters
+        ----------
+        grid, times, density
+            The run's grid, output times and densities ``(n_out, *grid.shape)``.
+        outputs
+            The model's own outputs (:meth:`output_variables`) at every output, ``name -> (n_out, ...)``.
+        config
+            The run's resolved configuration (config.yaml).
+        path, wanted, title
+            Where to draw, the output times wanted (None: the model chooses), the run's name for the
+            picture's title.
+        style
+            Options of ``schemelab plot`` for the picture (``colour``: what the particles are coloured by).
+        """
+        raise NotImplementedError(f"model {cls.name} has no picture of its own")
+
+    @classmethod
+    def saturated_blocks(cls, config: dict) -> list[tuple[float, float, float]] | None:
+        """``[(lower, upper, velocity), ...]`` of a 1D run made of saturated blocks, else None: the exact
+        reference of the sticky-blocks and block-velocities metrics (Proposition 3). The default reads
+        the common ``initial`` patches: boxes of density 1."""
+        patches = config.get("initial") or []
+        if not patches or any(p["shape"] != "box" or p["density"] != 1.0 or len(p["lower"]) != 1 for p in patches):
+            return None
+        return [(p["lower"][0], p["upper"][0], p["velocity"][0]) for p in patches]
+
+    @classmethod
+    def example(cls) -> dict | None:
+        """A small configuration of this model that runs in about a second: what the contract test
+        runs, resumes and draws for every registered model (None: the model gives none)."""
+        return None
 
     @classmethod
     def default_variants(cls, registry) -> dict[str, str]:

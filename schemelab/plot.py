@@ -23,7 +23,6 @@ from .grid import Grid
 
 MAX_FRAMES = 120
 MAX_SNAPSHOTS = 12
-MAX_GRAIN_ROWS = 6  # rows of density beside grains, when the times are not given
 OVERSHOOT = 1 + 1e-9  # densities above this are drawn as an overshoot
 QUIVER_ARROWS = 18  # arrows per axis at most
 PANEL_WIDTH = 3.2  # inches, of each map of a 2D domain
@@ -39,7 +38,7 @@ def _images(grid: Grid, field: np.ndarray) -> np.ndarray:
     return field if grid.dim == 2 else field.mean(axis=3)
 
 
-def _density_map():
+def density_map():
     return plt.get_cmap("viridis").with_extremes(over="red")
 
 
@@ -60,11 +59,11 @@ def choose_outputs(times: np.ndarray, wanted=None, most: int = MAX_SNAPSHOTS) ->
     return np.unique(chosen)
 
 
-def _extent(grid):
+def extent(grid):
     return (grid.lower[0], grid.upper[0], grid.lower[1], grid.upper[1])
 
 
-def _panels(grid: Grid, rows: int, cols: int, gap: float = PANEL_GAP, right: float = PANEL_GAP):
+def panels(grid: Grid, rows: int, cols: int, gap: float = PANEL_GAP, right: float = PANEL_GAP):
     """A figure of rows × cols maps of the domain, PANEL_WIDTH inches wide and as tall as the domain's
     aspect makes them, ``gap`` inches apart across and PANEL_GAP down, with ``right`` inches on the
     right for a colour bar. A fixed geometry instead of constrained layout, whose measuring of every
@@ -81,7 +80,7 @@ def _panels(grid: Grid, rows: int, cols: int, gap: float = PANEL_GAP, right: flo
     return fig, np.array([[fig.add_subplot(cells[i, j]) for j in range(cols)] for i in range(rows)])
 
 
-def _bar_beside(fig, axes, mappable, **kwargs):
+def bar_beside(fig, axes, mappable, **kwargs):
     """A colour bar 0.15 inch right of the column ``axes`` (top to bottom), 0.2 inch wide."""
     top, bottom = axes[0].get_position(), axes[-1].get_position()
     fig_width = fig.get_figwidth()
@@ -136,17 +135,17 @@ def plot_snapshots(grid: Grid, times, density, momentum, path, wanted=None, titl
         n = len(times)
         cols = min(n, 4)
         rows = -(-n // cols)
-        fig, axes = _panels(grid, rows, cols, right=1.4)
+        fig, axes = panels(grid, rows, cols, right=1.4)
         for ax, t, rho, flow in zip(axes.flat, times, images, flows):
-            image = ax.imshow(rho.T, origin="lower", extent=_extent(grid), vmin=0, vmax=OVERSHOOT,
-                              cmap=_density_map(), interpolation="nearest")
+            image = ax.imshow(rho.T, origin="lower", extent=extent(grid), vmin=0, vmax=OVERSHOOT,
+                              cmap=density_map(), interpolation="nearest")
             _quiver(ax, grid, rho, flow)
             ax.set_title(f"t = {t:.3g}" + (f", max ρ = {rho.max():.6g}" if rho.max() > OVERSHOOT else ""))
             ax.set_xlabel("x")
             ax.set_ylabel("y")
         for ax in list(axes.flat)[n:]:
             ax.axis("off")
-        _bar_beside(fig, axes[:, -1], image, extend="max",
+        bar_beside(fig, axes[:, -1], image, extend="max",
                     label="density ρ" + (" (z-average)" if grid.dim == 3 else "") + "; red: ρ > 1")
         fig.suptitle(title or "density (arrows: velocity where ρ > 0.05)")
     fig.savefig(rundir.target(path), dpi=100)
@@ -157,110 +156,6 @@ def plot_snapshots(grid: Grid, times, density, momentum, path, wanted=None, titl
 def plot_density(result, path, wanted=None) -> Path:
     """Snapshots of a :class:`~schemelab.runner.Result`."""
     return plot_snapshots(result.grid, result.times, result.density, result.momentum, path, wanted)
-
-
-def plot_result_grains(result, path, wanted=None) -> Path:
-    """:func:`plot_grains` of a granular model's :class:`~schemelab.runner.Result`."""
-    return plot_grains(result.grid, result.times, result.density, result.positions, result.velocities,
-                       result.config["granular"]["radius"], path, wanted)
-
-
-def plot_grains(grid: Grid, times, density, positions, velocities, radius: float, path, wanted=None,
-                title: str = "", density_label: str = "coarse-grained density", group=None) -> Path:
-    """The coarse-grained density beside the grains it comes from (Figures 3–6 of the paper).
-
-    2D: one row per chosen output, the density on the left and the discs on the right (drawn to
-    scale, coloured by speed on one scale for every row). 1D: the density profiles on the left and
-    a space–time diagram of the rods on the right (each output's rods as segments at height t).
-    ``positions`` and ``velocities`` are (n_out, N, d); ``density`` (n_out, *grid.shape) may be another
-    model's (the macro–micro comparison), at the same output times. ``group`` (N,): colour the 2D
-    discs by group (one colour per group) instead of by speed.
-    """
-    from matplotlib.collections import EllipseCollection, LineCollection
-    from matplotlib.colors import ListedColormap
-
-    path = Path(path)
-    chosen = choose_outputs(times, wanted, MAX_GRAIN_ROWS)
-    times = np.asarray(times)
-    if grid.dim == 1:
-        fig, (ax_rho, ax_rods) = plt.subplots(1, 2, figsize=(12, 4.8), layout="constrained")
-        colours = plt.cm.viridis(np.linspace(0, 1, len(chosen)))
-        for k, colour in zip(chosen, colours):
-            ax_rho.plot(grid.axes[0], density[k], color=colour, label=f"t = {times[k]:.3g}")
-        ax_rho.axhline(1.0, color="grey", lw=0.8, ls="--")
-        ax_rho.set_ylim(0, max(1.05, float(density[chosen].max()) * 1.02))
-        ax_rho.set(xlabel="x", ylabel=density_label)
-        ax_rho.legend(fontsize="small", ncol=2)
-        x = positions[..., 0]
-        segments = np.stack([np.stack([x - radius, x + radius], axis=-1),
-                             np.broadcast_to(times[:, None, None], x.shape + (2,))], axis=-1).reshape(-1, 2, 2)
-        u = velocities[..., 0].ravel()
-        fastest = float(np.abs(u).max()) or 1.0
-        rods = LineCollection(segments, array=u, cmap="coolwarm", norm=plt.Normalize(-fastest, fastest),
-                              linewidths=2)
-        ax_rods.add_collection(rods)
-        ax_rods.set(xlim=(grid.lower[0], grid.upper[0]), ylim=(times[0], times[-1] + 1e-12), xlabel="x",
-                    ylabel="t", title="rods (space–time)")
-        fig.colorbar(rods, ax=ax_rods, label="velocity u")
-    else:
-        rows = len(chosen)
-        fig, axes = _panels(grid, rows, 2, gap=2.0, right=1.4)
-        ticks = None
-        if group is None:
-            values, cmap = np.linalg.norm(velocities[chosen], axis=-1), "plasma"
-            norm, label = plt.Normalize(0.0, float(values.max()) or 1.0), "grain speed |u|"
-        else:
-            groups = np.unique(group).astype(int)
-            values = np.broadcast_to(np.searchsorted(groups, group), (len(chosen), group.size))
-            cmap = ListedColormap([plt.cm.tab10(n % 10) for n in range(groups.size)])
-            norm, label, ticks = plt.Normalize(-0.5, groups.size - 0.5), "group (granular.groups index)", groups
-        for (ax_rho, ax_grains), k, s in zip(axes, chosen, values):
-            image = ax_rho.imshow(density[k].T, origin="lower", extent=_extent(grid), vmin=0, vmax=OVERSHOOT,
-                                  cmap=_density_map(), interpolation="nearest")
-            ax_rho.set_title(f"t = {times[k]:.3g}: {density_label}", fontsize="small")
-            discs = EllipseCollection(2 * radius, 2 * radius, 0.0, units="xy", offsets=positions[k],
-                                      offset_transform=ax_grains.transData, array=s, cmap=cmap, norm=norm)
-            ax_grains.add_collection(discs)
-            ax_grains.set(xlim=(grid.lower[0], grid.upper[0]), ylim=(grid.lower[1], grid.upper[1]), aspect="equal")
-            ax_grains.set_title(f"t = {times[k]:.3g}: {positions.shape[1]} grains", fontsize="small")
-            for ax in (ax_rho, ax_grains):
-                ax.set(xlabel="x", ylabel="y")
-        _bar_beside(fig, axes[:, 0], image, extend="max", label="density; red: > 1")
-        bar = _bar_beside(fig, axes[:, 1], discs, label=label)
-        if ticks is not None:
-            bar.set_ticks(range(ticks.size), labels=[str(n) for n in ticks])
-    fig.suptitle(title or "coarse-grained density and grains")
-    fig.savefig(rundir.target(path), dpi=100)
-    plt.close(fig)
-    return path
-
-
-def plot_macro_micro_curves(curves: dict[str, np.ndarray], path, title: str = "") -> Path:
-    """The macro–micro comparison over time (see the ``macro-micro`` metric): distances, saturated areas,
-    kinetic energies and the x-velocity of the centre of mass of each cloud."""
-    path = Path(path)
-    t = curves["t"]
-    fig, axes = plt.subplots(4, 1, figsize=(8, 11), sharex=True, layout="constrained")
-    axes[0].plot(t, curves["l1"], label="L1")
-    axes[0].plot(t, curves["w2"], label="W2")
-    axes[0].set_ylabel("distance, macro to micro")
-    panels = ((axes[1], "saturated_area", "saturated area"), (axes[2], "kinetic_energy", "kinetic energy"))
-    for ax, key, label in panels:
-        for model, style in (("macro", "-"), ("micro", "--")):
-            ax.plot(t, curves[f"{key}_{model}"], style, label=model)
-        ax.set_ylabel(label)
-    for side, colour in (("left", "C0"), ("right", "C1")):
-        for model, style in (("macro", "-"), ("micro", "--")):
-            axes[3].plot(t, curves[f"com_ux_{side}_{model}"], style, color=colour, label=f"{side} cloud, {model}")
-    axes[3].set_ylabel("centre-of-mass velocity (x)")
-    axes[3].set_xlabel("t")
-    for ax in axes:
-        ax.legend(fontsize="small")
-        ax.grid(True, alpha=0.3)
-    fig.suptitle(title or "macroscopic scheme against the granular model")
-    fig.savefig(rundir.target(path), dpi=100)
-    plt.close(fig)
-    return path
 
 
 def plot_pressure(grid: Grid, times, pressure, tau: float, stride: int, path, window=None) -> Path:
@@ -282,7 +177,7 @@ def plot_pressure(grid: Grid, times, pressure, tau: float, stride: int, path, wi
         ax.set_xlabel("x")
         ax.set_ylabel("Σ π / τ")
     else:
-        image = ax.imshow(_images(grid, total[None])[0].T, origin="lower", extent=_extent(grid), cmap="magma")
+        image = ax.imshow(_images(grid, total[None])[0].T, origin="lower", extent=extent(grid), cmap="magma")
         fig.colorbar(image, ax=ax, shrink=0.8, label="Σ π / τ")
         ax.set_xlabel("x")
         ax.set_ylabel("y")
@@ -350,8 +245,8 @@ def _frames(grid: Grid, times, density, frames):
             artist.set_ydata(values)
     else:
         data = _images(grid, density)
-        artist = ax.imshow(data[0].T, origin="lower", extent=_extent(grid), vmin=0, vmax=OVERSHOOT,
-                           cmap=_density_map(), interpolation="nearest", animated=True)
+        artist = ax.imshow(data[0].T, origin="lower", extent=extent(grid), vmin=0, vmax=OVERSHOOT,
+                           cmap=density_map(), interpolation="nearest", animated=True)
         fig.colorbar(artist, ax=ax, shrink=0.8, extend="max", label="density ρ; red: ρ > 1")
         ax.set_xlabel("x")
         ax.set_ylabel("y")
@@ -405,9 +300,10 @@ def animate_density(grid: Grid, times, density, path, fps: int = 10) -> Path:
 
 
 def plot_run(directory, wanted=None, gif: bool = True, mp4: bool = False, pressure_window=None,
-             grains_colour: str = "speed") -> list[Path]:
-    """density.png, pressure.png, diagnostics.png, grains.png (a granular run; discs coloured by
-    ``grains_colour``, speed or group) and (optionally) density.gif / density.mp4 of a run."""
+             **style) -> list[Path]:
+    """density.png, pressure.png, diagnostics.png, the model's own picture if it has one
+    (:meth:`schemelab.model.Model.draw`, with ``style``) and (optionally) density.gif / density.mp4 of
+    a run."""
     from .metrics import CaseOutputs
 
     run = CaseOutputs(Path(directory))
@@ -417,17 +313,16 @@ def plot_run(directory, wanted=None, gif: bool = True, mp4: bool = False, pressu
     pressure = run.pressure.reshape((len(times), *grid.shape))
     time = run.config["time"]
     stride = max(1, round(time["output_every"] / time["tau"]))
-    name = f"{run.config.get('model', 'grid')} run {run.directory.name}"
+    model = run.model
+    name = f"{model.name} run {run.directory.name}"
     paths = [plot_snapshots(grid, times, density, momentum, run.directory / "density.png", wanted,
                             title=f"{name}: density"),
              plot_pressure(grid, times, pressure, time["tau"], stride, run.directory / "pressure.png",
                            pressure_window),
              plot_diagnostics(run.diagnostics, run.directory / "diagnostics.png", title=f"{name}: diagnostics")]
-    if "positions" in run.outputs:
-        paths.append(plot_grains(grid, times, density, run.outputs["positions"], run.outputs["velocities"],
-                                 run.config["granular"]["radius"], run.directory / "grains.png", wanted,
-                                 title=f"{name}: density and grains",
-                                 group=run.outputs["group"][0] if grains_colour == "group" else None))
+    if model.picture:
+        paths.append(model.draw(grid, times, density, run.outputs, run.config, run.directory / model.picture,
+                                wanted, title=name, **style))
     if gif:
         paths.append(animate_density(grid, times, density, run.directory / "density.gif"))
     if mp4:

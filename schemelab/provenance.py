@@ -5,17 +5,25 @@ from __future__ import annotations
 import functools
 import hashlib
 import platform
+import re
 import subprocess
 import sys
 from importlib import metadata
 from pathlib import Path
 
-#: Distributions whose versions every run records (besides its model's back-ends).
-RECORDED = ("schemelab", "numpy", "scipy", "POT", "cvxpy", "qpsolvers", "matplotlib", "netCDF4", "pluggy")
+def recorded() -> tuple[str, ...]:
+    """Distributions whose versions every run records (besides its model's back-ends): schemelab and
+    its runtime dependencies, as its metadata declares them (extras left out)."""
+    names = []
+    for requirement in metadata.requires("schemelab") or ():
+        if "extra ==" not in requirement:
+            names.append(re.match(r"[A-Za-z0-9_.-]+", requirement).group(0))
+    return ("schemelab", *names)
 
 
-def package_versions(names=RECORDED) -> dict[str, str]:
+def package_versions(names=None) -> dict[str, str]:
     """Installed versions, read from the distributions' metadata (nothing is imported)."""
+    names = recorded() if names is None else names
     versions = {"python": platform.python_version()}
     for name in names:
         try:

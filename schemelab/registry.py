@@ -136,6 +136,10 @@ class Registry:
     def provider(self, kind: str, name: str) -> str:
         return self.entries[kind][name].provider
 
+    def model_of(self, config: dict) -> type:
+        """The model class a (resolved) run configuration names, or the default model."""
+        return self.get(MODEL_KIND, config.get("model", self.default(MODEL_KIND)), "model")
+
 
 def _provider_names(pm: pluggy.PluginManager, listed_by: dict[str, object]) -> dict[int, str]:
     """``id(plugin)`` -> "project (entry point 'name')", "project (module 'dotted.name')" for a module

@@ -7,7 +7,7 @@
 # 0.001 filling the blocks (Newton's law per contact). The grid scheme sums each collision's
 # impulse over its steps (Step 1's velocity change plus Step 3's displacement / tau) and gives
 # e times the sum once, when the cluster receives no more impulse
-# (schemelab_plugins/models/_restitution.py). block-velocities: the velocity of each block's
+# (schemelab_plugins/models/_grid_restitution.py). block-velocities: the velocity of each block's
 # slice of the mass at t = 0.5 against the law, the kinetic energy, the collision outputs.
 title: "The restitution law in every model"
 base:

@@ -12,23 +12,49 @@ import schemelab
 from schemelab.errors import SolverError
 from schemelab.model import Model
 from schemelab.registry import JOB_KIND, MODEL_KIND, get_registry
-from schemelab.steps import STEP_KINDS, Observer, StepContext
+from schemelab.steps import Observer, StepContext
 from tests.conftest import blocks_1d
 
 ROOT = Path(__file__).resolve().parent.parent
 CORE = sorted((ROOT / "schemelab").rglob("*.py"))
 
 
-def test_the_core_names_no_variant():
-    """No step variant's name appears as a string in the core's code (docstrings and comments aside)."""
+#: Words that are both a plugin's name or a model's option and the core's own vocabulary: the run command
+#: and API function (job "run"), the state's field and an absent value (Step 4 "momentum", variants
+#: "none"), the common initial patches' keys (a disc's "radius", a patch's "velocity"), the back-end kind
+#: and a baseline's tolerance.
+CORE_WORDS = {"run", "momentum", "none", "velocity", "radius", "backend", "tolerance"}
+
+
+def model_option_keys(registry) -> set[str]:
+    """Every model's section names and the fields of the options dataclasses (``*Options``) its module declares."""
+    import dataclasses
+    import sys
+
+    keys = set()
+    for name in registry.names(MODEL_KIND):
+        cls = registry.get(MODEL_KIND, name)
+        keys.update(cls.sections)
+        for value in vars(sys.modules[cls.__module__]).values():
+            if (isinstance(value, type) and dataclasses.is_dataclass(value) and value.__module__ == cls.__module__
+                    and value.__name__.endswith("Options")):
+                keys.update(field.name for field in dataclasses.fields(value))
+    return keys
+
+
+def test_the_core_names_no_plugin():
+    """No registered name of any kind (models, step variants, metrics, jobs, back-ends, presets) and no
+    model's section or option key appears as a string in the core's code (docstrings and comments
+    aside): what is particular to a plugin is asked of the plugin (a model's pictures and exact
+    blocks, a job's subcommand, the default model, job, preset and metrics)."""
     registry = get_registry()
-    # "none" and "momentum" are also the words of the state itself (a field, an absent value)
-    names = {name for kind in STEP_KINDS for name in registry.names(kind)} - {"none", "momentum"}
+    names = {name for kind in registry.entries for name in registry.names(kind)} | model_option_keys(registry)
+    assert {"granular", "grid", "bench", "piqp", "recommended", "macro-micro", "radius"} <= names
     for path in CORE:
         code = re.sub(r'"""[\s\S]*?"""', "", path.read_text())
         code = "\n".join(line.split("#")[0] for line in code.splitlines())
-        for name in names:
-            assert f'"{name}"' not in code and f"'{name}'" not in code, f"{path.name} names {name}"
+        for name in names - CORE_WORDS:
+            assert f'"{name}"' not in code and f"'{name}'" not in code, f"{path.relative_to(ROOT)} names {name}"
 
 
 def test_jobs_are_plugins():

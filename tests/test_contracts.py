@@ -182,3 +182,33 @@ def test_backends_declare_what_they_solve():
     assert "did you mean 'piqp'" in backends.check_backend("pqip")
     assert backends.check_backend(["piqp", "clarabel"]) is None
     assert "scipy-highs" in LP_BACKENDS and "scipy-highs" not in QP_BACKENDS
+
+
+# --- every registered model: run, resume, draw ----------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", REGISTRY.names("model"))
+def test_model_contract_run_resume_plot(name, tmp_path):
+    """Every registered model gives a small example (:meth:`Model.example`) that runs with mass kept to
+    round-off, resumes bit for bit from a checkpoint half-way (the model's internal state included),
+    and is drawn by ``schemelab plot`` with the model's own picture where it has one."""
+    import schemelab
+    from schemelab.plot import plot_run
+
+    model = REGISTRY.get("model", name)
+    config = model.example()
+    assert config is not None and config["model"] == name, f"model {name} gives no example"
+    straight = schemelab.run(config, tmp_path / "straight", progress=False)
+    mass = straight.diagnostics["mass"]
+    assert np.abs(mass - mass[0]).max() <= 1e-12 * mass[0]
+    half = config["time"]["t_end"] / 2
+    schemelab.run(config, tmp_path / "resumed", overrides=[f"time.t_end={half}"], progress=False)
+    resumed = schemelab.run(config, tmp_path / "resumed", resume=True, progress=False)
+    np.testing.assert_array_equal(resumed.density, straight.density)
+    np.testing.assert_array_equal(resumed.momentum, straight.momentum)
+    for output in straight.outputs:
+        np.testing.assert_array_equal(resumed.outputs[output], straight.outputs[output])
+    drawn = {path.name for path in plot_run(tmp_path / "resumed", gif=False)}
+    assert {"density.png", "pressure.png", "diagnostics.png"} <= drawn
+    if model.picture:
+        assert model.picture in drawn and (tmp_path / "resumed" / model.picture).stat().st_size > 0

@@ -10,7 +10,7 @@ from schemelab.errors import SolverError
 from schemelab.grid import Grid
 from schemelab.steps import StepContext
 from schemelab_plugins.congestion._dual_newton import RestrictedInfeasible, solve_dual_newton
-from schemelab_plugins.congestion._neighbour import assemble
+from schemelab_plugins.congestion.neighbour_problem import assemble
 from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
 from tests.test_steps import over_congested, plan_cost_qp
 

@@ -10,7 +10,7 @@ import schemelab
 from schemelab import backends
 from schemelab.errors import SolverError
 from schemelab.registry import BACKEND_KIND, Entry, get_registry
-from schemelab_plugins.models.grid import SplitScheme
+from schemelab_plugins.models.grid import FourStepGridModel
 from tests.conftest import blocks_1d
 
 FAIL_AT = 13  # the symmetric collision's projections start at step 11
@@ -25,7 +25,7 @@ def failing_backends(monkeypatch):
 
     current = {"step": 0}
     failing = set()
-    original_step = SplitScheme.step
+    original_step = FourStepGridModel.step
 
     def step(self, state, ctx):
         current["step"] = ctx.step
@@ -38,7 +38,7 @@ def failing_backends(monkeypatch):
             return original(problem, tolerances)
         return solve
 
-    monkeypatch.setattr(SplitScheme, "step", step)
+    monkeypatch.setattr(FourStepGridModel, "step", step)
     entries = get_registry().entries[BACKEND_KIND]
     for name, entry in list(entries.items()):
         backend = entry.obj

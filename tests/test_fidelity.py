@@ -16,10 +16,10 @@ import schemelab
 from schemelab.grid import Grid
 from schemelab.steps import StepContext
 from schemelab_plugins.congestion._dual_newton import solve_dual_newton
-from schemelab_plugins.congestion._neighbour import assemble
+from schemelab_plugins.congestion.neighbour_problem import assemble
 from schemelab_plugins.congestion.isotonic_1d import Isotonic1DProjection
 from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
-from schemelab_plugins.congestion.neighbour_qp_com import CentredNeighbourQPProjection
+from schemelab_plugins.congestion.neighbour_qp_com import CentreOfMassNeighbourQPProjection
 from schemelab_plugins.reconstruction.momentum import MomentumReconstruction
 from schemelab_plugins.reconstruction.subcell import SubcellReconstruction, subcell_fraction
 from tests.conftest import blocks_1d
@@ -48,7 +48,7 @@ def centre_of_mass_shift(plan):
 def test_centred_newton_equals_an_independent_qp_solve(seed):
     """The restricted QP (13) with Σ ζ_e o_e = 0 by Clarabel through cvxpy (equality constraints as such)."""
     density = interior_patches(seed)
-    projector = CentredNeighbourQPProjection(grid=GRID)
+    projector = CentreOfMassNeighbourQPProjection(grid=GRID)
     problem = projector.prepare(assemble(GRID, density, np.flatnonzero(density > 0)))
     assert problem.n_groups >= 1
     result = solve_dual_newton(problem)
@@ -71,7 +71,7 @@ def test_centred_newton_equals_an_independent_qp_solve(seed):
 @pytest.mark.parametrize("seed", range(3))
 def test_centred_projection_keeps_the_centre_of_mass_off_the_walls(seed):
     density = interior_patches(seed)
-    plan = CentredNeighbourQPProjection(grid=GRID).project(density, CTX)
+    plan = CentreOfMassNeighbourQPProjection(grid=GRID).project(density, CTX)
     assert plan.info["clusters"] >= 1 and plan.info["wall_clusters"] == 0 and plan.info["infeasible_clusters"] == 0
     np.testing.assert_allclose(plan.first_marginal(GRID.size), density, atol=1e-12)
     assert plan.second_marginal(GRID.size).max() <= 1 + 1e-9
@@ -90,7 +90,7 @@ def test_centred_projection_keeps_its_tiny_fluxes(seed):
     density = np.minimum(interior_patches(seed), 1.0)
     spots = rng.choice(np.flatnonzero(density == 1.0), 5, replace=False)
     density[spots] += rng.uniform(0.0, 1e-9, 5)
-    plan = CentredNeighbourQPProjection(grid=GRID).project(density, CTX)
+    plan = CentreOfMassNeighbourQPProjection(grid=GRID).project(density, CTX)
     moved = plan.mass[plan.source != plan.target]
     assert np.count_nonzero(moved < 1e-11) > moved.size / 3
     assert np.abs(centre_of_mass_shift(plan)).max() <= 1e-12 * GRID.h
@@ -101,8 +101,8 @@ def test_centred_projection_through_a_qp_back_end_equals_newton(backend):
     """The back-ends see each equality as two inequalities and neighbour-qp's polish re-solves on the
     supported fluxes: measured densities within 4e-9 of Newton's, centre of mass kept to 5e-16 h."""
     density = interior_patches(0)
-    newton = CentredNeighbourQPProjection(grid=GRID).project(density, CTX)
-    theirs = CentredNeighbourQPProjection(CentredNeighbourQPProjection.Options(backend=backend), GRID).project(
+    newton = CentreOfMassNeighbourQPProjection(grid=GRID).project(density, CTX)
+    theirs = CentreOfMassNeighbourQPProjection(CentreOfMassNeighbourQPProjection.Options(backend=backend), GRID).project(
         density, CTX)
     assert theirs.info["backend"] == backend and theirs.info["clusters"] >= 1
     assert theirs.second_marginal(GRID.size).max() <= 1 + 1e-9
@@ -115,7 +115,7 @@ def test_a_cluster_on_a_wall_keeps_no_constraint_and_says_so():
     low = GRID.flat_index[:, 0] <= 3
     density[low] = 1.0
     density[low & (GRID.flat_index[:, 0] == 0)] = 1.3  # the wall column over-full: only inward is free
-    plan = CentredNeighbourQPProjection(grid=GRID).project(density, CTX)
+    plan = CentreOfMassNeighbourQPProjection(grid=GRID).project(density, CTX)
     assert plan.info["wall_clusters"] == 1 and plan.info["clusters"] == 0
     assert plan.second_marginal(GRID.size).max() <= 1 + 1e-9
 

@@ -14,10 +14,10 @@ from schemelab import run
 from schemelab.config import load_config
 from schemelab.errors import ConfigError, StepError
 from schemelab.grid import Grid
-from schemelab_plugins.models._coarse_grain import coarse_grain
-from schemelab_plugins.models._contact_solver import Tolerance, kkt_residual, project
-from schemelab_plugins.models._contacts import find_contacts
-from schemelab_plugins.models.granular import MISS
+from schemelab_plugins.models.granular._coarse_grain import coarse_grain
+from schemelab_plugins.models.granular._contact_solver import Tolerance, kkt_residual, project
+from schemelab_plugins.models.granular._contacts import find_contacts
+from schemelab_plugins.models.granular.model import MISS
 
 R = 0.1
 
@@ -224,7 +224,7 @@ def test_grains_plot_colours_the_discs_by_group(tmp_path):
     run({"model": "granular", "domain": {"lower": [-2.0, -1.0], "upper": [2.0, 1.0], "h": 0.2},
          "time": {"tau": 0.01, "t_end": 0.1, "output_every": 0.1}, "granular": {"groups": groups}},
         tmp_path / "run", progress=False)
-    plot_run(tmp_path / "run", gif=False, grains_colour="group")
+    plot_run(tmp_path / "run", gif=False, colour="group")
     with Image.open(tmp_path / "run" / "grains.png") as image:
         rgb = np.asarray(image.convert("RGB"), dtype=int).reshape(-1, 3)
     for colour in ((31, 119, 180), (255, 127, 14)):  # tab10: blue, orange
@@ -234,7 +234,7 @@ def test_grains_plot_colours_the_discs_by_group(tmp_path):
 def jammed_packing(n=300):
     """A jittered lattice at area fraction 0.8 compressed from all sides (u = -2q): Gauss-Seidel's hard
     case, the impulses must cross the whole packing within each step."""
-    from schemelab_plugins.models._grain_groups import place_group
+    from schemelab_plugins.models.granular.grain_groups import place_group
 
     half = 0.5 * math.sqrt(n * math.pi * R**2 / 0.8)
     q, _ = place_group({"shape": "box", "lower": [-half, -half], "upper": [half, half], "count": n,

@@ -44,16 +44,16 @@ def one_error_line(outcome):
 
 @pytest.mark.parametrize("exception,step", [(RuntimeError("a plugin's bug"), 5), (MemoryError(), 1)])
 def test_any_exception_is_recorded_as_failed(tmp_path, monkeypatch, exception, step):
-    from schemelab_plugins.models.grid import SplitScheme
+    from schemelab_plugins.models.grid import FourStepGridModel
 
-    real = SplitScheme.step
+    real = FourStepGridModel.step
 
     def failing(self, state, ctx):
         if ctx.step == step:
             raise exception
         return real(self, state, ctx)
 
-    monkeypatch.setattr(SplitScheme, "step", failing)
+    monkeypatch.setattr(FourStepGridModel, "step", failing)
     with pytest.raises(type(exception)):
         schemelab.run(CONFIG, tmp_path)
     summary = summary_of(tmp_path)

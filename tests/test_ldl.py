@@ -1,12 +1,12 @@
-"""schemelab.ldl against scipy's sparse LU and by the properties of nested dissection."""
+"""The sparse LDLᵀ of the dual Newton (schemelab_plugins.congestion._ldl) against scipy's sparse LU and by the properties of nested dissection."""
 
 import numpy as np
 import pytest
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from schemelab import ldl
 from schemelab.errors import SolverError
+from schemelab_plugins.congestion import _ldl as ldl
 
 
 def grid_laplacian(k: int, rng, diagonal_neighbours: bool = True):

@@ -459,9 +459,9 @@ def test_a_signal_surfacing_as_another_exception_is_an_interruption(tmp_path, mo
     """SIGINT inside a numba kernel comes out as ``SystemError: ... returned a result with an exception
     set``: the run's record says interrupted, not failed."""
     from schemelab import runner
-    from schemelab_plugins.models.grid import SplitScheme
+    from schemelab_plugins.models.grid import FourStepGridModel
 
-    real = SplitScheme.step
+    real = FourStepGridModel.step
 
     def step(self, state, ctx):
         if ctx.step == 3:
@@ -469,7 +469,7 @@ def test_a_signal_surfacing_as_another_exception_is_an_interruption(tmp_path, mo
             raise SystemError("<built-in function kernel> returned a result with an exception set")
         return real(self, state, ctx)
 
-    monkeypatch.setattr(SplitScheme, "step", step)
+    monkeypatch.setattr(FourStepGridModel, "step", step)
     with pytest.raises(KeyboardInterrupt):
         schemelab.run(CONFIG, tmp_path / "o")
     assert json.loads((tmp_path / "o" / "summary.json").read_text())["status"] == "interrupted"

@@ -6,7 +6,7 @@ Unequal blocks A = [−0.6, −0.1) at +1 and B = [0.1, 0.3) at −1 (V = 3/7), 
 import numpy as np
 import pytest
 from schemelab_plugins.metrics.block_velocities import slice_velocities
-from schemelab_plugins.models.granular import MISS
+from schemelab_plugins.models.granular.model import MISS
 from schemelab_plugins.velocity.isotonic import IsotonicVelocityProjection
 
 from schemelab import run

@@ -1,7 +1,7 @@
 """The neighbour QP (13) solved through its dual by a projected semismooth Newton method.
 
 Private module of ``neighbour-qp`` (its ``newton`` back-end). With the stay mass eliminated, the
-restricted problem of :mod:`schemelab_plugins.congestion._neighbour` is
+restricted problem of :mod:`schemelab_plugins.congestion.neighbour_problem` is
 
     min Σ_e (|o_e|²/ρ̃_i) ζ_e²   s.t.  Σ_{e from i} ζ_e ≤ ρ̃_i  (q_i ≥ 0),   ρ_j(ζ) ≤ 1  (p_j ≥ 0),  ζ ≥ 0
 
@@ -17,7 +17,7 @@ whose gradient is ∂f/∂p_j = 1 - ρ_j(ζ) and ∂f/∂q_i = ρ̃_i - Σ_{e fr
 residuals), and whose generalised Hessian Σ_{e active} w_e a_e a_eᵀ (a_e = e_{p_i} - e_{p_j} - e_{q_i})
 is a weighted graph Laplacian on the saturated zone: a discrete obstacle problem for the impulse
 pressure p (Lemma 2.3). Projected Newton (Bertsekas 1982): the variables at their bound with a
-positive gradient are held there, a Newton step (sparse LDLᵀ, :mod:`schemelab.ldl`) is taken on the others, and an
+positive gradient are held there, a Newton step (sparse LDLᵀ, :mod:`._ldl`) is taken on the others, and an
 Armijo search along the projection arc keeps the decrease (along the scaled gradient arc when the
 Newton arc has none). On a piecewise-quadratic dual it ends in finitely many steps once the active
 edges are found, with exact zeros on the inactive fluxes.
@@ -207,7 +207,7 @@ class NewtonSystem:
 
     H = Σ_e weight_e a_e a_eᵀ, assembled as an upper triangle on a pattern fixed by the edges (every
     edge's block), in the order of elimination: the capacity and free stay multipliers by nested
-    dissection of their cells (:mod:`schemelab.ldl`; a multiplier couples cells at most ``reach``
+    dissection of their cells (:mod:`._ldl`; a multiplier couples cells at most ``reach``
     apart), then the centre-of-mass multipliers, each a dense row over its cluster. Held variables keep
     their row and column with zero coupling and a unit diagonal; the factorisation leaves the zero
     couplings out (the held variables' and the inactive edges'), so the pattern is rebuilt only when
@@ -217,7 +217,7 @@ class NewtonSystem:
 
     def __init__(self, columns: np.ndarray, coefficients: np.ndarray, held: np.ndarray, n_capacity: int,
                  n_bounded: int, points: np.ndarray, reach: int):
-        from schemelab import ldl
+        from . import _ldl as ldl
 
         self.n_capacity = n_capacity
         self.n_bounded = n_bounded
@@ -251,7 +251,7 @@ class NewtonSystem:
               gradient: np.ndarray) -> np.ndarray:
         """The Newton step's solution for the edge weights ``weight``, whose diagonal Σ_e weight_e a_e²
         is ``curvature`` (both over every variable of x)."""
-        from schemelab import ldl
+        from . import _ldl as ldl
 
         free = ~held[self.variables]
         data = self.offdiagonal @ weight

@@ -23,7 +23,7 @@ from scipy.spatial import cKDTree
 
 from schemelab import hookimpl
 from schemelab.errors import InfeasibleProjection, SolverError
-from schemelab_plugins.congestion._neighbour import (
+from schemelab_plugins.congestion.neighbour_problem import (
     OVER_TOL,
     SAT_TOL,
     attached_zone,

@@ -3,7 +3,7 @@
 The natural discretisation of the W2 projection, which the paper shows to lock the
 JKO transport scheme for τ|U| < h/2 (numerical diffusion makes a move to a
 neighbour cost more than it gains). Kept as the Remark 4 ablation. Solved on the
-certified region of :mod:`schemelab_plugins.congestion._neighbour`.
+certified region of :mod:`schemelab_plugins.congestion.neighbour_problem`.
 """
 
 from dataclasses import dataclass
@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from schemelab import backends, hookimpl
-from schemelab_plugins.congestion._neighbour import NeighbourProjection
+from schemelab_plugins.congestion.neighbour_problem import NeighbourProjection
 from schemelab.options import option
 
 

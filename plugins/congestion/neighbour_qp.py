@@ -2,7 +2,7 @@
 
 Remark 4: with this cost the optimal flux to the downwind neighbour of the JKO
 transport problem is τUρ_i/h, the upwind scheme. Solved on the certified region of
-:mod:`schemelab_plugins.congestion._neighbour`; the capacity multipliers give the impulse
+:mod:`schemelab_plugins.congestion.neighbour_problem`; the capacity multipliers give the impulse
 pressure π = p/2 (in length², r = Id + ∇π).
 
 Solvers, tried in the order of ``backend``: ``newton``, the projected semismooth Newton method on
@@ -21,7 +21,7 @@ import scipy.sparse as sp
 from schemelab import backends, hookimpl
 from schemelab.errors import SolverError
 from schemelab_plugins.congestion._dual_newton import RestrictedInfeasible, solve_dual_newton
-from schemelab_plugins.congestion._neighbour import NeedsSlack, NeighbourProjection
+from schemelab_plugins.congestion.neighbour_problem import NeedsSlack, NeighbourProjection
 from schemelab.options import option
 
 log = logging.getLogger(__name__)

@@ -35,11 +35,11 @@ import numpy as np
 from schemelab import hookimpl, vectors
 from schemelab.errors import SolverError
 from schemelab.options import option
-from schemelab_plugins.congestion._neighbour import feasible
+from schemelab_plugins.congestion.neighbour_problem import feasible
 from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
 
 
-class CentredNeighbourQPProjection(NeighbourQPProjection):
+class CentreOfMassNeighbourQPProjection(NeighbourQPProjection):
     name = "neighbour-qp-com"
     summary = "Step 3 with the cost (13) and each congested cluster's centre of mass kept (off walls)"
     diagnostics = NeighbourQPProjection.diagnostics + ("clusters", "wall_clusters", "infeasible_clusters",
@@ -105,4 +105,4 @@ def _balance_residual(problem, fluxes) -> float:
 
 @hookimpl
 def schemelab_register_steps(register):
-    register(CentredNeighbourQPProjection)
+    register(CentreOfMassNeighbourQPProjection)

@@ -17,7 +17,7 @@ import time
 import numpy as np
 
 from schemelab import run
-from schemelab_plugins.models._grain_groups import place_group
+from schemelab_plugins.models.granular.grain_groups import place_group
 
 RADIUS = 0.1
 FRACTION = 0.5

@@ -22,7 +22,7 @@ from schemelab import backends
 from schemelab.errors import SolverError
 from schemelab.grid import velocity_of
 from schemelab.steps import Observer, StepContext
-from schemelab_plugins.congestion._neighbour import assemble
+from schemelab_plugins.congestion.neighbour_problem import assemble
 from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
 from schemelab_plugins.velocity.pairwise_qp import PairwiseQPVelocityProjection
 

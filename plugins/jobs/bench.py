@@ -65,6 +65,18 @@ def machine() -> dict:
 class BenchJob(Job):
     name = "bench"
     summary = "the speed benchmark of schemelab bench: Example 2 per h, the naive QP baseline, the granular model"
+    command = "bench"
+    command_help = ("the speed benchmark (Example 2 per h against the naive QP baseline, the granular model): "
+                    "a table and DIR/bench.json")
+
+    @classmethod
+    def add_arguments(cls, parser):
+        parser.add_argument("--large", action="store_true",
+                            help="also h = 0.15 and the granular Example 2 (2 x 5220 discs; minutes)")
+
+    @classmethod
+    def config_from_arguments(cls, args):
+        return {"large": args.large}
 
     @classmethod
     def resolve(cls, config, base_dir):

@@ -6,6 +6,7 @@ from schemelab.metrics import Metric
 
 class Conservation(Metric):
     name = "conservation"
+    in_default_study = True  # computed by a study that names no metrics
     summary = "largest relative mass drift, largest momentum drift (absolute) and mass removed as dust"
 
     def compute(self, case, reference):

@@ -6,6 +6,7 @@ from schemelab.metrics import Metric
 
 class KineticEnergy(Metric):
     name = "kinetic-energy"
+    in_default_study = True  # computed by a study that names no metrics
     summary = "kinetic energy at the start and the end, their ratio, and the largest increase in one step"
 
     def compute(self, case, reference):

@@ -27,6 +27,7 @@ from __future__ import annotations
 import csv
 import io
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -119,7 +120,7 @@ class MacroMicro(Metric):
                 "com_velocity_gap_max": gap, "outputs": int(times.size)}
 
     def _write(self, case, reference, curves: dict, ia, ib) -> None:
-        from schemelab.plot import plot_grains, plot_macro_micro_curves
+        from schemelab_plugins.models.granular.pictures import plot_grains
 
         text = io.StringIO()
         writer = csv.writer(text)
@@ -140,3 +141,35 @@ class MacroMicro(Metric):
 @hookimpl
 def schemelab_register_metrics(register):
     register(MacroMicro)
+
+
+def plot_macro_micro_curves(curves: dict[str, np.ndarray], path, title: str = "") -> Path:
+    """The macro–micro comparison over time (see the ``macro-micro`` metric): distances, saturated areas,
+    kinetic energies and the x-velocity of the centre of mass of each cloud."""
+    import matplotlib.pyplot as plt
+
+    from schemelab import rundir
+
+    path = Path(path)
+    t = curves["t"]
+    fig, axes = plt.subplots(4, 1, figsize=(8, 11), sharex=True, layout="constrained")
+    axes[0].plot(t, curves["l1"], label="L1")
+    axes[0].plot(t, curves["w2"], label="W2")
+    axes[0].set_ylabel("distance, macro to micro")
+    panels = ((axes[1], "saturated_area", "saturated area"), (axes[2], "kinetic_energy", "kinetic energy"))
+    for ax, key, label in panels:
+        for model, style in (("macro", "-"), ("micro", "--")):
+            ax.plot(t, curves[f"{key}_{model}"], style, label=model)
+        ax.set_ylabel(label)
+    for side, colour in (("left", "C0"), ("right", "C1")):
+        for model, style in (("macro", "-"), ("micro", "--")):
+            axes[3].plot(t, curves[f"com_ux_{side}_{model}"], style, color=colour, label=f"{side} cloud, {model}")
+    axes[3].set_ylabel("centre-of-mass velocity (x)")
+    axes[3].set_xlabel("t")
+    for ax in axes:
+        ax.legend(fontsize="small")
+        ax.grid(True, alpha=0.3)
+    fig.suptitle(title or "macroscopic scheme against the granular model")
+    fig.savefig(rundir.target(path), dpi=100)
+    plt.close(fig)
+    return path

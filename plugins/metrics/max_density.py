@@ -6,6 +6,7 @@ from schemelab.metrics import Metric
 
 class MaxDensity(Metric):
     name = "max-density"
+    in_default_study = True  # computed by a study that names no metrics
     summary = "largest density over every step, and at the last step"
 
     def compute(self, case, reference):

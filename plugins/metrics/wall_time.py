@@ -8,6 +8,7 @@ from schemelab.metrics import Metric
 
 class WallTime(Metric):
     name = "wall-time"
+    in_default_study = True  # computed by a study that names no metrics
     summary = "total wall time, mean per step, and mean per step of each timed component (time_* columns)"
 
     def compute(self, case, reference):

@@ -6,7 +6,7 @@
     4. ρ, E from ζ                    reconstruction (Step 4 of Section 3.1)
 
 With ``restitution`` = e > 0 (the top-level key) the scheme also carries each collision's impulse
-with the mass and gives e times it once when the collision is over (:mod:`._restitution`), whichever
+with the mass and gives e times it once when the collision is over (:mod:`._grid_restitution`), whichever
 Step 4 is configured: the law belongs to the reconstruction template, not to a variant's options.
 
 Each entry of the ``scheme`` section names a registered plugin and its options; ``scheme.preset``
@@ -31,7 +31,7 @@ from schemelab.registry import PRESET_KIND
 from schemelab.steps import StepContext, StepVariant
 from schemelab.variants import parse_variant_entry
 
-from ._restitution import push_per_mass, release
+from ._grid_restitution import push_per_mass, release
 
 STEP_ORDER = ("velocity_projection", "transport", "congestion_projection", "reconstruction")
 
@@ -43,7 +43,7 @@ class SchemeSettings:
     variants: dict[str, tuple[type[StepVariant], object]]  # kind -> (class, options)
 
 
-class SplitScheme(Model):
+class FourStepGridModel(Model):
     """The Maury-Preux scheme (11) on a uniform grid, Section 3.1."""
 
     name = "grid"
@@ -51,6 +51,14 @@ class SplitScheme(Model):
     sections = ("scheme",)
     default = True  # the model of a configuration that names none
     supports_restitution = True
+
+    @classmethod
+    def example(cls):
+        """Two saturated blocks colliding head-on (Proposition 3), with restitution 1/2."""
+        return {"model": cls.name, "restitution": 0.5, "domain": {"lower": [-1.0], "upper": [1.0], "h": 0.02},
+                "time": {"tau": 0.01, "t_end": 0.4, "output_every": 0.05},
+                "initial": [{"shape": "box", "lower": [-0.6], "upper": [-0.2], "density": 1.0, "velocity": [1.0]},
+                            {"shape": "box", "lower": [0.1], "upper": [0.4], "density": 1.0, "velocity": [-1.0]}]}
 
     @classmethod
     def default_variants(cls, registry) -> dict[str, str]:
@@ -159,7 +167,7 @@ class SplitScheme(Model):
         return State(ctx.t + ctx.tau, rebuilt.density, rebuilt.momentum, plan.pressure), info
 
     def _restitution(self, moved, plan, rebuilt):
-        """The restitution law across steps (:mod:`._restitution`): this step's impulse ρJ = ρ(ṽ - v)
+        """The restitution law across steps (:mod:`._grid_restitution`): this step's impulse ρJ = ρ(ṽ - v)
         moved with the mass plus Step 3's ρd/τ, added to ρa; a quiet cluster gets e·a."""
         grid, d = self.grid, self.grid.dim
         pushed = push_per_mass(grid, plan, moved.density,
@@ -173,4 +181,4 @@ class SplitScheme(Model):
 
 @hookimpl
 def schemelab_register_models(register):
-    register(SplitScheme)
+    register(FourStepGridModel)

@@ -25,7 +25,7 @@ from schemelab.config import check_reach, raw_tau
 from schemelab.errors import SolverError
 from schemelab.grid import State
 from schemelab.model import Model
-from schemelab_plugins.congestion._neighbour import CAPACITY_TOL, assemble
+from schemelab_plugins.congestion.neighbour_problem import CAPACITY_TOL, assemble
 from schemelab.options import option
 
 
@@ -43,6 +43,14 @@ class JKOTransport(Model):
     name = "jko-transport"
     summary = "JKO scheme for transport at constant velocity with the costs of Remark 4 (locking vs upwind)"
     sections = ("jko",)
+
+    @classmethod
+    def example(cls):
+        """A box transported at constant velocity with the modified cost (the upwind scheme, Remark 4)."""
+        return {"model": cls.name, "domain": {"lower": [0.0], "upper": [2.0], "h": 0.04},
+                "time": {"tau": 0.01, "t_end": 0.2, "output_every": 0.05},
+                "initial": [{"shape": "box", "lower": [0.1], "upper": [0.5], "density": 0.8}],
+                "jko": {"velocity": [1.0], "cost": "modified"}}
 
     @classmethod
     def parse(cls, raw, grid, registry):

@@ -92,6 +92,14 @@ class Lagrangian1D(Model):
     supports_restitution = True  # colliding clusters leave with V - e(v - V) (Newton's law)
 
     @classmethod
+    def example(cls):
+        """Two saturated blocks colliding head-on on 400 elements."""
+        return {"model": cls.name, "lagrangian": {"elements": 400}, "domain": {"lower": [-1.0], "upper": [1.0], "h": 0.02},
+                "time": {"tau": 0.01, "t_end": 0.4, "output_every": 0.05},
+                "initial": [{"shape": "box", "lower": [-0.6], "upper": [-0.2], "density": 1.0, "velocity": [1.0]},
+                            {"shape": "box", "lower": [0.1], "upper": [0.4], "density": 1.0, "velocity": [-1.0]}]}
+
+    @classmethod
     def parse(cls, raw, grid, registry):
         options, problems = cls.options_section(raw, "lagrangian", LagrangianOptions)
         if grid.dim != 1:

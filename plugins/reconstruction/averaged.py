@@ -9,7 +9,7 @@ applied by the grid scheme across steps, as with ``momentum``.
 import numpy as np
 
 from schemelab import hookimpl, vectors
-from schemelab_plugins.reconstruction._carry import carry_momentum
+from schemelab_plugins.reconstruction._momentum_transfer import carry_momentum
 from schemelab.steps import Reconstruction
 
 

@@ -5,11 +5,11 @@ projection displacement (the plan's per-entry displacement, not the difference o
 cell centres, so sub-cell projectors keep their exact displacement). Restitution (the
 top-level key ``restitution``, e) is applied by the grid scheme across its steps, whichever Step 4 is
 configured, not here: a collision's impulse comes from Step 1 and Step 3 over one or more steps
-(schemelab_plugins/models/_restitution.py).
+(schemelab_plugins/models/_grid_restitution.py).
 """
 
 from schemelab import hookimpl
-from schemelab_plugins.reconstruction._carry import carry_momentum
+from schemelab_plugins.reconstruction._momentum_transfer import carry_momentum
 from schemelab.steps import Reconstruction
 
 

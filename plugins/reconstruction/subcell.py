@@ -36,7 +36,7 @@ README *Fidelity in 2D*). A dust-free Step 4 whose impulse is the pressure's is 
 import numpy as np
 
 from schemelab import hookimpl, vectors
-from schemelab_plugins.reconstruction._carry import carry_momentum
+from schemelab_plugins.reconstruction._momentum_transfer import carry_momentum
 from schemelab.steps import Reconstruction
 
 

@@ -102,7 +102,7 @@ def _run_chain(backends, problem: Problem, what: str, ctx) -> QPSolution:
     raise SolverError(f"{what} failed with every back-end tried ({'; '.join(attempts)})")
 
 
-def solve_qp(P, q, G, h, lb=None, backends="piqp", what="QP", ctx=None) -> QPSolution:
+def solve_qp(P, q, G, h, lb=None, *, backends, what="QP", ctx=None) -> QPSolution:
     """Solve the QP with the first back-end of ``backends`` that succeeds.
 
     ``ctx``: the :class:`~schemelab.steps.StepContext` of the step posing it; its observer, if any, is

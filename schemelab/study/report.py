@@ -134,7 +134,7 @@ def _matches(row: dict, where: dict) -> bool:
 def snapshot_pictures(completed: list[dict], spec: dict, output: Path) -> list[tuple[str, Path]]:
     """``report.snapshots``: each matching case's density at the outputs nearest to ``spec['times']``."""
     from ..metrics import CaseOutputs
-    from ..plot import plot_grains, plot_snapshots
+    from ..plot import plot_snapshots
 
     pictures = []
     for row in (r for r in completed if _matches(r, spec.get("where") or {})):
@@ -146,10 +146,10 @@ def snapshot_pictures(completed: list[dict], spec: dict, output: Path) -> list[t
         path = output / "snapshots" / f"{row['case']}.png"
         path.parent.mkdir(exist_ok=True)
         density = density.reshape((len(times), *grid.shape))
-        if "positions" in case.outputs:
-            plot_grains(grid, times, density, case.outputs["positions"], case.outputs["velocities"],
-                        case.config["granular"]["radius"], path, spec.get("times"), title=f"{label}: density and grains")
-            pictures.append((f"density and grains of {label}", path))
+        model = case.model
+        if model.picture:  # the model's own picture (a granular case: its density beside its grains)
+            model.draw(grid, times, density, case.outputs, case.config, path, spec.get("times"), title=label)
+            pictures.append((f"{model.picture_caption} of {label}", path))
             continue
         plot_snapshots(grid, times, density, momentum.reshape((len(times), *grid.shape, grid.dim)), path,
                        spec.get("times"), title=f"{label}: density")

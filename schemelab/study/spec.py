@@ -211,7 +211,7 @@ def _case_overrides(cases, problems) -> list[tuple[str, dict, dict]]:
 def _metrics(entries, problems) -> list[MetricSpec]:
     registry = get_registry()
     if entries is None:
-        entries = ["conservation", "max-density", "kinetic-energy", "wall-time"]
+        entries = [name for name in registry.ordered(METRIC_KIND) if registry.get(METRIC_KIND, name).in_default_study]
     if not isinstance(entries, list):
         problems.append(("metrics", f"expected a list of metric names or mappings, got {entries!r}"))
         return []

@@ -38,7 +38,7 @@ from scipy.spatial import cKDTree
 
 from schemelab import backends, hookimpl
 from schemelab.config import check_reach, raw_tau
-from schemelab.errors import SolverError, StepError
+from schemelab.errors import ConfigError, SolverError, StepError
 from schemelab.grid import State
 from schemelab.model import Model
 from schemelab.options import in_open_interval, option, positive
@@ -46,7 +46,7 @@ from schemelab.options import in_open_interval, option, positive
 from ._coarse_grain import coarse_grain, footprint
 from ._contact_solver import IPM, OWN, PGS, Tolerance, kkt_residual, project
 from ._contacts import find_contacts, wall_gaps
-from ._grain_groups import PlacementError, place_group
+from .grain_groups import PlacementError, place_group
 
 OVERLAP_TOL = 1e-9  # the largest overlap accepted after a step, in units of r
 # what a solution may miss a target gap by beyond half the target, in units of r: half the overlap
@@ -181,6 +181,43 @@ class Granular(Model):
     sections = ("granular",)
     uses_initial = False
     resume_keys = ("granular.radius", "granular.groups", "granular.max_fraction")
+    picture, picture_caption = "grains.png", "density and grains"
+
+    @classmethod
+    def draw(cls, grid, times, density, outputs, config, path, wanted=None, title="", **style):
+        """grains.png: the coarse-grained density beside the grains (:func:`.pictures.plot_grains`);
+        ``style["colour"]``: ``speed`` (default) or ``group``."""
+        from .pictures import plot_grains
+
+        colour = style.get("colour", "speed")
+        if colour not in ("speed", "group"):
+            raise ConfigError(("--grains-colour", f"got {colour!r}; the grains are coloured by speed or group"))
+        group = outputs["group"][0] if colour == "group" else None
+        return plot_grains(grid, times, density, outputs["positions"], outputs["velocities"],
+                           config["granular"]["radius"], path, wanted, title=f"{title}: density and grains" if title else "",
+                           group=group)
+
+    @classmethod
+    def saturated_blocks(cls, config):
+        """The box groups of rods filling their box (count × 2r = its length, ``max_fraction`` 1), in 1D."""
+        section = config["granular"]
+        r, groups = section["radius"], section["groups"]
+        if len(config["domain"]["lower"]) != 1 or section["max_fraction"] != 1.0 or any(
+                g["shape"] != "box" or abs(g["count"] * 2 * r - (g["upper"][0] - g["lower"][0])) > 1e-9 * r
+                for g in groups):
+            return None
+        return [(g["lower"][0], g["upper"][0], g["velocity"][0]) for g in groups]
+
+    @classmethod
+    def example(cls):
+        """Two groups of 30 discs meeting head-on, restitution 1/2."""
+        return {"model": cls.name, "restitution": 0.5, "domain": {"lower": [-3.0, -2.0], "upper": [3.0, 2.0], "h": 0.2},
+                "time": {"tau": 0.01, "t_end": 1.0, "output_every": 0.1},
+                "granular": {"radius": 0.1, "groups": [
+                    {"shape": "box", "lower": [0.2, -1.0], "upper": [2.2, 1.0], "count": 30, "velocity": [-1.0, 0.0],
+                     "seed": 3},
+                    {"shape": "disc", "center": [-1.5, 0.0], "radius": 1.0, "count": 30, "velocity": [2.0, 0.0],
+                     "seed": 4}]}}
 
     @classmethod
     def parse(cls, raw, grid, registry):
