@@ -15,7 +15,7 @@ import yaml
 
 from .grid import Grid
 from .metric import Metric, MetricError
-from .output import read_diagnostics, read_fields
+from .output import read_diagnostics, read_fields, read_table
 
 __all__ = ["CaseOutputs", "Metric", "MetricError", "series_summary", "time_label"]
 
@@ -85,13 +85,10 @@ class CaseOutputs:
 
     def table(self, name: str, job: str) -> list[dict]:
         """The rows of a benchmark job's CSV output (problems.csv, projections.csv) as strings."""
-        import csv
-
         path = self.directory / name
         if not path.is_file():
             raise MetricError(f"this metric needs a case of job {job} ({name})")
-        with open(path, newline="") as f:
-            return list(csv.DictReader(f))
+        return read_table(path)
 
     def output_index(self, t: float) -> int:
         """The index of output time t (a negative t: the last output); t must be an output time."""

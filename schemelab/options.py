@@ -20,9 +20,10 @@ from .errors import did_you_mean
 MAX_FLOAT = sys.float_info.max
 
 
-def option(default: Any, doc: str, check=None):
-    """A dataclass field with a documentation line and an optional value check."""
-    metadata = {"doc": doc, "check": check}
+def option(default: Any, doc: str, check=None, convert=None):
+    """A dataclass field with a documentation line, an optional value check and an optional
+    ``convert(value)`` applied once the value is accepted (the normal form the plugin reads)."""
+    metadata = {"doc": doc, "check": check, "convert": convert}
     if isinstance(default, list):
         return dataclasses.field(default_factory=lambda: list(default), metadata=metadata)
     return dataclasses.field(default=default, metadata=metadata)
@@ -88,6 +89,8 @@ def parse_options(options_cls, values: dict, path: str):
     kwargs = {}
     for name, f in fields.items():
         if name not in values:
+            if f.metadata.get("convert"):  # the default in the same normal form as a given value
+                kwargs[name] = f.metadata["convert"](default_of(f))
             continue
         value = values[name]
         if isinstance(value, int) and not isinstance(value, bool) and hints[name] is float and abs(value) <= MAX_FLOAT:
@@ -101,7 +104,8 @@ def parse_options(options_cls, values: dict, path: str):
         if message:
             problems.append((f"{path}.{name}", f"got {value!r}; {message}"))
             continue
-        kwargs[name] = value
+        convert = f.metadata.get("convert")
+        kwargs[name] = convert(value) if convert else value
     if problems:
         return None, problems
     return options_cls(**kwargs), []

@@ -65,6 +65,13 @@ def write_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
+def read_table(path: Path) -> list[dict[str, str]]:
+    """The rows of a CSV table the lab wrote (results.csv, a benchmark job's problems.csv), as text;
+    diagnostics.csv, whose rows are verified, has :func:`read_diagnostics`."""
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
 def _describe(variable, long_name: str, units: str = "1", **more) -> None:
     variable.long_name = long_name
     variable.units = units

@@ -137,3 +137,55 @@ def test_newton_alone_makes_the_averaged_collision_exact():
     after = result.times >= 0.15
     merged = (np.abs(x) < 0.4).astype(float)  # the blocks meet at t = 0.1 and stop: [-0.4, 0.4] at rest
     assert np.abs(result.density[after] - merged).sum(axis=1).max() * result.grid.h <= 1e-12
+
+
+def test_the_dual_map_is_the_transpose_of_the_constraint_matrix():
+    """The neighbour problem's constraints are assembled once (``incidence``): the primal's G is −Aᵀ of
+    the dual's map with its rows reordered. Checked against the assembly G had before, written out here
+    (stay rows ζ summed per source, capacity rows in − out per cell, ± the centre-of-mass rows), entry
+    for entry and in the same sparse layout, on 2D problems with and without groups and capacity."""
+    import dataclasses
+
+    import scipy.sparse as sp
+
+    from schemelab.grid import Grid
+    from schemelab_plugins.congestion.neighbour_problem import assemble
+
+    def reference_G(p):
+        sources, cells, m = p.sources, p.cells, p.edge_source.size
+        edge = np.arange(m)
+        rows, values = [np.searchsorted(sources, p.edge_source)], [np.ones(m)]
+        if p.capacity:
+            rows += [sources.size + np.searchsorted(cells, p.edge_target), sources.size + np.searchsorted(cells, p.edge_source)]
+            values += [np.ones(m), -np.ones(m)]
+        columns, n_rows = [edge] * len(rows), sources.size + cells.size
+        if p.n_groups:
+            d, grouped = p.edge_offset.shape[1], np.flatnonzero(p.edge_group >= 0)
+            for sign in (1.0, -1.0):
+                for a in range(d):
+                    rows.append(n_rows + d * p.edge_group[grouped] + a)
+                    values.append(sign * p.edge_offset[grouped, a])
+                    columns.append(grouped)
+                n_rows += d * p.n_groups
+        return sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(columns))), shape=(n_rows, m))
+
+    rng = np.random.default_rng(5)
+    grid = Grid([0.0, 0.0], [3.0, 2.4], 0.1)
+    for trial in range(6):
+        density = np.where(rng.random(grid.size) < 0.4, rng.uniform(0.5, 1.4, grid.size), 0.0)
+        region = np.flatnonzero(density > 0)
+        problem = assemble(grid, density, region, capacity=trial < 4)  # without capacity: no cells (JKO)
+        if trial % 2:
+            group = rng.integers(-1, 3, problem.edge_source.size)
+            problem = dataclasses.replace(problem, edge_group=group)
+        G, expected = problem.G, reference_G(problem)
+        assert G.shape == expected.shape
+        np.testing.assert_array_equal(G.indptr, expected.indptr)
+        np.testing.assert_array_equal(G.indices, expected.indices)
+        np.testing.assert_array_equal(G.data, expected.data)
+        columns, coefficients = problem.incidence
+        A = sp.csr_matrix((coefficients.ravel(), columns.ravel(), np.arange(0, columns.size + 1, columns.shape[1])))
+        if problem.capacity:  # −Aᵀ's rows: p (cells), q (sources), λ; G's: q, p, +λ, −λ
+            nc, ns = problem.cells.size, problem.sources.size
+            order = np.concatenate([nc + np.arange(ns), np.arange(nc), nc + ns + np.arange(A.shape[1] - nc - ns)])
+            np.testing.assert_array_equal((-A.T.toarray())[order], G.toarray()[: order.size])

@@ -233,7 +233,7 @@ def test_presets_resolve_to_their_steps():
                                             "congestion_projection": {"backend": "clarabel"}}}).resolved["scheme"]
     assert tuned["transport"] == {**recommended["transport"], "outflow": "error"}
     assert tuned["congestion_projection"]["plugin"] == "neighbour-qp-com"
-    assert tuned["congestion_projection"]["backend"] == "clarabel"
+    assert tuned["congestion_projection"]["backend"] == ["clarabel"]  # a chain, normalised at parse time
 
 
 def test_an_unknown_preset_is_one_line_with_a_suggestion():

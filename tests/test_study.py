@@ -233,3 +233,21 @@ def test_a_reference_matching_several_cases_is_the_one_on_the_same_grid(tmp_path
         assert (distance == 0.0) == (row["scheme.congestion_projection.plugin"] == "isotonic-1d"), row
     table = (out / "report.md").read_text().split("## fine")[1]
     assert "| 0.01 |" in table and "| 0.02 |" not in table
+
+
+def test_one_value_matching_rule_for_references_where_and_ratios():
+    """A metric's reference, a report's ``where`` and a ratio's ``to`` match values by one rule: numbers
+    (and results.csv's text that reads as one) to 1e-12 relative, so ``where: {domain.h: 0.3}`` keeps a
+    case whose h is 0.1 * 3 and a reference given as 0.3 finds it."""
+    from schemelab.study.report import ratio_column
+    from schemelab.study.spec import row_matches, same_value
+
+    h = 0.1 * 3  # 0.30000000000000004: str() differs from "0.3"
+    assert str(h) != "0.3" and same_value(h, 0.3) and same_value(str(h), 0.3) and same_value("0.3", h)
+    assert not same_value(0.3, 0.3 * (1 + 1e-9)) and not same_value("unequal", "identical")
+    assert same_value(True, True) and not same_value(True, 1.0)
+    rows = [{"domain.h": h, "variant": "a", "l1": 2.0}, {"domain.h": 0.6, "variant": "a", "l1": 4.0}]
+    assert [row_matches(r, {"domain.h": 0.3}) for r in rows] == [True, False]
+    assert [row_matches(r, {"domain.h": [0.6, 1.2]}) for r in rows] == [False, True]
+    name = ratio_column(rows, {"column": "l1", "to": {"domain.h": 0.3}})
+    assert [r[name] for r in rows] == [1.0, 2.0]

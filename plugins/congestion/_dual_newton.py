@@ -101,19 +101,10 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     cells, sources = problem.cells, problem.sources
     nc, ns = cells.size, sources.size
     d = problem.edge_offset.shape[1]
-    group, n_groups = problem.edge_group, problem.n_groups
+    n_groups = problem.n_groups
     n_bounded = nc + ns
-    # a_e = e_{p_i} - e_{p_j} - e_{q_i} (- o_e on λ_k): column and coefficient of each of its entries
-    position = np.empty(density.size, dtype=np.int64)
-    position[cells] = np.arange(nc)
-    columns = np.column_stack([position[problem.edge_source], position[problem.edge_target],
-                               nc + np.searchsorted(sources, problem.edge_source)])
-    coefficients = np.tile([1.0, -1.0, -1.0], (columns.shape[0], 1))
-    if n_groups:
-        grouped = group >= 0
-        balance = n_bounded + d * np.maximum(group, 0)[:, None] + np.arange(d)
-        columns = np.column_stack([columns, balance])
-        coefficients = np.column_stack([coefficients, np.where(grouped[:, None], -problem.edge_offset, 0.0)])
+    # a_e = e_{p_i} - e_{p_j} - e_{q_i} (- o_e on λ_k): the problem's one assembly of its constraints
+    columns, coefficients = problem.incidence
     w = density[problem.edge_source] / (2.0 * vectors.squared_norms(problem.edge_offset))
     linear = np.concatenate([1.0 - density[cells], density[sources], np.zeros(d * n_groups)])
     m, width = columns.shape

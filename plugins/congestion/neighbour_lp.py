@@ -15,19 +15,15 @@ from schemelab_plugins.congestion.neighbour_problem import NeighbourProjection
 from schemelab.options import option
 
 
-def _check_lp_backend(value):
-    return backends.check_backend(value, kind="lp")
-
-
 class NeighbourLPProjection(NeighbourProjection):
     name = "neighbour-lp"
     summary = "Step 3 with the straight cost ζ|x_i - x_j|² of Remark 4 (an LP), on a certified region"
 
     @dataclass
     class Options(NeighbourProjection.Options):
-        backend: str | list[str] = option(
-            "scipy-highs", "LP back-end or fallback chain: scipy-highs (scipy's linprog), highs (HiGHS "
-            "through qpsolvers), cvxpy or another qpsolvers name that solves LPs", _check_lp_backend)
+        backend: str | list[str] = backends.chain_option(
+            ["scipy-highs"], "LP back-end or fallback chain: scipy-highs (scipy's linprog), highs (HiGHS "
+            "through qpsolvers), cvxpy or another qpsolvers name that solves LPs", kind="lp")
 
     def solve_restricted(self, problem, ctx):
         sigma = problem.flux_scale  # fluxes in units of the largest excess (see NeighbourProblem)

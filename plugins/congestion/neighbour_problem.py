@@ -76,28 +76,50 @@ class NeighbourProblem:
         return 0 if self.edge_group is None or self.edge_group.size == 0 else int(self.edge_group.max()) + 1
 
     @cached_property
-    def G(self) -> sp.csr_matrix:
-        """The constraint matrix of G ζ ≤ h: stay rows (sources), capacity rows (cells), then each
-        centre-of-mass equality as the two rows ±Σ_{e ∈ k} ζ_e o_e ≤ 0."""
-        sources, cells, m = self.sources, self.cells, self.edge_source.size
-        edge = np.arange(m)
-        rows = [np.searchsorted(sources, self.edge_source)]
-        values = [np.ones(m)]
-        if self.capacity:
-            rows += [sources.size + np.searchsorted(cells, self.edge_target),
-                     sources.size + np.searchsorted(cells, self.edge_source)]
-            values += [np.ones(m), -np.ones(m)]
-        columns = [edge] * len(rows)
-        n_rows = sources.size + cells.size
+    def incidence(self) -> tuple[np.ndarray, np.ndarray]:
+        """Each edge's constraint coefficients, the one assembly of the problem's constraints:
+        ``(columns, coefficients)``, (m, width), over the dual variables (the capacity multipliers p on
+        ``cells``, then the stay multipliers q on ``sources``, then λ, d per centre-of-mass group).
+        Edge e from i to j has a_e = e_{p_i} − e_{p_j} − e_{q_i} (− o_e on λ_k); an edge in no group has
+        explicit zeros on λ_0, so that every row has the same width (the dual Newton's CSR layout).
+        The primal's G is −Aᵀ with its rows reordered (:attr:`G`)."""
+        cells, sources = self.cells, self.sources
+        position = np.full(self.density.size, -1, dtype=np.int64)  # -1: no capacity row (``capacity`` off)
+        position[cells] = np.arange(cells.size)
+        columns = np.column_stack([position[self.edge_source], position[self.edge_target],
+                                   cells.size + np.searchsorted(sources, self.edge_source)])
+        coefficients = np.tile([1.0, -1.0, -1.0], (columns.shape[0], 1))
         if self.n_groups:
-            d, grouped = self.edge_offset.shape[1], np.flatnonzero(self.edge_group >= 0)
-            for sign in (1.0, -1.0):
-                for a in range(d):
-                    rows.append(n_rows + d * self.edge_group[grouped] + a)
-                    values.append(sign * self.edge_offset[grouped, a])
-                    columns.append(grouped)
-                n_rows += d * self.n_groups
-        return sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(columns))),
+            d, group = self.edge_offset.shape[1], self.edge_group
+            balance = cells.size + sources.size + d * np.maximum(group, 0)[:, None] + np.arange(d)
+            columns = np.column_stack([columns, balance])
+            coefficients = np.column_stack([coefficients, np.where((group >= 0)[:, None], -self.edge_offset, 0.0)])
+        return columns, coefficients
+
+    @cached_property
+    def G(self) -> sp.csr_matrix:
+        """The constraint matrix of G ζ ≤ h, −Aᵀ of :attr:`incidence` reordered: stay rows (sources),
+        capacity rows (cells; empty without ``capacity``), then each centre-of-mass equality as the two
+        rows ±Σ_{e ∈ k} ζ_e o_e ≤ 0."""
+        columns, coefficients = self.incidence
+        nc, ns, m = self.cells.size, self.sources.size, self.edge_source.size
+        edge = np.broadcast_to(np.arange(m)[:, None], columns.shape)
+        is_capacity, is_stay = columns < nc, (columns >= nc) & (columns < nc + ns)  # a -1 is "capacity", dropped
+        is_balance = columns >= nc + ns
+        if self.n_groups:
+            is_balance &= (self.edge_group >= 0)[:, None]  # not the explicit zeros of ungrouped edges
+        keep = is_stay | is_balance | (is_capacity if self.capacity else False)
+        # row of G: stay rows first (q), then capacity (p), then the + balance rows (λ)
+        row = np.where(is_stay, columns - nc, np.where(is_capacity, columns + ns, columns))
+        rows, cols, values = [row[keep]], [edge[keep]], [-coefficients[keep]]
+        n_rows = nc + ns
+        if self.n_groups:
+            n_balance = self.edge_offset.shape[1] * self.n_groups
+            rows.append(row[is_balance] + n_balance)
+            cols.append(edge[is_balance])
+            values.append(coefficients[is_balance])
+            n_rows += 2 * n_balance
+        return sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(cols))),
                              shape=(n_rows, m))
 
     @cached_property

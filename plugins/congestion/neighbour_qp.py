@@ -30,22 +30,15 @@ NEWTON = "newton"
 QP_WHAT = "congestion projection QP"
 
 
-def check_solvers(value) -> str | None:
-    names = [value] if isinstance(value, str) else value
-    others = [name for name in names if name != NEWTON]
-    problem = backends.check_backend(others, "qp") if others else None
-    return None if problem is None else f"{problem}; or {NEWTON}, the dual Newton method"
-
-
 class NeighbourQPProjection(NeighbourProjection):
     name = "neighbour-qp"
     summary = "Step 3 with the cost (13) over neighbouring cells, a sparse QP on a certified region"
 
     @dataclass
     class Options(NeighbourProjection.Options):
-        backend: str | list[str] = option(
+        backend: str | list[str] = backends.chain_option(
             [NEWTON, "piqp", "clarabel", "osqp"], "solver or fallback chain, tried in order: newton (semismooth Newton "
-            "on the dual) or QP back-ends", check_solvers)
+            "on the dual) or QP back-ends", own={NEWTON: "the dual Newton method"})
 
     _guess: np.ndarray | None = None  # capacity multipliers p = 2π/h² to start Newton from
 
@@ -58,7 +51,7 @@ class NeighbourQPProjection(NeighbourProjection):
         :func:`schemelab.backends.solve_qp`. A dual proof of infeasibility ends the walk, and so does a
         Newton failure while solvers are left (:class:`NeedsSlack`): the region grows first, the
         solvers left take over only on a region that cannot."""
-        chain = [self.options.backend] if isinstance(self.options.backend, str) else list(self.options.backend)
+        chain = backends.as_chain(self.options.backend)
         return self._walk(problem, ctx, chain, [])
 
     def _walk(self, problem, ctx, chain, attempts):

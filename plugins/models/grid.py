@@ -128,7 +128,7 @@ class FourStepGridModel(Model):
         for step in self.steps.values():
             backend = getattr(step.options, "backend", None)
             if backend is not None:
-                names.update([backend] if isinstance(backend, str) else backend)
+                names.update(backends.as_chain(backend))
         # a step's own solver (neighbour-qp's newton) is schemelab's code: record what it runs on
         packages = {name if name in backends.registered() else SOLVER_PACKAGES.get(name) for name in names}
         return backends.backend_versions(sorted((packages - {None}) | {"qpsolvers"}))

@@ -35,8 +35,7 @@ class JKOOptions:
     cost: Literal["straight", "modified"] = option("modified", "straight: Σζ|Δx|² (LP); modified: Σ(ζ²/ρ)|Δx|²")
     neighbourhood: Literal[4, 8] = option(8, "4: cells sharing an edge; 8: also a vertex (in 1D both: 2 cells)")
     congestion: bool = option(False, "add the constraint ρ ≤ 1 (crowd motion model (7))")
-    backend: str | list[str] = option(["piqp", "clarabel", "osqp"], "QP back-end or fallback chain",
-                                      backends.check_backend)
+    backend: str | list[str] = backends.chain_option(["piqp", "clarabel", "osqp"], "QP back-end or fallback chain")
 
 
 class JKOTransport(Model):
@@ -74,8 +73,7 @@ class JKOTransport(Model):
         return ["jko_moved_mass", "jko_backend", "jko_stay_violation"]
 
     def versions(self):
-        chain = self.settings.backend
-        return backends.backend_versions(["qpsolvers", *([chain] if isinstance(chain, str) else chain)])
+        return backends.backend_versions(["qpsolvers", *self.settings.backend])
 
     def step(self, state: State, ctx):
         grid, tau = self.grid, self.tau

@@ -86,8 +86,8 @@ class PairwiseQPVelocityProjection(VelocityProjection):
         c: float = option(0.1, "minimal relative distance kept between particles, in (0, 1)", in_open_interval(0, 1))
         pairs: Literal["auto", "neighbours", "all"] = option(
             "auto", "constrained pairs: auto (exact, by radius), neighbours (3^d - 1 cells) or all")
-        backend: str | list[str] = option(["piqp", "clarabel", "osqp"],
-                                          "QP back-end or fallback chain, tried in order", backends.check_backend)
+        backend: str | list[str] = backends.chain_option(["piqp", "clarabel", "osqp"],
+                                                         "QP back-end or fallback chain, tried in order")
         polish: bool = option(True, "refine the back-end's solution on its active set, kept with a KKT certificate")
 
     def _pairs(self, x: np.ndarray, radius: float):

@@ -22,12 +22,13 @@ import scipy.sparse as sp
 
 from ..backend import Backend, Problem, QPSolution, residuals
 from ..errors import SolverError, did_you_mean
+from ..options import option
 from ..registry import BACKEND_KIND, get_registry
 from .polish import polish_diagonal_qp
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Backend", "Problem", "QPSolution", "available_backends", "backend_versions", "check_backend",
+__all__ = ["Backend", "Problem", "QPSolution", "available_backends", "as_chain", "backend_versions", "chain_option", "check_backend",
            "polish_diagonal_qp", "registered", "solve_lp", "solve_qp"]
 
 
@@ -60,6 +61,28 @@ def check_backend(value, kind: str = "qp") -> str | None:
     return None
 
 
+def as_chain(value) -> list[str]:
+    """A back-end name or fallback chain as a list (options built in code, not parsed, may hold a name)."""
+    return [value] if isinstance(value, str) else list(value)
+
+
+def chain_option(default, doc: str, kind: str = "qp", own: dict[str, str] | None = None):
+    """An option naming a back-end or a fallback chain tried in order, checked against the registered
+    back-ends that solve ``kind`` (and the step's ``own`` solvers, name -> what it is) and normalised
+    to a list at parse time."""
+    own = own or {}
+
+    def check(value) -> str | None:
+        names = [value] if isinstance(value, str) else value
+        others = [name for name in names if name not in own]
+        problem = check_backend(others, kind) if others else None
+        if problem is None or not own:
+            return problem
+        return f"{problem}; or {', '.join(f'{name} ({what})' for name, what in own.items())}"
+
+    return option(default, doc, check, convert=as_chain)
+
+
 def backend_versions(names) -> dict[str, str]:
     """Installed versions of the given back-ends' distributions (and of qpsolvers when named)."""
     versions = {}
@@ -74,7 +97,7 @@ def backend_versions(names) -> dict[str, str]:
 
 
 def _run_chain(backends, problem: Problem, what: str, ctx) -> QPSolution:
-    names = [backends] if isinstance(backends, str) else list(backends)
+    names = as_chain(backends)
     if ctx is not None and getattr(ctx, "observer", None) is not None:
         ctx.observer.qp(what, {"P": problem.P, "q": problem.q, "G": problem.G, "h": problem.h, "lb": problem.lb},
                         ctx)

@@ -27,6 +27,7 @@ from pathlib import Path
 
 from .. import rundir
 from ..output import write_atomic
+from .spec import row_matches
 
 
 REPORT = "report.md"
@@ -65,7 +66,7 @@ def _numeric(rows, key):
 
 def ratio_column(rows: list[dict], spec: dict) -> str:
     column, to = spec["column"], spec.get("to", {})
-    reference = [r for r in rows if all(str(r.get(k)) == str(v) or r.get(k) == v for k, v in to.items())]
+    reference = [r for r in rows if row_matches(r, to)]
     name = f"{column}/ref"
     base = reference[0].get(column) if len(reference) == 1 else None
     for row in rows:
@@ -125,19 +126,13 @@ def plot(rows: list[dict], spec: dict, path: Path) -> Path:
     return path
 
 
-def _matches(row: dict, where: dict) -> bool:
-    """Whether the case has each parameter of ``where`` at its value (or at one of a list of values)."""
-    return all(any(str(row.get(k)) == str(v) or row.get(k) == v for v in (values if isinstance(values, list) else [values]))
-               for k, values in where.items())
-
-
 def snapshot_pictures(completed: list[dict], spec: dict, output: Path) -> list[tuple[str, Path]]:
     """``report.snapshots``: each matching case's density at the outputs nearest to ``spec['times']``."""
     from ..metrics import CaseOutputs
     from ..plot import plot_snapshots
 
     pictures = []
-    for row in (r for r in completed if _matches(r, spec.get("where") or {})):
+    for row in (r for r in completed if row_matches(r, spec.get("where") or {})):
         case = CaseOutputs(output / "cases" / row["case"])
         if not (case.directory / "fields.nc").is_file():
             continue  # a benchmark job: no fields
@@ -162,12 +157,12 @@ def plot_all(rows: list[dict], report: dict, output: Path) -> list[tuple[str, Pa
     completed = [r for r in rows if r.get("status") == "completed"]
     for n, spec in enumerate(report.get("plots", [])):
         path = output / "plots" / spec.get("file", f"plot-{n + 1}.png")
-        rows_shown = [r for r in completed if _matches(r, spec.get("where") or {})]
+        rows_shown = [r for r in completed if row_matches(r, spec.get("where") or {})]
         pictures.append((spec.get("title", f"{spec['y']} vs {spec['x']}"), plot(rows_shown, spec, path)))
     for spec in report.get("snapshots", []):
         pictures += snapshot_pictures(completed, spec, output)
     for spec in report.get("figures", []):
-        for row in (r for r in completed if _matches(r, spec.get("where") or {})):
+        for row in (r for r in completed if row_matches(r, spec.get("where") or {})):
             path = output / "cases" / row["case"] / spec["file"]
             if path.is_file():
                 pictures.append((f"{spec.get('title', spec['file'])}: {row.get('name') or row['case']}", path))
@@ -196,7 +191,7 @@ def write_report(title: str, description: str, report: dict, rows: list[dict], o
     for spec in tables:
         columns = list(spec.get("columns") or (["name"] if any(r.get("name") for r in rows) else [])
                        + parameter_keys + metric_columns)
-        shown = [r for r in completed if _matches(r, spec.get("where") or {})]
+        shown = [r for r in completed if row_matches(r, spec.get("where") or {})]
         if "ratio" in spec:
             columns.append(ratio_column(shown, spec["ratio"]))
         parts += [f"## {spec.get('title', 'Results')}", "", _markdown_table(shown, columns), ""]

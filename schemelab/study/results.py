@@ -14,7 +14,7 @@ from pathlib import Path
 
 from ..errors import SchemelabError
 from ..metrics import CaseOutputs
-from ..output import write_atomic
+from ..output import read_table, write_atomic
 from .jobs import CASE_FILE, identity_of
 from .spec import CASE_COLUMNS, Case, MetricSpec, Study, digest, matches, same_value
 
@@ -147,5 +147,4 @@ def read_results(output: Path) -> list[dict]:
         except ValueError:
             return value
 
-    with open(Path(output) / RESULTS, newline="") as f:
-        return [{k: parse(k, v) for k, v in row.items()} for row in csv.DictReader(f)]
+    return [{k: parse(k, v) for k, v in row.items()} for row in read_table(Path(output) / RESULTS)]

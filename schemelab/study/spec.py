@@ -84,11 +84,36 @@ def matches(case: Case, selector) -> bool:
     return all(key in case.parameters and has(case.parameters[key], value) for key, value in selector.items())
 
 
+def _as_number(value):
+    """A number, or a text that reads as one (results.csv's cells), as a float; anything else as is."""
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, (int, float)):
+        return float(value)
+    if isinstance(value, str):
+        try:
+            return float(value)
+        except ValueError:
+            return value
+    return value
+
+
 def same_value(a, b) -> bool:
-    """Equal, numbers to 1e-12 relative."""
-    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
+    """The one rule by which a study matches values (a metric's reference, a report's ``where`` and a
+    ratio's ``to``): numbers, or texts that read as numbers, equal to 1e-12 relative; anything else
+    equal."""
+    if isinstance(a, bool) or isinstance(b, bool):
+        return a is b  # True is not 1
+    a, b = _as_number(a), _as_number(b)
+    if isinstance(a, float) and isinstance(b, float):
         return abs(a - b) <= 1e-12 * max(1.0, abs(a), abs(b))
     return a == b
+
+
+def row_matches(row: dict, where: dict) -> bool:
+    """Whether a results.csv row has each parameter of ``where`` at its value (a list: one of them)."""
+    return all(any(same_value(row.get(k), v) for v in (values if isinstance(values, list) else [values]))
+               for k, values in where.items())
 
 
 def header_comment(text: str) -> str:

@@ -55,19 +55,13 @@ MISS = 0.5 * OVERLAP_TOL
 REACH_ROUNDS = 4  # times a step is redone with a longer reach before it fails
 
 
-def check_solvers(value) -> str | None:
-    names = [value] if isinstance(value, str) else value
-    others = [name for name in names if name not in OWN]
-    problem = backends.check_backend(others, "qp") if others else None
-    return None if problem is None else f"{problem}; or the lab's own {' or '.join(OWN)}"
-
-
 @dataclass
 class GranularOptions:
     radius: float = option(0.1, "radius r of every grain (rods: half their length)", positive)
-    backend: str | list[str] = option([PGS, IPM, "piqp", "clarabel"], "the projection's solver or fallback chain: "
-                                      "pgs (projected Gauss-Seidel on the impulses), ipm (interior point on the "
-                                      "normal equations) or qpsolvers back-ends", check_solvers)
+    backend: str | list[str] = backends.chain_option(
+        [PGS, IPM, "piqp", "clarabel"], "the projection's solver or fallback chain: pgs (projected Gauss-Seidel on "
+        "the impulses), ipm (interior point on the normal equations) or qpsolvers back-ends",
+        own={PGS: "projected Gauss-Seidel", IPM: "the interior point on the normal equations"})
     max_fraction: float = option(1.0, "area fraction that the coarse-grained density 1 stands for",
                                  in_open_interval(0.0, 1.0 + 1e-12))
     tolerance: float = option(1e-4, "the gap m kept at the end of a step, in units of r (the solver's KKT "
@@ -265,7 +259,7 @@ class Granular(Model):
     def __init__(self, grid, tau, settings: GranularSettings, registry):
         super().__init__(grid, tau, settings, registry)
         self.options = settings.options
-        self.chain = [self.options.backend] if isinstance(self.options.backend, str) else list(self.options.backend)
+        self.chain = backends.as_chain(self.options.backend)
         self.mass = footprint(self.options.radius, grid.dim)[1] / self.options.max_fraction
 
     def start(self, resolved: dict) -> None:
