@@ -15,7 +15,7 @@ import yaml
 
 from .grid import Grid
 from .metric import Metric, MetricError
-from .output import read_diagnostics, read_fields, read_table
+from .output import output_dimensions, read_diagnostics, read_fields, read_table
 
 __all__ = ["CaseOutputs", "Metric", "MetricError", "series_summary", "time_label"]
 
@@ -53,26 +53,38 @@ class CaseOutputs:
         return {key: np.array([row[key] for row in rows]) for key in rows[0]}
 
     @cached_property
-    def _states(self):
-        return read_fields(self.directory, self.grid)
+    def dataset(self):
+        """The case's outputs as an xarray Dataset (:func:`schemelab.dataset.run_dataset`), read from
+        fields.nc with every record's checksum verified; :attr:`fields`, :attr:`pressure` and
+        :attr:`outputs` are views of its arrays."""
+        from .dataset import run_dataset
+
+        grid, states = self.grid, read_fields(self.directory, self.grid)
+
+        def stack(name):
+            return np.stack([grid.unflatten(getattr(s, name)) for s in states])
+
+        outputs = {name: np.stack([s.extra[name] for s in states]) for name in states[0].extra}
+        return run_dataset(grid, [s.t for s in states], stack("density"), stack("momentum"), stack("pressure"),
+                           outputs, output_dimensions(self.directory))
 
     @cached_property
     def fields(self):
         """``(times, density (n, size), momentum (n, size, d))`` at the output times, flat per cell."""
-        states = self._states
-        return (np.array([s.t for s in states]), np.stack([s.density for s in states]),
-                np.stack([s.momentum for s in states]))
+        ds, n, size = self.dataset, self.dataset.sizes["t"], self.grid.size
+        return (ds["t"].values, ds["density"].values.reshape(n, size),
+                ds["momentum"].values.reshape(n, size, self.grid.dim))
 
     @cached_property
     def pressure(self) -> np.ndarray:
         """The impulse pressure π of each output's last projection, (n, size)."""
-        return np.stack([s.pressure for s in self._states])
+        return self.dataset["pressure"].values.reshape(self.dataset.sizes["t"], self.grid.size)
 
     @cached_property
     def outputs(self) -> dict[str, np.ndarray]:
         """The model's own outputs (a granular run's positions, velocities, group), (n, ...)."""
-        states = self._states
-        return {name: np.stack([s.extra[name] for s in states]) for name in states[0].extra}
+        return {name: self.dataset[name].values for name in self.dataset.data_vars
+                if name not in ("density", "momentum", "pressure")}
 
     def diagnostic_at(self, column: str, times) -> np.ndarray:
         """A diagnostics.csv column at the given times (rows are every step; each time must have one)."""

@@ -144,6 +144,14 @@ def _extra_names(ds) -> list[str]:
             if name not in GRID_VARIABLES and variable.dimensions[:1] == ("t",)]
 
 
+def output_dimensions(directory) -> dict[str, tuple[str, ...]]:
+    """A model's own variables in fields.nc and their dimensions after ``t``."""
+    import netCDF4
+
+    with netCDF4.Dataset(Path(directory) / FIELDS) as ds:
+        return {name: tuple(ds[name].dimensions[1:]) for name in _extra_names(ds)}
+
+
 def _damaged(name: str, what: str) -> DamagedOutput:
     return DamagedOutput(f"{name} {what}; it cannot be continued from: start the run afresh with --overwrite "
                          "(or restore the file)")

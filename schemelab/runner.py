@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import functools
 import json
 import logging
 import signal
@@ -60,6 +61,17 @@ class Result:
     output_dir: Path | None = None
     final_state: State | None = field(default=None, repr=False)
     outputs: dict[str, np.ndarray] = field(default_factory=dict, repr=False)  # the model's own, (n_out, ...)
+    output_dims: dict[str, tuple[str, ...]] = field(default_factory=dict, repr=False)  # their dimensions after t
+
+    @functools.cached_property
+    def dataset(self):
+        """The outputs as an xarray Dataset (:func:`schemelab.dataset.run_dataset`): density, momentum,
+        pressure and the model's own outputs with named dimensions; ``density``, ``momentum``,
+        ``pressure`` and ``outputs`` are the very arrays it holds."""
+        from .dataset import run_dataset
+
+        return run_dataset(self.grid, self.times, self.density, self.momentum, self.pressure, self.outputs,
+                           self.output_dims, attrs={"status": str(self.summary.get("status"))})
 
     def __getattr__(self, name: str):
         """A model's own output by name (``result.positions`` of a particle model)."""
@@ -374,9 +386,11 @@ class _Controller:
 
         pressure = np.stack([grid.unflatten(s.pressure if s.pressure is not None else np.zeros(grid.size))
                              for s in snapshots])
-        own = {name: np.stack([s.extra[name] for s in snapshots]) for name in self.model.output_variables()}
+        declared = self.model.output_variables()
+        own = {name: np.stack([s.extra[name] for s in snapshots]) for name in declared}
         return Result(grid, np.array([s.t for s in snapshots]), stack("density"), stack("momentum"), pressure,
-                      self.diagnostics, self.resolved, summary, self.directory, self.state, own)
+                      self.diagnostics, self.resolved, summary, self.directory, self.state, own,
+                      {name: tuple(dim for dim, _ in dims) for name, dims in declared.items()})
 
 
 def _progress_bar(cfg: RunConfig, first_step: int, progress):

@@ -239,7 +239,7 @@ def test_one_value_matching_rule_for_references_where_and_ratios():
     """A metric's reference, a report's ``where`` and a ratio's ``to`` match values by one rule: numbers
     (and results.csv's text that reads as one) to 1e-12 relative, so ``where: {domain.h: 0.3}`` keeps a
     case whose h is 0.1 * 3 and a reference given as 0.3 finds it."""
-    from schemelab.study.report import ratio_column
+    from schemelab.study.report import frame, ratio_column
     from schemelab.study.spec import row_matches, same_value
 
     h = 0.1 * 3  # 0.30000000000000004: str() differs from "0.3"
@@ -249,5 +249,35 @@ def test_one_value_matching_rule_for_references_where_and_ratios():
     rows = [{"domain.h": h, "variant": "a", "l1": 2.0}, {"domain.h": 0.6, "variant": "a", "l1": 4.0}]
     assert [row_matches(r, {"domain.h": 0.3}) for r in rows] == [True, False]
     assert [row_matches(r, {"domain.h": [0.6, 1.2]}) for r in rows] == [False, True]
-    name = ratio_column(rows, {"column": "l1", "to": {"domain.h": 0.3}})
-    assert [r[name] for r in rows] == [1.0, 2.0]
+    df = frame(rows)
+    name = ratio_column(df, {"column": "l1", "to": {"domain.h": 0.3}})
+    assert df[name].tolist() == [1.0, 2.0]
+
+
+def test_a_study_is_a_dataframe_and_a_run_a_dataset(tmp_path):
+    """schemelab.load_study gives results.csv as a DataFrame (the numbers exactly, the cases by id);
+    Result.dataset and CaseOutputs.dataset hold the run's outputs with named dimensions, and the
+    arrays of the Result are the dataset's own (no copy)."""
+    import schemelab
+    from schemelab.metrics import CaseOutputs
+    from schemelab.study import run_study
+    from schemelab.study.results import read_results
+
+    study = {"title": "t", "base": blocks_1d([(-0.5, -0.1, 1.0, 1.0), (0.1, 0.5, 1.0, -1.0)], t_end=0.1),
+             "sweep": {"product": {"domain.h": [0.05, 0.025]}}}
+    path = tmp_path / "study.yaml"
+    path.write_text(yaml.safe_dump(study))
+    run_study(path, tmp_path / "out", jobs=1, progress=False, log=lambda *a: None)
+    df = schemelab.load_study(tmp_path / "out")
+    rows = read_results(tmp_path / "out")
+    assert list(df.index) == [r["case"] for r in rows] and df["domain.h"].tolist() == [0.05, 0.025]
+    assert df["conservation.mass_drift"].tolist() == [r["conservation.mass_drift"] for r in rows]
+    case = CaseOutputs(tmp_path / "out" / "cases" / rows[0]["case"])
+    ds = case.dataset
+    assert ds["density"].dims == ("t", "x") and ds["momentum"].dims == ("t", "x", "component")
+    np.testing.assert_array_equal(ds["x"].values, case.grid.axes[0])
+    assert np.shares_memory(case.fields[1], ds["density"].values)
+    result = schemelab.run(study["base"])
+    assert result.dataset["density"].values is result.density or np.shares_memory(result.dataset["density"].values,
+                                                                                     result.density)
+    assert float(result.dataset["density"].sum(["x"]).isel(t=-1)) * result.grid.h == pytest.approx(0.8, rel=1e-12)

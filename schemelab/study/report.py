@@ -25,6 +25,8 @@ from collections import Counter
 from datetime import datetime, timezone
 from pathlib import Path
 
+import numpy as np
+
 from .. import rundir
 from ..output import write_atomic
 from .spec import row_matches
@@ -53,47 +55,72 @@ def _as_list(value) -> list:
     return [] if value is None else value if isinstance(value, list) else [value]
 
 
-def _groups(rows, group_keys):
-    groups: dict[tuple, list[dict]] = {}
-    for row in rows:
-        groups.setdefault(tuple(row.get(k, "") for k in group_keys), []).append(row)
-    return groups
+def frame(rows: list[dict]):
+    """A study's rows (results.csv, numbers parsed) as a pandas DataFrame, one row per case."""
+    import pandas as pd
+
+    return pd.DataFrame(rows)
 
 
-def _numeric(rows, key):
-    return [r for r in rows if isinstance(r.get(key), float) and math.isfinite(r[key])]
+def selected(df, where: dict | None):
+    """The cases of ``df`` that have each parameter of ``where`` at its value (:func:`row_matches`)."""
+    if not where or df.empty:
+        return df
+    return df[[row_matches(row, where) for row in df.to_dict("records")]]
 
 
-def ratio_column(rows: list[dict], spec: dict) -> str:
+def numeric(df, *keys):
+    """The cases whose ``keys`` are all finite numbers, those columns as floats."""
+    import pandas as pd
+
+    out = df.copy()
+    for key in keys:
+        out[key] = pd.to_numeric(out[key], errors="coerce") if key in out else float("nan")
+    return out[np.isfinite(out[list(keys)].to_numpy(dtype=float)).all(axis=1)] if keys else out
+
+
+def groups(df, group_keys: list[str]):
+    """``(key tuple, cases)`` per combination of ``group_keys``, in order of first appearance."""
+    if not group_keys:
+        yield (), df
+        return
+    df = df.assign(**{k: df[k].fillna("") if k in df else "" for k in group_keys})  # a case without one: ""
+    for key, members in df.groupby(group_keys, sort=False, dropna=False):
+        yield (key if isinstance(key, tuple) else (key,)), members
+
+
+def ratio_column(df, spec: dict) -> str:
+    """Add ``<column>/ref``: each case's ``column`` over that of the one case matching ``spec['to']``
+    (empty where either is not a number, or no single case matches)."""
     column, to = spec["column"], spec.get("to", {})
-    reference = [r for r in rows if row_matches(r, to)]
     name = f"{column}/ref"
-    base = reference[0].get(column) if len(reference) == 1 else None
-    for row in rows:
-        value = row.get(column)
-        row[name] = value / base if isinstance(value, float) and isinstance(base, float) and base else ""
+    values = numeric(df, column)[column] if column in df else None
+    reference = selected(df, to)
+    base = values.get(reference.index[0]) if values is not None and len(reference) == 1 else None
+    df[name] = "" if not base else [values.get(i, float("nan")) / base if i in values.index else "" for i in df.index]
     return name
 
 
-def orders_rows(rows: list[dict], spec: dict) -> tuple[list[dict], list[str]]:
+def orders_rows(df, spec: dict) -> tuple[list[dict], list[str]]:
+    """Observed orders log(y_prev / y) / log(x_prev / x) between successive x (largest first) per group."""
     x, y, group_keys = spec["x"], spec["y"], _as_list(spec.get("group"))
     out = []
-    for key, members in _groups(_numeric(_numeric(rows, x), y), group_keys).items():
-        members = sorted(members, key=lambda r: -r[x])
-        for k, row in enumerate(members):
+    for key, members in groups(numeric(df, x, y), group_keys):
+        members = members.sort_values(x, ascending=False, kind="stable")
+        xs, ys = members[x].to_numpy(), members[y].to_numpy()
+        for k in range(len(members)):
             order = ""
-            if k > 0:
-                prev = members[k - 1]
-                if row[y] > 0 and prev[y] > 0 and row[x] != prev[x]:
-                    order = math.log(prev[y] / row[y]) / math.log(prev[x] / row[x])
-            out.append({**dict(zip(group_keys, key)), x: row[x], y: row[y], "order": order})
+            if k > 0 and ys[k] > 0 and ys[k - 1] > 0 and xs[k] != xs[k - 1]:
+                order = math.log(ys[k - 1] / ys[k]) / math.log(xs[k - 1] / xs[k])
+            out.append({**dict(zip(group_keys, key)), x: float(xs[k]), y: float(ys[k]), "order": order})
     return out, [*group_keys, x, y, "order"]
 
 
-def plot(rows: list[dict], spec: dict, path: Path) -> Path:
+def plot(df, spec: dict, path: Path) -> Path:
     from ..plot import plt  # matplotlib (Agg), imported when a plot is drawn
 
     x, ys, group_keys = spec["x"], _as_list(spec["y"]), _as_list(spec.get("group"))
+    rows = df.to_dict("records")
     fig, ax = plt.subplots(figsize=(7, 4.5), layout="constrained")
     if spec.get("kind", "line") == "bar":
         labels = [" ".join(_fmt(r.get(k, "")) for k in [x, *group_keys]) for r in rows]
@@ -105,11 +132,11 @@ def plot(rows: list[dict], spec: dict, path: Path) -> Path:
                       fontsize="small")
     else:
         for y in ys:
-            for key, members in _groups(_numeric(_numeric(rows, x), y), group_keys).items():
-                members = sorted(members, key=lambda r: r[x])
+            for key, members in groups(numeric(df, x, y), group_keys):
+                members = members.sort_values(x, kind="stable")
                 label = " ".join(_fmt(v) for v in key)
                 label = f"{y} {label}".strip() if len(ys) > 1 else (label or y)
-                ax.plot([r[x] for r in members], [r[y] for r in members], "o-", label=label)
+                ax.plot(members[x].to_numpy(), members[y].to_numpy(), "o-", label=label)
         ax.set_xlabel(x)
     ax.set_ylabel(ys[0] if len(ys) == 1 else "value")
     if spec.get("logx"):
@@ -157,8 +184,8 @@ def plot_all(rows: list[dict], report: dict, output: Path) -> list[tuple[str, Pa
     completed = [r for r in rows if r.get("status") == "completed"]
     for n, spec in enumerate(report.get("plots", [])):
         path = output / "plots" / spec.get("file", f"plot-{n + 1}.png")
-        rows_shown = [r for r in completed if row_matches(r, spec.get("where") or {})]
-        pictures.append((spec.get("title", f"{spec['y']} vs {spec['x']}"), plot(rows_shown, spec, path)))
+        shown = selected(frame(completed), spec.get("where"))
+        pictures.append((spec.get("title", f"{spec['y']} vs {spec['x']}"), plot(shown, spec, path)))
     for spec in report.get("snapshots", []):
         pictures += snapshot_pictures(completed, spec, output)
     for spec in report.get("figures", []):
@@ -191,12 +218,15 @@ def write_report(title: str, description: str, report: dict, rows: list[dict], o
     for spec in tables:
         columns = list(spec.get("columns") or (["name"] if any(r.get("name") for r in rows) else [])
                        + parameter_keys + metric_columns)
-        shown = [r for r in completed if row_matches(r, spec.get("where") or {})]
+        shown = selected(frame(completed), spec.get("where")).copy()
+        table = [completed[i] for i in shown.index]  # the rows as read: a column a case lacks stays blank
         if "ratio" in spec:
-            columns.append(ratio_column(shown, spec["ratio"]))
-        parts += [f"## {spec.get('title', 'Results')}", "", _markdown_table(shown, columns), ""]
+            name = ratio_column(shown, spec["ratio"])
+            table = [{**row, name: shown.at[i, name]} for row, i in zip(table, shown.index)]
+            columns.append(name)
+        parts += [f"## {spec.get('title', 'Results')}", "", _markdown_table(table, columns), ""]
     for spec in report.get("orders", []):
-        order_rows, columns = orders_rows(completed, spec)
+        order_rows, columns = orders_rows(frame(completed), spec)
         parts += [f"## {spec.get('title', 'Observed orders of ' + spec['y'])}", "",
                   _markdown_table(order_rows, columns), ""]
     for caption, path in plot_all(rows, report, output):
