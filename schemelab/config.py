@@ -17,12 +17,13 @@ import numpy as np
 
 from .errors import ConfigError, PluginNotFound, did_you_mean
 from .grid import Grid
-from .initial import box_cells, disc_cells
+from .shapes import SHAPES, parse_shape
 from .registry import MODEL_KIND, Registry, get_registry
 from .yamlio import check_numbers, load_yaml, read_yaml_file
 
 COMMON_SECTIONS = ("model", "domain", "time", "initial", "restitution")
 DENSITY_TOL = 1e-12  # patches are averaged exactly; sums may exceed 1 by round-off only
+PATCH_SHAPES = ("box", "disc")  # the shapes of the initial patches (schemelab.shapes)
 MIN_PATCH_DENSITY = 1e-12  # a patch below it is round-off: the transport empties cells under 1e-14
 #: Largest number of time steps and of grid cells a run accepts (environment variables raise them).
 MAX_STEPS = int(os.environ.get("SCHEMELAB_MAX_STEPS", 10_000_000))
@@ -273,38 +274,20 @@ def _parse_initial(raw, grid: Grid, check: _Checker, on_grid: bool = True):
         if not isinstance(patch, dict):
             check.fail(path, f"expected a mapping, got {patch!r}")
             continue
-        shape = patch.get("shape")
-        if shape not in ("box", "disc"):
-            check.fail(f"{path}.shape", f"got {shape!r}{did_you_mean(shape, ('box', 'disc'))}; accepted: box, disc")
+        if patch.get("shape") in PATCH_SHAPES:
+            check.mapping(patch, path, ("shape", *SHAPES[patch["shape"]].keys, "density", "velocity"))
+        shape, found = parse_shape(patch, path, grid.dim, PATCH_SHAPES)
+        check.problems.extend(found)
+        if patch.get("shape") not in PATCH_SHAPES:
             continue
-        geometry = ("lower", "upper") if shape == "box" else ("center", "radius")
-        check.mapping(patch, path, ("shape", *geometry, "density", "velocity"))
         rho = check.number(patch, "density", path, lo=MIN_PATCH_DENSITY, hi=1.0)
         velocity = check.vector(patch, "velocity", path, grid.dim, default=np.zeros(grid.dim))
-        if shape == "box":
-            lo = check.vector(patch, "lower", path, grid.dim)
-            hi = check.vector(patch, "upper", path, grid.dim)
-            if lo is None or hi is None:
-                continue
-            if np.any(hi <= lo):
-                check.fail(f"{path}.upper", f"got {hi.tolist()}; must exceed lower {lo.tolist()}")
-                continue
-            outside = on_grid and (np.any(lo < grid.lower - 1e-12) or np.any(hi > grid.upper + 1e-12))
-            covered = None if outside or not on_grid else box_cells(grid, lo, hi)
-            geometry_values = {"lower": lo.tolist(), "upper": hi.tolist()}
-            bounds = (lo, hi)
-        else:
-            if grid.dim != 2:
-                check.fail(f"{path}.shape", f"disc patches need a 2D domain (this one is {grid.dim}D); use box")
-                continue
-            centre = check.vector(patch, "center", path, grid.dim)
-            radius = check.number(patch, "radius", path, positive=True)
-            if centre is None or radius is None:
-                continue
-            bounds = (centre - radius, centre + radius)
-            outside = on_grid and (np.any(bounds[0] < grid.lower - 1e-12) or np.any(bounds[1] > grid.upper + 1e-12))
-            covered = None if outside or not on_grid else disc_cells(grid, centre, radius)
-            geometry_values = {"center": centre.tolist(), "radius": radius}
+        if shape is None:
+            continue
+        bounds = shape.bounds()
+        outside = on_grid and (np.any(bounds[0] < grid.lower - 1e-12) or np.any(bounds[1] > grid.upper + 1e-12))
+        covered = None if outside or not on_grid else shape.cells(grid)
+        geometry_values = shape.resolved()
         if outside:
             check.fail(path, f"patch spans {bounds[0].tolist()} to {bounds[1].tolist()}, outside the domain "
                        f"{grid.lower.tolist()} to {grid.upper.tolist()}")
@@ -318,7 +301,7 @@ def _parse_initial(raw, grid: Grid, check: _Checker, on_grid: bool = True):
             continue
         density[cells] += rho * fraction
         momentum[cells] += (rho * fraction)[:, None] * velocity[None, :]
-        resolved.append({"shape": shape, **geometry_values, "density": rho, "velocity": velocity.tolist()})
+        resolved.append({"shape": shape.name, **geometry_values, "density": rho, "velocity": velocity.tolist()})
     if check.problems or not on_grid:
         return None
     if density.max() > 1 + DENSITY_TOL:

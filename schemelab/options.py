@@ -42,6 +42,8 @@ def describe_type(tp) -> str:
     if origin is list:
         (item,) = typing.get_args(tp)
         return f"list of {describe_type(item)}"
+    if tp is type(None):
+        return "null"
     return getattr(tp, "__name__", str(tp))
 
 

@@ -32,3 +32,15 @@ def test_bench_json_has_every_field_and_the_default_path_equals_the_naive_one(tm
     # OSQP polishes on the active set: the same Step 1 velocities and Step 3 densities to round-off
     assert grid["max_abs_diff"] <= 1e-9
     assert (tmp_path / "runs" / "example2-h1.2" / "fields.nc").is_file()
+
+
+def test_bench_options_are_checked_with_their_types():
+    """The bench's keys go through the options module like every plugin's: every problem at once, one
+    line each with its key path and what is accepted."""
+    with pytest.raises(ConfigError) as info:
+        bench().resolve({"h": "abc", "naive": ["cvxpy", "osqpp"], "granular_steps": 0}, None)
+    problems = dict(info.value.problems)
+    assert problems["bench.h"] == "got 'abc'; expected list of float or null"
+    assert "unknown back-end 'osqpp'" in problems["bench.naive"] and "did you mean 'osqp'" in problems["bench.naive"]
+    assert problems["bench.granular_steps"] == "got 0; must be positive"
+    assert bench().resolve({"h": [0.6, 0.3]}, None)["h"] == [0.6, 0.3]

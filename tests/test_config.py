@@ -124,3 +124,26 @@ def test_restitution_is_refused_for_a_model_without_a_law():
     config = {"model": "jko-transport", "restitution": 0.5}
     with pytest.raises(ConfigError, match=r"restitution: got 0.5; model jko-transport has no restitution law"):
         load_config(config)
+
+
+@pytest.mark.parametrize("geometry", [
+    {"shape": "box", "lower": [0.5, 0.0], "upper": [0.2, 0.4]},
+    {"shape": "box", "lower": [0.1], "upper": [0.2, 0.4]},
+    {"shape": "disc", "center": [0.0, "x"], "radius": 0.2},
+    {"shape": "disc", "center": [0.0, 0.0], "radius": -1},
+])
+def test_a_shape_is_defined_once_for_patches_and_grain_groups(geometry):
+    """An initial patch and a granular group read their shape with schemelab.shapes: the same bad
+    geometry gives the same problems, under each one's key path."""
+    domain = {"lower": [-1.0, -1.0], "upper": [1.0, 1.0], "h": 0.1}
+    time = {"tau": 0.01, "t_end": 0.1}
+    patch = {"domain": domain, "time": time, "initial": [{**geometry, "density": 0.5}]}
+    group = {"model": "granular", "domain": domain, "time": time,
+             "granular": {"radius": 0.01, "groups": [{**geometry, "count": 3}]}}
+    found = []
+    for config, path in ((patch, "initial[0]"), (group, "granular.groups[0]")):
+        with pytest.raises(ConfigError) as info:
+            load_config(config)
+        found.append(sorted((p.removeprefix(path), message) for p, message in info.value.problems
+                            if p.startswith(path) and not p.endswith(("density", "count")) and p != path))
+    assert found[0] == found[1] and found[0]

@@ -21,6 +21,8 @@ rewritten after every case, so an interrupted bench keeps what it measured.
 
 from __future__ import annotations
 
+import dataclasses
+from dataclasses import dataclass
 import json
 import os
 import platform
@@ -30,15 +32,31 @@ from pathlib import Path
 
 import numpy as np
 
-from schemelab import hookimpl
+from schemelab import backends, hookimpl
 from schemelab.errors import ConfigError
+from schemelab.options import option, parse_options, positive
 from schemelab.output import write_atomic
 from schemelab.job import Job
 
 from . import _bench_granular, _bench_grid
 
-KEYS = {"large": False, "h": None, "sizes": [1000, 10_000, 100_000], "naive": ["cvxpy", "osqp"],
-        "naive_limit_s": 60.0, "granular_steps": 12, "granular_warmup": 4}
+
+
+@dataclass
+class BenchOptions:
+    """What the bench measures (``base`` of a study with ``job: bench``, or schemelab bench's flags)."""
+
+    large: bool = option(False, "also h = 0.15 and the granular Example 2 (2 x 5220 discs)")
+    h: list[float] | None = option(None, "the Example 2 resolutions (default 1.2, 0.6, 0.3; with large also 0.15)",
+                                   lambda hs: None if hs is None or all(h > 0 for h in hs) else "every h must be positive")
+    sizes: list[int] = option([1000, 10_000, 100_000], "numbers of discs of the granular packings",
+                              lambda ns: None if all(n > 0 for n in ns) else "every size must be positive")
+    naive: list[str] = option(["cvxpy", "osqp"], "the back-ends of the naive baseline (one QP over the support)",
+                              backends.check_backend)
+    naive_limit_s: float = option(60.0, "seconds after which a naive solve is stopped", positive)
+    granular_steps: int = option(12, "granular steps timed per size", positive)
+    granular_warmup: int = option(4, "granular steps run before the timing (numba's compilation)",
+                                  lambda n: None if n >= 0 else "must be at least 0")
 H = [1.2, 0.6, 0.3]
 H_LARGE = [1.2, 0.6, 0.3, 0.15]
 COLUMNS = ("case", "h|N", "active", "step s", "transport s", "step/transport", "x naive cvxpy", "x naive osqp",
@@ -80,11 +98,10 @@ class BenchJob(Job):
 
     @classmethod
     def resolve(cls, config, base_dir):
-        problems = [(key, f"unknown key of a bench job; accepted: {', '.join(KEYS)}") for key in config
-                    if key not in KEYS]
+        options, problems = parse_options(BenchOptions, config, "bench")
         if problems:
             raise ConfigError(problems)
-        resolved = {**KEYS, **config}
+        resolved = dataclasses.asdict(options)
         if resolved["h"] is None:
             resolved["h"] = H_LARGE if resolved["large"] else H
         return resolved

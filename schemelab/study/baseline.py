@@ -34,10 +34,14 @@ ROOT = Path(__file__).resolve().parents[2]
 BASELINES = ROOT / "tests" / "regression"
 
 
-def case_label(row: dict) -> str:
-    """A case's name, or its id without the hash of its resolved configuration (which any new default
-    would change)."""
-    return str(row.get("name") or re.sub(r"-[0-9a-f]{10}$", "", str(row["case"])))
+def case_labels(rows: list[dict]) -> dict[str, dict]:
+    """Each case by its label: its name where the names tell the cases apart, else its id without the
+    hash of its resolved configuration (which any new default would change; a sweep's cases share a
+    name and differ in the id's values)."""
+    names = [str(row.get("name") or "") for row in rows]
+    if all(names) and len(set(names)) == len(names):
+        return dict(zip(names, rows))
+    return {re.sub(r"-[0-9a-f]{10}$", "", str(row["case"])): row for row in rows}
 
 
 def tolerance_of(baseline: dict, column: str) -> tuple[float, float]:
@@ -51,7 +55,7 @@ def _number(value) -> bool:
 
 def compare(rows: list[dict], baseline: dict) -> list[str]:
     """What moved beyond its tolerance, one line per case and column (empty: nothing)."""
-    by_label = {case_label(row): row for row in rows}
+    by_label = case_labels(rows)
     moved = []
     for label, expected in (baseline.get("cases") or {}).items():
         row = by_label.get(label)
@@ -71,8 +75,8 @@ def compare(rows: list[dict], baseline: dict) -> list[str]:
 
 def with_values(rows: list[dict], baseline: dict) -> dict:
     """The baseline with its columns' values taken from ``rows`` (every completed case)."""
-    cases = {case_label(row): {column: float(row[column]) for column in baseline["columns"] if _number(row.get(column))}
-             for row in rows if row.get("status") == "completed"}
+    cases = {label: {column: float(row[column]) for column in baseline["columns"] if _number(row.get(column))}
+             for label, row in case_labels(rows).items() if row.get("status") == "completed"}
     return {**baseline, "cases": cases}
 
 

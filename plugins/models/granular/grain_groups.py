@@ -16,6 +16,8 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
+from schemelab.shapes import Box, Disc
+
 RSA_BATCHES = 60  # batches of candidates before random sequential addition gives way to the lattice
 HEX_FRACTION = math.pi / (2 * math.sqrt(3))  # area fraction of the densest packing of discs
 
@@ -24,19 +26,19 @@ class PlacementError(ValueError):
     """A group that cannot be placed; the message says how many grains fit."""
 
 
-def _inside(points: np.ndarray, group: dict, radius: float) -> np.ndarray:
+def region(group: dict):
+    """The shape (:mod:`schemelab.shapes`) of a validated box or disc group."""
     if group["shape"] == "box":
-        lo, hi = np.asarray(group["lower"]) + radius, np.asarray(group["upper"]) - radius
-        return np.all((points >= lo) & (points <= hi), axis=1)
-    centre = np.asarray(group["center"])
-    return np.linalg.norm(points - centre, axis=1) <= group["radius"] - radius
+        return Box(np.asarray(group["lower"], float), np.asarray(group["upper"], float))
+    return Disc(np.asarray(group["center"], float), float(group["radius"]))
+
+
+def _inside(points: np.ndarray, group: dict, radius: float) -> np.ndarray:
+    return region(group).contains(points, radius)
 
 
 def _bounds(group: dict, radius: float) -> tuple[np.ndarray, np.ndarray]:
-    if group["shape"] == "box":
-        return np.asarray(group["lower"], float) + radius, np.asarray(group["upper"], float) - radius
-    centre = np.asarray(group["center"], float)
-    return centre - (group["radius"] - radius), centre + (group["radius"] - radius)
+    return region(group).bounds(radius)
 
 
 def _clear_of(points: np.ndarray, others: np.ndarray, radius: float) -> np.ndarray:
@@ -126,9 +128,7 @@ def _overlap_within(positions: np.ndarray, radius: float) -> tuple[int, int, flo
 
 def _area_fraction(group: dict, radius: float, count: int) -> float:
     """The fraction of a 2D group's shape that ``count`` discs of radius r cover."""
-    area = (np.prod(np.asarray(group["upper"], float) - np.asarray(group["lower"], float)) if group["shape"] == "box"
-            else math.pi * group["radius"] ** 2)
-    return count * math.pi * radius**2 / area
+    return count * math.pi * radius**2 / region(group).measure()
 
 
 def place_group(group: dict, radius: float, others: np.ndarray, path: str) -> tuple[np.ndarray, np.ndarray]:

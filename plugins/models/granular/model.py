@@ -42,6 +42,7 @@ from schemelab.errors import ConfigError, SolverError, StepError
 from schemelab.grid import State
 from schemelab.model import Model
 from schemelab.options import in_open_interval, option, positive
+from schemelab.shapes import SHAPES, parse_shape
 
 from ._coarse_grain import coarse_grain, footprint
 from ._contact_solver import IPM, OWN, PGS, Tolerance, kkt_residual, project
@@ -93,9 +94,8 @@ class GranularSettings:
 
 #: Largest number of grains a granular run accepts (the environment variable raises it).
 MAX_GRAINS = int(os.environ.get("SCHEMELAB_MAX_GRAINS", 1_000_000))
-GROUP_KEYS = {"box": ("shape", "lower", "upper", "count", "velocity", "seed"),
-              "disc": ("shape", "center", "radius", "count", "velocity", "seed"),
-              "points": ("shape", "positions", "velocities")}
+#: a group's keys besides its shape's own (schemelab.shapes): how many grains, their velocity, the seed
+GROUP_EXTRA = {"box": ("count", "velocity", "seed"), "disc": ("count", "velocity", "seed"), "points": ("velocities",)}
 
 
 def _vector(value, dim) -> bool:
@@ -104,43 +104,30 @@ def _vector(value, dim) -> bool:
 
 
 def _check_group(group, path: str, dim: int, grid, radius: float) -> tuple[dict | None, list]:
-    """The group with its defaults (velocity 0, seed 0), or the problems found in it."""
+    """The group with its defaults (velocity 0, seed 0), or the problems found in it. Its shape is read
+    by :func:`schemelab.shapes.parse_shape`, as an initial patch's is."""
     if not isinstance(group, dict):
-        return None, [(path, f"expected a mapping with a shape ({', '.join(GROUP_KEYS)}), got {group!r}")]
-    shape = group.get("shape")
-    if shape not in GROUP_KEYS:
-        return None, [(f"{path}.shape", f"got {shape!r}; accepted: {', '.join(GROUP_KEYS)}")]
-    problems = [(f"{path}.{key}", f"unknown key; a {shape} group takes {', '.join(GROUP_KEYS[shape])}")
-                for key in group if key not in GROUP_KEYS[shape]]
-    out = {"shape": shape}
-    if shape == "points":
-        for key in ("positions", "velocities"):
-            rows = group.get(key, [] if key == "velocities" else None)
-            if not isinstance(rows, list) or not rows and key == "positions" or not all(_vector(x, dim) for x in rows):
-                problems.append((f"{path}.{key}", f"expected a non-empty list of [{', '.join('xyz'[:dim])}] rows"))
-            out[key] = rows
-        if not problems:
-            if not out["velocities"]:
-                out["velocities"] = [[0.0] * dim for _ in out["positions"]]
-            if len(out["velocities"]) != len(out["positions"]):
-                problems.append((f"{path}.velocities", f"{len(out['velocities'])} rows for "
-                                                       f"{len(out['positions'])} positions"))
-            elif np.any(np.asarray(out["positions"]) - radius < grid.lower - 1e-12) or \
-                    np.any(np.asarray(out["positions"]) + radius > grid.upper + 1e-12):
-                problems.append((f"{path}.positions", "every grain must lie inside the domain (walls)"))
+        return None, [(path, f"expected a mapping with a shape ({', '.join(GROUP_EXTRA)}), got {group!r}")]
+    name = group.get("shape")
+    shape, problems = parse_shape(group, path, dim, tuple(GROUP_EXTRA))
+    if name not in GROUP_EXTRA:
+        return None, problems
+    accepted = ("shape", *SHAPES[name].keys, *GROUP_EXTRA[name])
+    problems += [(f"{path}.{key}", f"unknown key; a {name} group takes {', '.join(accepted)}")
+                 for key in group if key not in accepted]
+    out = {"shape": name, **(shape.resolved() if shape is not None else {})}
+    if name == "points":
+        rows = group.get("velocities", [])
+        if not isinstance(rows, list) or not all(_vector(x, dim) for x in rows):
+            problems.append((f"{path}.velocities", f"expected a non-empty list of [{', '.join('xyz'[:dim])}] rows"))
+        if problems:
+            return None, problems
+        out["velocities"] = rows or [[0.0] * dim for _ in out["positions"]]
+        if len(out["velocities"]) != len(out["positions"]):
+            problems.append((f"{path}.velocities", f"{len(out['velocities'])} rows for {len(out['positions'])} positions"))
+        elif np.any(shape.positions - radius < grid.lower - 1e-12) or np.any(shape.positions + radius > grid.upper + 1e-12):
+            problems.append((f"{path}.positions", "every grain must lie inside the domain (walls)"))
         return (None if problems else out), problems
-    if shape == "disc" and dim != 2:
-        problems.append((f"{path}.shape", f"disc groups need a 2D domain (this one is {dim}D); use box"))
-    geometry = ("lower", "upper") if shape == "box" else ("center",)
-    for key in geometry:
-        if not _vector(group.get(key), dim):
-            problems.append((f"{path}.{key}", f"got {group.get(key)!r}; expected a list of {dim} numbers"))
-        out[key] = group.get(key)
-    if shape == "disc":
-        size = group.get("radius")
-        if not isinstance(size, (int, float)) or isinstance(size, bool) or not size > 0:
-            problems.append((f"{path}.radius", f"got {size!r}; expected a positive number"))
-        out["radius"] = size
     count = group.get("count")
     if not isinstance(count, int) or isinstance(count, bool) or count < 1:
         problems.append((f"{path}.count", f"got {count!r}; expected a positive integer"))
@@ -158,8 +145,7 @@ def _check_group(group, path: str, dim: int, grid, radius: float) -> tuple[dict 
     out["seed"] = seed
     if problems:
         return None, problems
-    lo, hi = ((np.array(out["lower"]), np.array(out["upper"])) if shape == "box" else
-              (np.array(out["center"]) - out["radius"], np.array(out["center"]) + out["radius"]))
+    lo, hi = shape.bounds()
     if np.any(hi - lo < 2 * radius):
         problems.append((path, f"smaller than one grain of radius {radius:g}"))
     elif np.any(lo < grid.lower - 1e-12) or np.any(hi > grid.upper + 1e-12):

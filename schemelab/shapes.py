@@ -1,0 +1,150 @@
+"""The shapes of the lab's inputs, defined once for the initial patches and the granular groups.
+
+``box`` (``lower``, ``upper``), ``disc`` (``center``, ``radius``; 2D) and ``points`` (``positions``,
+one row per point). :func:`parse_shape` reads a shape's keys out of a mapping with every problem at
+once, each with its key path; a shape knows its bounds, which points lie inside it (at a margin: a
+grain's radius), and the cells it covers on a grid with their exact fractions (:mod:`schemelab.initial`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from .errors import did_you_mean
+from .grid import Grid
+from .initial import box_cells, disc_cells
+
+
+def _vector(section: dict, key: str, path: str, dim: int, problems: list) -> np.ndarray | None:
+    value = section.get(key)
+    ok = isinstance(value, list) and len(value) > 0 and all(
+        isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value)
+    if not ok:
+        problems.append((f"{path}.{key}", f"got {value!r}; expected a list of {dim} finite numbers"
+                         if key in section else f"missing (a list of {dim} numbers)"))
+        return None
+    if len(value) != dim:
+        problems.append((f"{path}.{key}", f"got {len(value)} components; the domain is {dim}D"))
+        return None
+    return np.array(value, dtype=float)
+
+
+@dataclass(frozen=True)
+class Box:
+    """The box [lower, upper]."""
+
+    lower: np.ndarray
+    upper: np.ndarray
+    name: ClassVar[str] = "box"
+    keys: ClassVar[tuple[str, ...]] = ("lower", "upper")
+
+    @classmethod
+    def parse(cls, section, path, dim, problems):
+        lower, upper = (_vector(section, key, path, dim, problems) for key in cls.keys)
+        if lower is None or upper is None:
+            return None
+        if np.any(upper <= lower):
+            problems.append((f"{path}.upper", f"got {upper.tolist()}; must exceed lower {lower.tolist()}"))
+            return None
+        return cls(lower, upper)
+
+    def bounds(self, margin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+        return self.lower + margin, self.upper - margin
+
+    def contains(self, points: np.ndarray, margin: float = 0.0) -> np.ndarray:
+        lo, hi = self.bounds(margin)
+        return np.all((points >= lo) & (points <= hi), axis=1)
+
+    def measure(self) -> float:
+        return float(np.prod(self.upper - self.lower))
+
+    def cells(self, grid: Grid) -> tuple[np.ndarray, np.ndarray]:
+        return box_cells(grid, self.lower, self.upper)
+
+    def resolved(self) -> dict:
+        return {"lower": self.lower.tolist(), "upper": self.upper.tolist()}
+
+
+@dataclass(frozen=True)
+class Disc:
+    """The disc of centre ``center`` and radius ``radius`` (2D)."""
+
+    center: np.ndarray
+    radius: float
+    name: ClassVar[str] = "disc"
+    keys: ClassVar[tuple[str, ...]] = ("center", "radius")
+
+    @classmethod
+    def parse(cls, section, path, dim, problems):
+        if dim != 2:
+            problems.append((f"{path}.shape", f"a disc needs a 2D domain (this one is {dim}D); use box"))
+            return None
+        center = _vector(section, "center", path, dim, problems)
+        radius = section.get("radius")
+        if isinstance(radius, bool) or not isinstance(radius, (int, float)) or not math.isfinite(radius) or radius <= 0:
+            problems.append((f"{path}.radius", f"got {radius!r}; expected a positive number" if "radius" in section
+                             else "missing (a positive number)"))
+            return None
+        return None if center is None else cls(center, float(radius))
+
+    def bounds(self, margin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+        return self.center - (self.radius - margin), self.center + (self.radius - margin)
+
+    def contains(self, points: np.ndarray, margin: float = 0.0) -> np.ndarray:
+        return np.linalg.norm(points - self.center, axis=1) <= self.radius - margin
+
+    def measure(self) -> float:
+        return math.pi * self.radius**2
+
+    def cells(self, grid: Grid) -> tuple[np.ndarray, np.ndarray]:
+        return disc_cells(grid, self.center, self.radius)
+
+    def resolved(self) -> dict:
+        return {"center": self.center.tolist(), "radius": self.radius}
+
+
+@dataclass(frozen=True)
+class Points:
+    """Points given one by one, ``positions`` (n, d)."""
+
+    positions: np.ndarray
+    name: ClassVar[str] = "points"
+    keys: ClassVar[tuple[str, ...]] = ("positions",)
+
+    @classmethod
+    def parse(cls, section, path, dim, problems):
+        rows = section.get("positions")
+        if not isinstance(rows, list) or not rows or not all(_row(x, dim) for x in rows):
+            problems.append((f"{path}.positions", f"expected a non-empty list of [{', '.join('xyz'[:dim])}] rows"))
+            return None
+        return cls(np.array(rows, dtype=float))
+
+    def bounds(self, margin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+        return self.positions.min(axis=0) - margin, self.positions.max(axis=0) + margin
+
+    def resolved(self) -> dict:
+        return {"positions": self.positions.tolist()}
+
+
+def _row(value, dim: int) -> bool:
+    return (isinstance(value, list) and len(value) == dim
+            and all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value))
+
+
+SHAPES = {shape.name: shape for shape in (Box, Disc, Points)}
+
+
+def parse_shape(section: dict, path: str, dim: int, accepted: tuple[str, ...]):
+    """The shape a mapping gives (its ``shape`` key, one of ``accepted``, and the shape's own keys):
+    ``(shape, problems)``, the shape None when there are problems; the mapping's other keys are the
+    caller's."""
+    name = section.get("shape")
+    if name not in accepted:
+        return None, [(f"{path}.shape", f"got {name!r}{did_you_mean(name, accepted)}; accepted: {', '.join(accepted)}")]
+    problems: list = []
+    shape = SHAPES[name].parse(section, path, dim, problems)
+    return (None if problems else shape), problems

@@ -1,0 +1,549 @@
+# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
+# schemelab study studies/restitution-1d.yaml -o DIR, and say in the commit what moved and why.
+study: restitution-1d
+columns:
+- law.e
+- law.kinetic_energy_0
+- law.kinetic_energy@0.5
+- law.v1@0.5
+- law.error1@0.5
+- law.v2@0.5
+- law.error2@0.5
+- law.exact1
+- law.exact2
+- law.collision_steps
+- conservation.mass_drift
+- conservation.momentum_drift
+tolerance:
+  default:
+    abs: 1.0e-09
+    rel: 1.0e-06
+    why: bitwise the same from run to run and from a fresh clone on one machine; the QP back-ends and Step 3's dual
+      Newton stop at 1e-10 to 1e-12 and every plan is verified to 1e-9, so a value at round-off may move by up to
+      1e-9 with another BLAS or back-end release, and 1e-6 relative leaves room for that while a change of any step
+      moves the scheme's errors and energies by 1e-3 or more
+  law.collision_steps:
+    abs: 0
+    rel: 0
+    why: 'a count (of output times, collisions or steps): it must not change'
+cases:
+  grid/unequal/0:
+    law.e: 0.0
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.0698288285762182
+    law.v1@0.5: 0.40435876415594296
+    law.error1@0.5: -0.024212664415485696
+    law.v2@0.5: 0.5078933973383524
+    law.error2@0.5: 0.07932196876692371
+    law.exact1: 0.42857142857142866
+    law.exact2: 0.42857142857142866
+    law.collision_steps: 138.0
+    conservation.mass_drift: 6.502734858518774e-15
+    conservation.momentum_drift: 0.003758092042462302
+  grid/unequal/0.25:
+    law.e: 0.25
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.08243219065187767
+    law.v1@0.5: 0.3070397828987939
+    law.error1@0.5: 0.021325497184508102
+    law.v2@0.5: 0.7541783022273948
+    law.error2@0.5: -0.03153598348689102
+    law.exact1: 0.2857142857142858
+    law.exact2: 0.7857142857142858
+    law.collision_steps: 183.0
+    conservation.mass_drift: 6.344131569286608e-15
+    conservation.momentum_drift: 0.004355558609861032
+  grid/unequal/0.5:
+    law.e: 0.5
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.1308558692821814
+    law.v1@0.5: 0.17319826224715776
+    law.error1@0.5: 0.030341119390014798
+    law.v2@0.5: 1.0927922100345457
+    law.error2@0.5: -0.050064932822597275
+    law.exact1: 0.14285714285714296
+    law.exact2: 1.142857142857143
+    law.collision_steps: 181.0
+    conservation.mass_drift: 7.93016446160826e-15
+    conservation.momentum_drift: 0.005157573140558036
+  grid/unequal/0.75:
+    law.e: 0.75
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.21227813678075128
+    law.v1@0.5: 0.03799635795091181
+    law.error1@0.5: 0.0379963579509117
+    law.v2@0.5: 1.4350700632549866
+    law.error2@0.5: -0.06492993674501335
+    law.exact1: 1.1102230246251565e-16
+    law.exact2: 1.5
+    law.collision_steps: 176.0
+    conservation.mass_drift: 7.93016446160826e-15
+    conservation.momentum_drift: 0.006013920344137391
+  grid/unequal/1:
+    law.e: 1.0
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.30402830838580336
+    law.v1@0.5: -0.0727693162366877
+    law.error1@0.5: 0.07008782662045504
+    law.v2@0.5: 1.7140576617945764
+    law.error2@0.5: -0.1430851953482808
+    law.exact1: -0.14285714285714274
+    law.exact2: 1.8571428571428572
+    law.collision_steps: 176.0
+    conservation.mass_drift: 9.357594064697747e-15
+    conservation.momentum_drift: 0.0064917431722808505
+  grid/identical/0:
+    law.e: 0.0
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 1.351665907921692e-06
+    law.v1@0.5: 0.0002905214360388421
+    law.error1@0.5: 0.0002905214360388421
+    law.v2@0.5: -0.0002905214360388596
+    law.error2@0.5: -0.0002905214360388596
+    law.exact1: 0.0
+    law.exact2: 0.0
+    law.collision_steps: 187.0
+    conservation.mass_drift: 2.4980018054066022e-15
+    conservation.momentum_drift: 7.105427357601002e-17
+  grid/identical/0.25:
+    law.e: 0.25
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.03791395644512788
+    law.v1@0.5: -0.20732349407216694
+    law.error1@0.5: 0.042676505927833064
+    law.v2@0.5: 0.2073234940721712
+    law.error2@0.5: -0.04267650592782879
+    law.exact1: -0.25
+    law.exact2: 0.25
+    law.collision_steps: 187.0
+    conservation.mass_drift: 9.43689570931383e-15
+    conservation.momentum_drift: 7.105427357601002e-17
+  grid/identical/0.5:
+    law.e: 0.5
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.08874515401253495
+    law.v1@0.5: -0.44310989394178923
+    law.error1@0.5: 0.056890106058210765
+    law.v2@0.5: 0.44310989394179695
+    law.error2@0.5: -0.05689010605820305
+    law.exact1: -0.5
+    law.exact2: 0.5
+    law.collision_steps: 187.0
+    conservation.mass_drift: 8.881784197001252e-15
+    conservation.momentum_drift: 1.0658141036401502e-16
+  grid/identical/0.75:
+    law.e: 0.75
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.19574323508836503
+    law.v1@0.5: -0.6780020678682286
+    law.error1@0.5: 0.07199793213177141
+    law.v2@0.5: 0.678002067868239
+    law.error2@0.5: -0.07199793213176098
+    law.exact1: -0.75
+    law.exact2: 0.75
+    law.collision_steps: 187.0
+    conservation.mass_drift: 8.18789480661053e-15
+    conservation.momentum_drift: 1.0658141036401502e-16
+  grid/identical/1:
+    law.e: 1.0
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.3535508373069484
+    law.v1@0.5: -0.9139023043946315
+    law.error1@0.5: 0.08609769560536851
+    law.v2@0.5: 0.9139023043946478
+    law.error2@0.5: -0.08609769560535219
+    law.exact1: -1.0
+    law.exact2: 1.0
+    law.collision_steps: 187.0
+    conservation.mass_drift: 8.18789480661053e-15
+    conservation.momentum_drift: 2.1316282072803005e-16
+  grid-exact-1d/unequal/0:
+    law.e: 0.0
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.06431278186630285
+    law.v1@0.5: 0.43031199859913694
+    law.error1@0.5: 0.001740570027708277
+    law.v2@0.5: 0.4242200035037217
+    law.error2@0.5: -0.004351425067706971
+    law.exact1: 0.42857142857142866
+    law.exact2: 0.42857142857142866
+    law.collision_steps: 169.0
+    conservation.mass_drift: 4.123685520036295e-15
+    conservation.momentum_drift: 3.5371705564557487e-13
+  grid-exact-1d/unequal/0.25:
+    law.e: 0.25
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.07628446617479895
+    law.v1@0.5: 0.3132323677843719
+    law.error1@0.5: 0.027518082070086103
+    law.v2@0.5: 0.7169190805363994
+    law.error2@0.5: -0.0687952051778864
+    law.exact1: 0.2857142857142858
+    law.exact2: 0.7857142857142858
+    law.collision_steps: 181.0
+    conservation.mass_drift: 4.123685520036295e-15
+    conservation.momentum_drift: 5.789257961907879e-13
+  grid-exact-1d/unequal/0.5:
+    law.e: 0.5
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.12006958366539802
+    law.v1@0.5: 0.18023525835569978
+    law.error1@0.5: 0.037378115498556824
+    law.v2@0.5: 1.049411854108401
+    law.error2@0.5: -0.09344528874874203
+    law.exact1: 0.14285714285714296
+    law.exact2: 1.142857142857143
+    law.collision_steps: 177.0
+    conservation.mass_drift: 5.233908544661452e-15
+    conservation.momentum_drift: 5.087041898832467e-13
+  grid-exact-1d/unequal/0.75:
+    law.e: 0.75
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.19735690801572411
+    law.v1@0.5: 0.046997020150462504
+    law.error1@0.5: 0.04699702015046239
+    law.v2@0.5: 1.3825074496232772
+    law.error2@0.5: -0.11749255037672279
+    law.exact1: 1.1102230246251565e-16
+    law.exact2: 1.5
+    law.collision_steps: 174.0
+    conservation.mass_drift: 1.126083353548373e-14
+    conservation.momentum_drift: 2.0833335057091062e-13
+  grid-exact-1d/unequal/1:
+    law.e: 1.0
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.30543453108426777
+    law.v1@0.5: -0.08633933552206768
+    law.error1@0.5: 0.056517807335075054
+    law.v2@0.5: 1.715848338802963
+    law.error2@0.5: -0.14129451833989415
+    law.exact1: -0.14285714285714274
+    law.exact2: 1.8571428571428572
+    law.collision_steps: 179.0
+    conservation.mass_drift: 4.599495387732791e-15
+    conservation.momentum_drift: 4.466427228067005e-13
+  grid-exact-1d/identical/0:
+    law.e: 0.0
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 6.1095747401897085e-06
+    law.v1@0.5: -3.7372195021252664e-11
+    law.error1@0.5: -3.7372195021252664e-11
+    law.v2@0.5: 3.3329832178622315e-11
+    law.error2@0.5: 3.3329832178622315e-11
+    law.exact1: 0.0
+    law.exact2: 0.0
+    law.collision_steps: 83.0
+    conservation.mass_drift: 1.4155343563970746e-14
+    conservation.momentum_drift: 1.6920870867659366e-12
+  grid-exact-1d/identical/0.25:
+    law.e: 0.25
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.01749120564744039
+    law.v1@0.5: -0.208878857932433
+    law.error1@0.5: 0.04112114206756701
+    law.v2@0.5: 0.20887885793257896
+    law.error2@0.5: -0.04112114206742104
+    law.exact1: -0.25
+    law.exact2: 0.25
+    law.collision_steps: 32.0
+    conservation.mass_drift: 7.077671781985373e-15
+    conservation.momentum_drift: 7.235101406877221e-14
+  grid-exact-1d/identical/0.5:
+    law.e: 0.5
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.08012753703011553
+    law.v1@0.5: -0.4471619592474968
+    law.error1@0.5: 0.0528380407525032
+    law.v2@0.5: 0.44716195924724844
+    law.error2@0.5: -0.05283804075275156
+    law.exact1: -0.5
+    law.exact2: 0.5
+    law.collision_steps: 32.0
+    conservation.mass_drift: 8.743006318923108e-15
+    conservation.momentum_drift: 1.3599787962448318e-13
+  grid-exact-1d/identical/0.75:
+    law.e: 0.75
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.1900047465500458
+    law.v1@0.5: -0.6854450605622314
+    law.error1@0.5: 0.06455493943776858
+    law.v2@0.5: 0.6854450605617464
+    law.error2@0.5: -0.06455493943825363
+    law.exact1: -0.75
+    law.exact2: 0.75
+    law.collision_steps: 32.0
+    conservation.mass_drift: 4.9960036108132044e-15
+    conservation.momentum_drift: 2.8176572186566774e-13
+  grid-exact-1d/identical/1:
+    law.e: 1.0
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.34538091994123804
+    law.v1@0.5: -0.9237281618772587
+    law.error1@0.5: 0.0762718381227413
+    law.v2@0.5: 0.9237281618769063
+    law.error2@0.5: -0.07627183812309368
+    law.exact1: -1.0
+    law.exact2: 1.0
+    law.collision_steps: 32.0
+    conservation.mass_drift: 4.3021142204224816e-15
+    conservation.momentum_drift: 1.8758328224066646e-13
+  lagrangian-1d/unequal/0:
+    law.e: 0.0
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.06428571433021889
+    law.v1@0.5: 0.42857142871654286
+    law.error1@0.5: 1.451141984354365e-10
+    law.v2@0.5: 0.42857142872779397
+    law.error2@0.5: 1.563653095892903e-10
+    law.exact1: 0.42857142857142866
+    law.exact2: 0.42857142857142866
+    law.collision_steps: 3.0
+    conservation.mass_drift: 9.246571762235231e-14
+    conservation.momentum_drift: 1.0385797777345829e-10
+  lagrangian-1d/unequal/0.25:
+    law.e: 0.25
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.0821428572042858
+    law.v1@0.5: 0.28571428594065995
+    law.error1@0.5: 2.2637414165416203e-10
+    law.v2@0.5: 0.7857142858992242
+    law.error2@0.5: 1.8493839792910194e-10
+    law.exact1: 0.2857142857142858
+    law.exact2: 0.7857142857142858
+    law.collision_steps: 7.0
+    conservation.mass_drift: 9.246571762235231e-14
+    conservation.momentum_drift: 1.5022549870735702e-10
+  lagrangian-1d/unequal/0.5:
+    law.e: 0.5
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.1357142857498281
+    law.v1@0.5: 0.14285714303866223
+    law.error1@0.5: 1.8151927183573946e-10
+    law.v2@0.5: 1.1428571429555952
+    law.error2@0.5: 9.845213533310471e-11
+    law.exact1: 0.14285714285714296
+    law.exact2: 1.142857142857143
+    law.collision_steps: 4.0
+    conservation.mass_drift: 9.246571762235231e-14
+    conservation.momentum_drift: 1.1052386783561019e-10
+  lagrangian-1d/unequal/0.75:
+    law.e: 0.75
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.22500000002755713
+    law.v1@0.5: 2.1086115746592662e-10
+    law.error1@0.5: 2.1086104644362415e-10
+    law.v2@0.5: 1.5000000000913807
+    law.error2@0.5: 9.138068080005723e-11
+    law.exact1: 1.1102230246251565e-16
+    law.exact2: 1.5
+    law.collision_steps: 1.0
+    conservation.mass_drift: 9.246571762235231e-14
+    conservation.momentum_drift: 1.238034674777566e-10
+  lagrangian-1d/unequal/1:
+    law.e: 1.0
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.3500000000276153
+    law.v1@0.5: -0.1428571426846481
+    law.error1@0.5: 1.7249462969104457e-10
+    law.v2@0.5: 1.857142857249742
+    law.error2@0.5: 1.0688472329434262e-10
+    law.exact1: -0.14285714285714274
+    law.exact2: 1.8571428571428572
+    law.collision_steps: 1.0
+    conservation.mass_drift: 9.246571762235231e-14
+    conservation.momentum_drift: 1.0774403591540249e-10
+  lagrangian-1d/identical/0:
+    law.e: 0.0
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 6.961330614649981e-20
+    law.v1@0.5: 1.3782227803455137e-10
+    law.error1@0.5: 1.3782227803455137e-10
+    law.v2@0.5: 5.686553938845287e-10
+    law.error2@0.5: 5.686553938845287e-10
+    law.exact1: 0.0
+    law.exact2: 0.0
+    law.collision_steps: 3.0
+    conservation.mass_drift: 6.078471059822732e-14
+    conservation.momentum_drift: 2.8259106876760435e-10
+  lagrangian-1d/identical/0.25:
+    law.e: 0.25
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.024999999994041178
+    law.v1@0.5: -0.24999999970381534
+    law.error1@0.5: 2.961846601312601e-10
+    law.v2@0.5: 0.2500000002365654
+    law.error2@0.5: 2.365653783975574e-10
+    law.exact1: -0.25
+    law.exact2: 0.25
+    law.collision_steps: 1.0
+    conservation.mass_drift: 6.078471059822732e-14
+    conservation.momentum_drift: 2.1308782294227058e-10
+  lagrangian-1d/identical/0.5:
+    law.e: 0.5
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.10000000004689863
+    law.v1@0.5: -0.4999999999251041
+    law.error1@0.5: 7.489592279696922e-11
+    law.v2@0.5: 0.5000000003093272
+    law.error2@0.5: 3.0932723049659216e-10
+    law.exact1: -0.5
+    law.exact2: 0.5
+    law.collision_steps: 1.0
+    conservation.mass_drift: 6.078471059822732e-14
+    conservation.momentum_drift: 1.5366474315214873e-10
+  lagrangian-1d/identical/0.75:
+    law.e: 0.75
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.22500000007946178
+    law.v1@0.5: -0.7499999998896157
+    law.error1@0.5: 1.1038425729026358e-10
+    law.v2@0.5: 0.7500000003751632
+    law.error2@0.5: 3.75163233812259e-10
+    law.exact1: -0.75
+    law.exact2: 0.75
+    law.collision_steps: 1.0
+    conservation.mass_drift: 6.078471059822732e-14
+    conservation.momentum_drift: 1.9421335650804396e-10
+  lagrangian-1d/identical/1:
+    law.e: 1.0
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.40000000002277813
+    law.v1@0.5: -0.9999999999550307
+    law.error1@0.5: 4.496925054553458e-11
+    law.v2@0.5: 1.0000000001017901
+    law.error2@0.5: 1.017901318789427e-10
+    law.exact1: -1.0
+    law.exact2: 1.0
+    law.collision_steps: 1.0
+    conservation.mass_drift: 6.078471059822732e-14
+    conservation.momentum_drift: 5.865501861990197e-11
+  granular/unequal/0:
+    law.e: 0.0
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.06428571508229837
+    law.v1@0.5: 0.42854568001500326
+    law.error1@0.5: -2.574855642539786e-05
+    law.v2@0.5: 0.42863579996249107
+    law.error2@0.5: 6.437139106241219e-05
+    law.exact1: 0.42857142857142866
+    law.exact2: 0.42857142857142866
+    law.collision_steps: 3.0
+    conservation.mass_drift: 4.75809867696497e-15
+    conservation.momentum_drift: 8.881784197001252e-16
+  granular/unequal/0.25:
+    law.e: 0.25
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.08214214111372727
+    law.v1@0.5: 0.285717150258331
+    law.error1@0.5: 2.864544045189099e-06
+    law.v2@0.5: 0.785707124354169
+    law.error2@0.5: -7.161360116803017e-06
+    law.exact1: 0.2857142857142858
+    law.exact2: 0.7857142857142858
+    law.collision_steps: 1.0
+    conservation.mass_drift: 5.075305255429301e-15
+    conservation.momentum_drift: 9.43689570931383e-16
+  granular/unequal/0.5:
+    law.e: 0.5
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.13571285475711106
+    law.v1@0.5: 0.14286000504736845
+    law.error1@0.5: 2.8621902254943876e-06
+    law.v2@0.5: 1.1428499873815725
+    law.error2@0.5: -7.1554755705083295e-06
+    law.exact1: 0.14285714285714296
+    law.exact2: 1.142857142857143
+    law.collision_steps: 1.0
+    conservation.mass_drift: 5.075305255429301e-15
+    conservation.momentum_drift: 1.1102230246251565e-15
+  granular/unequal/0.75:
+    law.e: 0.75
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.22499785327848312
+    law.v1@0.5: 2.8635558524603077e-06
+    law.error1@0.5: 2.8635558523492854e-06
+    law.v2@0.5: 1.4999928411103622
+    law.error2@0.5: -7.158889637759458e-06
+    law.exact1: 1.1102230246251565e-16
+    law.exact2: 1.5
+    law.collision_steps: 1.0
+    conservation.mass_drift: 4.75809867696497e-15
+    conservation.momentum_drift: 9.43689570931383e-16
+  granular/unequal/1:
+    law.e: 1.0
+    law.kinetic_energy_0: 0.35000000000000003
+    law.kinetic_energy@0.5: 0.3499971380435625
+    law.v1@0.5: -0.14285428069557726
+    law.error1@0.5: 2.862161565475585e-06
+    law.v2@0.5: 1.8571357017389387
+    law.error2@0.5: -7.155403918490677e-06
+    law.exact1: -0.14285714285714274
+    law.exact2: 1.8571428571428572
+    law.collision_steps: 1.0
+    conservation.mass_drift: 4.75809867696497e-15
+    conservation.momentum_drift: 7.771561172376096e-16
+  granular/identical/0:
+    law.e: 0.0
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 1.152244507033907e-09
+    law.v1@0.5: -4.6104305923370035e-05
+    law.error1@0.5: -4.6104305923370035e-05
+    law.v2@0.5: 4.610430592309348e-05
+    law.error2@0.5: 4.610430592309348e-05
+    law.exact1: 0.0
+    law.exact2: 0.0
+    law.collision_steps: 13.0
+    conservation.mass_drift: 5.689893001203949e-15
+    conservation.momentum_drift: 1.0658141036401502e-15
+  granular/identical/0.25:
+    law.e: 0.25
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.024998997787525446
+    law.v1@0.5: -0.24999498873464088
+    law.error1@0.5: 5.011265359122774e-06
+    law.v2@0.5: 0.2499949887346399
+    law.error2@0.5: -5.011265360094219e-06
+    law.exact1: -0.25
+    law.exact2: 0.25
+    law.collision_steps: 1.0
+    conservation.mass_drift: 5.828670879282094e-15
+    conservation.momentum_drift: 1.1368683772161603e-15
+  granular/identical/0.5:
+    law.e: 0.5
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.09999799604340069
+    law.v1@0.5: -0.4999949898305429
+    law.error1@0.5: 5.010169457086988e-06
+    law.v2@0.5: 0.4999949898305426
+    law.error2@0.5: -5.010169457420055e-06
+    law.exact1: -0.5
+    law.exact2: 0.5
+    law.collision_steps: 1.0
+    conservation.mass_drift: 6.106226635438385e-15
+    conservation.momentum_drift: 1.1368683772161603e-15
+  granular/identical/0.75:
+    law.e: 0.75
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.22499699408304658
+    law.v1@0.5: -0.7499949899856324
+    law.error1@0.5: 5.010014367590188e-06
+    law.v2@0.5: 0.7499949899856294
+    law.error2@0.5: -5.01001437058779e-06
+    law.exact1: -0.75
+    law.exact2: 0.75
+    law.collision_steps: 1.0
+    conservation.mass_drift: 6.3837823915946746e-15
+    conservation.momentum_drift: 1.2079226507921702e-15
+  granular/identical/1:
+    law.e: 1.0
+    law.kinetic_energy_0: 0.4
+    law.kinetic_energy@0.5: 0.3999960504963727
+    law.v1@0.5: -0.9999950629409012
+    law.error1@0.5: 4.937059098764074e-06
+    law.v2@0.5: 0.9999950629408968
+    law.error2@0.5: -4.937059103204966e-06
+    law.exact1: -1.0
+    law.exact2: 1.0
+    law.collision_steps: 1.0
+    conservation.mass_drift: 6.3837823915946746e-15
+    conservation.momentum_drift: 1.9184653865522706e-15
