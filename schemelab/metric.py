@@ -25,6 +25,9 @@ class Metric:
     name: ClassVar[str]
     summary: ClassVar[str] = ""
     needs_reference: ClassVar[bool] = False
+    #: the reference selector may match several cases (the grains sampled with several seeds): compute
+    #: then gets the list of every matching case's outputs, in the study's order
+    multiple_references: ClassVar[bool] = False
     #: whether a study that names no metrics computes this one (in registration order)
     in_default_study: ClassVar[bool] = False
 

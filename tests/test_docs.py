@@ -27,3 +27,24 @@ def test_the_reference_page_follows_an_option_s_default():
 
 def test_the_readme_is_short():
     assert len((ROOT / "README.md").read_text().splitlines()) <= 200
+
+
+def test_the_findings_numbers_are_the_baselines():
+    """Every number the findings page quotes with a ``<!-- baseline: study/case/column -->`` mark is the
+    stored regression value (tests/regression/<study>.yaml), to the digits quoted; so the page cannot
+    drift from what the studies compute (the baselines themselves are checked by test_regression.py)."""
+    import math
+    import re
+
+    import yaml
+
+    text = (ROOT / "docs" / "findings.md").read_text()
+    quoted = re.findall(r"(-?[0-9][0-9.]*) <!-- baseline: ([\w.-]+)/([\w.-]+)/(\S+) -->", text)
+    assert len(quoted) >= 30
+    baselines = {}
+    for value, study, case, column in quoted:
+        if study not in baselines:
+            baselines[study] = yaml.safe_load((ROOT / "tests" / "regression" / f"{study}.yaml").read_text())
+        stored = baselines[study]["cases"][case][column]
+        digits = len(value.split(".")[1]) if "." in value else 0
+        assert math.isclose(round(stored, digits), float(value), abs_tol=1e-12), (study, case, column, stored)

@@ -84,3 +84,29 @@ def test_coarse_macro_micro_study(name, tmp_path):
         assert (output / "cases" / macro["case"] / picture).is_file()
     report = (output / "report.md").read_text()
     assert f"cases/{macro['case']}/{SNAPSHOTS}" in report and "density and grains of micro" in report
+    # the noise floor (issue 27): three seeds of the grains, every macroscopic case scored against each
+    seeds = [rows[name] for name in ("micro", "micro-seed2", "micro-seed3")]
+    assert len({s["case"] for s in seeds}) == 3
+    for case in (macro, rows["recommended"]):
+        assert case["macro-micro.seeds"] == 3.0
+        assert case["macro-micro.w2_floor_max"] > 0 and case["macro-micro.l1_floor_max"] > 0
+        # convexity: the distance to the seeds' mean density is at most the largest to one seed (L1
+        # exactly; W2 through W2², jointly convex, the seeds having equal masses)
+        assert case["macro-micro.l1_mean_max"] <= case["macro-micro.l1_seeds_max"] * (1 + 1e-12)
+        assert case["macro-micro.w2_mean_max"] <= case["macro-micro.w2_seeds_max"] * (1 + 1e-9)
+        assert case["macro-micro.w2_seeds_min"] <= case["macro-micro.w2_max"] <= case["macro-micro.w2_seeds_max"]
+    # the floor is the grains' own: the same for every macroscopic case
+    assert macro["macro-micro.w2_floor_max"] == rows["recommended"]["macro-micro.w2_floor_max"]
+
+
+def test_the_same_study_twice_gives_identical_scores(tmp_path):
+    """The scores and their floor are deterministic: a second run of the study (in another directory)
+    gives every macro-micro column bit for bit."""
+    first, second = (run_study(STUDIES / "paper-example2-micro-coarse.yaml", tmp_path / name, jobs=2,
+                               progress=False, log=lambda *a: None) for name in ("a", "b"))
+    assert first.ok and second.ok
+    a, b = ({row["name"]: row for row in read_results(tmp_path / name)} for name in ("a", "b"))
+    columns = [k for k in a["macro"] if k.startswith("macro-micro.")]
+    assert len(columns) >= 20
+    for name in ("macro", "recommended"):
+        assert [a[name][k] for k in columns] == [b[name][k] for k in columns]

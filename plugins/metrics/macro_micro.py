@@ -20,6 +20,20 @@ The curves go to ``macro-micro.csv`` and ``macro-micro.png`` in the case's direc
 densities beside the grains at ``times`` to ``macro-micro-snapshots.png``; results.csv gets the
 largest and the last L1 and W2, the last kinetic energies and saturated areas, and the largest
 gap between the centre-of-mass velocities.
+
+**The noise floor.** The grains are one sampling of the initial data: a ``reference`` that names
+several granular cases (the same groups with other seeds, e.g. ``reference: {model: [micro,
+micro-seed2, micro-seed3]}``) gives, besides the scores against the first one (the columns above):
+
+- ``l1_floor_max``, ``w2_floor_max``: the largest, over the outputs, of the distance between two
+  seeds' coarse-grained densities (every pair): how far two samplings of the same grains are, below
+  which a difference between two macroscopic scores means nothing;
+- ``l1_mean_max``, ``w2_mean_max`` (and ``@t`` of the last output): the distances to the seeds' mean
+  coarse-grained density, which averages the sampling noise out (by convexity, at most the mean of
+  the distances to the seeds: L1 exactly, W2 through W2², jointly convex);
+- ``w2_seeds_min``/``_max``, ``l1_seeds_min``/``_max``: the range of the scores (``w2_max``, ``l1_max``)
+  against each seed: a difference between two combinations smaller than these ranges is within the
+  sampling noise.
 """
 
 from __future__ import annotations
@@ -59,10 +73,12 @@ class MacroMicro(Metric):
     summary = ("L1 and W2 distances to a granular reference case over time, saturated areas, kinetic energies and "
                "centre-of-mass velocities of each cloud (curves in macro-micro.csv / .png)")
     needs_reference = True
+    multiple_references = True
 
     @dataclass
     class Options:
-        reference: str | dict = option("", "the granular case: its name, or parameter values (dotted keys)")
+        reference: str | dict = option("", "the granular case: its name, or parameter values (dotted keys); several "
+                                           "cases (seeds) give the noise floor and the score against their mean")
         split: float = option(0.0, "x of the line between the two clouds (centre-of-mass velocities)")
         saturated: float = option(0.9, "density from which a cell counts in the saturated area",
                                   in_closed_interval(0.0, 1.0))
@@ -73,25 +89,69 @@ class MacroMicro(Metric):
     def reference(self):
         return self.options.reference
 
-    def compute(self, case, reference):
+    def compute(self, case, references):
+        references = references if isinstance(references, list) else [references]
+        values = self._against(case, references[0])
+        if len(references) > 1:
+            values.update(self._floor(case, references))
+        return values
+
+    def _densities(self, case, reference):
+        """Block means of the two cases' densities at their common outputs: ``(times, coarse grid,
+        macro (n, cells), micro (n, cells), ia, ib)``."""
+        (times_a, rho_a, _), (times_b, rho_b, _) = case.fields, reference.fields
+        ia, ib = common_outputs(times_a, times_b)
+        if ia.size == 0:
+            raise MetricError("the two cases have no output time in common: give them the same time.output_every")
+        grid, k = case.grid, self.options.block
+        if reference.grid.shape != grid.shape or not np.allclose(reference.grid.lower, grid.lower):
+            raise MetricError("the granular case has another grid: give both cases the same domain")
+        coarse = Grid(grid.lower, grid.lower + k * grid.h * -(-np.array(grid.shape) // k), k * grid.h)
+        macro = np.stack([block_means(grid, rho_a[i], k) for i in ia])
+        micro = np.stack([block_means(grid, rho_b[j], k) for j in ib])
+        return times_a[ia], coarse, macro, micro, ia, ib
+
+    def _floor(self, case, references) -> dict:
+        """The grain-to-grain distances between the seeds and the scores against their mean density."""
+        for reference in references:
+            self._check(case, reference)
+        sampled = [self._densities(case, reference) for reference in references]
+        times = sampled[0][0]
+        if any(s[0].size != times.size or np.any(s[0] != times) for s in sampled):
+            raise MetricError("the granular cases have different output times: give them the same time.output_every")
+        coarse, macro = sampled[0][1], sampled[0][2]
+        micro = [s[3] for s in sampled]
+        cap = self.options.max_cells
+
+        def distances(a, b):
+            return np.array([(l1_between(coarse, x, coarse, y), w2_between(coarse, x, coarse, y, cap)[0])
+                             for x, y in zip(a, b)])
+
+        floor = np.max([distances(micro[i], micro[j]) for i in range(len(micro)) for j in range(i)], axis=0)
+        mean = distances(macro, np.mean(micro, axis=0))
+        each = np.array([distances(macro, m).max(axis=0) for m in micro])  # (seeds, 2): each seed's largest
+        last = time_label(float(times[-1]))
+        return {"l1_floor_max": float(floor[:, 0].max()), "w2_floor_max": float(floor[:, 1].max()),
+                "l1_mean_max": float(mean[:, 0].max()), "w2_mean_max": float(mean[:, 1].max()),
+                f"l1_mean@{last}": float(mean[-1, 0]), f"w2_mean@{last}": float(mean[-1, 1]),
+                "l1_seeds_min": float(each[:, 0].min()), "l1_seeds_max": float(each[:, 0].max()),
+                "w2_seeds_min": float(each[:, 1].min()), "w2_seeds_max": float(each[:, 1].max()), "seeds": len(references)}
+
+    @staticmethod
+    def _check(case, reference):
         if reference.directory == case.directory:
             raise MetricError("this case is the reference itself")
         if reference.config.get("model") != "granular" or "positions" not in reference.outputs:
             raise MetricError(f"the reference case {reference.directory.name} is not a granular run")
         if case.config.get("model") == "granular":
             raise MetricError("this case is a granular run: macro-micro compares a macroscopic case with one")
+
+    def _against(self, case, reference) -> dict:
+        self._check(case, reference)
         opts = self.options
-        (times_a, rho_a, m_a), (times_b, rho_b, m_b) = case.fields, reference.fields
-        ia, ib = common_outputs(times_a, times_b)
-        if ia.size == 0:
-            raise MetricError("the two cases have no output time in common: give them the same time.output_every")
-        times, grid = times_a[ia], case.grid
-        if reference.grid.shape != grid.shape or not np.allclose(reference.grid.lower, grid.lower):
-            raise MetricError("the granular case has another grid: give both cases the same domain")
-        k = opts.block
-        coarse = Grid(grid.lower, grid.lower + k * grid.h * -(-np.array(grid.shape) // k), k * grid.h)
-        macro = np.stack([block_means(grid, rho_a[i], k) for i in ia])
-        micro = np.stack([block_means(grid, rho_b[j], k) for j in ib])
+        (_, rho_a, m_a), (_, rho_b, m_b) = case.fields, reference.fields
+        times, coarse, macro, micro, ia, ib = self._densities(case, reference)
+        grid = case.grid
         curves = {"t": times}
         distances = [(l1_between(coarse, a, coarse, b), *w2_between(coarse, a, coarse, b, opts.max_cells))
                      for a, b in zip(macro, micro)]

@@ -31,15 +31,22 @@ def outcome_of(output: Path, case: Case) -> dict | None:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
-def find_reference(study: Study, selector, case: Case | None = None) -> Case:
-    """The one case ``selector`` names. When a mapping matches several cases, those that share the
-    asking ``case``'s values of the parameters they differ in are kept (``reference: {model: micro}``
-    in a study whose micro cases vary ``source``: the micro case of the asking case's source)."""
+def find_references(study: Study, selector, case: Case | None = None) -> list[Case]:
+    """The cases ``selector`` names. When a mapping matches several cases, those that share the asking
+    ``case``'s values of the parameters they differ in (other than the selector's own) are kept
+    (``reference: {model: micro}`` in a study whose micro cases vary ``source``: the micro case of the
+    asking case's source; ``reference: {model: [micro, micro-seed2]}``: both)."""
     found = [c for c in study.cases if matches(c, selector)]
     if len(found) > 1 and case is not None and isinstance(selector, dict):
-        keys = {k for c in found for k in c.parameters if k in case.parameters}
+        keys = {k for c in found for k in c.parameters if k in case.parameters and k not in selector}
         differing = [k for k in keys if len({repr(c.parameters.get(k)) for c in found}) > 1]
         found = [c for c in found if all(same_value(c.parameters.get(k), case.parameters[k]) for k in differing)]
+    return found
+
+
+def find_reference(study: Study, selector, case: Case | None = None) -> Case:
+    """The one case ``selector`` names (see :func:`find_references`)."""
+    found = find_references(study, selector, case)
     if len(found) != 1:
         names = ", ".join(c.case_id for c in found) or "none"
         raise SchemelabError(f"reference {selector!r} matches {len(found)} cases ({names}); it must match one")
@@ -56,25 +63,32 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
     values, errors, changed = {}, [], False
     outputs = CaseOutputs(directory, case.parameters)
     for spec in study.metrics:
-        reference = None
+        references = []
         if spec.metric.needs_reference:
             if not with_reference:
                 continue
             try:
-                reference = find_reference(study, spec.metric.reference(), case)
-                if (outcome_of(output, reference) or {}).get("status") != "completed":
-                    raise SchemelabError(f"reference case {reference.case_id} did not complete")
+                if spec.metric.multiple_references:
+                    references = find_references(study, spec.metric.reference(), case)
+                    if not references:
+                        raise SchemelabError(f"reference {spec.metric.reference()!r} matches no case")
+                else:
+                    references = [find_reference(study, spec.metric.reference(), case)]
+                for reference in references:
+                    if (outcome_of(output, reference) or {}).get("status") != "completed":
+                        raise SchemelabError(f"reference case {reference.case_id} did not complete")
             except SchemelabError as exc:
                 errors.append(f"{spec.label}: {exc}")
                 continue
-        key = _cache_key(spec, output, case, reference)
+        key = _cache_key(spec, output, case, references)
         entry = cache.get(spec.label)
         if entry is None or entry.get("key") != key:
             if not compute:
                 continue
             try:
-                ref_outputs = CaseOutputs(case_dir(output, reference), reference.parameters) if reference else None
-                entry = {"key": key, "values": spec.metric.compute(outputs, ref_outputs), "error": None}
+                ref_outputs = [CaseOutputs(case_dir(output, r), r.parameters) for r in references]
+                given = ref_outputs if spec.metric.multiple_references else (ref_outputs[0] if ref_outputs else None)
+                entry = {"key": key, "values": spec.metric.compute(outputs, given), "error": None}
             except Exception as exc:  # noqa: BLE001 - a metric that cannot apply is that case's note, not a crash
                 entry = {"key": key, "values": {}, "error": f"{type(exc).__name__}: {exc}"}
             cache[spec.label] = entry
@@ -87,16 +101,22 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
     return values, errors
 
 
-def _cache_key(spec: MetricSpec, output: Path, case: Case, reference: Case | None) -> str:
-    """The metric, its options, and the outcomes (case.json) of the case and of its reference: a value
-    is computed again when either case was run again, not only when the reference changes (a value
-    cached against an earlier run of the reference was reported beside values of the new one)."""
+def _cache_key(spec: MetricSpec, output: Path, case: Case, references: list[Case]) -> str:
+    """The metric, its options, and the outcomes (case.json) of the case and of its references: a value
+    is computed again when any of them was run again, not only when a reference changes (a value cached
+    against an earlier run of the reference was reported beside values of the new one). A metric with
+    one reference keeps the key it had before references could be several."""
     def outcome(c: Case | None):
         return None if c is None else outcome_of(output, c)
 
+    if not spec.metric.multiple_references:
+        reference = references[0] if references else None
+        return digest({"metric": spec.metric.name, "options": dataclasses.asdict(spec.metric.options),
+                       "reference": reference.case_id if reference else None,
+                       "outcomes": [outcome(case), outcome(reference)]})
     return digest({"metric": spec.metric.name, "options": dataclasses.asdict(spec.metric.options),
-                   "reference": reference.case_id if reference else None,
-                   "outcomes": [outcome(case), outcome(reference)]})
+                   "references": [r.case_id for r in references],
+                   "outcomes": [outcome(case), *(outcome(r) for r in references)]})
 
 
 def result_rows(study: Study, output: Path, with_reference: bool = True, compute: bool = True) -> list[dict]:

@@ -12,20 +12,30 @@ columns:
 - macro-micro.saturated_area_micro@12
 - macro-micro.com_velocity_gap_max
 - macro-micro.outputs
+- macro-micro.l1_floor_max
+- macro-micro.w2_floor_max
+- macro-micro.l1_mean_max
+- macro-micro.w2_mean_max
+- macro-micro.l1_mean@12
+- macro-micro.w2_mean@12
+- macro-micro.l1_seeds_min
+- macro-micro.l1_seeds_max
+- macro-micro.w2_seeds_min
+- macro-micro.w2_seeds_max
+- macro-micro.seeds
 - conservation.mass_drift
 - conservation.momentum_drift
 - kinetic-energy.initial
 - kinetic-energy.final
 - kinetic-energy.ratio
-- kinetic-energy.largest_increase
 tolerance:
   default:
     abs: 1.0e-09
     rel: 1.0e-06
-    why: bitwise the same from run to run and from a fresh clone on one machine; the QP back-ends and Step 3's dual
-      Newton stop at 1e-10 to 1e-12 and every plan is verified to 1e-9, so a value at round-off may move by up to
-      1e-9 with another BLAS or back-end release, and 1e-6 relative leaves room for that while a change of any step
-      moves the scheme's errors and energies by 1e-3 or more
+    why: bitwise the same from run to run on one machine; the grains are sensitive to how their contacts are solved
+      (granular.tolerance 1e-4 r -> 1e-5 r moves W2 by 1.0 %, L1 by 5.5 %, the grains' kinetic energy by 1.0 %,
+      their saturated area by 10 %), so 1e-6 relative catches any change of the contact solver or of the scheme;
+      checked under -m slow, since a dependency's new release may move the grains by more than round-off
   macro-micro.outputs:
     abs: 0
     rel: 0
@@ -39,6 +49,10 @@ tolerance:
     abs: 23.04
     rel: 0
     why: as saturated_area_macro
+  conservation.momentum_drift:
+    abs: 1.0e-09
+    rel: 0
+    why: 'momentum is conserved to round-off: the baseline says it stays below 1e-9'
 cases:
   macro:
     macro-micro.l1_max: 179.81048613666226
@@ -51,16 +65,64 @@ cases:
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.03551041726269227
     macro-micro.outputs: 41.0
+    macro-micro.l1_floor_max: 126.50220541777571
+    macro-micro.w2_floor_max: 2.7792400925664538
+    macro-micro.l1_mean_max: 155.89236804852376
+    macro-micro.w2_mean_max: 3.022776672552489
+    macro-micro.l1_mean@12: 155.89236804852376
+    macro-micro.w2_mean@12: 3.022776672552489
+    macro-micro.l1_seeds_min: 172.2599453682467
+    macro-micro.l1_seeds_max: 179.81048613666226
+    macro-micro.w2_seeds_min: 3.019504040693637
+    macro-micro.w2_seeds_max: 3.285605121665476
+    macro-micro.seeds: 3.0
     conservation.mass_drift: 5.01059691356714e-15
     conservation.momentum_drift: 0.04566893214223455
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 119.99411456968643
     kinetic-energy.ratio: 0.15278125180560637
-    kinetic-energy.largest_increase: 0.0
+  recommended:
+    macro-micro.l1_max: 166.37180780119348
+    macro-micro.w2_max: 2.7268533312806422
+    macro-micro.l1@12: 159.05181854386612
+    macro-micro.w2@12: 2.7268533312806422
+    macro-micro.kinetic_energy_macro@12: 88.58970772173475
+    macro-micro.kinetic_energy_micro@12: 88.8787736310065
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.03624928232510377
+    macro-micro.outputs: 41.0
+    macro-micro.l1_floor_max: 126.50220541777571
+    macro-micro.w2_floor_max: 2.7792400925664538
+    macro-micro.l1_mean_max: 134.52696937436664
+    macro-micro.w2_mean_max: 2.4749498845402287
+    macro-micro.l1_mean@12: 127.93836015992312
+    macro-micro.w2_mean@12: 2.4749498845402287
+    macro-micro.l1_seeds_min: 141.58687477022457
+    macro-micro.l1_seeds_max: 166.37180780119348
+    macro-micro.w2_seeds_min: 2.653261027103681
+    macro-micro.w2_seeds_max: 2.7668897736857865
+    macro-micro.seeds: 3.0
+    conservation.mass_drift: 3.062031447179919e-15
+    conservation.momentum_drift: 4.462208502131777e-12
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 88.58970772173475
+    kinetic-energy.ratio: 0.11279591912784258
   micro:
     conservation.mass_drift: 4.175497427972618e-16
     conservation.momentum_drift: 5.115973659907648e-13
     kinetic-energy.initial: 785.3981633974486
     kinetic-energy.final: 86.72334659376577
     kinetic-energy.ratio: 0.11041959433495602
-    kinetic-energy.largest_increase: 0.0
+  micro-seed2:
+    conservation.mass_drift: 4.17549742797262e-16
+    conservation.momentum_drift: 3.6967802582429363e-13
+    kinetic-energy.initial: 785.3981633974482
+    kinetic-energy.final: 92.16503615932479
+    kinetic-energy.ratio: 0.1173481686799985
+  micro-seed3:
+    conservation.mass_drift: 4.17549742797262e-16
+    conservation.momentum_drift: 2.845379676084989e-13
+    kinetic-energy.initial: 785.3981633974471
+    kinetic-energy.final: 90.47063389773047
+    kinetic-energy.ratio: 0.11519078871584809
