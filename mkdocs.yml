@@ -24,6 +24,7 @@ nav:
   - Step variants: variants.md
   - Back-ends: backends.md
   - Studies: studies.md
+  - Gallery: gallery/index.md
   - Findings: findings.md
   - Writing plugins: plugins.md
   - Architecture: architecture.md

@@ -46,6 +46,7 @@ schemelab_plugins = (
     "schemelab_plugins.jobs.qp_benchmark",
     "schemelab_plugins.jobs.projector_benchmark",
     "schemelab_plugins.jobs.bench",
+    "schemelab_plugins.jobs.gallery",
     "schemelab_plugins.backends.piqp",
     "schemelab_plugins.backends.proxqp",
     "schemelab_plugins.backends.clarabel",

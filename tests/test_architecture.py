@@ -58,7 +58,7 @@ def test_the_core_names_no_plugin():
 
 
 def test_jobs_are_plugins():
-    assert get_registry().names(JOB_KIND) == ["bench", "projector-benchmark", "qp-benchmark", "run"]
+    assert get_registry().names(JOB_KIND) == ["bench", "gallery", "projector-benchmark", "qp-benchmark", "run"]
     for name in get_registry().names(JOB_KIND):
         assert get_registry().provider(JOB_KIND, name).startswith("schemelab (module 'schemelab_plugins.jobs.")
 

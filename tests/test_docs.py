@@ -48,3 +48,27 @@ def test_the_findings_numbers_are_the_baselines():
         stored = baselines[study]["cases"][case][column]
         digits = len(value.split(".")[1]) if "." in value else 0
         assert math.isclose(round(stored, digits), float(value), abs_tol=1e-12), (study, case, column, stored)
+
+
+def test_the_gallery_page_is_generated_and_complete(tmp_path):
+    """docs/gallery/index.md is what the gallery job writes for its entries (every figure and example:
+    Figures 1-6, Examples 1 and 2, Proposition 3, Remark 4), and every picture it shows is there; one
+    entry is regenerated from its study here to check the path from study to page."""
+    import json
+
+    from schemelab_plugins.jobs.gallery import ENTRIES, GalleryJob, page
+
+    gallery = ROOT / "docs" / "gallery"
+    made = json.loads((gallery / "gallery.json").read_text())
+    assert [entry["key"] for entry in made] == [entry.key for entry in ENTRIES]
+    assert (gallery / "index.md").read_text() == page(made)
+    for entry in made:
+        assert (gallery / entry["file"]).stat().st_size > 10_000
+    text = " ".join(entry.title for entry in ENTRIES)
+    for name in ("Figure 1", "Figure 2", "Figures 3–4", "Figures 5–6", "Example 1", "Example 2", "Proposition 3",
+                 "Remark 4"):
+        assert name in text
+    config = GalleryJob.resolve({"work": str(tmp_path / "runs"), "only": ["figure-2"], "jobs": 2}, tmp_path)
+    GalleryJob.execute(config, tmp_path)
+    again = json.loads((tmp_path / "gallery.json").read_text())
+    assert [e["key"] for e in again] == ["figure-2"] and (tmp_path / "figure-2.png").stat().st_size > 10_000
