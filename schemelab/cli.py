@@ -1,5 +1,5 @@
 """Command line: ``schemelab run``, ``schemelab study``, ``schemelab plot``, ``schemelab plugins`` and
-``schemelab bench``."""
+a subcommand for every job that declares one (``schemelab bench``, ``schemelab gallery``)."""
 
 from __future__ import annotations
 

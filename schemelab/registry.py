@@ -83,10 +83,6 @@ class Entry:
     obj: object  # a class, or a Backend instance
     provider: str
 
-    @property
-    def cls(self):
-        return self.obj
-
 
 @dataclass
 class Registry:
