@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import ConfigError, PluginNotFound, did_you_mean
+from .options import option, parse_options, positive, required
 from .grid import Grid
 from .shapes import SHAPES, parse_shape
 from .registry import MODEL_KIND, Registry, get_registry
@@ -161,18 +162,44 @@ class _Checker:
         return np.array(value, dtype=float)
 
 
+@dataclass
+class DomainSection:
+    """``domain``: the box and its cells (read by :func:`schemelab.options.parse_options`)."""
+
+    lower: list[float] = required("the box's lower corner: 1, 2 or 3 numbers, the dimension",
+                                  missing="missing (a list of d numbers)")
+    upper: list[float] = required("the box's upper corner", missing="missing (a list of d numbers)")
+    h: float = required("the cell size in every direction", positive, missing="missing (a number)")
+
+
+@dataclass
+class TimeSection:
+    """``time``: the step, the final time and the outputs."""
+
+    tau: float = required("the time step τ", positive, missing="missing (a number)")
+    t_end: float = required("the final time, rounded up to a whole number of steps", positive,
+                            missing="missing (a number)")
+    output_every: float | None = option(None, "the interval between field outputs (default: t_end/10)",
+                                        lambda v: None if v is None else positive(v))
+
+
+def _section(raw, key: str, schema, check: _Checker):
+    section = raw.get(key)
+    parsed, problems = parse_options(schema, {} if section is None else section, key, noun="key")
+    check.problems.extend(problems)
+    return parsed
+
+
 def _parse_domain(raw, check: _Checker) -> Grid | None:
-    section = check.mapping(raw.get("domain"), "domain", ("lower", "upper", "h"))
+    section = _section(raw, "domain", DomainSection, check)
     if section is None:
         return None
-    lower = check.vector(section, "lower", "domain", None)
-    dim = None if lower is None else len(lower)
-    if dim is not None and not 1 <= dim <= 3:
+    lower, upper, h = np.array(section.lower), np.array(section.upper), section.h
+    dim = len(lower)
+    if not 1 <= dim <= 3:
         return check.fail("domain.lower", f"got {dim} components; 1, 2 or 3 are supported")
-    upper = check.vector(section, "upper", "domain", dim)
-    h = check.number(section, "h", "domain", positive=True)
-    if lower is None or upper is None or h is None:
-        return None
+    if len(upper) != dim:
+        return check.fail("domain.upper", f"got {len(upper)} components; the domain is {dim}D")
     if np.any(upper <= lower):
         return check.fail("domain.upper", f"got {upper.tolist()}; must exceed lower {lower.tolist()}")
     with np.errstate(over="ignore"):
@@ -195,13 +222,10 @@ def _parse_domain(raw, check: _Checker) -> Grid | None:
 
 
 def _parse_time(raw, check: _Checker):
-    section = check.mapping(raw.get("time"), "time", ("tau", "t_end", "output_every"))
+    section = _section(raw, "time", TimeSection, check)
     if section is None:
         return None
-    tau = check.number(section, "tau", "time", positive=True)
-    t_end = check.number(section, "t_end", "time", positive=True)
-    if tau is None or t_end is None:
-        return None
+    tau, t_end = section.tau, section.t_end
     with np.errstate(over="ignore"):
         ratio = np.float64(t_end) / np.float64(tau)
     if not np.isfinite(ratio) or ratio > MAX_STEPS:
@@ -212,10 +236,7 @@ def _parse_time(raw, check: _Checker):
     if abs(n_steps * tau - t_end) > 1e-9 * t_end:
         warnings.warn(f"time.t_end = {t_end} is not a multiple of tau = {tau}; running {n_steps} steps "
                       f"to t = {n_steps * tau:g}", stacklevel=3)
-    default_every = max(1, round(n_steps / 10)) * tau
-    output_every = check.number(section, "output_every", "time", default=default_every, positive=True)
-    if output_every is None:
-        return None
+    output_every = section.output_every if section.output_every is not None else max(1, round(n_steps / 10)) * tau
     with np.errstate(over="ignore"):
         per_output = np.float64(output_every) / np.float64(tau)
     if not per_output < 2**53:

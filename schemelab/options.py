@@ -1,9 +1,15 @@
-"""Declared options of a plugin variant: a dataclass whose fields are the accepted keys.
+"""The lab's schema mechanism: a dataclass whose fields are the accepted keys of a mapping.
 
-A variant declares ``class Options:`` as a dataclass; each field's type is checked
-(``float`` accepts integers, ``Literal[...]`` lists its choices) and
-``field(metadata={"doc": ..., "check": f})`` adds a documentation line and a check
-``f(value) -> message or None`` for ranges and other constraints.
+A variant declares ``class Options:`` as a dataclass; each field's type is checked (``float``
+accepts integers and only finite values, ``Literal[...]`` lists its choices, ``X | Y`` either,
+``list[X]`` a non-empty list of X) and :func:`option` adds a documentation line, a check
+``f(value) -> message or None`` for ranges and other constraints, and a conversion to a normal form.
+A field whose type is itself such a dataclass, or a list of them, is a nested mapping (a list of
+mappings), read with the same rules under its key path (``report.tables[0].columns``); a field
+declared with :func:`required` has no default. Every problem is returned at once, one line each with
+its key path, what was found and what is accepted, with a did-you-mean for a misspelt key. The
+options of steps, metrics and models, the bench job's, the gallery's and a study's report specs are
+read this way.
 """
 
 from __future__ import annotations
@@ -20,12 +26,26 @@ from .errors import did_you_mean
 MAX_FLOAT = sys.float_info.max
 
 
+class _Required:
+    def __repr__(self) -> str:
+        return "required"
+
+
+REQUIRED = _Required()  # the default of a field that must be given (see :func:`required`)
+
+
+def required(doc: str, check=None, missing: str = ""):
+    """A field that must be given: ``missing`` is the message when it is not (default: what its type is)."""
+    return dataclasses.field(default=REQUIRED, metadata={"doc": doc, "check": check, "convert": None,
+                                                        "missing": missing})
+
+
 def option(default: Any, doc: str, check=None, convert=None):
     """A dataclass field with a documentation line, an optional value check and an optional
     ``convert(value)`` applied once the value is accepted (the normal form the plugin reads)."""
     metadata = {"doc": doc, "check": check, "convert": convert}
-    if isinstance(default, list):
-        return dataclasses.field(default_factory=lambda: list(default), metadata=metadata)
+    if isinstance(default, (list, dict)):
+        return dataclasses.field(default_factory=lambda: type(default)(default), metadata=metadata)
     return dataclasses.field(default=default, metadata=metadata)
 
 
@@ -33,7 +53,37 @@ def default_of(f: dataclasses.Field):
     return f.default_factory() if f.default is dataclasses.MISSING else f.default
 
 
+def _is_schema(tp) -> bool:
+    return isinstance(tp, type) and dataclasses.is_dataclass(tp)
+
+
+def _schema_of(tp):
+    """The dataclass of a nested mapping's type (``X`` or ``X | None``), else None."""
+    if _is_schema(tp):
+        return tp
+    if typing.get_origin(tp) in (typing.Union, types.UnionType):
+        schemas = [a for a in typing.get_args(tp) if _is_schema(a)]
+        others = [a for a in typing.get_args(tp) if not _is_schema(a)]
+        if len(schemas) == 1 and others == [type(None)]:
+            return schemas[0]
+    return None
+
+
+def _schema_list(tp):
+    """The dataclass X of a ``list[X]`` type, else None."""
+    if typing.get_origin(tp) is list:
+        (item,) = typing.get_args(tp)
+        return item if _is_schema(item) else None
+    return None
+
+
 def describe_type(tp) -> str:
+    if _schema_of(tp) is not None and not _is_schema(tp):
+        return f"{describe_type(_schema_of(tp))} or null"
+    if _is_schema(tp):
+        return f"a mapping ({', '.join(f.name for f in dataclasses.fields(tp))})"
+    if _schema_list(tp) is not None:
+        return f"a list of mappings ({', '.join(f.name for f in dataclasses.fields(_schema_list(tp)))})"
     origin = typing.get_origin(tp)
     if origin is Literal:
         return " | ".join(repr(a) for a in typing.get_args(tp))
@@ -45,6 +95,23 @@ def describe_type(tp) -> str:
     if tp is type(None):
         return "null"
     return getattr(tp, "__name__", str(tp))
+
+
+_WORDS = {float: ("a finite number", "finite numbers"), int: ("an integer", "integers"), str: ("a string", "strings"),
+          bool: ("true or false", "true or false"), type(None): ("null", "nulls"), dict: ("a mapping", "mappings")}
+
+
+def expected(tp) -> str:
+    """What a value of type ``tp`` is, in the words of an error message ("a list of finite numbers")."""
+    origin = typing.get_origin(tp)
+    if _is_schema(tp) or _schema_list(tp) is not None or origin is Literal:
+        return describe_type(tp)
+    if origin in (typing.Union, types.UnionType):
+        return " or ".join(expected(a) for a in typing.get_args(tp))
+    if origin is list:
+        (item,) = typing.get_args(tp)
+        return f"a non-empty list of {_WORDS[item][1] if item in _WORDS else describe_type(item)}"
+    return _WORDS.get(tp, (describe_type(tp),))[0]
 
 
 def _matches(value, tp) -> bool:
@@ -75,42 +142,77 @@ def _not_finite(value) -> bool:
     return isinstance(value, int) and not isinstance(value, bool) and abs(value) > MAX_FLOAT
 
 
-def parse_options(options_cls, values: dict, path: str):
+def parse_options(options_cls, values: dict, path: str, noun: str = "option"):
     """Build ``options_cls`` from a mapping; returns ``(options, problems)``.
 
-    ``problems`` is a list of ``(key path, message)``; on problems the returned
-    options are ``None``.
+    ``problems`` is a list of ``(key path, message)``; on problems the returned options are ``None``.
+    ``noun`` names a key in the messages ("unknown option", or "unknown key" for an input section).
     """
     fields = {f.name: f for f in dataclasses.fields(options_cls)}
     hints = typing.get_type_hints(options_cls)
     problems = []
+    if not isinstance(values, dict):
+        return None, [(path, f"expected {describe_type(options_cls)}, got {values!r}")]
     for key in values:
         if key not in fields:
-            accepted = ", ".join(sorted(fields)) or "no options"
-            problems.append((f"{path}.{key}", f"unknown option{did_you_mean(key, fields)}; accepted: {accepted}"))
+            accepted = ", ".join(fields) if noun != "option" else ", ".join(sorted(fields)) or "no options"
+            problems.append((f"{path}.{key}", f"unknown {noun}{did_you_mean(key, fields)}; accepted: {accepted}"))
     kwargs = {}
     for name, f in fields.items():
         if name not in values:
-            if f.metadata.get("convert"):  # the default in the same normal form as a given value
+            if f.default is REQUIRED:
+                problems.append((f"{path}.{name}", f.metadata.get("missing") or f"missing ({describe_type(hints[name])})"))
+            elif f.metadata.get("convert"):  # the default in the same normal form as a given value
                 kwargs[name] = f.metadata["convert"](default_of(f))
             continue
-        value = values[name]
+        value = given_value = values[name]
+        nested, items = _schema_of(hints[name]), _schema_list(hints[name])
+        if value is None and nested is not None and nested is not hints[name]:  # X | None given null
+            kwargs[name] = None
+            continue
+        if nested is not None or items is not None:
+            if items is not None and not isinstance(value, list):
+                problems.append((f"{path}.{name}", f"expected {describe_type(hints[name])}, got {value!r}"))
+                continue
+            parsed = [parse_options(nested or items, v, f"{path}.{name}" if nested else f"{path}.{name}[{n}]", noun)
+                      for n, v in enumerate([value] if nested else value)]
+            found = [p for _, ps in parsed for p in ps]
+            problems += found
+            if not found:
+                kwargs[name] = parsed[0][0] if nested else [o for o, _ in parsed]
+            continue
         if isinstance(value, int) and not isinstance(value, bool) and hints[name] is float and abs(value) <= MAX_FLOAT:
             value = float(value)
         if not _matches(value, hints[name]):
+            words = expected(hints[name])
             finite = " (finite numbers only)" if _not_finite(value) else ""
-            problems.append((f"{path}.{name}", f"got {value!r}; expected {describe_type(hints[name])}{finite}"))
+            problems.append((f"{path}.{name}", f"got {given_value!r}; expected {words}{finite}"))
             continue
         check = f.metadata.get("check")
         message = check(value) if check else None
         if message:
-            problems.append((f"{path}.{name}", f"got {value!r}; {message}"))
+            problems.append((f"{path}.{name}", f"got {given_value!r}; {message}"))
             continue
         convert = f.metadata.get("convert")
         kwargs[name] = convert(value) if convert else value
     if problems:
         return None, problems
     return options_cls(**kwargs), []
+
+
+def given(options) -> dict:
+    """The fields of parsed ``options`` as a plain mapping, nested schemas and lists of them included,
+    without the optional fields left at None (so ``key in mapping`` says whether it was given)."""
+    out = {}
+    for f in dataclasses.fields(options):
+        value = getattr(options, f.name)
+        if dataclasses.is_dataclass(value):
+            value = given(value)
+        elif isinstance(value, list) and value and dataclasses.is_dataclass(value[0]):
+            value = [given(v) for v in value]
+        if value is not None:
+            out[f.name] = value
+    return out
 
 
 def describe_options(options_cls) -> list[tuple[str, str, Any, str]]:

@@ -40,7 +40,7 @@ def test_bench_options_are_checked_with_their_types():
     with pytest.raises(ConfigError) as info:
         bench().resolve({"h": "abc", "naive": ["cvxpy", "osqpp"], "granular_steps": 0}, None)
     problems = dict(info.value.problems)
-    assert problems["bench.h"] == "got 'abc'; expected list of float or null"
+    assert problems["bench.h"] == "got 'abc'; expected a non-empty list of finite numbers or null"
     assert "unknown back-end 'osqpp'" in problems["bench.naive"] and "did you mean 'osqp'" in problems["bench.naive"]
     assert problems["bench.granular_steps"] == "got 0; must be positive"
     assert bench().resolve({"h": [0.6, 0.3]}, None)["h"] == [0.6, 0.3]

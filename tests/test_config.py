@@ -147,3 +147,39 @@ def test_a_shape_is_defined_once_for_patches_and_grain_groups(geometry):
         found.append(sorted((p.removeprefix(path), message) for p, message in info.value.problems
                             if p.startswith(path) and not p.endswith(("density", "count")) and p != path))
     assert found[0] == found[1] and found[0]
+
+
+def test_the_schema_mechanism_reads_nested_mappings_and_lists_of_them():
+    """schemelab.options: a field typed with a dataclass (or X | None, or a list of them) is a nested
+    mapping read with the same rules under its key path; a required field says what is missing; every
+    problem comes at once, with did-you-mean, and a section's noun ("key") in place of "option"."""
+    from dataclasses import dataclass
+
+    from schemelab.options import given, option, parse_options, positive, required
+
+    @dataclass
+    class Inner:
+        name: str = required("a name", missing="missing; every inner needs a name")
+        size: float = option(1.0, "a size", positive)
+
+    @dataclass
+    class Outer:
+        one: Inner | None = option(None, "an optional inner")
+        many: list[Inner] = option([], "inners")
+        flag: bool = option(False, "a flag")
+
+    parsed, problems = parse_options(Outer, {"one": {"name": "a"}, "many": [{"name": "b", "size": 2}]}, "top")
+    assert problems == [] and given(parsed) == {"one": {"name": "a", "size": 1.0}, "many": [{"name": "b", "size": 2.0}],
+                                                "flag": False}
+    parsed, problems = parse_options(Outer, {"one": {"nme": "a"}, "many": [{"name": "b", "size": -1}, 3], "flg": 1},
+                                     "top", noun="key")
+    assert parsed is None
+    assert problems == [
+        ("top.flg", "unknown key (did you mean 'flag'?); accepted: one, many, flag"),
+        ("top.one.nme", "unknown key (did you mean 'name'?); accepted: name, size"),
+        ("top.one.name", "missing; every inner needs a name"),
+        ("top.many[0].size", "got -1; must be positive"),
+        ("top.many[1]", "expected a mapping (name, size), got 3"),
+    ]
+    assert parse_options(Outer, {"one": None}, "top")[0].one is None
+    assert parse_options(Outer, {"many": "x"}, "top")[1] == [("top.many", "expected a list of mappings (name, size), got 'x'")]

@@ -30,11 +30,12 @@ import json
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal
 
 from ..config import read_source, set_path
 from ..errors import ConfigError, PluginNotFound, SchemelabError, did_you_mean
 from ..metrics import Metric
-from ..options import parse_options
+from ..options import given, option, parse_options, required
 from ..registry import JOB_KIND, METRIC_KIND, get_registry
 from . import jobs
 
@@ -263,50 +264,93 @@ def _metrics(entries, problems) -> list[MetricSpec]:
     return specs
 
 
-def _report(report, problems) -> dict:
-    if report is None:
-        return {}
-    if not isinstance(report, dict):
-        problems.append(("report", f"expected a mapping with {', '.join(REPORT_KEYS)}, got {report!r}"))
-        return {}
-    for key in report:
-        if key not in REPORT_KEYS:
-            problems.append((f"report.{key}", f"unknown key; accepted: {', '.join(REPORT_KEYS)}"))
-    for key in REPORT_KEYS:
-        value = report.get(key, [])
-        if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
-            problems.append((f"report.{key}", f"expected a list of mappings, got {value!r}"))
-    for n, spec in enumerate(report.get("orders", []) if isinstance(report.get("orders"), list) else []):
-        for key in ("x", "y"):
-            if isinstance(spec, dict) and key not in spec:
-                problems.append((f"report.orders[{n}].{key}", "missing; orders need x (e.g. domain.h) and y"))
-    for n, spec in enumerate(report.get("snapshots", []) if isinstance(report.get("snapshots"), list) else []):
-        times = spec.get("times") if isinstance(spec, dict) else None
-        if not (isinstance(times, list) and times and all(isinstance(t, (int, float)) for t in times)):
-            problems.append((f"report.snapshots[{n}].times", f"expected a list of times, got {times!r}"))
-    for n, spec in enumerate(report.get("plots", []) if isinstance(report.get("plots"), list) else []):
-        for key in ("x", "y"):
-            if isinstance(spec, dict) and key not in spec:
-                problems.append((f"report.plots[{n}].{key}", "missing; plots need x and y columns"))
-    for n, spec in enumerate(report.get("figures", []) if isinstance(report.get("figures"), list) else []):
-        if isinstance(spec, dict) and not isinstance(spec.get("file"), str):
-            problems.append((f"report.figures[{n}].file", f"expected the name of a picture in each case's "
-                                                          f"directory (e.g. macro-micro.png), got {spec.get('file')!r}"))
-    return report
-
-
-REPORT_SPEC_KEYS = {
-    "tables": ("title", "columns", "where", "ratio"),
-    "orders": ("title", "x", "y", "group"),
-    "plots": ("title", "x", "y", "group", "where", "kind", "logx", "logy", "file"),
-    "snapshots": ("times", "where"),
-    "figures": ("title", "file", "where"),
-}
-PLOT_KINDS = ("line", "bar")
 #: results.csv's columns of every case (metric_errors only where a metric did not apply)
 CASE_COLUMNS = ("case", "name", "status", "error", "wall_time", "schemelab_version", "schemelab_commit",
                 "metric_errors")
 PICTURE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]*\.(png|svg|pdf)")
+
+
+def _plot_file(value) -> str | None:
+    return None if PICTURE_NAME.fullmatch(value) else ("expected a file name in plots/ (letters, digits, . _ -, no "
+                                                       "folder) ending in .png, .svg or .pdf")
+
+
+def _case_picture(value) -> str | None:
+    return None if PICTURE_NAME.fullmatch(value) else ("expected the name of a picture in each case's directory "
+                                                       "(no folder), e.g. macro-micro.png")
+
+
+WHERE_DOC = "parameter -> value (or a list of values): the cases kept"
+
+
+@dataclass
+class RatioSpec:
+    column: str = required("the column divided", missing="missing; a ratio needs {column, to: {parameter: value}}")
+    to: dict = option({}, "the parameter values of the one case the column is divided by")
+
+
+@dataclass
+class TableSpec:
+    title: str | None = option(None, "the table's heading (default: Results)")
+    columns: list[str] | None = option(None, "its columns (default: the parameters and every metric)")
+    where: dict | None = option(None, WHERE_DOC)
+    ratio: RatioSpec | None = option(None, "a column over that of one reference case, as <column>/ref")
+
+
+@dataclass
+class OrdersSpec:
+    title: str | None = option(None, "the table's heading")
+    x: str = required("the refined parameter, e.g. domain.h", missing="missing; orders need x (e.g. domain.h) and y")
+    y: str = required("the error column", missing="missing; orders need x (e.g. domain.h) and y")
+    group: str | list[str] | None = option(None, "the columns that make a series")
+
+
+@dataclass
+class PlotSpec:
+    title: str | None = option(None, "the plot's title")
+    x: str = required("the column on the x axis", missing="missing; plots need x and y columns")
+    y: str | list[str] = required("the column(s) on the y axis", missing="missing; plots need x and y columns")
+    group: str | list[str] | None = option(None, "the columns that make a series")
+    where: dict | None = option(None, WHERE_DOC)
+    kind: Literal["line", "bar"] | None = option(None, "line (default) or bar")
+    logx: bool | None = option(None, "a logarithmic x axis")
+    logy: bool | None = option(None, "a logarithmic y axis")
+    file: str | None = option(None, "its file name in plots/", _plot_file)
+
+
+@dataclass
+class SnapshotsSpec:
+    times: list[float] = required("the output times drawn (the nearest output to each)",
+                                  missing="missing; expected a list of times")
+    where: dict | None = option(None, WHERE_DOC)
+
+
+@dataclass
+class FiguresSpec:
+    file: str = required("a picture every matching case has in its directory", _case_picture,
+                         missing="missing; expected the name of a picture in each case's directory "
+                                 "(e.g. macro-micro.png)")
+    title: str | None = option(None, "its caption")
+    where: dict | None = option(None, WHERE_DOC)
+
+
+@dataclass
+class ReportSpec:
+    """A study's ``report`` section, read by the schema mechanism (:mod:`schemelab.options`)."""
+
+    tables: list[TableSpec] = option([], "tables of results.csv's columns")
+    orders: list[OrdersSpec] = option([], "observed orders between successive x")
+    plots: list[PlotSpec] = option([], "plots of columns, in plots/")
+    snapshots: list[SnapshotsSpec] = option([], "density snapshots of the matching cases")
+    figures: list[FiguresSpec] = option([], "pictures the cases drew, embedded")
+
+
+def _report(report, problems) -> dict:
+    if report is None:
+        return {}
+    parsed, found = parse_options(ReportSpec, report, "report", noun="key")
+    problems += found
+    return {} if parsed is None else given(parsed)
 
 
 def _report_columns(report: dict, parameters: list[str], labels: list[str]) -> list[tuple[str, str]]:
@@ -322,41 +366,18 @@ def _report_columns(report: dict, parameters: list[str], labels: list[str]) -> l
         problems.append((path, f"unknown column {name!r}{did_you_mean(name, [*CASE_COLUMNS, *parameters])}; "
                                f"accepted: {', '.join(known)}"))
 
-    for kind, accepted in REPORT_SPEC_KEYS.items():
+    for kind in REPORT_KEYS:
         for n, spec in enumerate(report.get(kind) or []):
             path = f"report.{kind}[{n}]"
-            for key in spec:
-                if key not in accepted:
-                    problems.append((f"{path}.{key}", f"unknown key{did_you_mean(key, accepted)}; accepted: "
-                                                      f"{', '.join(accepted)}"))
             for key in ("x", "y", "group", "columns"):
                 for name in ([] if key not in spec else spec[key] if isinstance(spec[key], list) else [spec[key]]):
                     column(f"{path}.{key}", name)
-            where = spec.get("where") or {}
-            if not isinstance(where, dict):
-                problems.append((f"{path}.where", f"expected a mapping of parameters to values, got {where!r}"))
-            for name in where if isinstance(where, dict) else ():
+            for name in spec.get("where") or {}:
                 column(f"{path}.where", name)
-            ratio = spec.get("ratio")
-            if ratio is not None:
-                if not isinstance(ratio, dict) or "column" not in ratio:
-                    problems.append((f"{path}.ratio", f"expected {{column, to: {{parameter: value}}}}, got {ratio!r}"))
-                else:
-                    column(f"{path}.ratio.column", ratio["column"])
-                    to = ratio.get("to") or {}
-                    if not isinstance(to, dict):
-                        problems.append((f"{path}.ratio.to", f"expected a mapping of parameters to values, got {to!r}"))
-                    for name in to if isinstance(to, dict) else ():
-                        column(f"{path}.ratio.to", name)
-            if kind == "plots" and spec.get("kind", "line") not in PLOT_KINDS:
-                problems.append((f"{path}.kind", f"got {spec['kind']!r}; accepted: {', '.join(PLOT_KINDS)}"))
-            if kind == "plots" and "file" in spec and not (isinstance(spec["file"], str)
-                                                           and PICTURE_NAME.fullmatch(spec["file"])):
-                problems.append((f"{path}.file", f"got {spec['file']!r}; expected a file name in plots/ (letters, "
-                                                 "digits, . _ -, no folder) ending in .png, .svg or .pdf"))
-            if kind == "figures" and isinstance(spec.get("file"), str) and not PICTURE_NAME.fullmatch(spec["file"]):
-                problems.append((f"{path}.file", f"got {spec['file']!r}; expected the name of a picture in each "
-                                                 "case's directory (no folder), e.g. macro-micro.png"))
+            if "ratio" in spec:
+                column(f"{path}.ratio.column", spec["ratio"]["column"])
+                for name in spec["ratio"].get("to") or {}:
+                    column(f"{path}.ratio.to", name)
     return problems
 
 
