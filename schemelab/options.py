@@ -142,6 +142,10 @@ def _not_finite(value) -> bool:
     return isinstance(value, int) and not isinstance(value, bool) and abs(value) > MAX_FLOAT
 
 
+def _at(path: str, key: str) -> str:
+    return f"{path}.{key}" if path else key
+
+
 def parse_options(options_cls, values: dict, path: str, noun: str = "option"):
     """Build ``options_cls`` from a mapping; returns ``(options, problems)``.
 
@@ -156,12 +160,12 @@ def parse_options(options_cls, values: dict, path: str, noun: str = "option"):
     for key in values:
         if key not in fields:
             accepted = ", ".join(fields) if noun != "option" else ", ".join(sorted(fields)) or "no options"
-            problems.append((f"{path}.{key}", f"unknown {noun}{did_you_mean(key, fields)}; accepted: {accepted}"))
+            problems.append((_at(path, key), f"unknown {noun}{did_you_mean(key, fields)}; accepted: {accepted}"))
     kwargs = {}
     for name, f in fields.items():
         if name not in values:
             if f.default is REQUIRED:
-                problems.append((f"{path}.{name}", f.metadata.get("missing") or f"missing ({describe_type(hints[name])})"))
+                problems.append((_at(path, name), f.metadata.get("missing") or f"missing ({describe_type(hints[name])})"))
             elif f.metadata.get("convert"):  # the default in the same normal form as a given value
                 kwargs[name] = f.metadata["convert"](default_of(f))
             continue
@@ -172,9 +176,9 @@ def parse_options(options_cls, values: dict, path: str, noun: str = "option"):
             continue
         if nested is not None or items is not None:
             if items is not None and not isinstance(value, list):
-                problems.append((f"{path}.{name}", f"expected {describe_type(hints[name])}, got {value!r}"))
+                problems.append((_at(path, name), f"expected {describe_type(hints[name])}, got {value!r}"))
                 continue
-            parsed = [parse_options(nested or items, v, f"{path}.{name}" if nested else f"{path}.{name}[{n}]", noun)
+            parsed = [parse_options(nested or items, v, _at(path, name) if nested else f"{_at(path, name)}[{n}]", noun)
                       for n, v in enumerate([value] if nested else value)]
             found = [p for _, ps in parsed for p in ps]
             problems += found
@@ -186,12 +190,12 @@ def parse_options(options_cls, values: dict, path: str, noun: str = "option"):
         if not _matches(value, hints[name]):
             words = expected(hints[name])
             finite = " (finite numbers only)" if _not_finite(value) else ""
-            problems.append((f"{path}.{name}", f"got {given_value!r}; expected {words}{finite}"))
+            problems.append((_at(path, name), f"got {given_value!r}; expected {words}{finite}"))
             continue
         check = f.metadata.get("check")
         message = check(value) if check else None
         if message:
-            problems.append((f"{path}.{name}", f"got {given_value!r}; {message}"))
+            problems.append((_at(path, name), f"got {given_value!r}; {message}"))
             continue
         convert = f.metadata.get("convert")
         kwargs[name] = convert(value) if convert else value

@@ -1,10 +1,10 @@
 """What the capture jobs share (``qp-benchmark``, ``projector-benchmark``): run a source configuration
 with an observer, keep an even selection of what its steps saw, measure each item, write one CSV.
 
-A capture job subclasses :class:`CaptureJob`, sets the keys it accepts beyond ``source`` and ``set``
-(``options``: key -> default), ``count_key``/``count_default`` (how many captured items at most),
-``output`` (the CSV's name) and implements :meth:`CaptureJob.check`, :meth:`CaptureJob.capture` and
-:meth:`CaptureJob.measure`. Public: the metrics that read these CSVs use :func:`shifted_geometric_mean`.
+A capture job subclasses :class:`CaptureJob`, declares its keys as ``Options`` (a dataclass extending
+:class:`CaptureOptions`, read by the options module: ``source``, ``set``, how many captured items at
+most under its ``count_key``, and its own), ``output`` (the CSV's name) and implements
+:meth:`CaptureJob.check`, :meth:`CaptureJob.capture` and :meth:`CaptureJob.measure`. Public: the metrics that read these CSVs use :func:`shifted_geometric_mean`.
 """
 
 from __future__ import annotations
@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import io
 import warnings
+from dataclasses import dataclass
 from pathlib import Path
 from typing import ClassVar
 
@@ -19,6 +20,7 @@ import numpy as np
 
 from schemelab.errors import ConfigError, SchemelabError
 from schemelab.job import Job
+from schemelab.options import given, option, parse_options, required
 from schemelab.output import write_atomic
 
 SHIFT = 1e-3  # seconds: the shift of qpbenchmark's shifted geometric mean of solve times
@@ -54,19 +56,27 @@ def write_csv(path: Path, rows: list[dict]) -> None:
     write_atomic(path, text.getvalue())
 
 
-class CaptureJob(Job):
-    """A benchmark job on what a source run's steps see (keys ``source``, ``set``, ``count_key`` and
-    ``options``)."""
+@dataclass
+class CaptureOptions:
+    """The keys every capture job takes: the source run."""
 
-    options: ClassVar[dict[str, object]] = {}  # key -> its default (None: none, the job resolves it)
-    count_key: ClassVar[str]
-    count_default: ClassVar[int]
+    source: str = required("the run configuration whose steps are captured (a path relative to the study file)",
+                           missing="missing (the path of a run configuration)")
+    set: list[str] = option([], "overrides of the source run, key.path=value")
+
+
+class CaptureJob(Job):
+    """A benchmark job on what a source run's steps see (its ``Options``: :class:`CaptureOptions` and its
+    own keys)."""
+
+    Options: ClassVar[type] = CaptureOptions
+    count_key: ClassVar[str]  # the option saying how many captured items at most
     output: ClassVar[str]  # the CSV written into the case's directory
 
     @classmethod
     def check(cls, config: dict, run) -> tuple[dict, list[tuple[str, str]]]:
-        """The job's own keys resolved against the source run ``run`` (a RunConfig), and problems."""
-        return {}, []
+        """The job's own keys (parsed) resolved against the source run ``run`` (a RunConfig), and problems."""
+        return config, []
 
     @classmethod
     def capture(cls, source: dict, count: int) -> tuple[object, list]:
@@ -82,29 +92,19 @@ class CaptureJob(Job):
     def resolve(cls, config, base_dir):
         from schemelab.config import load_config
 
-        keys = ("source", "set", cls.count_key, *cls.options)
-        problems = [(key, f"unknown key of a {cls.name} job; accepted: {', '.join(keys)}")
-                    for key in config if key not in keys]
-        source = config.get("source")
-        if not isinstance(source, str):
-            problems.append(("source", f"expected the path of a run configuration, got {source!r}"))
-        overrides = config.get("set", [])
-        if not isinstance(overrides, list) or not all(isinstance(o, str) for o in overrides):
-            problems.append(("set", f"expected a list of key.path=value strings, got {overrides!r}"))
-        count = config.get(cls.count_key, cls.count_default)
-        if not isinstance(count, int) or isinstance(count, bool) or count < 1:
-            problems.append((cls.count_key, f"expected a positive integer, got {count!r}"))
-        if any(key in ("source", "set") for key, _ in problems):
+        parsed, problems = parse_options(cls.Options, config, "", noun="key")
+        if problems:
             raise ConfigError(problems)
+        options = given(parsed)
+        source, overrides = options.pop("source"), options.pop("set")
         path = (base_dir / source).resolve()
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             run = load_config(path, overrides)
-        own, more = cls.check({key: config.get(key, default) for key, default in cls.options.items()}, run)
-        if problems or more:
-            raise ConfigError(problems + more)  # every problem of the job's own keys at once
-        return {"job": cls.name, "source": run.resolved, "source_path": str(path), "set": overrides, **own,
-                cls.count_key: count}
+        own, problems = cls.check(options, run)
+        if problems:
+            raise ConfigError(problems)
+        return {"job": cls.name, "source": run.resolved, "source_path": str(path), "set": overrides, **own}
 
     @classmethod
     def execute(cls, config, directory):

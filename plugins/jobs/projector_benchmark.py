@@ -15,16 +15,18 @@ from __future__ import annotations
 
 import time
 import warnings
+from dataclasses import dataclass
 
 import numpy as np
 
 from schemelab import hookimpl
 from schemelab.errors import ConfigError, SchemelabError
 from schemelab.registry import get_registry
+from schemelab.options import option, positive
 from schemelab.steps import Observer, StepContext
 from schemelab.variants import parse_variant_entry
 
-from .capture_job import CaptureJob, evenly, run_observed
+from .capture_job import CaptureJob, CaptureOptions, evenly, run_observed
 
 KIND = "congestion_projection"
 
@@ -91,19 +93,26 @@ def measure(grid, tau, captured, entry: dict) -> list[dict]:
     return rows
 
 
+@dataclass
+class ProjectorBenchmarkOptions(CaptureOptions):
+    projector: str | dict | None = option(None, "the congestion projection applied: a variant's name or "
+                                                "{plugin, options} (default neighbour-qp)")
+    max_densities: int = option(10, "the captured densities at most, evenly spread over the run", positive)
+
+
 class ProjectorBenchmarkJob(CaptureJob):
     """Capture the over-congested ρ̃ of a run (``source`` with ``set``), project each with ``projector``."""
 
     name = "projector-benchmark"
     summary = "the over-congested densities of a source run projected by a congestion projector"
-    options = {"projector": None}
-    count_key, count_default, output = "max_densities", 10, "projections.csv"
+    Options = ProjectorBenchmarkOptions
+    count_key, output = "max_densities", "projections.csv"
 
     @classmethod
     def check(cls, config, run):
-        _, _, entry, problems = parse_variant_entry(KIND, config["projector"], run.grid, get_registry(),
+        _, _, entry, problems = parse_variant_entry(KIND, config.get("projector"), run.grid, get_registry(),
                                                     "projector", "neighbour-qp")
-        return {"projector": entry}, problems
+        return {**config, "projector": entry}, problems
 
     @classmethod
     def capture(cls, source, count):

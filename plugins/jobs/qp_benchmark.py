@@ -18,9 +18,10 @@ import scipy.sparse as sp
 
 from schemelab import backends, hookimpl
 from schemelab.errors import SolverError
+from schemelab.options import option, positive
 from schemelab.steps import Observer
 
-from .capture_job import CaptureJob, evenly, run_observed
+from .capture_job import CaptureJob, CaptureOptions, evenly, run_observed
 
 
 @dataclass
@@ -86,19 +87,21 @@ def solve_all(problems: list[Problem], backend: str, reference: list[float] | No
     return rows
 
 
+@dataclass
+class QPBenchmarkOptions(CaptureOptions):
+    backend: str | list[str] = backends.chain_option("piqp", "the back-end (or chain) measured")
+    reference: str | list[str] = backends.chain_option("clarabel", "the high-accuracy back-end the objective "
+                                                                   "gaps are measured against")
+    max_problems: int = option(20, "the captured QPs at most, evenly spread over the run", positive)
+
+
 class QPBenchmarkJob(CaptureJob):
     """Capture the QPs of a run (``source`` with ``set`` overrides), solve them with ``backend``."""
 
     name = "qp-benchmark"
     summary = "the QPs of a source run solved by a back-end, against a high-accuracy reference"
-    options = {"backend": "piqp", "reference": "clarabel"}
-    count_key, count_default, output = "max_problems", 20, "problems.csv"
-
-    @classmethod
-    def check(cls, config, run):
-        problems = [(key, message) for key in cls.options
-                    if (message := backends.check_backend(config[key])) is not None]
-        return config, problems  # the values checked are the values run
+    Options = QPBenchmarkOptions
+    count_key, output = "max_problems", "problems.csv"
 
     @classmethod
     def capture(cls, source, count):
