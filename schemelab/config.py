@@ -16,9 +16,9 @@ from pathlib import Path
 import numpy as np
 
 from .errors import ConfigError, PluginNotFound, did_you_mean
-from .options import option, parse_options, positive, required
+from .options import given, option, parse_item, parse_options, positive, required
 from .grid import Grid
-from .shapes import SHAPES, parse_shape
+from .shapes import BoxKeys, DiscKeys, dimension_problems, parse_shape
 from .registry import MODEL_KIND, Registry, get_registry
 from .yamlio import check_numbers, load_yaml, read_yaml_file
 
@@ -183,6 +183,28 @@ class TimeSection:
                                         lambda v: None if v is None else positive(v))
 
 
+def _density_range(value) -> str | None:
+    if value < MIN_PATCH_DENSITY:
+        return f"must be at least {MIN_PATCH_DENSITY}"
+    return None if value <= 1.0 else "must be at most 1.0 (the maximal density)"
+
+
+@dataclass
+class BoxPatch(BoxKeys):
+    """An initial patch on a box."""
+
+    density: float = required("the patch's density", _density_range, missing="missing (a number)")
+    velocity: list[float] = option([], "its velocity (default 0)")
+
+
+@dataclass
+class DiscPatch(DiscKeys):
+    """An initial patch on a disc (2D)."""
+
+    density: float = required("the patch's density", _density_range, missing="missing (a number)")
+    velocity: list[float] = option([], "its velocity (default 0)")
+
+
 def _section(raw, key: str, schema, check: _Checker):
     section = raw.get(key)
     parsed, problems = parse_options(schema, {} if section is None else section, key, noun="key")
@@ -290,19 +312,19 @@ def _parse_initial(raw, grid: Grid, check: _Checker, on_grid: bool = True):
     density = np.zeros(grid.size)
     momentum = np.zeros((grid.size, grid.dim))
     resolved = []
-    for n, patch in enumerate(patches):
+    for n, given_patch in enumerate(patches):
         path = f"initial[{n}]"
-        if not isinstance(patch, dict):
-            check.fail(path, f"expected a mapping, got {patch!r}")
-            continue
-        if patch.get("shape") in PATCH_SHAPES:
-            check.mapping(patch, path, ("shape", *SHAPES[patch["shape"]].keys, "density", "velocity"))
-        shape, found = parse_shape(patch, path, grid.dim, PATCH_SHAPES)
+        patch, found = parse_item(BoxPatch | DiscPatch, given_patch, path)  # each patch's problems at once
         check.problems.extend(found)
-        if patch.get("shape") not in PATCH_SHAPES:
+        if patch is None:
+            check.problems.extend(dimension_problems(given_patch.get("shape") if isinstance(given_patch, dict)
+                                                     else None, path, grid.dim))
             continue
-        rho = check.number(patch, "density", path, lo=MIN_PATCH_DENSITY, hi=1.0)
-        velocity = check.vector(patch, "velocity", path, grid.dim, default=np.zeros(grid.dim))
+        shape, found = parse_shape(given(patch), path, grid.dim, PATCH_SHAPES)
+        check.problems.extend(found)
+        rho = patch.density
+        velocity = check.vector({"velocity": patch.velocity} if patch.velocity else {}, "velocity", path, grid.dim,
+                                default=np.zeros(grid.dim))
         if shape is None:
             continue
         bounds = shape.bounds()

@@ -69,15 +69,47 @@ def _schema_of(tp):
     return None
 
 
-def _schema_list(tp):
-    """The dataclass X of a ``list[X]`` type, else None."""
-    if typing.get_origin(tp) is list:
-        (item,) = typing.get_args(tp)
-        return item if _is_schema(item) else None
+def _tagged(tp) -> tuple | None:
+    """The dataclasses of a union of them (``A | B``), told apart by their first field, a ``Literal``
+    (``shape: Literal["box"]``): a tagged union; else None."""
+    if typing.get_origin(tp) in (typing.Union, types.UnionType):
+        args = typing.get_args(tp)
+        if len(args) > 1 and all(_is_schema(a) for a in args):
+            return args
     return None
 
 
+def _schema_list(tp):
+    """The item type of a ``list[X]`` whose X is a dataclass or a tagged union of them, else None."""
+    if typing.get_origin(tp) is list:
+        (item,) = typing.get_args(tp)
+        return item if _is_schema(item) or _tagged(item) else None
+    return None
+
+
+def parse_item(tp, value, path: str, noun: str = "key"):
+    """A mapping of type ``tp``: a dataclass, or a tagged union (its tag picks the dataclass); returns
+    ``(parsed, problems)`` as :func:`parse_options` does."""
+    classes = _tagged(tp)
+    if classes is None:
+        return parse_options(tp, value, path, noun)
+    tag = dataclasses.fields(classes[0])[0].name
+    choices = {typing.get_args(typing.get_type_hints(c)[tag])[0]: c for c in classes}
+    if not isinstance(value, dict):
+        return None, [(path, f"expected a mapping with a {tag} ({', '.join(choices)}), got {value!r}")]
+    name = value.get(tag)
+    if not isinstance(name, str) or name not in choices:
+        return None, [(_at(path, tag), f"got {name!r}{did_you_mean(name, choices)}; accepted: {', '.join(choices)}")]
+    return parse_options(choices[name], value, path, noun)
+
+
 def describe_type(tp) -> str:
+    if _tagged(tp):
+        tag = dataclasses.fields(_tagged(tp)[0])[0].name
+        return f"a mapping with a {tag} (" + ", ".join(typing.get_args(typing.get_type_hints(c)[tag])[0]
+                                                      for c in _tagged(tp)) + ")"
+    if _schema_list(tp) is not None and _tagged(_schema_list(tp)):
+        return f"a list of mappings with a {describe_type(_schema_list(tp)).removeprefix('a mapping with a ')}"
     if _schema_of(tp) is not None and not _is_schema(tp):
         return f"{describe_type(_schema_of(tp))} or null"
     if _is_schema(tp):
@@ -178,7 +210,7 @@ def parse_options(options_cls, values: dict, path: str, noun: str = "option"):
             if items is not None and not isinstance(value, list):
                 problems.append((_at(path, name), f"expected {describe_type(hints[name])}, got {value!r}"))
                 continue
-            parsed = [parse_options(nested or items, v, _at(path, name) if nested else f"{_at(path, name)}[{n}]", noun)
+            parsed = [parse_item(nested or items, v, _at(path, name) if nested else f"{_at(path, name)}[{n}]", noun)
                       for n, v in enumerate([value] if nested else value)]
             found = [p for _, ps in parsed for p in ps]
             problems += found

@@ -1,22 +1,55 @@
 """The shapes of the lab's inputs, defined once for the initial patches and the granular groups.
 
 ``box`` (``lower``, ``upper``), ``disc`` (``center``, ``radius``; 2D) and ``points`` (``positions``,
-one row per point). :func:`parse_shape` reads a shape's keys out of a mapping with every problem at
-once, each with its key path; a shape knows its bounds, which points lie inside it (at a margin: a
-grain's radius), and the cells it covers on a grid with their exact fractions (:mod:`schemelab.initial`).
+one row per point). :class:`BoxKeys`, :class:`DiscKeys`, :class:`PointsKeys` declare each shape's keys
+for the schema mechanism (:mod:`schemelab.options`; an input extends them with its own keys, as an
+initial patch adds ``density`` and ``velocity``), and :func:`parse_shape` makes the shape itself
+with the checks that need the domain's dimension. A shape knows its bounds, which points lie inside
+it (at a margin: a grain's radius), and the cells it covers on a grid with their exact fractions
+(:mod:`schemelab.initial`).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
 
+from typing import Literal
+
 from .errors import did_you_mean
 from .grid import Grid
 from .initial import box_cells, disc_cells
+from .options import positive, required
+
+
+@dataclass
+class BoxKeys:
+    """The keys of a box: ``lower`` and ``upper`` corners."""
+
+    shape: Literal["box"] = required("box")
+    lower: list[float] = required("the lower corner", missing="missing (a list of d numbers)")
+    upper: list[float] = required("the upper corner", missing="missing (a list of d numbers)")
+
+
+@dataclass
+class DiscKeys:
+    """The keys of a disc (2D): ``center`` and ``radius``."""
+
+    shape: Literal["disc"] = required("disc")
+    center: list[float] = required("the centre", missing="missing (a list of 2 numbers)")
+    radius: float = required("the radius", positive, missing="missing (a positive number)")
+
+
+@dataclass
+class PointsKeys:
+    """The keys of points given one by one: ``positions``, one row per point."""
+
+    shape: Literal["points"] = required("points")
+    positions: list[list[float]] = required("one row of d numbers per point", missing="missing (a list of rows)")
 
 
 def _vector(section: dict, key: str, path: str, dim: int, problems: list) -> np.ndarray | None:
@@ -40,7 +73,7 @@ class Box:
     lower: np.ndarray
     upper: np.ndarray
     name: ClassVar[str] = "box"
-    keys: ClassVar[tuple[str, ...]] = ("lower", "upper")
+    keys: ClassVar[tuple[str, ...]] = tuple(f.name for f in dataclasses.fields(BoxKeys))[1:]
 
     @classmethod
     def parse(cls, section, path, dim, problems):
@@ -76,13 +109,12 @@ class Disc:
     center: np.ndarray
     radius: float
     name: ClassVar[str] = "disc"
-    keys: ClassVar[tuple[str, ...]] = ("center", "radius")
+    keys: ClassVar[tuple[str, ...]] = tuple(f.name for f in dataclasses.fields(DiscKeys))[1:]
+
+    dimensions: ClassVar[tuple[int, ...]] = (2,)
 
     @classmethod
     def parse(cls, section, path, dim, problems):
-        if dim != 2:
-            problems.append((f"{path}.shape", f"a disc needs a 2D domain (this one is {dim}D); use box"))
-            return None
         center = _vector(section, "center", path, dim, problems)
         radius = section.get("radius")
         if isinstance(radius, bool) or not isinstance(radius, (int, float)) or not math.isfinite(radius) or radius <= 0:
@@ -113,7 +145,7 @@ class Points:
 
     positions: np.ndarray
     name: ClassVar[str] = "points"
-    keys: ClassVar[tuple[str, ...]] = ("positions",)
+    keys: ClassVar[tuple[str, ...]] = tuple(f.name for f in dataclasses.fields(PointsKeys))[1:]
 
     @classmethod
     def parse(cls, section, path, dim, problems):
@@ -138,6 +170,16 @@ def _row(value, dim: int) -> bool:
 SHAPES = {shape.name: shape for shape in (Box, Disc, Points)}
 
 
+def dimension_problems(name, path: str, dim: int) -> list[tuple[str, str]]:
+    """The problem of a shape named ``name`` in a ``dim``-D domain it does not exist in (a disc in 1D)."""
+    shape = SHAPES.get(name) if isinstance(name, str) else None
+    allowed = getattr(shape, "dimensions", (1, 2, 3))
+    if shape is None or dim in allowed:
+        return []
+    return [(f"{path}.shape", f"a {name} needs a {' or '.join(f'{d}D' for d in allowed)} domain (this one is "
+                              f"{dim}D); use box")]
+
+
 def parse_shape(section: dict, path: str, dim: int, accepted: tuple[str, ...]):
     """The shape a mapping gives (its ``shape`` key, one of ``accepted``, and the shape's own keys):
     ``(shape, problems)``, the shape None when there are problems; the mapping's other keys are the
@@ -145,6 +187,8 @@ def parse_shape(section: dict, path: str, dim: int, accepted: tuple[str, ...]):
     name = section.get("shape")
     if name not in accepted:
         return None, [(f"{path}.shape", f"got {name!r}{did_you_mean(name, accepted)}; accepted: {', '.join(accepted)}")]
-    problems: list = []
+    problems = dimension_problems(name, path, dim)
+    if problems:
+        return None, problems
     shape = SHAPES[name].parse(section, path, dim, problems)
     return (None if problems else shape), problems

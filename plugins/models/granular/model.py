@@ -41,8 +41,8 @@ from schemelab.config import check_reach, raw_tau
 from schemelab.errors import ConfigError, SolverError, StepError
 from schemelab.grid import State
 from schemelab.model import Model
-from schemelab.options import in_open_interval, option, positive
-from schemelab.shapes import SHAPES, parse_shape
+from schemelab.options import given, in_open_interval, option, positive, required
+from schemelab.shapes import SHAPES, BoxKeys, DiscKeys, PointsKeys, parse_shape
 
 from ._coarse_grain import coarse_grain, footprint
 from ._contact_solver import IPM, OWN, PGS, Tolerance, kkt_residual, project
@@ -54,6 +54,41 @@ OVERLAP_TOL = 1e-9  # the largest overlap accepted after a step, in units of r
 # accepted, so that the interior-point back-ends (feasible to about 1e-10) pass on touching contacts
 MISS = 0.5 * OVERLAP_TOL
 REACH_ROUNDS = 4  # times a step is redone with a longer reach before it fails
+
+
+def _count(n) -> str | None:
+    if n < 1:
+        return "expected a positive integer"
+    return None if n <= MAX_GRAINS else f"more than the limit of {MAX_GRAINS:.3g} grains (SCHEMELAB_MAX_GRAINS raises it)"
+
+
+def _seed(n) -> str | None:
+    return None if n >= 0 else "expected a non-negative integer"
+
+
+@dataclass
+class BoxGroup(BoxKeys):
+    """``count`` grains placed at random in a box (their shape's keys: :mod:`schemelab.shapes`)."""
+
+    count: int = required("how many grains", _count, missing="missing (a positive integer)")
+    velocity: list[float] = option([], "their common velocity (default 0)")
+    seed: int = option(0, "the seed of their placement", _seed)
+
+
+@dataclass
+class DiscGroup(DiscKeys):
+    """``count`` grains placed at random in a disc (2D)."""
+
+    count: int = required("how many grains", _count, missing="missing (a positive integer)")
+    velocity: list[float] = option([], "their common velocity (default 0)")
+    seed: int = option(0, "the seed of their placement", _seed)
+
+
+@dataclass
+class PointsGroup(PointsKeys):
+    """Grains given one by one."""
+
+    velocities: list[list[float]] = option([], "one velocity row per grain (default 0)")
 
 
 @dataclass
@@ -72,8 +107,8 @@ class GranularOptions:
     retry_every: int = option(20, "steps after which a chain that fell back starts from its first solver again "
                                   "(until then each step starts from the solver that solved the previous one)",
                               positive)
-    groups: list[dict] = option([], "the grains: box, disc (count, velocity, seed) or points (positions, "
-                                    "velocities) groups")
+    groups: list[BoxGroup | DiscGroup | PointsGroup] = option(
+        [], "the grains: box, disc (count, velocity, seed) or points (positions, velocities) groups")
 
 
 @dataclass
@@ -135,7 +170,7 @@ def _check_group(group, path: str, dim: int, grid, radius: float) -> tuple[dict 
         problems.append((f"{path}.count", f"got {count}; more than the limit of {MAX_GRAINS:.3g} grains "
                                           "(SCHEMELAB_MAX_GRAINS raises it)"))
     out["count"] = count
-    velocity = group.get("velocity", [0.0] * dim)
+    velocity = group.get("velocity") or [0.0] * dim
     if not _vector(velocity, dim):
         problems.append((f"{path}.velocity", f"got {velocity!r}; expected a list of {dim} numbers"))
     out["velocity"] = velocity
@@ -210,13 +245,12 @@ class Granular(Model):
             return None, {}, [("granular.groups", "missing: give at least one group of grains")]
         resolved, positions, velocities, owner = [], [], [], []
         tau = raw_tau(raw)
-        total = sum(g.get("count", 0) if isinstance(g, dict) and isinstance(g.get("count"), int) else
-                    len(g.get("positions") or []) if isinstance(g, dict) and isinstance(g.get("positions"), list) else 0
-                    for g in options.groups)
+        groups = [given(group) for group in options.groups]
+        total = sum(g.get("count", 0) or len(g.get("positions", [])) for g in groups)
         if total > MAX_GRAINS:
             return None, {}, [("granular.groups", f"{total} grains in all, more than the limit of {MAX_GRAINS:.3g} "
                                                   "(SCHEMELAB_MAX_GRAINS raises it)")]
-        for n, group in enumerate(options.groups):
+        for n, group in enumerate(groups):
             path = f"granular.groups[{n}]"
             checked, found = _check_group(group, path, grid.dim, grid, options.radius)
             problems.extend(found)
