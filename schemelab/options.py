@@ -104,6 +104,8 @@ def parse_item(tp, value, path: str, noun: str = "key"):
 
 
 def describe_type(tp) -> str:
+    if tp is Any:
+        return "see its documentation"
     if _tagged(tp):
         tag = dataclasses.fields(_tagged(tp)[0])[0].name
         return f"a mapping with a {tag} (" + ", ".join(typing.get_args(typing.get_type_hints(c)[tag])[0]
@@ -147,6 +149,8 @@ def expected(tp) -> str:
 
 
 def _matches(value, tp) -> bool:
+    if tp is Any:  # a key whose content is checked by the reader of the section (a study's sweep)
+        return True
     origin = typing.get_origin(tp)
     if origin is Literal:
         return any(value == a and type(value) is type(a) for a in typing.get_args(tp))

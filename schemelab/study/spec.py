@@ -24,13 +24,14 @@ runs (see :mod:`schemelab.study.jobs`).
 from __future__ import annotations
 
 import copy
+import dataclasses
 import hashlib
 import itertools
 import json
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 from ..config import read_source, set_path
 from ..errors import ConfigError, PluginNotFound, SchemelabError, did_you_mean
@@ -39,7 +40,24 @@ from ..options import given, option, parse_options, required
 from ..registry import JOB_KIND, METRIC_KIND, get_registry
 from . import jobs
 
-STUDY_KEYS = ("title", "description", "base", "cases", "sweep", "exclude", "metrics", "report")
+@dataclass
+class StudyFile:
+    """The keys of a study file (read by the schema mechanism, :mod:`schemelab.options`); the contents of
+    ``cases``, ``sweep``, ``exclude`` and ``metrics`` (dotted keys, groups, metric entries) and the
+    ``report`` (:class:`ReportSpec`) are read by their own functions below, which name each problem's
+    key path the same way."""
+
+    title: str | None = option(None, "the study's title (default: the file's name)")
+    description: str | None = option(None, "what it shows (default: the file's header comment)")
+    base: str | dict = required("the base run configuration: a mapping or a path to a YAML file")
+    cases: Any = option(None, "named cases: a list, or groups combined as a product (see Studies)")
+    sweep: Any = option(None, "product and/or zip of dotted keys to lists of values")
+    exclude: Any = option(None, "combinations left out: a list of mappings of parameter values")
+    metrics: Any = option(None, "metric names or {metric, as, options} mappings")
+    report: Any = option(None, "tables, orders, plots, snapshots, figures")
+
+
+STUDY_KEYS = tuple(f.name for f in dataclasses.fields(StudyFile))
 REPORT_KEYS = ("tables", "orders", "plots", "snapshots", "figures")
 
 
@@ -401,7 +419,8 @@ def load_study(path) -> Study:
         raise ConfigError(("base", "missing: a study needs a base run configuration (a mapping or a path)"
                            + ("; this file is a run configuration: run it with schemelab run, or write a study "
                               "with base: " + path.name if looks_like_a_run else "")))
-    problems = [(key, f"unknown key; accepted: {', '.join(STUDY_KEYS)}") for key in raw if key not in STUDY_KEYS]
+    _, problems = parse_options(StudyFile, raw, "", noun="key")
+    problems = [p for p in problems if p[0] != "base"]  # base is read below, with its own messages
     base = raw["base"]
     if isinstance(base, str):
         try:
