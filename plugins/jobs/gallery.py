@@ -80,7 +80,8 @@ ENTRIES = (
           "remark4-locking", "plots/com-speed.png",
           "Centre-of-mass speed over |U| against ν = τ|U|/h, 1D and 2D, 4 and 8 neighbours: the straight "
           "cost stays at 0 below ν = 1/2 (it locks) and jumps above; the modified cost moves at |U| with 4 "
-          "neighbours (faster with 8 along an axis, where the diagonal neighbours shorten the cost)."),
+          "neighbours, and at up to 2|U| with 8 below ν = 1/2 (the diagonal neighbours), along an axis and "
+          "obliquely."),
 )
 
 

@@ -33,6 +33,7 @@ from .spec import row_matches
 
 
 REPORT = "report.md"
+MARKERS, LINES = "osD^v", ("-", "--", ":", "-.")  # the 11th series on: another marker and line style
 
 
 def _fmt(value) -> str:
@@ -131,12 +132,15 @@ def plot(df, spec: dict, path: Path) -> Path:
         ax.set_xticks([k + 0.4 - width / 2 for k in range(len(rows))], labels, rotation=30, ha="right",
                       fontsize="small")
     else:
+        series = 0  # colour and marker per series: beyond matplotlib's 10 colours a marker tells them apart
         for y in ys:
             for key, members in groups(numeric(df, x, y), group_keys):
                 members = members.sort_values(x, kind="stable")
                 label = " ".join(_fmt(v) for v in key)
                 label = f"{y} {label}".strip() if len(ys) > 1 else (label or y)
-                ax.plot(members[x].to_numpy(), members[y].to_numpy(), "o-", label=label)
+                ax.plot(members[x].to_numpy(), members[y].to_numpy(), marker=MARKERS[series // 10 % len(MARKERS)],
+                        color=f"C{series % 10}", ls=LINES[series // 10 % len(LINES)], label=label)
+                series += 1
         ax.set_xlabel(x)
     ax.set_ylabel(ys[0] if len(ys) == 1 else "value")
     if spec.get("logx"):
