@@ -119,32 +119,6 @@ class _Checker:
     def fail(self, path, message):
         self.problems.append((path, message))
 
-    def mapping(self, value, path, accepted):
-        if not isinstance(value, dict):
-            return self.fail(path, f"expected a mapping with keys {', '.join(accepted)}, got {value!r}")
-        for key in value:
-            if key not in accepted:
-                self.fail(f"{path}.{key}" if path else key,
-                          f"unknown key{did_you_mean(key, accepted)}; accepted: {', '.join(accepted)}")
-        return value
-
-    def number(self, section, key, path, default=None, positive=False, lo=None, hi=None):
-        full = f"{path}.{key}"
-        if key not in section:
-            if default is None:
-                return self.fail(full, "missing (a number)")
-            return default
-        value = section[key]
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            return self.fail(full, f"got {value!r}; expected a finite number")
-        if positive and value <= 0:
-            return self.fail(full, f"got {value!r}; must be positive")
-        if lo is not None and value < lo:
-            return self.fail(full, f"got {value!r}; must be at least {lo}")
-        if hi is not None and value > hi:
-            return self.fail(full, f"got {value!r}; must be at most {hi}")
-        return float(value)
-
     def vector(self, section, key, path, dim, default=None):
         full = f"{path}.{key}"
         if key not in section:

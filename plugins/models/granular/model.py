@@ -42,7 +42,7 @@ from schemelab.errors import ConfigError, SolverError, StepError
 from schemelab.grid import State
 from schemelab.model import Model
 from schemelab.options import given, in_open_interval, option, positive, required
-from schemelab.shapes import SHAPES, BoxKeys, DiscKeys, PointsKeys, parse_shape
+from schemelab.shapes import BoxKeys, DiscKeys, PointsKeys, parse_shape
 
 from ._coarse_grain import coarse_grain, footprint
 from ._contact_solver import IPM, OWN, PGS, Tolerance, kkt_residual, project
@@ -129,8 +129,8 @@ class GranularSettings:
 
 #: Largest number of grains a granular run accepts (the environment variable raises it).
 MAX_GRAINS = int(os.environ.get("SCHEMELAB_MAX_GRAINS", 1_000_000))
-#: a group's keys besides its shape's own (schemelab.shapes): how many grains, their velocity, the seed
-GROUP_EXTRA = {"box": ("count", "velocity", "seed"), "disc": ("count", "velocity", "seed"), "points": ("velocities",)}
+#: the shapes a group of grains may have (schemelab.shapes)
+GROUP_SHAPES = ("box", "disc", "points")
 
 
 def _vector(value, dim) -> bool:
@@ -138,55 +138,35 @@ def _vector(value, dim) -> bool:
             and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in value))
 
 
-def _check_group(group, path: str, dim: int, grid, radius: float) -> tuple[dict | None, list]:
-    """The group with its defaults (velocity 0, seed 0), or the problems found in it. Its shape is read
-    by :func:`schemelab.shapes.parse_shape`, as an initial patch's is."""
-    if not isinstance(group, dict):
-        return None, [(path, f"expected a mapping with a shape ({', '.join(GROUP_EXTRA)}), got {group!r}")]
-    name = group.get("shape")
-    shape, problems = parse_shape(group, path, dim, tuple(GROUP_EXTRA))
-    if name not in GROUP_EXTRA:
+def _check_group(group: dict, path: str, dim: int, grid, radius: float) -> tuple[dict | None, list]:
+    """What the schema (:class:`BoxGroup`, :class:`DiscGroup`, :class:`PointsGroup`) cannot check, as it
+    needs the domain and the radius: the shape in this dimension (:func:`schemelab.shapes.parse_shape`),
+    vectors of d components, the grains inside the walls. Returns the group with its defaults
+    (velocity 0) or the problems."""
+    shape, problems = parse_shape(group, path, dim, GROUP_SHAPES)
+    if shape is None:
         return None, problems
-    accepted = ("shape", *SHAPES[name].keys, *GROUP_EXTRA[name])
-    problems += [(f"{path}.{key}", f"unknown key; a {name} group takes {', '.join(accepted)}")
-                 for key in group if key not in accepted]
-    out = {"shape": name, **(shape.resolved() if shape is not None else {})}
-    if name == "points":
-        rows = group.get("velocities", [])
-        if not isinstance(rows, list) or not all(_vector(x, dim) for x in rows):
-            problems.append((f"{path}.velocities", f"expected a non-empty list of [{', '.join('xyz'[:dim])}] rows"))
-        if problems:
-            return None, problems
-        out["velocities"] = rows or [[0.0] * dim for _ in out["positions"]]
-        if len(out["velocities"]) != len(out["positions"]):
-            problems.append((f"{path}.velocities", f"{len(out['velocities'])} rows for {len(out['positions'])} positions"))
-        elif np.any(shape.positions - radius < grid.lower - 1e-12) or np.any(shape.positions + radius > grid.upper + 1e-12):
-            problems.append((f"{path}.positions", "every grain must lie inside the domain (walls)"))
-        return (None if problems else out), problems
-    count = group.get("count")
-    if not isinstance(count, int) or isinstance(count, bool) or count < 1:
-        problems.append((f"{path}.count", f"got {count!r}; expected a positive integer"))
-    elif count > MAX_GRAINS:
-        problems.append((f"{path}.count", f"got {count}; more than the limit of {MAX_GRAINS:.3g} grains "
-                                          "(SCHEMELAB_MAX_GRAINS raises it)"))
-    out["count"] = count
-    velocity = group.get("velocity") or [0.0] * dim
+    out = {"shape": shape.name, **shape.resolved()}
+    if shape.name == "points":
+        rows = group["velocities"] or [[0.0] * dim for _ in out["positions"]]
+        if not all(_vector(x, dim) for x in rows):
+            return None, [(f"{path}.velocities", f"expected a list of [{', '.join('xyz'[:dim])}] rows")]
+        if len(rows) != len(out["positions"]):
+            return None, [(f"{path}.velocities", f"{len(rows)} rows for {len(out['positions'])} positions")]
+        if np.any(shape.positions - radius < grid.lower - 1e-12) or np.any(shape.positions + radius > grid.upper + 1e-12):
+            return None, [(f"{path}.positions", "every grain must lie inside the domain (walls)")]
+        return {**out, "velocities": rows}, []
+    velocity = group["velocity"] or [0.0] * dim
     if not _vector(velocity, dim):
-        problems.append((f"{path}.velocity", f"got {velocity!r}; expected a list of {dim} numbers"))
-    out["velocity"] = velocity
-    seed = group.get("seed", 0)
-    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-        problems.append((f"{path}.seed", f"got {seed!r}; expected a non-negative integer"))
-    out["seed"] = seed
-    if problems:
-        return None, problems
+        return None, [(f"{path}.velocity", f"got {velocity!r}; expected a list of {dim} numbers")]
+    out.update(count=group["count"], velocity=velocity, seed=group["seed"])
     lo, hi = shape.bounds()
     if np.any(hi - lo < 2 * radius):
-        problems.append((path, f"smaller than one grain of radius {radius:g}"))
-    elif np.any(lo < grid.lower - 1e-12) or np.any(hi > grid.upper + 1e-12):
-        problems.append((path, f"spans {lo.tolist()} to {hi.tolist()}, outside the domain "
-                               f"{grid.lower.tolist()} to {grid.upper.tolist()}"))
-    return (None if problems else out), problems
+        return None, [(path, f"smaller than one grain of radius {radius:g}")]
+    if np.any(lo < grid.lower - 1e-12) or np.any(hi > grid.upper + 1e-12):
+        return None, [(path, f"spans {lo.tolist()} to {hi.tolist()}, outside the domain "
+                             f"{grid.lower.tolist()} to {grid.upper.tolist()}")]
+    return out, []
 
 
 class Granular(Model):
