@@ -18,7 +18,7 @@ import numpy as np
 from .errors import ConfigError, PluginNotFound, did_you_mean
 from .options import given, option, parse_item, parse_options, positive, required
 from .grid import Grid
-from .shapes import BoxKeys, DiscKeys, dimension_problems, parse_shape
+from .shapes import BoxKeys, DiscKeys, dimension_problems, parse_shape, vector
 from .registry import MODEL_KIND, Registry, get_registry
 from .yamlio import check_numbers, load_yaml, read_yaml_file
 
@@ -111,29 +111,13 @@ def _child(node, part, path, create):
 
 
 class _Checker:
-    """Collects problems while reading typed values out of nested mappings."""
+    """Collects the problems of a configuration, every one of them before any is reported."""
 
     def __init__(self):
         self.problems: list[tuple[str, str]] = []
 
     def fail(self, path, message):
         self.problems.append((path, message))
-
-    def vector(self, section, key, path, dim, default=None):
-        full = f"{path}.{key}"
-        if key not in section:
-            if default is None:
-                return self.fail(full, f"missing (a list of {dim or 'd'} numbers)")
-            return default
-        value = section[key]
-        ok = isinstance(value, list) and all(
-            isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value
-        )
-        if not ok or not value:
-            return self.fail(full, f"got {value!r}; expected a list of numbers")
-        if dim is not None and len(value) != dim:
-            return self.fail(full, f"got {len(value)} components; the domain is {dim}D")
-        return np.array(value, dtype=float)
 
 
 @dataclass
@@ -297,8 +281,8 @@ def _parse_initial(raw, grid: Grid, check: _Checker, on_grid: bool = True):
         shape, found = parse_shape(given(patch), path, grid.dim, PATCH_SHAPES)
         check.problems.extend(found)
         rho = patch.density
-        velocity = check.vector({"velocity": patch.velocity} if patch.velocity else {}, "velocity", path, grid.dim,
-                                default=np.zeros(grid.dim))
+        velocity = (vector({"velocity": patch.velocity}, "velocity", path, grid.dim, check.problems)
+                    if patch.velocity else np.zeros(grid.dim))
         if shape is None:
             continue
         bounds = shape.bounds()

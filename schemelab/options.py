@@ -21,7 +21,7 @@ import types
 import typing
 from typing import Any, Literal
 
-from .errors import did_you_mean
+from .errors import ConfigError, did_you_mean
 
 MAX_FLOAT = sys.float_info.max
 
@@ -238,6 +238,15 @@ def parse_options(options_cls, values: dict, path: str, noun: str = "option"):
     if problems:
         return None, problems
     return options_cls(**kwargs), []
+
+
+def read_options(options_cls, values: dict, path: str, noun: str = "option"):
+    """:func:`parse_options` for a reader that stops at the first bad section: the options, or a
+    :class:`~schemelab.errors.ConfigError` with every problem."""
+    options, problems = parse_options(options_cls, values, path, noun)
+    if problems:
+        raise ConfigError(problems)
+    return options
 
 
 def given(options) -> dict:

@@ -56,11 +56,11 @@ def _record_crc(*arrays: np.ndarray) -> float:
     return float(crc)
 
 
-def write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to a temporary name, then rename it to ``path`` (neither may be a link)."""
+def write_atomic(path: Path, text: str | bytes) -> None:
+    """Write ``text`` (or bytes) to a temporary name, then rename it to ``path`` (neither may be a link)."""
     path = rundir.target(path)
     tmp = path.with_name(rundir.temporary_name(path.name))
-    with rundir.open_new(tmp, encoding="utf-8") as f:
+    with (rundir.open_new(tmp, "wb") if isinstance(text, bytes) else rundir.open_new(tmp, encoding="utf-8")) as f:
         f.write(text)
     os.replace(tmp, path)
 

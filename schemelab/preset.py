@@ -20,3 +20,9 @@ class Preset:
     default: ClassVar[bool] = False
     #: step kind -> variant name, or {"plugin": name, option: value, ...}
     steps: ClassVar[dict[str, str | dict]] = {}
+
+    @classmethod
+    def entry(cls, kind: str) -> dict:
+        """The preset's entry for ``kind`` as a mapping ``{"plugin": name, option: value, ...}``."""
+        step = cls.steps[kind]
+        return {"plugin": step} if isinstance(step, str) else dict(step)

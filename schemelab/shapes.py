@@ -52,7 +52,8 @@ class PointsKeys:
     positions: list[list[float]] = required("one row of d numbers per point", missing="missing (a list of rows)")
 
 
-def _vector(section: dict, key: str, path: str, dim: int, problems: list) -> np.ndarray | None:
+def vector(section: dict, key: str, path: str, dim: int, problems: list) -> np.ndarray | None:
+    """``section[key]`` as a vector of ``dim`` finite numbers, or None with its problem added."""
     value = section.get(key)
     ok = isinstance(value, list) and len(value) > 0 and all(
         isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value)
@@ -77,7 +78,7 @@ class Box:
 
     @classmethod
     def parse(cls, section, path, dim, problems):
-        lower, upper = (_vector(section, key, path, dim, problems) for key in cls.keys)
+        lower, upper = (vector(section, key, path, dim, problems) for key in cls.keys)
         if lower is None or upper is None:
             return None
         if np.any(upper <= lower):
@@ -115,7 +116,7 @@ class Disc:
 
     @classmethod
     def parse(cls, section, path, dim, problems):
-        center = _vector(section, "center", path, dim, problems)
+        center = vector(section, "center", path, dim, problems)
         radius = section.get("radius")
         if isinstance(radius, bool) or not isinstance(radius, (int, float)) or not math.isfinite(radius) or radius <= 0:
             problems.append((f"{path}.radius", f"got {radius!r}; expected a positive number" if "radius" in section

@@ -33,10 +33,9 @@ from pathlib import Path
 import numpy as np
 
 from schemelab import backends, hookimpl
-from schemelab.errors import ConfigError
-from schemelab.options import option, parse_options, positive
-from schemelab.output import write_atomic
 from schemelab.job import Job
+from schemelab.options import option, positive, read_options
+from schemelab.output import write_atomic
 
 from . import _bench_granular, _bench_grid
 
@@ -98,10 +97,7 @@ class BenchJob(Job):
 
     @classmethod
     def resolve(cls, config, base_dir):
-        options, problems = parse_options(BenchOptions, config, "bench")
-        if problems:
-            raise ConfigError(problems)
-        resolved = dataclasses.asdict(options)
+        resolved = dataclasses.asdict(read_options(BenchOptions, config, "bench"))
         if resolved["h"] is None:
             resolved["h"] = H_LARGE if resolved["large"] else H
         return resolved

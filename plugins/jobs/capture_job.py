@@ -20,7 +20,7 @@ import numpy as np
 
 from schemelab.errors import ConfigError, SchemelabError
 from schemelab.job import Job
-from schemelab.options import given, option, parse_options, required
+from schemelab.options import given, option, read_options, required
 from schemelab.output import write_atomic
 
 SHIFT = 1e-3  # seconds: the shift of qpbenchmark's shifted geometric mean of solve times
@@ -92,10 +92,7 @@ class CaptureJob(Job):
     def resolve(cls, config, base_dir):
         from schemelab.config import load_config
 
-        parsed, problems = parse_options(cls.Options, config, "", noun="key")
-        if problems:
-            raise ConfigError(problems)
-        options = given(parsed)
+        options = given(read_options(cls.Options, config, "", noun="key"))
         source, overrides = options.pop("source"), options.pop("set")
         path = (base_dir / source).resolve()
         with warnings.catch_warnings():

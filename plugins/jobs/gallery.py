@@ -19,9 +19,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from schemelab import hookimpl
-from schemelab.errors import ConfigError, SchemelabError
+from schemelab.errors import SchemelabError
 from schemelab.job import Job
-from schemelab.options import option, parse_options
+from schemelab.options import option, read_options
 from schemelab.output import write_atomic
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -144,9 +144,7 @@ class GalleryJob(Job):
 
     @classmethod
     def resolve(cls, config, base_dir):
-        options, problems = parse_options(GalleryOptions, config, "gallery")
-        if problems:
-            raise ConfigError(problems)
+        options = read_options(GalleryOptions, config, "gallery")
         resolved = dataclasses.asdict(options)
         resolved["work"] = str((Path(base_dir or ".") / options.work).resolve())
         return resolved
@@ -166,23 +164,13 @@ class GalleryJob(Job):
                 raise SchemelabError(f"gallery entry {entry.key}: study {entry.study} has failed cases; see {runs}")
             rows = read_results(runs)
             target = directory / f"{entry.key}.png"
-            write_bytes(target, _picture(entry, runs, rows).read_bytes())
+            write_atomic(target, _picture(entry, runs, rows).read_bytes())
             made.append({**dataclasses.asdict(entry), "file": target.name, "cases": len(rows),
                          "case_seconds": sum(float(r["wall_time"]) for r in rows),
                          "this_run_seconds": time.perf_counter() - start})
             print(f"{entry.key}: {target} ({made[-1]['case_seconds']:.0f} s of cases)", flush=True)
         write_atomic(directory / "index.md", page(made))
         write_atomic(directory / "gallery.json", json.dumps(made, indent=1))
-
-
-def write_bytes(path: Path, data: bytes) -> None:
-    from schemelab import rundir
-
-    path = rundir.target(path)
-    tmp = path.with_name(rundir.temporary_name(path.name))
-    with rundir.open_new(tmp, mode="wb") as f:
-        f.write(data)
-    tmp.replace(path)
 
 
 @hookimpl

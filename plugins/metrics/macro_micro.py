@@ -93,7 +93,7 @@ class MacroMicro(Metric):
         references = references if isinstance(references, list) else [references]
         values = self._against(case, references[0])
         if len(references) > 1:
-            values.update(self._floor(case, references))
+            values.update(self._floor(case, references, (values["l1_max"], values["w2_max"])))
         return values
 
     def _densities(self, case, reference):
@@ -111,8 +111,9 @@ class MacroMicro(Metric):
         micro = np.stack([block_means(grid, rho_b[j], k) for j in ib])
         return times_a[ia], coarse, macro, micro, ia, ib
 
-    def _floor(self, case, references) -> dict:
-        """The grain-to-grain distances between the seeds and the scores against their mean density."""
+    def _floor(self, case, references, first: tuple[float, float]) -> dict:
+        """The grain-to-grain distances between the seeds and the scores against their mean density;
+        ``first``: the largest L1 and W2 against the first seed, already computed by :meth:`_against`."""
         for reference in references:
             self._check(case, reference)
         sampled = [self._densities(case, reference) for reference in references]
@@ -129,7 +130,7 @@ class MacroMicro(Metric):
 
         floor = np.max([distances(micro[i], micro[j]) for i in range(len(micro)) for j in range(i)], axis=0)
         mean = distances(macro, np.mean(micro, axis=0))
-        each = np.array([distances(macro, m).max(axis=0) for m in micro])  # (seeds, 2): each seed's largest
+        each = np.array([first, *(distances(macro, m).max(axis=0) for m in micro[1:])])  # (seeds, 2): each's largest
         last = time_label(float(times[-1]))
         return {"l1_floor_max": float(floor[:, 0].max()), "w2_floor_max": float(floor[:, 1].max()),
                 "l1_mean_max": float(mean[:, 0].max()), "w2_mean_max": float(mean[:, 1].max()),

@@ -64,8 +64,7 @@ class FourStepGridModel(Model):
     def default_variants(cls, registry) -> dict[str, str]:
         """Step kind -> the variant a configuration that names neither step nor preset gets."""
         preset = registry.get(PRESET_KIND, registry.default(PRESET_KIND))
-        return {kind: preset.steps[kind] if isinstance(preset.steps[kind], str) else preset.steps[kind]["plugin"]
-                for kind in STEP_ORDER}
+        return {kind: preset.entry(kind)["plugin"] for kind in STEP_ORDER}
 
     @classmethod
     def parse(cls, raw, grid, registry):
@@ -83,10 +82,9 @@ class FourStepGridModel(Model):
             preset = registry.get(PRESET_KIND, section.get("preset", default.name), "scheme.preset")
         except PluginNotFound as exc:
             return None, {}, problems + exc.problems
-        preset_steps = {**default.steps, **preset.steps}  # a preset may leave steps to the default's
         for kind in STEP_ORDER:
-            given, preset_entry = section.get(kind), preset_steps[kind]
-            preset_entry = {"plugin": preset_entry} if isinstance(preset_entry, str) else dict(preset_entry)
+            # a preset may leave steps to the default's
+            given, preset_entry = section.get(kind), (preset if kind in preset.steps else default).entry(kind)
             if given is None:
                 given = preset_entry
             elif isinstance(given, dict) and "plugin" not in given:

@@ -102,9 +102,9 @@ def _run_chain(backends, problem: Problem, what: str, ctx) -> QPSolution:
         ctx.observer.qp(what, {"P": problem.P, "q": problem.q, "G": problem.G, "h": problem.h, "lb": problem.lb},
                         ctx)
     attempts = []
-    table = registered()
+    registry = get_registry()
     for name in names:
-        backend = table[name]
+        backend = registry.get(BACKEND_KIND, name)
         start = time.perf_counter()
         try:
             raw = backend.solve(problem, backend.tolerances)
