@@ -2,14 +2,17 @@
 
 A variant declares ``class Options:`` as a dataclass; each field's type is checked (``float``
 accepts integers and only finite values, ``Literal[...]`` lists its choices, ``X | Y`` either,
-``list[X]`` a non-empty list of X) and :func:`option` adds a documentation line, a check
-``f(value) -> message or None`` for ranges and other constraints, and a conversion to a normal form.
+``list[X]`` a non-empty list of X, ``dict[str, X]`` a non-empty mapping of names to X) and
+:func:`option` adds a documentation line, a check ``f(value) -> message or None`` for ranges and
+other constraints, and a conversion to a normal form.
 A field whose type is itself such a dataclass, or a list of them, is a nested mapping (a list of
-mappings), read with the same rules under its key path (``report.tables[0].columns``); a field
-declared with :func:`required` has no default. Every problem is returned at once, one line each with
-its key path, what was found and what is accepted, with a did-you-mean for a misspelt key. The
-options of steps, metrics and models, the bench job's, the gallery's and a study's report specs are
-read this way.
+mappings), read with the same rules under its key path (``report.tables[0].columns``), and so is
+each entry of a ``dict[str, X]`` (``sweep.product.domain.h``) or of a list of them; a union of a
+list and a mapping type is read as the one the value is; ``Annotated[tp, "words"]`` names tp in
+messages. A field declared with :func:`required` has no default. Every problem is returned at once,
+one line each with its key path, what was found and what is accepted, with a did-you-mean for a
+misspelt key. The configuration's sections, the options of steps, metrics, models and jobs, granular
+groups and a study file (its cases, sweep, exclude, metrics and report) are read this way.
 """
 
 from __future__ import annotations
@@ -87,6 +90,87 @@ def _schema_list(tp):
     return None
 
 
+def _bare(tp):
+    """``tp`` without its ``Annotated[tp, "words"]`` (the words that name it in messages)."""
+    return typing.get_args(tp)[0] if typing.get_origin(tp) is typing.Annotated else tp
+
+
+def _words(tp) -> str | None:
+    """The words given with ``Annotated[tp, "words"]``, else None."""
+    if typing.get_origin(tp) is typing.Annotated:
+        return next((m for m in tp.__metadata__ if isinstance(m, str)), None)
+    return None
+
+
+def _mapping_of(tp):
+    """The value type X of a ``dict[str, X]``, else None."""
+    tp = _bare(tp)
+    if typing.get_origin(tp) is dict:
+        key, item = typing.get_args(tp)
+        return item
+    return None
+
+
+def _structured(tp) -> bool:
+    """Whether values of ``tp`` are read entry by entry, each problem under its own key path: a
+    dataclass, a tagged union, a ``dict[str, X]``, a list of such, or a union holding one."""
+    tp = _bare(tp)
+    if _is_schema(tp) or _tagged(tp) or _mapping_of(tp) is not None:
+        return True
+    origin = typing.get_origin(tp)
+    if origin is list:
+        return _structured(typing.get_args(tp)[0])
+    if origin in (typing.Union, types.UnionType):
+        return any(_structured(a) for a in typing.get_args(tp))
+    return False
+
+
+def _container(tp):
+    """The Python type a value of ``tp`` must be to be read as ``tp``: dict, list, or None (a leaf)."""
+    tp = _bare(tp)
+    if _is_schema(tp) or _tagged(tp) or _mapping_of(tp) is not None or tp is dict:
+        return dict
+    return list if typing.get_origin(tp) is list else None
+
+
+def _read(tp, value, path: str, noun: str, entry: bool):
+    """``(value, problems)`` for ``value`` read as ``tp`` at ``path``; ``entry``: an entry of a list or a
+    mapping, whose mismatch reads "expected ..., got ..." (a field's reads "got ...; expected ...")."""
+    words, tp = expected(tp), _bare(tp)
+    if value is None and typing.get_origin(tp) in (typing.Union, types.UnionType) and type(None) in typing.get_args(tp):
+        return None, []
+    if _schema_of(tp) is not None or _tagged(tp):
+        return parse_item(_schema_of(tp) or tp, value, path, noun)
+    if typing.get_origin(tp) in (typing.Union, types.UnionType) and _structured(tp):
+        fitting = [a for a in typing.get_args(tp) if _container(a) is not None and isinstance(value, _container(a))]
+        if len(fitting) == 1 and _structured(fitting[0]):
+            return _read(fitting[0], value, path, noun, entry)
+        if not any(_matches(value, a) for a in typing.get_args(tp)):
+            return None, [(path, f"expected {words}, got {value!r}")]
+        return value, []
+    item = _mapping_of(tp)
+    if item is not None:
+        if not isinstance(value, dict) or not value or not all(isinstance(k, str) for k in value):
+            return None, [(path, f"expected {words}, got {value!r}")]
+        parsed = {k: _read(item, v, _at(path, k), noun, True) for k, v in value.items()}
+        problems = [p for _, ps in parsed.values() for p in ps]
+        return (None if problems else {k: v for k, (v, _) in parsed.items()}), problems
+    if typing.get_origin(tp) is list and _structured(typing.get_args(tp)[0]):
+        if not isinstance(value, list) or not value:
+            return None, [(path, f"expected {words}, got {value!r}")]
+        parsed = [_read(typing.get_args(tp)[0], v, f"{path}[{n}]", noun, True) for n, v in enumerate(value)]
+        problems = [p for _, ps in parsed for p in ps]
+        return (None if problems else [v for v, _ in parsed]), problems
+    given_value = value
+    if isinstance(value, int) and not isinstance(value, bool) and tp is float and abs(value) <= MAX_FLOAT:
+        value = float(value)
+    if not _matches(value, tp):
+        words += " (finite numbers only)" if _not_finite(value) else ""
+        return None, [(path, f"expected {words}, got {given_value!r}" if entry
+                       else f"got {given_value!r}; expected {words}")]
+    return value, []
+
+
 def parse_item(tp, value, path: str, noun: str = "key"):
     """A mapping of type ``tp``: a dataclass, or a tagged union (its tag picks the dataclass); returns
     ``(parsed, problems)`` as :func:`parse_options` does."""
@@ -104,6 +188,9 @@ def parse_item(tp, value, path: str, noun: str = "key"):
 
 
 def describe_type(tp) -> str:
+    if _words(tp):
+        return _words(tp)
+    tp = _bare(tp)
     if tp is Any:
         return "see its documentation"
     if _tagged(tp):
@@ -118,6 +205,8 @@ def describe_type(tp) -> str:
         return f"a mapping ({', '.join(f.name for f in dataclasses.fields(tp))})"
     if _schema_list(tp) is not None:
         return f"a list of mappings ({', '.join(f.name for f in dataclasses.fields(_schema_list(tp)))})"
+    if _mapping_of(tp) is not None:
+        return f"a mapping of names to {expected(_mapping_of(tp))}"
     origin = typing.get_origin(tp)
     if origin is Literal:
         return " | ".join(repr(a) for a in typing.get_args(tp))
@@ -132,23 +221,33 @@ def describe_type(tp) -> str:
 
 
 _WORDS = {float: ("a finite number", "finite numbers"), int: ("an integer", "integers"), str: ("a string", "strings"),
-          bool: ("true or false", "true or false"), type(None): ("null", "nulls"), dict: ("a mapping", "mappings")}
+          bool: ("true or false", "true or false"), type(None): ("null", "nulls"), dict: ("a mapping", "mappings"),
+          Any: ("a value", "values")}
 
 
 def expected(tp) -> str:
     """What a value of type ``tp`` is, in the words of an error message ("a list of finite numbers")."""
+    if _words(tp):
+        return _words(tp)
+    tp = _bare(tp)
     origin = typing.get_origin(tp)
     if _is_schema(tp) or _schema_list(tp) is not None or origin is Literal:
         return describe_type(tp)
+    if _mapping_of(tp) is not None:
+        item = _mapping_of(tp)
+        return "a non-empty mapping" if item is Any else f"a non-empty mapping of names to {expected(item)}"
     if origin in (typing.Union, types.UnionType):
         return " or ".join(expected(a) for a in typing.get_args(tp))
     if origin is list:
         (item,) = typing.get_args(tp)
-        return f"a non-empty list of {_WORDS[item][1] if item in _WORDS else describe_type(item)}"
+        if item in _WORDS:
+            return f"a non-empty list of {_WORDS[item][1]}"
+        return f"a non-empty list, each {expected(item)}" if _structured(item) else f"a non-empty list of {describe_type(item)}"
     return _WORDS.get(tp, (describe_type(tp),))[0]
 
 
 def _matches(value, tp) -> bool:
+    tp = _bare(tp)
     if tp is Any:  # a key whose content is checked by the reader of the section (a study's sweep)
         return True
     origin = typing.get_origin(tp)
@@ -159,6 +258,9 @@ def _matches(value, tp) -> bool:
     if origin is list:
         (item,) = typing.get_args(tp)
         return isinstance(value, list) and len(value) > 0 and all(_matches(v, item) for v in value)
+    if origin is dict:
+        return isinstance(value, dict) and len(value) > 0 and all(isinstance(k, str) and _matches(v, _mapping_of(tp))
+                                                                  for k, v in value.items())
     if tp is float:  # finite: no option means "infinitely many" or "not a number"
         return (isinstance(value, (int, float)) and not isinstance(value, bool) and abs(value) <= MAX_FLOAT
                 and math.isfinite(value))
@@ -188,11 +290,21 @@ def parse_options(options_cls, values: dict, path: str, noun: str = "option"):
     ``problems`` is a list of ``(key path, message)``; on problems the returned options are ``None``.
     ``noun`` names a key in the messages ("unknown option", or "unknown key" for an input section).
     """
+    kwargs, problems = parse_fields(options_cls, values, path, noun)
+    if problems:
+        return None, problems
+    return options_cls(**kwargs), []
+
+
+def parse_fields(options_cls, values: dict, path: str, noun: str = "option"):
+    """The fields of ``options_cls`` that read well, as a mapping, and every problem: ``(fields,
+    problems)``. For a reader that goes on with the good fields, to report the problems its own
+    checks find in them beside the schema's (a study file's)."""
     fields = {f.name: f for f in dataclasses.fields(options_cls)}
-    hints = typing.get_type_hints(options_cls)
+    hints = typing.get_type_hints(options_cls, include_extras=True)
     problems = []
     if not isinstance(values, dict):
-        return None, [(path, f"expected {describe_type(options_cls)}, got {values!r}")]
+        return {}, [(path, f"expected {describe_type(options_cls)}, got {values!r}")]
     for key in values:
         if key not in fields:
             accepted = ", ".join(fields) if noun != "option" else ", ".join(sorted(fields)) or "no options"
@@ -205,39 +317,18 @@ def parse_options(options_cls, values: dict, path: str, noun: str = "option"):
             elif f.metadata.get("convert"):  # the default in the same normal form as a given value
                 kwargs[name] = f.metadata["convert"](default_of(f))
             continue
-        value = given_value = values[name]
-        nested, items = _schema_of(hints[name]), _schema_list(hints[name])
-        if value is None and nested is not None and nested is not hints[name]:  # X | None given null
-            kwargs[name] = None
-            continue
-        if nested is not None or items is not None:
-            if items is not None and not isinstance(value, list):
-                problems.append((_at(path, name), f"expected {describe_type(hints[name])}, got {value!r}"))
-                continue
-            parsed = [parse_item(nested or items, v, _at(path, name) if nested else f"{_at(path, name)}[{n}]", noun)
-                      for n, v in enumerate([value] if nested else value)]
-            found = [p for _, ps in parsed for p in ps]
+        value, found = _read(hints[name], values[name], _at(path, name), noun, False)
+        if found:
             problems += found
-            if not found:
-                kwargs[name] = parsed[0][0] if nested else [o for o, _ in parsed]
-            continue
-        if isinstance(value, int) and not isinstance(value, bool) and hints[name] is float and abs(value) <= MAX_FLOAT:
-            value = float(value)
-        if not _matches(value, hints[name]):
-            words = expected(hints[name])
-            finite = " (finite numbers only)" if _not_finite(value) else ""
-            problems.append((_at(path, name), f"got {given_value!r}; expected {words}{finite}"))
             continue
         check = f.metadata.get("check")
-        message = check(value) if check else None
+        message = check(value) if check and value is not None else None
         if message:
-            problems.append((_at(path, name), f"got {given_value!r}; {message}"))
+            problems.append((_at(path, name), f"got {values[name]!r}; {message}"))
             continue
         convert = f.metadata.get("convert")
         kwargs[name] = convert(value) if convert else value
-    if problems:
-        return None, problems
-    return options_cls(**kwargs), []
+    return kwargs, problems
 
 
 def read_options(options_cls, values: dict, path: str, noun: str = "option"):

@@ -183,3 +183,34 @@ def test_the_schema_mechanism_reads_nested_mappings_and_lists_of_them():
     ]
     assert parse_options(Outer, {"one": None}, "top")[0].one is None
     assert parse_options(Outer, {"many": "x"}, "top")[1] == [("top.many", "expected a list of mappings (name, size), got 'x'")]
+
+
+def test_the_schema_mechanism_reads_mappings_of_names_and_unions_by_the_value_s_kind():
+    """``dict[str, X]``: each entry read under its own key path; a union of a list type and a mapping
+    type is read as the one the value is, so a problem deep inside still names its entry; an
+    ``Annotated[tp, "words"]`` gives the words a message uses for tp."""
+    from dataclasses import dataclass
+    from typing import Annotated, Any
+
+    from schemelab.options import option, parse_fields, parse_options
+
+    Entry = Annotated[dict[str, Any], "a mapping of dotted keys"]
+
+    @dataclass
+    class Spec:
+        values: dict[str, list[float]] | None = option(None, "name -> numbers")
+        cases: list[Entry] | dict[str, list[Entry]] | None = option(None, "a list, or groups of lists")
+        title: str | None = option(None, "a title")
+
+    parsed, problems = parse_options(Spec, {"values": {"a.b": [1, 2.5]}, "cases": {"g": [{"x": 1}]}}, "s")
+    assert problems == [] and parsed.values == {"a.b": [1.0, 2.5]} and parsed.cases == {"g": [{"x": 1}]}
+    assert parse_options(Spec, {"cases": [{"x": 1}]}, "s")[0].cases == [{"x": 1}]
+    _, problems = parse_options(Spec, {"values": {"a.b": 0.1, "c": [1]}, "cases": {"g": [{"x": 1}, 3]}}, "s")
+    assert problems == [("s.values.a.b", "expected a non-empty list of finite numbers, got 0.1"),
+                        ("s.cases.g[1]", "expected a mapping of dotted keys, got 3")]
+    _, problems = parse_options(Spec, {"values": {}, "cases": [[1]]}, "s")
+    assert problems == [("s.values", "expected a non-empty mapping of names to a non-empty list of finite numbers, got {}"),
+                        ("s.cases[0]", "expected a mapping of dotted keys, got [1]")]
+    fields, problems = parse_fields(Spec, {"values": {"a": [float("nan")]}, "title": "t"}, "s")
+    assert fields == {"title": "t"}  # the good fields, for a reader that checks more before it reports
+    assert problems == [("s.values.a", "expected a non-empty list of finite numbers (finite numbers only), got [nan]")]

@@ -119,6 +119,26 @@ def test_study_file_errors_name_the_key(tmp_path):
         load_study(write_study(tmp_path, colour="red"))
 
 
+def test_a_study_file_s_lists_are_read_by_the_schema_every_problem_at_once(tmp_path):
+    """cases, sweep, exclude and metrics are declared in the study file's schema (StudyFile): each bad
+    entry is named by its key path, and the schema's problems come with the readers' own (a zip of
+    unequal lists, an unknown metric) in one error."""
+    with pytest.raises(ConfigError) as error:
+        load_study(write_study(tmp_path, cases={"grid": [{"name": "a"}, 3]}, exclude=[{"domain.h": 0.1}, "x"],
+                               sweep={"zip": {"domain.h": [0.1, 0.2], "time.tau": [0.1]}}, metrics=["nope", 4]))
+    assert error.value.problems == [
+        ("cases.grid[1]", "expected a mapping of dotted keys (and name, only), got 3"),
+        ("exclude[1]", "expected a non-empty mapping, got 'x'"),
+        ("metrics[1]", "expected a string or a non-empty mapping, got 4"),
+        ("sweep.zip", "lists of different lengths [1, 2]; zip needs equal ones"),
+    ]
+    with pytest.raises(ConfigError) as error:
+        load_study(write_study(tmp_path, cases=5, metrics=["nope"]))
+    assert error.value.problems[0] == ("cases", "expected a list of cases, or a mapping of group names to lists of "
+                                                "cases, got 5")
+    assert error.value.problems[1][0] == "metrics[0].metric"
+
+
 def _check_image(path):
     with Image.open(path) as image:
         image.verify()

@@ -31,33 +31,51 @@ import json
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from ..config import read_source, set_path
 from ..errors import ConfigError, PluginNotFound, SchemelabError, did_you_mean
 from ..metrics import Metric
-from ..options import given, option, parse_options, required
+from ..options import given, option, parse_fields, parse_options, required
 from ..registry import JOB_KIND, METRIC_KIND, get_registry
 from . import jobs
 
+Values = Annotated[dict[str, list[Any]], "a mapping of dotted keys to non-empty lists of values"]
+#: a case: its name, only, and dotted keys of the configuration (checked once applied to the base)
+Entry = Annotated[dict[str, Any], "a mapping of dotted keys (and name, only)"]
+
+
+@dataclass
+class SweepSpec:
+    """A study's ``sweep``: every combination of the ``product`` keys' values, times the ``zip`` keys'
+    values taken together."""
+
+    product: Values | None = option(None, "dotted key -> its values: every combination")
+    zip: Values | None = option(None, "dotted key -> values taken together (lists of one length)")
+
+
 @dataclass
 class StudyFile:
-    """The keys of a study file (read by the schema mechanism, :mod:`schemelab.options`); the contents of
-    ``cases``, ``sweep``, ``exclude`` and ``metrics`` (dotted keys, groups, metric entries) and the
-    ``report`` (:class:`ReportSpec`) are read by their own functions below, which name each problem's
-    key path the same way."""
+    """The keys of a study file, read by the schema mechanism (:mod:`schemelab.options`). What the schema
+    cannot say is checked by the readers below under the same key paths: that ``zip``'s lists have one
+    length, that ``only`` names groups and their entries, each metric's options (its own ``Options``),
+    the report's columns (once the parameters are known), and the cases' dotted keys (when applied to
+    the base, by the job's ``resolve``)."""
 
     title: str | None = option(None, "the study's title (default: the file's name)")
     description: str | None = option(None, "what it shows (default: the file's header comment)")
     base: str | dict = required("the base run configuration: a mapping or a path to a YAML file")
-    cases: Any = option(None, "named cases: a list, or groups combined as a product (see Studies)")
-    sweep: Any = option(None, "product and/or zip of dotted keys to lists of values")
-    exclude: Any = option(None, "combinations left out: a list of mappings of parameter values")
-    metrics: Any = option(None, "metric names or {metric, as, options} mappings")
-    report: Any = option(None, "tables, orders, plots, snapshots, figures")
+    cases: Annotated[list[Entry] | dict[str, list[Entry]] | None,
+                     "a list of cases, or a mapping of group names to lists of cases"] = option(
+        None, "named cases (name, only, dotted keys): a list, or groups of them combined as a product")
+    sweep: SweepSpec | None = option(None, "product and/or zip of dotted keys to lists of values")
+    exclude: Annotated[list[dict[str, Any]] | None, "a list of mappings of parameter values"] = option(
+        None, "combinations left out: mappings of parameter values")
+    metrics: Annotated[list[str | dict[str, Any]] | None, "a list of metric names or {metric, as, options}"] = option(
+        None, "metric names or {metric, as, options} mappings")
+    report: ReportSpec | None = option(None, "tables, orders, plots, snapshots, figures")
 
 
-STUDY_KEYS = tuple(f.name for f in dataclasses.fields(StudyFile))
 REPORT_KEYS = ("tables", "orders", "plots", "snapshots", "figures")
 
 
@@ -155,47 +173,23 @@ def digest(config: dict) -> str:
     return hashlib.sha1(json.dumps(config, sort_keys=True, default=str).encode()).hexdigest()[:10]
 
 
-def _sweep_points(sweep, problems) -> list[dict]:
+def _sweep_points(sweep: SweepSpec | None, problems) -> list[dict]:
     if sweep is None:
         return [{}]
-    if not isinstance(sweep, dict) or set(sweep) - {"product", "zip"} or not sweep:
-        problems.append(("sweep", f"expected a mapping with product and/or zip, got {sweep!r}"))
-        return [{}]
-    axes = []
-    for mode in ("product", "zip"):
-        group = sweep.get(mode)
-        if group is None:
-            continue
-        if not isinstance(group, dict) or not group:
-            problems.append((f"sweep.{mode}", f"expected a mapping of dotted keys to lists, got {group!r}"))
-            continue
-        bad = [k for k, v in group.items() if not isinstance(v, list) or not v]
-        for key in bad:
-            problems.append((f"sweep.{mode}.{key}", f"expected a non-empty list of values, got {group[key]!r}"))
-        if bad:
-            continue
-        if mode == "product":
-            axes += [[{key: value} for value in values] for key, values in group.items()]
+    if sweep.product is None and sweep.zip is None:
+        problems.append(("sweep", "give product and/or zip (mappings of dotted keys to lists of values)"))
+    axes = [[{key: value} for value in values] for key, values in (sweep.product or {}).items()]
+    if sweep.zip is not None:
+        lengths = {len(v) for v in sweep.zip.values()}
+        if len(lengths) > 1:
+            problems.append(("sweep.zip", f"lists of different lengths {sorted(lengths)}; zip needs equal ones"))
         else:
-            lengths = {len(v) for v in group.values()}
-            if len(lengths) > 1:
-                problems.append(("sweep.zip", f"lists of different lengths {sorted(lengths)}; zip needs equal ones"))
-                continue
-            axes.append([dict(zip(group, values)) for values in zip(*group.values())])
+            axes.append([dict(zip(sweep.zip, values)) for values in zip(*sweep.zip.values())])
     return [{k: v for part in combo for k, v in part.items()} for combo in itertools.product(*axes)] or [{}]
 
 
-def _case_list(cases, path, problems) -> list[tuple[str, dict]]:
-    if not isinstance(cases, list) or not cases:
-        problems.append((path, f"expected a non-empty list of mappings, got {cases!r}"))
-        return []
-    out = []
-    for n, case in enumerate(cases):
-        if not isinstance(case, dict):
-            problems.append((f"{path}[{n}]", f"expected a mapping of dotted keys (and name), got {case!r}"))
-            continue
-        out.append((str(case.get("name", n)), {k: v for k, v in case.items() if k != "name"}))
-    return out
+def _named(entries: list[Entry]) -> list[tuple[str, dict]]:
+    return [(str(case.get("name", n)), {k: v for k, v in case.items() if k != "name"}) for n, case in enumerate(entries)]
 
 
 def _allowed(combo, groups) -> bool:
@@ -237,7 +231,7 @@ def _case_overrides(cases, problems) -> list[tuple[str, dict, dict]]:
     if cases is None:
         return [("", {}, {})]
     if isinstance(cases, dict):
-        groups = {group: _case_list(entries, f"cases.{group}", problems) for group, entries in cases.items()}
+        groups = {group: _named(entries) for group, entries in cases.items()}
         _check_only(groups, problems)
         if problems:
             return []
@@ -249,22 +243,19 @@ def _case_overrides(cases, problems) -> list[tuple[str, dict, dict]]:
             overrides = {k: v for _, entry in combo for k, v in entry.items() if k != "only"}
             out.append(("/".join(labels.values()), labels, overrides))
         return out or [("", {}, {})]
-    return [(name, {}, overrides) for name, overrides in _case_list(cases, "cases", problems)] or [("", {}, {})]
+    return [(name, {}, overrides) for name, overrides in _named(cases)]
 
 
 def _metrics(entries, problems) -> list[MetricSpec]:
     registry = get_registry()
     if entries is None:
         entries = [name for name in registry.ordered(METRIC_KIND) if registry.get(METRIC_KIND, name).in_default_study]
-    if not isinstance(entries, list):
-        problems.append(("metrics", f"expected a list of metric names or mappings, got {entries!r}"))
-        return []
     specs = []
     for n, entry in enumerate(entries):
         path = f"metrics[{n}]"
         entry = {"metric": entry} if isinstance(entry, str) else entry
-        if not isinstance(entry, dict) or "metric" not in entry:
-            problems.append((path, f"expected a metric name or a mapping with key metric, got {entry!r}"))
+        if "metric" not in entry:
+            problems.append((f"{path}.metric", "missing; a metric entry is a name or {metric, as, its options}"))
             continue
         options = {k: v for k, v in entry.items() if k not in ("metric", "as")}
         try:
@@ -419,7 +410,7 @@ def load_study(path) -> Study:
         raise ConfigError(("base", "missing: a study needs a base run configuration (a mapping or a path)"
                            + ("; this file is a run configuration: run it with schemelab run, or write a study "
                               "with base: " + path.name if looks_like_a_run else "")))
-    _, problems = parse_options(StudyFile, raw, "", noun="key")
+    study, problems = parse_fields(StudyFile, raw, "", noun="key")  # the good keys, read on below
     problems = [p for p in problems if p[0] != "base"]  # base is read below, with its own messages
     base = raw["base"]
     if isinstance(base, str):
@@ -437,14 +428,11 @@ def load_study(path) -> Study:
         job_cls = get_registry().get(JOB_KIND, job, "base.job")
     except PluginNotFound as exc:
         problems.extend(exc.problems)
-    points = _sweep_points(raw.get("sweep"), problems)
-    case_overrides = _case_overrides(raw.get("cases"), problems)
-    exclude = raw.get("exclude", [])
-    if not isinstance(exclude, list) or not all(isinstance(e, dict) for e in exclude):
-        problems.append(("exclude", f"expected a list of mappings of parameter values, got {exclude!r}"))
-        exclude = []
-    metrics = _metrics(raw.get("metrics"), problems)
-    report = _report(raw.get("report"), problems)
+    points = _sweep_points(study.get("sweep"), problems)
+    case_overrides = _case_overrides(study.get("cases"), problems)
+    exclude = study.get("exclude") or []
+    metrics = _metrics(study.get("metrics"), problems)
+    report = {} if study.get("report") is None else given(study["report"])
     if problems:
         raise ConfigError(problems)
 
@@ -473,5 +461,5 @@ def load_study(path) -> Study:
     if duplicates:
         raise ConfigError(("sweep", f"cases {', '.join(duplicates)} have the same resolved configuration; "
                                     "remove the repeated values"))
-    description = str(raw.get("description", "")) or header_comment(path.read_text())
-    return Study(path, str(raw.get("title", path.stem)), description, cases, keys, metrics, report, raw)
+    description = study.get("description") or header_comment(path.read_text())
+    return Study(path, study.get("title") or path.stem, description, cases, keys, metrics, report, raw)
