@@ -18,7 +18,24 @@ def bench():
 def test_an_unknown_bench_key_is_named():
     with pytest.raises(ConfigError, match="sizez"):
         bench().resolve({"sizez": [10]}, None)
-    assert bench().resolve({"large": True}, None)["h"] == [1.2, 0.6, 0.3, 0.15]
+    assert bench().resolve({"large": True}, None)["h"] == [1.2, 0.6, 0.3, 0.15, 0.075]
+
+
+def test_the_exponent_is_fitted_over_the_fine_cases_and_names_them():
+    """Over h <= 0.3 once two cases have it (at h >= 0.6 dust fills the coarse domains: the active cells
+    are not monotonic in h), else over h <= 0.6; time = active^2 gives exponent 2 exactly."""
+    from schemelab_plugins.jobs.bench import grid_exponents
+
+    rows = [{"case": f"example2-h{h:g}", "h": h, "active_cells": a, "median_step_s": a**2 * 1e-9,
+             "region_cells": a / 4, "median_congestion_projection_s": a * 1e-6}
+            for h, a in ((1.2, 3611), (0.6, 3092), (0.3, 23101))]
+    first = grid_exponents(rows)
+    assert first["exponent_cases"] == ["example2-h0.6", "example2-h0.3"] and first["exponent"] == pytest.approx(2)
+    rows.append({**rows[-1], "case": "example2-h0.15", "h": 0.15, "active_cells": 45296,
+                 "median_step_s": 45296**2 * 1e-9, "region_cells": 45296 / 4, "median_congestion_projection_s": 45296e-6})
+    second = grid_exponents(rows + [{"case": "granular-packing", "n_particles": 1000}])
+    assert second["exponent_cases"] == ["example2-h0.3", "example2-h0.15"]
+    assert second["exponent"] == pytest.approx(2) and second["region_exponent"] == pytest.approx(1)
 
 
 @pytest.mark.slow

@@ -67,8 +67,15 @@ class DualNewtonResult:
     wall_time: float
 
 
+def ldl_solve(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """The default linear solver of the Newton systems: sparse LDLᵀ (:mod:`._ldl`) and its solve."""
+    from . import _ldl as ldl
+
+    return ldl.Factor(indptr, indices, data).solve(rhs)
+
+
 def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1e-12,
-                      max_iterations: int = 60) -> DualNewtonResult:
+                      max_iterations: int = 60, linear_solver=ldl_solve) -> DualNewtonResult:
     """Solve the restricted neighbour QP (13) of ``problem`` (a ``NeighbourProblem``) by its dual.
 
     Parameters
@@ -81,6 +88,10 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         Stop when the projected gradient, i.e. the violation of ρ ≤ 1, of the stay bounds and of
         complementary slackness, is below ``tol`` (density units).
     max_iterations : int
+    linear_solver : callable
+        ``(indptr, indices, data, rhs) -> x``: solves a Newton system given by its upper triangle in
+        CSC form, in the order of elimination (nested dissection); its pattern (the same arrays) is
+        kept while the set of free stay multipliers is (``benchmarks/step3_solvers.py`` passes others).
 
     ``problem.edge_group`` (optional, -1 for none) puts edge e in the centre-of-mass constraint of
     its group.
@@ -176,7 +187,8 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
             if system is None or not system.fits(held):
                 system = NewtonSystem(columns, coefficients, held, nc, n_bounded, points, reach)
             newton = ~held[system.variables]
-            step[system.variables[newton]] = -system.solve(weight, curvature, held, regularisation, gradient)[newton]
+            step[system.variables[newton]] = -system.solve(weight, curvature, held, regularisation, gradient,
+                                                           linear_solver)[newton]
             blocked = at_bound & ~held & (step < 0)
             if not blocked.any():
                 break
@@ -239,14 +251,11 @@ class NewtonSystem:
         return np.array_equal(np.flatnonzero(~held[self.n_capacity:self.n_bounded]) + self.n_capacity, self.free_stay)
 
     def solve(self, weight: np.ndarray, curvature: np.ndarray, held: np.ndarray, regularisation: float,
-              gradient: np.ndarray) -> np.ndarray:
+              gradient: np.ndarray, linear_solver=ldl_solve) -> np.ndarray:
         """The Newton step's solution for the edge weights ``weight``, whose diagonal Σ_e weight_e a_e²
         is ``curvature`` (both over every variable of x)."""
-        from . import _ldl as ldl
-
         free = ~held[self.variables]
         data = self.offdiagonal @ weight
         data *= free[self.indices] & free[self.slot_column]
         data[self.diagonal_slot] = np.where(free, curvature[self.variables] + regularisation, 1.0)
-        factor = ldl.Factor(self.indptr, self.indices, data)
-        return factor.solve(np.where(free, gradient[self.variables], 0.0))
+        return linear_solver(self.indptr, self.indices, data, np.where(free, gradient[self.variables], 0.0))
