@@ -33,6 +33,7 @@ schemelab_plugins = (
     "schemelab_plugins.metrics.sticky_blocks",
     "schemelab_plugins.metrics.translation",
     "schemelab_plugins.metrics.reference_distance",
+    "schemelab_plugins.metrics.saturated_area",
     "schemelab_plugins.metrics.qp_benchmark",
     "schemelab_plugins.metrics.impact_pressure",
     "schemelab_plugins.metrics.projector_benchmark",

@@ -5,7 +5,9 @@
 - :func:`w2_1d`: the quadratic Wasserstein distance in 1D, exact (the quantile functions are
   piecewise linear in the mass coordinate);
 - :func:`w2_between`: W2 in any dimension (1D: :func:`w2_1d`; 2D/3D: POT's exact ``emd`` between cell
-  centres, after summing blocks of k^d cells when there are more than ``max_cells`` occupied cells).
+  centres, after summing blocks of k^d cells when there are more than ``max_cells`` occupied cells);
+- :func:`remap` onto a :func:`common_grid`: both densities averaged, conservatively, onto one coarse
+  grid, so that runs at several h (whose grids need not cover the same box) are compared alike.
 
 W2 compares the densities normalised to unit mass (dust removed at the walls is not compared).
 """
@@ -102,3 +104,24 @@ def w2_between(grid_a: Grid, rho_a, grid_b: Grid, rho_b, max_cells: int = 3000) 
     w2 = ot.emd2(ma / ma.sum(), mb / mb.sum(), ot.dist(xa, xb), numItermax=10_000_000)
     blocked = (ka > 1) * ka * grid_a.h + (kb > 1) * kb * grid_b.h
     return float(np.sqrt(max(w2, 0.0))), math.sqrt(grid_a.dim) * blocked / 2
+
+
+def common_grid(grid_a: Grid, grid_b: Grid, h: float) -> Grid:
+    """A grid of cells of size ``h`` covering both grids' boxes, centred on their union (grids of one
+    domain at several h are centred alike, so each pair of them gets the same coarse cells)."""
+    lower, upper = np.minimum(grid_a.lower, grid_b.lower), np.maximum(grid_a.upper, grid_b.upper)
+    centre, half = (lower + upper) / 2, np.ceil((upper - lower) / (2 * h) - 1e-9) * h
+    return Grid(centre - half, centre + half, h)
+
+
+def remap(grid: Grid, rho, coarse: Grid) -> np.ndarray:
+    """The density ``rho`` (flat, on ``grid``) averaged onto the cells of ``coarse``, flat: each cell's
+    mass is shared among the coarse cells in proportion to their overlap, so mass is conserved where
+    ``coarse`` covers ``grid``, and with aligned blocks of k^d cells this is :func:`block_means`."""
+    values = np.asarray(rho, dtype=float).reshape(grid.shape)
+    for k in range(grid.dim):
+        fine = grid.lower[k] + grid.h * np.arange(grid.shape[k] + 1)
+        edges = coarse.lower[k] + coarse.h * np.arange(coarse.shape[k] + 1)
+        overlap = np.clip(np.minimum.outer(edges[1:], fine[1:]) - np.maximum.outer(edges[:-1], fine[:-1]), 0.0, None)
+        values = np.moveaxis(np.tensordot(overlap / coarse.h, values, axes=([1], [k])), 0, k)
+    return values.ravel()

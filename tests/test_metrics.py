@@ -148,3 +148,43 @@ def test_symmetry_is_the_largest_mirror_difference(tmp_path):
     synthetic_run(tmp_path, [(0.0, rho, u), (0.1, rho1, u1)])
     values = Symmetry().compute(CaseOutputs(tmp_path), None)
     assert values == {"density": 0.0, "momentum": pytest.approx(0.25, rel=1e-14)}
+
+
+def test_remap_conserves_mass_and_is_block_means_on_aligned_blocks():
+    """schemelab.distances.remap: with blocks of k^d cells aligned, the coarse density is the block mean
+    (exactly what macro-micro uses); on grids that do not share a box (Example 2 at h = 0.3 covers
+    [-40.05, 40.05], at h = 0.075 [-40.0125, 40.0125]) the mass is conserved and a constant stays
+    constant where the coarse cell is covered."""
+    from schemelab.distances import block_means, common_grid, remap
+
+    rng = np.random.default_rng(3)
+    fine = Grid([0.0, 0.0], [1.2, 0.8], 0.1)
+    rho = rng.random(fine.size)
+    coarse = Grid([0.0, 0.0], [1.2, 0.8], 0.4)
+    np.testing.assert_allclose(remap(fine, rho, coarse), block_means(fine, rho, 4), rtol=1e-13)
+    a, b = Grid([-40.05, -40.05], [40.05, 40.05], 0.3), Grid([-40.0125, -40.0125], [40.0125, 40.0125], 0.075)
+    common = common_grid(a, b, 2.4)
+    assert np.allclose(common.lower, -common.upper) and common.lower[0] <= -40.05 and common.h == 2.4
+    for grid in (a, b):
+        rho = rng.random(grid.size)
+        mass = rho.sum() * grid.cell_volume
+        assert remap(grid, rho, common).sum() * common.cell_volume == pytest.approx(mass, rel=1e-12)
+        inner = remap(grid, np.ones(grid.size), common).reshape(common.shape)[1:-1, 1:-1]
+        np.testing.assert_allclose(inner, 1.0, rtol=1e-12)
+
+
+def test_saturated_area_counts_the_cells_at_the_bound(tmp_path):
+    """saturated-area: the measure of {rho >= 0.999} at an output, h^d per cell (two saturated blocks
+    of 0.4 each at t = 0: area 0.8, one cell of h = 0.02 partly filled at the block's edge not counted)."""
+    import schemelab
+    from schemelab.metrics import CaseOutputs
+    from schemelab_plugins.metrics.saturated_area import SaturatedArea
+
+    config = {"domain": {"lower": [-1.0], "upper": [1.0], "h": 0.02},
+              "time": {"tau": 0.01, "t_end": 0.02, "output_every": 0.01},
+              "initial": [{"shape": "box", "lower": [-0.61], "upper": [-0.2], "density": 1.0, "velocity": [1.0]},
+                          {"shape": "box", "lower": [0.2], "upper": [0.6], "density": 1.0, "velocity": [-1.0]}]}
+    schemelab.run(config, tmp_path / "run")
+    metric = SaturatedArea(SaturatedArea.Options(times=[0.0]))
+    values = metric.compute(CaseOutputs(tmp_path / "run", {}), None)
+    assert values["area@0"] == pytest.approx(0.8, abs=1e-12) and values["max"] >= values["area@0"]

@@ -301,3 +301,30 @@ def test_a_study_is_a_dataframe_and_a_run_a_dataset(tmp_path):
     assert result.dataset["density"].values is result.density or np.shares_memory(result.dataset["density"].values,
                                                                                      result.density)
     assert float(result.dataset["density"].sum(["x"]).isel(t=-1)) * result.grid.h == pytest.approx(0.8, rel=1e-12)
+
+
+def test_next_names_the_case_at_the_following_value_and_orders_come_from_successive_distances(tmp_path):
+    """``reference: {next: domain.h}``: each case is compared with the one at the next h of the sweep
+    (the same other parameters: here time.tau, zipped with h, follows along), the finest with none
+    (its metric error says so); on a common coarse grid the distance of h = 0.02 to 0.01 equals the
+    distance computed directly from the two runs' densities."""
+    from schemelab.distances import common_grid, l1_between, remap
+    from schemelab.metrics import CaseOutputs
+    from schemelab.study.spec import load_study as read
+
+    metrics = [{"metric": "reference-distance", "as": "refinement", "reference": {"next": "domain.h"},
+                "coarse_h": 0.04, "time": [0.1, 0.2]}]
+    path = write_study(tmp_path, sweep={"zip": {"domain.h": [0.02, 0.01, 0.005], "time.tau": [0.01, 0.005, 0.0025]}},
+                       metrics=metrics, report={"orders": [{"x": "domain.h", "y": "refinement.l1@0.2"}]})
+    result = run_study(path, tmp_path / "out", jobs=2, progress=False, log=lambda *a: None)
+    rows = {float(r["domain.h"]): r for r in result.rows}
+    assert "is the last of its values" in rows[0.005]["metric_errors"]
+    for h in (0.02, 0.01):
+        assert float(rows[h]["refinement.l1_max"]) >= float(rows[h]["refinement.l1@0.2"]) > 0
+    study = read(path)
+    coarse_case, fine_case = (next(c for c in study.cases if c.parameters["domain.h"] == h) for h in (0.02, 0.01))
+    a, b = (CaseOutputs(tmp_path / "out" / "cases" / c.case_id, c.parameters) for c in (coarse_case, fine_case))
+    common = common_grid(a.grid, b.grid, 0.04)
+    direct = l1_between(common, remap(a.grid, a.at(0.2)[0], common), common, remap(b.grid, b.at(0.2)[0], common))
+    assert float(rows[0.02]["refinement.l1@0.2"]) == pytest.approx(direct, rel=1e-12)
+    assert "Observed orders" in (tmp_path / "out" / "report.md").read_text()

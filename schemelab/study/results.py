@@ -31,11 +31,34 @@ def outcome_of(output: Path, case: Case) -> dict | None:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
+def following(study: Study, parameter: str, case: Case) -> dict:
+    """The selector ``{parameter: v}`` of ``{next: parameter}``: v is the value that follows the asking
+    case's in the order the study's cases first give that parameter's values (``domain.h: [1.2, 0.6,
+    0.3]``: the case at 0.6 for the one at 1.2, a convergence study's successive resolutions)."""
+    if parameter not in case.parameters:
+        known = sorted({k for c in study.cases for k in c.parameters})
+        raise SchemelabError(f"reference {{next: {parameter}}}: {parameter!r} is not a parameter of the study; "
+                             f"accepted: {', '.join(known) or 'none'}")
+    values = []
+    for other in study.cases:
+        value = other.parameters.get(parameter)
+        if parameter in other.parameters and not any(same_value(value, v) for v in values):
+            values.append(value)
+    position = next(k for k, v in enumerate(values) if same_value(v, case.parameters[parameter]))
+    if position == len(values) - 1:
+        raise SchemelabError(f"reference {{next: {parameter}}}: {parameter} = {case.parameters[parameter]!r} is the "
+                             f"last of its values ({', '.join(map(str, values))}): no case follows")
+    return {parameter: values[position + 1]}
+
+
 def find_references(study: Study, selector, case: Case | None = None) -> list[Case]:
     """The cases ``selector`` names. When a mapping matches several cases, those that share the asking
     ``case``'s values of the parameters they differ in (other than the selector's own) are kept
     (``reference: {model: micro}`` in a study whose micro cases vary ``source``: the micro case of the
-    asking case's source; ``reference: {model: [micro, micro-seed2]}``: both)."""
+    asking case's source; ``reference: {model: [micro, micro-seed2]}``: both). ``{next: parameter}``
+    names the case at the parameter's next value (:func:`following`)."""
+    if isinstance(selector, dict) and set(selector) == {"next"} and case is not None:
+        selector = following(study, selector["next"], case)
     found = [c for c in study.cases if matches(c, selector)]
     if len(found) > 1 and case is not None and isinstance(selector, dict):
         keys = {k for c in found for k in c.parameters if k in case.parameters and k not in selector}
