@@ -110,17 +110,30 @@ def nested_dissection(points: np.ndarray, reach: float, leaf: int = LEAF) -> np.
 @numba.njit(cache=True)
 def _upper_pattern(row, col, n):
     """The CSC pattern of the upper triangle summing the contributions (row_k ≤ col_k): see
-    :func:`upper_pattern`."""
-    starts = np.zeros(n + 1, np.int64)
+    :func:`upper_pattern`. The contributions are put in (column, row) order by two stable counting
+    sorts, by row then by column: linear in their number (a centre-of-mass multiplier's column holds
+    a contribution of every edge of its cluster, which a sort within each column made quadratic)."""
     for k in range(col.size):
         if not 0 <= row[k] <= col[k] < n:
             raise ValueError("upper_pattern: a contribution is not in the upper triangle (0 <= row <= col < n)")
+    by_row = np.empty(col.size, np.int64)
+    fill = np.zeros(n + 1, np.int64)
+    for k in range(row.size):
+        fill[row[k] + 1] += 1
+    for j in range(n):
+        fill[j + 1] += fill[j]
+    for k in range(row.size):
+        by_row[fill[row[k]]] = k
+        fill[row[k]] += 1
+    starts = np.zeros(n + 1, np.int64)
+    for k in range(col.size):
         starts[col[k] + 1] += 1
     for j in range(n):
         starts[j + 1] += starts[j]
-    order = np.empty(col.size, np.int64)  # the contributions by column, then by row
+    order = np.empty(col.size, np.int64)  # the contributions by column, then by row (ties as given)
     fill = starts[:n].copy()
-    for k in range(col.size):
+    for a in range(col.size):
+        k = by_row[a]
         order[fill[col[k]]] = k
         fill[col[k]] += 1
     indptr = np.empty(n + 1, np.int64)
@@ -130,13 +143,6 @@ def _upper_pattern(row, col, n):
     by_entry[0] = 0
     for j in range(n):
         first, last = starts[j], starts[j + 1]
-        for a in range(first + 1, last):  # insertion sort of the column's few contributions by row
-            k = order[a]
-            b = a - 1
-            while b >= first and row[order[b]] > row[k]:
-                order[b + 1] = order[b]
-                b -= 1
-            order[b + 1] = k
         indptr[j] = nnz
         a = first
         while a < last:
