@@ -3,7 +3,8 @@
 Each patch contributes ``density * |C_i ∩ patch| / |C_i|`` to cell i, and
 ``velocity`` times that to its momentum. Boxes are exact products of 1D overlaps;
 discs (2D) use the closed-form antiderivative of the chord length, so the averages
-are exact to round-off.
+are exact to round-off; balls (a disc in 3D) integrate those exact slices along z by
+Gauss–Legendre quadrature (:func:`ball_cells`).
 """
 
 from __future__ import annotations
@@ -66,6 +67,53 @@ def disc_fraction(grid: Grid, center, radius: float) -> np.ndarray:
     return fraction
 
 
+BALL_NODES = 4  # Gauss–Legendre nodes per smooth piece of a layer of cells along z (see ball_cells)
+
+
+def ball_cells(grid: Grid, center, radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(cells, fraction)``: the cells of the ball's index bounding box and the volume fraction of each
+    covered by the ball |x - center| < radius (3D).
+
+    The fraction of a cell is the mean over its height of the area fraction its cross-section at z
+    has in the disc of radius ρ(z) = sqrt(r² - (z - c_z)²) (:func:`disc_cells`, exact). That area is a
+    smooth function of z except where the slice's circle passes a cell edge or corner of the plane
+    (ρ(z) = a distance from the centre to an edge line or a corner) and at the poles; each layer is
+    cut at those heights and each piece integrated by Gauss–Legendre quadrature with
+    ``BALL_NODES`` nodes: the fractions are within about 1e-7 of a cell of a 40-node rule's (a test
+    checks it), and the ball's mass is 4πr³/3 to round-off (the slices' total area π ρ(z)² is a
+    quadratic in z, which the rule integrates exactly).
+    """
+    if grid.dim != 3:
+        raise ValueError("ball_cells needs a 3D domain")
+    c, r = np.asarray(center, dtype=float), float(radius)
+    plane = Grid(grid.lower[:2], grid.upper[:2], grid.h)
+    edges = [plane.lower[k] + plane.h * np.arange(plane.shape[k] + 1) - c[k] for k in range(2)]
+    distances = np.concatenate([np.abs(edges[0]), np.abs(edges[1]),
+                                np.hypot.outer(edges[0], edges[1]).ravel()])
+    distances = distances[distances < r]
+    kinks = np.concatenate([c[2] - np.sqrt(r * r - distances**2), c[2] + np.sqrt(r * r - distances**2), [c[2]]])
+    z_axis = grid.axes[2]
+    layers = np.flatnonzero((z_axis + grid.h / 2 > c[2] - r) & (z_axis - grid.h / 2 < c[2] + r))
+    nodes, weights = np.polynomial.legendre.leggauss(BALL_NODES)
+    cells, values = [], []
+    for layer in layers:
+        lo, hi = max(z_axis[layer] - grid.h / 2, c[2] - r), min(z_axis[layer] + grid.h / 2, c[2] + r)
+        cuts = np.unique(np.concatenate([[lo, hi], kinks[(kinks > lo) & (kinks < hi)]]))
+        a, b = cuts[:-1], cuts[1:]
+        z = ((a + b) / 2)[:, None] + nodes[None, :] * ((b - a) / 2)[:, None]
+        w = weights[None, :] * ((b - a) / 2)[:, None] / grid.h
+        fraction = np.zeros(plane.size)
+        for zk, wk in zip(z.ravel(), w.ravel()):
+            slice_cells, slice_fraction = disc_cells(plane, c[:2], np.sqrt(max(r * r - (zk - c[2]) ** 2, 0.0)))
+            fraction[slice_cells] += wk * slice_fraction
+        covered = np.flatnonzero(fraction > 0)
+        cells.append(covered * grid.shape[2] + layer)  # flat index (i, j, k) of a C-ordered grid
+        values.append(fraction[covered])
+    if not cells:
+        return np.zeros(0, dtype=int), np.zeros(0)
+    return np.concatenate(cells), _snap(np.clip(np.concatenate(values), 0.0, 1.0))
+
+
 def disc_cells(grid: Grid, center, radius: float) -> tuple[np.ndarray, np.ndarray]:
     """``(cells, fraction)``: the cells of the disc's index bounding box and the area fraction of each
     covered by the disc |x - center| < radius (2D).
@@ -78,6 +126,8 @@ def disc_cells(grid: Grid, center, radius: float) -> tuple[np.ndarray, np.ndarra
     if grid.dim != 2:
         raise ValueError("disc patches need a 2D domain")
     cx, cy = (float(c) for c in center)
+    if radius == 0:
+        return np.zeros(0, dtype=int), np.zeros(0)
     r = float(radius)
     ranges = []
     for k, axis in enumerate(grid.axes):

@@ -1,6 +1,6 @@
 """The shapes of the lab's inputs, defined once for the initial patches and the granular groups.
 
-``box`` (``lower``, ``upper``), ``disc`` (``center``, ``radius``; 2D) and ``points`` (``positions``,
+``box`` (``lower``, ``upper``), ``disc`` (``center``, ``radius``; 2D, and the ball in 3D) and ``points`` (``positions``,
 one row per point). :class:`BoxKeys`, :class:`DiscKeys`, :class:`PointsKeys` declare each shape's keys
 for the schema mechanism (:mod:`schemelab.options`; an input extends them with its own keys, as an
 initial patch adds ``density`` and ``velocity``), and :func:`parse_shape` makes the shape itself
@@ -22,7 +22,7 @@ from typing import Literal
 
 from .errors import did_you_mean
 from .grid import Grid
-from .initial import box_cells, disc_cells
+from .initial import ball_cells, box_cells, disc_cells
 from .options import positive, required
 
 
@@ -37,10 +37,10 @@ class BoxKeys:
 
 @dataclass
 class DiscKeys:
-    """The keys of a disc (2D): ``center`` and ``radius``."""
+    """The keys of a disc (2D; in 3D the ball): ``center`` and ``radius``."""
 
-    shape: Literal["disc"] = required("disc")
-    center: list[float] = required("the centre", missing="missing (a list of 2 numbers)")
+    shape: Literal["disc"] = required("disc (in 3D, the ball)")
+    center: list[float] = required("the centre", missing="missing (a list of d numbers)")
     radius: float = required("the radius", positive, missing="missing (a positive number)")
 
 
@@ -105,14 +105,14 @@ class Box:
 
 @dataclass(frozen=True)
 class Disc:
-    """The disc of centre ``center`` and radius ``radius`` (2D)."""
+    """The disc of centre ``center`` and radius ``radius`` (2D), or the ball (3D)."""
 
     center: np.ndarray
     radius: float
     name: ClassVar[str] = "disc"
     keys: ClassVar[tuple[str, ...]] = tuple(f.name for f in dataclasses.fields(DiscKeys))[1:]
 
-    dimensions: ClassVar[tuple[int, ...]] = (2,)
+    dimensions: ClassVar[tuple[int, ...]] = (2, 3)
 
     @classmethod
     def parse(cls, section, path, dim, problems):
@@ -131,10 +131,10 @@ class Disc:
         return np.linalg.norm(points - self.center, axis=1) <= self.radius - margin
 
     def measure(self) -> float:
-        return math.pi * self.radius**2
+        return math.pi * self.radius**2 if self.center.size == 2 else 4 * math.pi * self.radius**3 / 3
 
     def cells(self, grid: Grid) -> tuple[np.ndarray, np.ndarray]:
-        return disc_cells(grid, self.center, self.radius)
+        return (disc_cells if grid.dim == 2 else ball_cells)(grid, self.center, self.radius)
 
     def resolved(self) -> dict:
         return {"center": self.center.tolist(), "radius": self.radius}

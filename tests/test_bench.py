@@ -41,7 +41,7 @@ def test_the_exponent_is_fitted_over_the_fine_cases_and_names_them():
 @pytest.mark.slow
 def test_bench_json_has_every_field_and_the_default_path_equals_the_naive_one(tmp_path):
     job = bench()
-    job.execute(job.resolve({"h": [1.2], "sizes": [1000], "naive": ["osqp"]}, tmp_path), tmp_path)
+    job.execute(job.resolve({"h": [1.2], "sizes": [1000], "naive": ["osqp"], "balls_3d": False}, tmp_path), tmp_path)
     report = json.loads((tmp_path / "bench.json").read_text())
     grid, granular = report["cases"]
     assert all(key in grid for key in (*FIELDS, "h")) and all(key in granular for key in (*FIELDS, "n_particles"))

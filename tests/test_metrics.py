@@ -188,3 +188,35 @@ def test_saturated_area_counts_the_cells_at_the_bound(tmp_path):
     metric = SaturatedArea(SaturatedArea.Options(times=[0.0]))
     values = metric.compute(CaseOutputs(tmp_path / "run", {}), None)
     assert values["area@0"] == pytest.approx(0.8, abs=1e-12) and values["max"] >= values["area@0"]
+
+
+def test_a_ball_is_averaged_onto_the_cells_from_its_exact_slices():
+    """A disc in 3D is the ball: its cells' volume fractions integrate the exact disc slices along z,
+    so the ball's mass is 4πr³/3 to round-off, each fraction is within 1e-7 of a 40-node rule's, a cell
+    well inside is full and one outside empty; a 3D configuration accepts it."""
+    import math
+
+    from schemelab import initial
+    from schemelab.config import load_config
+
+    grid = Grid([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0], 0.1)
+    centre, radius = np.array([0.03, -0.02, 0.011]), 0.6
+    cells, fraction = initial.ball_cells(grid, centre, radius)
+    assert fraction.sum() * grid.cell_volume == pytest.approx(4 * math.pi * radius**3 / 3, rel=1e-13)
+    dense = np.zeros(grid.size)
+    dense[cells] = fraction
+    finer = initial.BALL_NODES
+    try:
+        initial.BALL_NODES = 40
+        cells40, fraction40 = initial.ball_cells(grid, centre, radius)
+    finally:
+        initial.BALL_NODES = finer
+    reference = np.zeros(grid.size)
+    reference[cells40] = fraction40
+    assert np.abs(dense - reference).max() < 1e-7
+    distance = np.linalg.norm(grid.flat_centres - centre, axis=1)
+    assert np.all(dense[distance < radius - 0.09] == 1.0) and np.all(dense[distance > radius + 0.09] == 0.0)
+    config = load_config({"domain": {"lower": [-1.0] * 3, "upper": [1.0] * 3, "h": 0.1},
+                          "time": {"tau": 0.025, "t_end": 0.05},
+                          "initial": [{"shape": "disc", "center": centre.tolist(), "radius": radius, "density": 0.8}]})
+    assert config.density.sum() * grid.cell_volume == pytest.approx(0.8 * 4 * math.pi * radius**3 / 3, rel=1e-12)

@@ -43,6 +43,18 @@ def example2(h: float, t_end: float = 2.0) -> dict:
                        "reconstruction": {"plugin": "momentum"}}}
 
 
+def balls_3d(h: float = 0.1, t_end: float = 0.5) -> dict:
+    """Two balls of density 0.8 and radius 0.6 thrown head-on at ±1 in [-2, 2]³ (studies/collision-3d.yaml's
+    head-on case), τ = h/4 (τ|v|/h = 1/4 as in Example 2), with the recommended combination."""
+    return {"domain": {"lower": [-2.0] * 3, "upper": [2.0] * 3, "h": h},
+            "time": {"tau": h / 4, "t_end": t_end, "output_every": 0.1},
+            "initial": [{"shape": "disc", "center": [-0.7, 0.0, 0.0], "radius": 0.6, "density": 0.8,
+                         "velocity": [1.0, 0.0, 0.0]},
+                        {"shape": "disc", "center": [0.7, 0.0, 0.0], "radius": 0.6, "density": 0.8,
+                         "velocity": [-1.0, 0.0, 0.0]}],
+            "scheme": {"preset": "recommended"}}
+
+
 class _TransportedDensities(Observer):
     """Keeps ρ̃ (and the warm-start pressure) of the given steps."""
 
@@ -54,13 +66,14 @@ class _TransportedDensities(Observer):
             self.captured[ctx.step] = (density.copy(), None if ctx.pressure is None else ctx.pressure.copy())
 
 
-def run_case(h: float, directory, naive_times=(0.5,)) -> tuple[dict, list]:
-    """Run Example 2 at ``h`` into ``directory``; the per-step medians over the collision phase and the
-    captured states ``(step, t, density, velocity, pressure, ρ̃)`` at ``naive_times``."""
+def run_case(h: float, directory, naive_times=(0.5,), config: dict | None = None,
+             name: str = "example2") -> tuple[dict, list]:
+    """Run Example 2 at ``h`` (or ``config``) into ``directory``; the per-step medians over the collision
+    phase and the captured states ``(step, t, density, velocity, pressure, ρ̃)`` at ``naive_times``."""
     from schemelab.config import load_config
     from schemelab.runner import run
 
-    config = example2(h)
+    config = example2(h) if config is None else config
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         cfg = load_config(config)
@@ -73,7 +86,7 @@ def run_case(h: float, directory, naive_times=(0.5,)) -> tuple[dict, list]:
     phase = (np.asarray(d["step"]) > 0) & (np.asarray(d["congestion_projection_status"]).astype(str) != "skipped")
     times = {kind: np.asarray(d[f"time_{kind}"])[phase] for kind in STEPS}
     whole = sum(times.values())
-    row = {"case": f"example2-h{h:g}", "h": h, "tau": cfg.tau, "cells": cfg.grid.size,
+    row = {"case": f"{name}-h{h:g}", "h": h, "tau": cfg.tau, "cells": cfg.grid.size,
            "steps": int(result.summary["steps"]), "collision_steps": int(phase.sum()),
            "wall_s": wall, "active_cells": float(np.median(np.asarray(d["active_cells"])[phase])),
            "region_cells": float(np.median(np.asarray(d["congestion_projection_region_cells"])[phase])),

@@ -11,7 +11,9 @@ Cases, each a row of DIR/bench.json and of the printed table:
    speed-up over each and the largest difference of the solutions (ρ|Δv| after Step 1, |Δρ| after
    Step 3). A naive solve is stopped after ``naive_limit_s`` (60 s): the speed-up is then a lower
    bound, marked ``>``. Below h = 0.15 it is not run (every naive solve would reach the limit);
-3. the granular model (:mod:`._bench_granular`) at N ∈ {10³, 10⁴, 10⁵} discs, and with ``large`` the
+3. two balls colliding head-on in 3D (h = 0.1, 40³ cells, the recommended combination; the head-on
+   case of studies/collision-3d.yaml), with the same columns;
+4. the granular model (:mod:`._bench_granular`) at N ∈ {10³, 10⁴, 10⁵} discs, and with ``large`` the
    paper's Example 2 with 2 × 5220 discs to t = 1.
 
 Top level: ``exponent``, the fitted growth of the time per step with the active cells over the
@@ -60,6 +62,7 @@ class BenchOptions:
     granular_steps: int = option(12, "granular steps timed per size", positive)
     granular_warmup: int = option(4, "granular steps run before the timing (numba's compilation)",
                                   lambda n: None if n >= 0 else "must be at least 0")
+    balls_3d: bool = option(True, "also the two balls colliding in 3D (h = 0.1)")
 H = [1.2, 0.6, 0.3]
 H_LARGE = [1.2, 0.6, 0.3, 0.15, 0.075]
 NAIVE_MIN_H = 0.15  # finer, the naive QPs over the whole support only measure naive_limit_s
@@ -145,6 +148,10 @@ class BenchJob(Job):
             row["peak_memory_mb"] = peak_memory_mb()
             report.update(grid_exponents(report["cases"] + [row]))
             save(row)
+        if config["balls_3d"]:
+            row, _ = _bench_grid.run_case(0.1, directory / "runs" / "balls-3d-h0.1", (), _bench_grid.balls_3d(),
+                                          "balls-3d")
+            save({**row, "naive": {}, "speedup_vs_naive": None, "max_abs_diff": None, "peak_memory_mb": peak_memory_mb()})
         granular_rows = []
         for n in config["sizes"]:
             q, u, half = _bench_granular.packing(n)

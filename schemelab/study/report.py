@@ -230,7 +230,7 @@ def write_report(title: str, description: str, report: dict, rows: list[dict], o
             columns.append(name)
         parts += [f"## {spec.get('title', 'Results')}", "", _markdown_table(table, columns), ""]
     for spec in report.get("orders", []):
-        order_rows, columns = orders_rows(frame(completed), spec)
+        order_rows, columns = orders_rows(selected(frame(completed), spec.get("where")), spec)
         parts += [f"## {spec.get('title', 'Observed orders of ' + spec['y'])}", "",
                   _markdown_table(order_rows, columns), ""]
     for caption, path in plot_all(rows, report, output):

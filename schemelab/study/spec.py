@@ -312,6 +312,7 @@ class OrdersSpec:
     x: str = required("the refined parameter, e.g. domain.h", missing="missing; orders need x (e.g. domain.h) and y")
     y: str = required("the error column", missing="missing; orders need x (e.g. domain.h) and y")
     group: str | list[str] | None = option(None, "the columns that make a series")
+    where: dict | None = option(None, WHERE_DOC)
 
 
 @dataclass
