@@ -39,7 +39,7 @@ def test_the_findings_numbers_are_the_baselines():
     import yaml
 
     text = (ROOT / "docs" / "findings.md").read_text()
-    quoted = re.findall(r"(-?[0-9][0-9.]*) <!-- baseline: ([\w.-]+)/([\w.-]+)/(\S+) -->", text)
+    quoted = re.findall(r"(-?[0-9][0-9.]*) <!-- baseline: ([\w.-]+)/(\S+)/([^/\s]+) -->", text)  # a case label may hold /
     assert len(quoted) >= 30
     baselines = {}
     for value, study, case, column in quoted:

@@ -1,5 +1,7 @@
 # Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
 # schemelab study studies/paper-example2-micro-coarse.yaml -o DIR, and say in the commit what moved and why.
+# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
+# schemelab study studies/paper-example2-micro-coarse.yaml -o DIR, and say in the commit what moved and why.
 study: paper-example2-micro-coarse
 columns:
 - macro-micro.l1_max
@@ -51,8 +53,10 @@ tolerance:
     why: as saturated_area_macro
   conservation.momentum_drift:
     abs: 1.0e-09
-    rel: 0
-    why: 'momentum is conserved to round-off: the baseline says it stays below 1e-9'
+    rel: 1.0e-06
+    why: round-off (below 1e-9) where nothing leaves the domain; the paper's scheme ejects dust through the walls
+      in Example 1 (outflow remove) and its momentum goes with it (0.046 at h = 1.2, 0.72 at h = 0.3, of 157), to
+      1e-6 relative as the default
 cases:
   macro:
     macro-micro.l1_max: 80.77473205241404
