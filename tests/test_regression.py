@@ -9,7 +9,7 @@ from schemelab.study import run_study
 from schemelab.study.baseline import BASELINES, compare
 from schemelab.yamlio import read_yaml_file
 
-FAST = {"paper-fig2-collision-1d", "paper-examples", "restitution-2d", "convergence-1d"}  # seconds each: the default run
+FAST = {"paper-fig2-collision-1d", "paper-examples", "restitution-2d", "convergence-1d", "collision-3d"}  # seconds each: the default run
 STUDIES = sorted(path.stem for path in BASELINES.glob("*.yaml"))
 
 

@@ -8,8 +8,6 @@ tolerance), so dust and the compression front's partly filled cells do not count
 
 from dataclasses import dataclass
 
-import numpy as np
-
 from schemelab import hookimpl
 from schemelab.metrics import Metric, time_label
 from schemelab.options import in_open_interval, option

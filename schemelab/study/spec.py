@@ -24,7 +24,6 @@ runs (see :mod:`schemelab.study.jobs`).
 from __future__ import annotations
 
 import copy
-import dataclasses
 import hashlib
 import itertools
 import json
