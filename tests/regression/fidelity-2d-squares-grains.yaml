@@ -1,0 +1,181 @@
+# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
+# schemelab study studies/fidelity-2d-squares-grains.yaml -o DIR, and say in the commit what moved and why.
+# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
+# schemelab study studies/fidelity-2d-squares-grains.yaml -o DIR, and say in the commit what moved and why.
+study: fidelity-2d-squares-grains
+columns:
+- macro-micro.l1_max
+- macro-micro.w2_max
+- macro-micro.l1@1
+- macro-micro.w2@1
+- macro-micro.kinetic_energy_macro@1
+- macro-micro.kinetic_energy_micro@1
+- macro-micro.saturated_area_macro@1
+- macro-micro.saturated_area_micro@1
+- macro-micro.com_velocity_gap_max
+- macro-micro.outputs
+- dust.max
+- dust.walls
+- kinetic-energy.initial
+- kinetic-energy.final
+tolerance:
+  default:
+    abs: 1.0e-09
+    rel: 1.0e-06
+    why: bitwise the same from run to run on one machine; the QP back-ends, Step 3's dual Newton and the grains'
+      contact solver stop at their tolerances, so a value may move by round-off with another BLAS or back-end release,
+      which 1e-6 relative allows, while a change of any step moves these by 1e-3 or more; checked under -m slow
+  macro-micro.outputs:
+    abs: 0
+    rel: 0
+    why: 'a count (of problems, failures, steps or outputs): it must not change'
+  macro-micro.saturated_area_macro@1:
+    abs: 0.04
+    rel: 0
+    why: 'a count of 2 x 2 blocks of h = 0.1 (0.04 each) with density at least 0.9: an arbitrarily small change
+      of one block''s density at the threshold flips it'
+  macro-micro.saturated_area_micro@1:
+    abs: 0.04
+    rel: 0
+    why: as saturated_area_macro
+cases:
+  macro/paper:
+    macro-micro.l1_max: 1.1360825354900785
+    macro-micro.w2_max: 0.39669812265768795
+    macro-micro.l1@1: 1.1360825354900785
+    macro-micro.w2@1: 0.39669812265768795
+    macro-micro.kinetic_energy_macro@1: 0.4075642015909829
+    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.saturated_area_macro@1: 1.2800000000000002
+    macro-micro.saturated_area_micro@1: 1.2400000000000002
+    macro-micro.com_velocity_gap_max: 0.42259526510676276
+    macro-micro.outputs: 6.0
+    dust.max: 0.042980814277691196
+    dust.walls: 0.03744453093492417
+    kinetic-energy.initial: 1.0000000000000002
+    kinetic-energy.final: 0.4075642015909829
+  macro/averaged:
+    macro-micro.l1_max: 1.2653378005343403
+    macro-micro.w2_max: 0.4543672343196897
+    macro-micro.l1@1: 1.2653378005343403
+    macro-micro.w2@1: 0.4543672343196897
+    macro-micro.kinetic_energy_macro@1: 0.5041801036362226
+    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.saturated_area_macro@1: 1.2800000000000002
+    macro-micro.saturated_area_micro@1: 1.2400000000000002
+    macro-micro.com_velocity_gap_max: 0.47125347388689204
+    macro-micro.outputs: 6.0
+    dust.max: 0.02
+    dust.walls: 0.0007788542568781809
+    kinetic-energy.initial: 1.0000000000000002
+    kinetic-energy.final: 0.5041801036362226
+  macro/subcell:
+    macro-micro.l1_max: 1.108668174129933
+    macro-micro.w2_max: 0.3272611642219215
+    macro-micro.l1@1: 1.108668174129933
+    macro-micro.w2@1: 0.3272611642219215
+    macro-micro.kinetic_energy_macro@1: 0.2617123690423732
+    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.saturated_area_macro@1: 1.4400000000000004
+    macro-micro.saturated_area_micro@1: 1.2400000000000002
+    macro-micro.com_velocity_gap_max: 0.6728889347937965
+    macro-micro.outputs: 6.0
+    dust.max: 0.0
+    dust.walls: 4.2354863283300404e-08
+    kinetic-energy.initial: 1.0000000000000002
+    kinetic-energy.final: 0.2617123690423732
+  macro/4-neighbours:
+    macro-micro.l1_max: 1.0929376149420609
+    macro-micro.w2_max: 0.39541649303907467
+    macro-micro.l1@1: 1.0929376149420609
+    macro-micro.w2@1: 0.39541649303907467
+    macro-micro.kinetic_energy_macro@1: 0.4216161974137085
+    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.saturated_area_macro@1: 1.2800000000000002
+    macro-micro.saturated_area_micro@1: 1.2400000000000002
+    macro-micro.com_velocity_gap_max: 0.4491881312514288
+    macro-micro.outputs: 6.0
+    dust.max: 0.042212219266916304
+    dust.walls: 0.03587513660789321
+    kinetic-energy.initial: 1.0000000000000002
+    kinetic-energy.final: 0.4216161974137085
+  macro/com-averaged:
+    macro-micro.l1_max: 1.2653378005343368
+    macro-micro.w2_max: 0.4543672343196888
+    macro-micro.l1@1: 1.2653378005343368
+    macro-micro.w2@1: 0.4543672343196888
+    macro-micro.kinetic_energy_macro@1: 0.5041801036362268
+    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.saturated_area_macro@1: 1.2800000000000002
+    macro-micro.saturated_area_micro@1: 1.2400000000000002
+    macro-micro.com_velocity_gap_max: 0.4712534738868998
+    macro-micro.outputs: 6.0
+    dust.max: 0.02
+    dust.walls: 0.0007788542568779588
+    kinetic-energy.initial: 1.0000000000000002
+    kinetic-energy.final: 0.5041801036362268
+  macro/com-subcell:
+    macro-micro.l1_max: 1.1086681741298867
+    macro-micro.w2_max: 0.32726116422190826
+    macro-micro.l1@1: 1.1086681741298867
+    macro-micro.w2@1: 0.32726116422190826
+    macro-micro.kinetic_energy_macro@1: 0.26171236904232603
+    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.saturated_area_macro@1: 1.4400000000000004
+    macro-micro.saturated_area_micro@1: 1.2400000000000002
+    macro-micro.com_velocity_gap_max: 0.6728889347938012
+    macro-micro.outputs: 6.0
+    dust.max: 0.0
+    dust.walls: 4.23548631722781e-08
+    kinetic-energy.initial: 1.0000000000000002
+    kinetic-energy.final: 0.26171236904232603
+  macro/paper+ld:
+    macro-micro.l1_max: 1.1891939246622518
+    macro-micro.w2_max: 0.4075095079286385
+    macro-micro.l1@1: 1.1891939246622518
+    macro-micro.w2@1: 0.4075095079286385
+    macro-micro.kinetic_energy_macro@1: 0.43556547610332735
+    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.saturated_area_macro@1: 1.12
+    macro-micro.saturated_area_micro@1: 1.2400000000000002
+    macro-micro.com_velocity_gap_max: 0.4194828011154404
+    macro-micro.outputs: 6.0
+    dust.max: 0.0447189805240987
+    dust.walls: 0.03675896602323059
+    kinetic-energy.initial: 1.0000000000000002
+    kinetic-energy.final: 0.43556547610332735
+  macro/com-averaged+ld:
+    macro-micro.l1_max: 1.3123640252710596
+    macro-micro.w2_max: 0.47699790002171
+    macro-micro.l1@1: 1.3123640252710596
+    macro-micro.w2@1: 0.47699790002171
+    macro-micro.kinetic_energy_macro@1: 0.5668535795216162
+    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.saturated_area_macro@1: 1.2800000000000002
+    macro-micro.saturated_area_micro@1: 1.2400000000000002
+    macro-micro.com_velocity_gap_max: 0.45920648959337335
+    macro-micro.outputs: 6.0
+    dust.max: 0.038495905282274825
+    dust.walls: 3.3306690738754696e-16
+    kinetic-energy.initial: 1.0000000000000002
+    kinetic-energy.final: 0.5668535795216162
+  macro/com-subcell+ld:
+    macro-micro.l1_max: 1.1845897224585684
+    macro-micro.w2_max: 0.342346681071604
+    macro-micro.l1@1: 1.1845897224585684
+    macro-micro.w2@1: 0.342346681071604
+    macro-micro.kinetic_energy_macro@1: 0.2488005335937449
+    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.saturated_area_macro@1: 1.4400000000000004
+    macro-micro.saturated_area_micro@1: 1.2400000000000002
+    macro-micro.com_velocity_gap_max: 0.6728909534313721
+    macro-micro.outputs: 6.0
+    dust.max: 0.0
+    dust.walls: 2.220446049250313e-16
+    kinetic-energy.initial: 1.0000000000000002
+    kinetic-energy.final: 0.2488005335937449
+  micro/paper:
+    dust.max: 0.0
+    dust.walls: 0.0
+    kinetic-energy.initial: 0.9997065037147392
+    kinetic-energy.final: 0.061405559519786206
