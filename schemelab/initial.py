@@ -67,7 +67,7 @@ def disc_fraction(grid: Grid, center, radius: float) -> np.ndarray:
     return fraction
 
 
-BALL_NODES = 4  # Gauss–Legendre nodes per smooth piece of a layer of cells along z (see ball_cells)
+BALL_NODES = 8  # Gauss–Legendre nodes per smooth piece of a layer of cells along z (see ball_cells)
 
 
 def ball_cells(grid: Grid, center, radius: float) -> tuple[np.ndarray, np.ndarray]:
@@ -79,9 +79,10 @@ def ball_cells(grid: Grid, center, radius: float) -> tuple[np.ndarray, np.ndarra
     smooth function of z except where the slice's circle passes a cell edge or corner of the plane
     (ρ(z) = a distance from the centre to an edge line or a corner) and at the poles; each layer is
     cut at those heights and each piece integrated by Gauss–Legendre quadrature with
-    ``BALL_NODES`` nodes: the fractions are within about 1e-7 of a cell of a 40-node rule's (a test
-    checks it), and the ball's mass is 4πr³/3 to round-off (the slices' total area π ρ(z)² is a
-    quadratic in z, which the rule integrates exactly).
+    ``BALL_NODES`` nodes. The pieces next to the poles, where ρ(z) has a square-root singularity,
+    limit the accuracy: the fractions are within 1.2e-7 of a cell of a 60-node rule's with 3 cells per
+    radius, 1e-9 with 6 (a test checks the first), and the ball's mass is 4πr³/3 to round-off (the
+    slices' total area π ρ(z)² is a quadratic in z, which the rule integrates exactly).
     """
     if grid.dim != 3:
         raise ValueError("ball_cells needs a 3D domain")

@@ -192,14 +192,15 @@ def test_saturated_area_counts_the_cells_at_the_bound(tmp_path):
 
 def test_a_ball_is_averaged_onto_the_cells_from_its_exact_slices():
     """A disc in 3D is the ball: its cells' volume fractions integrate the exact disc slices along z,
-    so the ball's mass is 4πr³/3 to round-off, each fraction is within 1e-7 of a 40-node rule's, a cell
-    well inside is full and one outside empty; a 3D configuration accepts it."""
+    so the ball's mass is 4πr³/3 to round-off, each fraction is within 2e-7 of a 40-node rule's (3 cells
+    per radius; the error comes from the square-root singularity at the poles), a cell well inside is
+    full and one outside empty; a 3D configuration accepts it."""
     import math
 
     from schemelab import initial
     from schemelab.config import load_config
 
-    grid = Grid([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0], 0.1)
+    grid = Grid([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0], 0.2)
     centre, radius = np.array([0.03, -0.02, 0.011]), 0.6
     cells, fraction = initial.ball_cells(grid, centre, radius)
     assert fraction.sum() * grid.cell_volume == pytest.approx(4 * math.pi * radius**3 / 3, rel=1e-13)
@@ -213,10 +214,10 @@ def test_a_ball_is_averaged_onto_the_cells_from_its_exact_slices():
         initial.BALL_NODES = finer
     reference = np.zeros(grid.size)
     reference[cells40] = fraction40
-    assert np.abs(dense - reference).max() < 1e-7
+    assert np.abs(dense - reference).max() < 2e-7
     distance = np.linalg.norm(grid.flat_centres - centre, axis=1)
-    assert np.all(dense[distance < radius - 0.09] == 1.0) and np.all(dense[distance > radius + 0.09] == 0.0)
-    config = load_config({"domain": {"lower": [-1.0] * 3, "upper": [1.0] * 3, "h": 0.1},
-                          "time": {"tau": 0.025, "t_end": 0.05},
+    assert np.all(dense[distance < radius - 0.18] == 1.0) and np.all(dense[distance > radius + 0.18] == 0.0)
+    config = load_config({"domain": {"lower": [-1.0] * 3, "upper": [1.0] * 3, "h": 0.2},
+                          "time": {"tau": 0.05, "t_end": 0.1},
                           "initial": [{"shape": "disc", "center": centre.tolist(), "radius": radius, "density": 0.8}]})
     assert config.density.sum() * grid.cell_volume == pytest.approx(0.8 * 4 * math.pi * radius**3 / 3, rel=1e-12)

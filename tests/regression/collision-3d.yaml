@@ -1,7 +1,5 @@
 # Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
 # schemelab study studies/collision-3d.yaml -o DIR, and say in the commit what moved and why.
-# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
-# schemelab study studies/collision-3d.yaml -o DIR, and say in the commit what moved and why.
 study: collision-3d
 columns:
 - conservation.mass_drift
@@ -46,26 +44,26 @@ tolerance:
     why: as uy_left
 cases:
   head-on:
-    conservation.mass_drift: 3.06766462332515e-16
-    conservation.momentum_drift: 3.7751560071372607e-16
+    conservation.mass_drift: 1.5338323116625753e-16
+    conservation.momentum_drift: 3.5550569922542464e-16
     max-density.max: 1.0000000000000393
-    kinetic-energy.initial: 0.7238229473870884
-    kinetic-energy.final: 0.44620996481262976
+    kinetic-energy.initial: 0.7238229473870885
+    kinetic-energy.final: 0.4462099487557415
     saturated-area.area@0.3: 0.3520000000000001
     saturated-area.area@0.6: 1.0640000000000003
-    cloud-velocities.ux_left@0.6: 0.40201268418320785
-    cloud-velocities.ux_right@0.6: -0.4020126841832041
-    cloud-velocities.uy_left@0.6: -2.0941528102622657e-13
-    cloud-velocities.uy_right@0.6: 2.0895958150527598e-13
+    cloud-velocities.ux_left@0.6: 0.40201269165578774
+    cloud-velocities.ux_right@0.6: -0.40201269165578607
+    cloud-velocities.uy_left@0.6: -9.257016252875677e-14
+    cloud-velocities.uy_right@0.6: 9.241279546967034e-14
   off-centre:
     conservation.mass_drift: 3.06766462332515e-16
-    conservation.momentum_drift: 3.4699266038716584e-16
-    max-density.max: 1.00000000000022
+    conservation.momentum_drift: 3.2797713915905823e-16
+    max-density.max: 1.000000000000221
     kinetic-energy.initial: 0.7238229473870885
-    kinetic-energy.final: 0.5031994663907664
+    kinetic-energy.final: 0.5031994632401674
     saturated-area.area@0.3: 0.19600000000000004
     saturated-area.area@0.6: 0.9320000000000003
-    cloud-velocities.ux_left@0.6: 0.3260736275648824
-    cloud-velocities.ux_right@0.6: -0.3260736275649554
-    cloud-velocities.uy_left@0.6: 0.08305103341858737
-    cloud-velocities.uy_right@0.6: -0.08305103341860617
+    cloud-velocities.ux_left@0.6: 0.3260736248253981
+    cloud-velocities.ux_right@0.6: -0.3260736248253801
+    cloud-velocities.uy_left@0.6: 0.08305102965319414
+    cloud-velocities.uy_right@0.6: -0.08305102965318953
