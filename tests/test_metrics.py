@@ -221,3 +221,16 @@ def test_a_ball_is_averaged_onto_the_cells_from_its_exact_slices():
                           "time": {"tau": 0.05, "t_end": 0.1},
                           "initial": [{"shape": "disc", "center": centre.tolist(), "radius": radius, "density": 0.8}]})
     assert config.density.sum() * grid.cell_volume == pytest.approx(0.8 * 4 * math.pi * radius**3 / 3, rel=1e-12)
+
+
+def test_reference_distance_takes_one_time_or_a_list():
+    """``time``: one output time (an integer too), a list of them, or -1 for the last; another negative
+    value is named with what is accepted, and so is a non-positive ``coarse_h``."""
+    from schemelab.options import parse_options
+    from schemelab_plugins.metrics.reference_distance import ReferenceDistance
+
+    assert parse_options(ReferenceDistance.Options, {"time": 1}, "m")[0].time == 1
+    assert parse_options(ReferenceDistance.Options, {"time": [0.5, -1]}, "m")[1] == []
+    assert parse_options(ReferenceDistance.Options, {"time": [0.5, -2]}, "m")[1] == [
+        ("m.time", "got [0.5, -2]; expected output times (t >= 0), or -1 for the last output")]
+    assert parse_options(ReferenceDistance.Options, {"coarse_h": 0}, "m")[1] == [("m.coarse_h", "got 0; must be positive")]

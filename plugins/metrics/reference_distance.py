@@ -18,8 +18,8 @@ from schemelab.options import option, positive
 
 
 def _times(value):
-    return None if all(t == -1 or t >= 0 for t in ([value] if isinstance(value, float) else value)) else \
-        "expected output times (t >= 0), or -1 for the last output"
+    times = value if isinstance(value, list) else [value]
+    return None if all(t == -1 or t >= 0 for t in times) else "expected output times (t >= 0), or -1 for the last output"
 
 
 class ReferenceDistance(Metric):
