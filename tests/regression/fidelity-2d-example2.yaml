@@ -1,0 +1,637 @@
+# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
+# schemelab study studies/fidelity-2d-example2.yaml -o DIR, and say in the commit what moved and why.
+# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
+# schemelab study studies/fidelity-2d-example2.yaml -o DIR, and say in the commit what moved and why.
+study: fidelity-2d-example2
+columns:
+- macro-micro.l1_max
+- macro-micro.w2_max
+- macro-micro.l1@1.02
+- macro-micro.w2@1.02
+- macro-micro.kinetic_energy_macro@1.02
+- macro-micro.kinetic_energy_micro@1.02
+- macro-micro.saturated_area_macro@1.02
+- macro-micro.saturated_area_micro@1.02
+- macro-micro.com_velocity_gap_max
+- macro-micro.outputs
+- conservation.mass_drift
+- conservation.momentum_drift
+- dust.max
+- dust.walls
+- dust.first_t
+- striping.max
+- kinetic-energy.initial
+- kinetic-energy.final
+- symmetry.density
+- symmetry.momentum
+tolerance:
+  default:
+    abs: 1.0e-09
+    rel: 1.0e-06
+    why: bitwise the same from run to run on one machine; the QP and LP back-ends, Step 3's dual Newton, POT's emd
+      and the grains' contact solver stop at their tolerances, so a value may move by round-off with another release,
+      which 1e-6 relative allows, while a change of any step moves these by 1e-3 or more; checked under -m slow
+      (13 min with one job)
+  macro-micro.outputs:
+    abs: 0
+    rel: 0
+    why: 'a count (of outputs): it must not change'
+  dust.first_t:
+    abs: 1.0e-09
+    rel: 0
+    why: 'an output time (or -1: none), exact'
+  macro-micro.saturated_area_macro@1.02:
+    abs: 9.0
+    rel: 0
+    why: 'a count of 5 x 5 blocks (9 each at h = 0.6, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+      small change of one block''s density at the threshold flips it; one block of the coarser grid (four of
+      the finer) for every case, as a tolerance is per column'
+  macro-micro.saturated_area_micro@1.02:
+    abs: 9.0
+    rel: 0
+    why: 'a count of 5 x 5 blocks (9 each at h = 0.6, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+      small change of one block''s density at the threshold flips it; one block of the coarser grid (four of
+      the finer) for every case, as a tolerance is per column'
+  conservation.momentum_drift:
+    abs: 1.0e-09
+    rel: 1.0e-06
+    why: round-off where nothing leaves; the dust's momentum through the walls otherwise (Example 2's dust reaches
+      them from t = 0.87), to 1e-6 relative
+  symmetry.density:
+    abs: 1.0e-09
+    rel: 1.0e-06
+    why: round-off for the symmetric combinations; neighbour-lp's and exact-ot's vertex solutions break the symmetry
+      by O(1), deterministically
+  symmetry.momentum:
+    abs: 1.0e-09
+    rel: 1.0e-06
+    why: as symmetry.density
+cases:
+  h0.6/macro/paper:
+    macro-micro.l1_max: 55.905691555281095
+    macro-micro.w2_max: 1.3579437214257088
+    macro-micro.l1@1.02: 55.905691555281095
+    macro-micro.w2@1.02: 1.3579437214257088
+    macro-micro.kinetic_energy_macro@1.02: 7764.122311529444
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 252.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 0.4432729993922768
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 2.4158453015843404e-15
+    conservation.momentum_drift: 1.4735327171592196e-12
+    dust.max: 0.0
+    dust.walls: 2.4424906541753444e-15
+    dust.first_t: -1.0
+    striping.max: 0.002616852145957946
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 7764.122311529444
+    symmetry.density: 7.016609515630989e-13
+    symmetry.momentum: 6.199485369506874e-12
+  h0.6/macro/averaged:
+    macro-micro.l1_max: 56.47983970242073
+    macro-micro.w2_max: 1.3655454064639194
+    macro-micro.l1@1.02: 56.47983970242073
+    macro-micro.w2@1.02: 1.3655454064639194
+    macro-micro.kinetic_energy_macro@1.02: 7834.977320201509
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 261.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 0.3711005874787001
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 2.4158453015843404e-15
+    conservation.momentum_drift: 1.3097176975181509e-12
+    dust.max: 0.0
+    dust.walls: 2.4424906541753444e-15
+    dust.first_t: -1.0
+    striping.max: 0.0006729984622239159
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 7834.977320201509
+    symmetry.density: 5.873079800267078e-14
+    symmetry.momentum: 7.441269822550112e-13
+  h0.6/macro/subcell:
+    macro-micro.l1_max: 49.53193662400847
+    macro-micro.w2_max: 1.0333948934699493
+    macro-micro.l1@1.02: 49.53193662400847
+    macro-micro.w2@1.02: 1.0333948934699493
+    macro-micro.kinetic_energy_macro@1.02: 7584.893293635958
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 279.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 2.1855706102394725
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 2.8421709430404005e-15
+    conservation.momentum_drift: 1.0313670574434392e-11
+    dust.max: 0.0
+    dust.walls: 2.6645352591003757e-15
+    dust.first_t: -1.0
+    striping.max: 1.549402066109436e-15
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 7584.893293635958
+    symmetry.density: 7.72715225139109e-14
+    symmetry.momentum: 4.802824804528427e-13
+  h0.6/macro/4-neighbours:
+    macro-micro.l1_max: 56.66142349147369
+    macro-micro.w2_max: 1.3431050094371488
+    macro-micro.l1@1.02: 56.66142349147369
+    macro-micro.w2@1.02: 1.3431050094371488
+    macro-micro.kinetic_energy_macro@1.02: 8168.999298663344
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 252.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 0.4286297915033681
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 1.9895196601282803e-15
+    conservation.momentum_drift: 1.1433343671829712e-11
+    dust.max: 0.0
+    dust.walls: 1.9984014443252818e-15
+    dust.first_t: -1.0
+    striping.max: 0.0252080446438623
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 8168.999298663344
+    symmetry.density: 1.952948913697128e-11
+    symmetry.momentum: 1.7824941522803783e-10
+  h0.6/macro/com:
+    macro-micro.l1_max: 55.905691555282615
+    macro-micro.w2_max: 1.3579437214256949
+    macro-micro.l1@1.02: 55.905691555282615
+    macro-micro.w2@1.02: 1.3579437214256949
+    macro-micro.kinetic_energy_macro@1.02: 7764.122311528694
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 252.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 0.4432729993915627
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 2.4158453015843404e-15
+    conservation.momentum_drift: 3.314865420027731e-13
+    dust.max: 2.5173007739280726e-20
+    dust.walls: 2.4424906541753444e-15
+    dust.first_t: -1.0
+    striping.max: 0.0026168521459577986
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 7764.122311528694
+    symmetry.density: 7.65831842386433e-13
+    symmetry.momentum: 1.4609757847949822e-11
+  h0.6/macro/com-averaged:
+    macro-micro.l1_max: 56.47983970242031
+    macro-micro.w2_max: 1.3655454064639017
+    macro-micro.l1@1.02: 56.47983970242031
+    macro-micro.w2@1.02: 1.3655454064639017
+    macro-micro.kinetic_energy_macro@1.02: 7834.977320201443
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 261.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 0.37110058747866903
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 2.4158453015843404e-15
+    conservation.momentum_drift: 1.165497557580994e-11
+    dust.max: 0.0
+    dust.walls: 2.4424906541753444e-15
+    dust.first_t: -1.0
+    striping.max: 0.0006729984622316159
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 7834.977320201443
+    symmetry.density: 6.182832024137497e-13
+    symmetry.momentum: 5.255407220516872e-11
+  h0.6/macro/com-subcell:
+    macro-micro.l1_max: 49.53193662400985
+    macro-micro.w2_max: 1.0333948934699826
+    macro-micro.l1@1.02: 49.53193662400985
+    macro-micro.w2@1.02: 1.0333948934699826
+    macro-micro.kinetic_energy_macro@1.02: 7584.8932936357405
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 279.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 2.1855706102393766
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 2.7000623958883803e-15
+    conservation.momentum_drift: 2.2921287976648747e-12
+    dust.max: 0.0
+    dust.walls: 2.4424906541753444e-15
+    dust.first_t: -1.0
+    striping.max: 5.328302027683017e-16
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 7584.8932936357405
+    symmetry.density: 4.1611158962950867e-13
+    symmetry.momentum: 3.575806317712704e-12
+  h0.6/macro/com-averaged+ld:
+    macro-micro.l1_max: 28.382254068470907
+    macro-micro.w2_max: 1.1680001062544787
+    macro-micro.l1@1.02: 28.382254068470907
+    macro-micro.w2@1.02: 1.1680001062544787
+    macro-micro.kinetic_energy_macro@1.02: 7610.195139978718
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 279.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 0.2876748460302778
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 8.526512829121201e-16
+    conservation.momentum_drift: 8.215787173369548e-13
+    dust.max: 0.0
+    dust.walls: 8.881784197001252e-16
+    dust.first_t: -1.0
+    striping.max: 0.00048087488690489187
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 7610.195139978718
+    symmetry.density: 1.872058064122939e-12
+    symmetry.momentum: 3.047384566912115e-11
+  h0.6/macro/com-subcell+ld:
+    macro-micro.l1_max: 24.848322786527934
+    macro-micro.w2_max: 0.8313965186713967
+    macro-micro.l1@1.02: 24.848322786527934
+    macro-micro.w2@1.02: 0.8313965186713967
+    macro-micro.kinetic_energy_macro@1.02: 7231.232078891208
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 279.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 2.01998818283384
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 4.2632564145606005e-16
+    conservation.momentum_drift: 3.1107905558633844e-12
+    dust.max: 0.0
+    dust.walls: 4.440892098500626e-16
+    dust.first_t: -1.0
+    striping.max: 4.7773595517053284e-12
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 7231.232078891208
+    symmetry.density: 1.2182477249211843e-12
+    symmetry.momentum: 6.607159264149232e-12
+  h0.6/macro/neighbour-lp:
+    macro-micro.l1_max: 67.25728942416978
+    macro-micro.w2_max: 1.4380057829867052
+    macro-micro.l1@1.02: 67.25728942416978
+    macro-micro.w2@1.02: 1.4380057829867052
+    macro-micro.kinetic_energy_macro@1.02: 10125.22687405385
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 225.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 0.393365965616268
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 8.242295734817162e-15
+    conservation.momentum_drift: 93.35892076687799
+    dust.max: 0.010820835872298802
+    dust.walls: 8.215650382226158e-15
+    dust.first_t: 0.21
+    striping.max: 0.025762718204937703
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 10125.22687405385
+    symmetry.density: 0.9284895060893362
+    symmetry.momentum: 16.14147262850623
+  h0.6/macro/lp-averaged:
+    macro-micro.l1_max: 75.78837129225863
+    macro-micro.w2_max: 1.7560178093698358
+    macro-micro.l1@1.02: 75.78837129225863
+    macro-micro.w2@1.02: 1.7560178093698358
+    macro-micro.kinetic_energy_macro@1.02: 5162.596489945211
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 261.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 1.8505120534745898
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 8.5265128291212e-15
+    conservation.momentum_drift: 327.69677413714277
+    dust.max: 0.0
+    dust.walls: 8.548717289613705e-15
+    dust.first_t: -1.0
+    striping.max: 0.01961138329185448
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 5162.596489945211
+    symmetry.density: 0.9999599787701137
+    symmetry.momentum: 15.791994914992761
+  h0.6/macro/exact-ot:
+    macro-micro.l1_max: 79.46602906396257
+    macro-micro.w2_max: 1.7385521113976738
+    macro-micro.l1@1.02: 79.46602906396257
+    macro-micro.w2@1.02: 1.7385521113976738
+    macro-micro.kinetic_energy_macro@1.02: 9519.215041194375
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 225.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 1.3314696299352675
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 1.3073986337985841e-14
+    conservation.momentum_drift: 344.56555717367144
+    dust.max: 0.018774814973139865
+    dust.walls: 1.3100631690576847e-14
+    dust.first_t: 0.27
+    striping.max: 0.03232963337275695
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 9519.215041194375
+    symmetry.density: 0.9999916535727366
+    symmetry.momentum: 19.763573248472593
+  h0.6/macro/exact-ot-averaged:
+    macro-micro.l1_max: 82.12804587629735
+    macro-micro.w2_max: 1.8260721314189328
+    macro-micro.l1@1.02: 82.12804587629735
+    macro-micro.w2@1.02: 1.8260721314189328
+    macro-micro.kinetic_energy_macro@1.02: 4846.562988762163
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 270.0
+    macro-micro.saturated_area_micro@1.02: 279.0
+    macro-micro.com_velocity_gap_max: 1.904888671265998
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 8.5265128291212e-15
+    conservation.momentum_drift: 268.1895983732784
+    dust.max: 0.0
+    dust.walls: 8.548717289613705e-15
+    dust.first_t: -1.0
+    striping.max: 0.030675882387047642
+    kinetic-energy.initial: 20000.0
+    kinetic-energy.final: 4846.562988762163
+    symmetry.density: 0.9999999989103645
+    symmetry.momentum: 15.310905088664711
+  h0.6/micro/paper:
+    conservation.mass_drift: 9.948135953873443e-16
+    conservation.momentum_drift: 1.3146097318971194e-12
+    dust.max: 0.0
+    dust.walls: 4.440892098500626e-16
+    dust.first_t: -1.0
+    striping.max: 0.12572281925443368
+    kinetic-energy.initial: 19998.919087486276
+    kinetic-energy.final: 5558.708553159355
+    symmetry.density: 0.7806293628594346
+    symmetry.momentum: 6.369545446808877
+  h0.3/macro/paper:
+    macro-micro.l1_max: 46.16276651493574
+    macro-micro.w2_max: 0.9896085091390661
+    macro-micro.l1@1.02: 46.16276651493574
+    macro-micro.w2@1.02: 0.9896085091390661
+    macro-micro.kinetic_energy_macro@1.02: 8052.3977440826175
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 279.0
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 0.4163163353109609
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 7.543183042599817e-06
+    conservation.momentum_drift: 1.3936412418655028e-12
+    dust.max: 1.6756375955214677e-05
+    dust.walls: 7.5431830426353486e-06
+    dust.first_t: 0.09
+    striping.max: 0.010422782897949236
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 8052.3977440826175
+    symmetry.density: 6.685763054292693e-13
+    symmetry.momentum: 1.674660410344586e-11
+  h0.3/macro/averaged:
+    macro-micro.l1_max: 44.967241553109886
+    macro-micro.w2_max: 0.943145840729623
+    macro-micro.l1@1.02: 44.967241553109886
+    macro-micro.w2@1.02: 0.943145840729623
+    macro-micro.kinetic_energy_macro@1.02: 7861.615290005304
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 279.0
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 0.3792534929086586
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 3.552713678800499e-15
+    conservation.momentum_drift: 1.310032033427597e-12
+    dust.max: 0.0
+    dust.walls: 3.552713678800501e-15
+    dust.first_t: -1.0
+    striping.max: 0.010422782897949236
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 7861.615290005304
+    symmetry.density: 1.4921397450962104e-13
+    symmetry.momentum: 2.787103881018993e-12
+  h0.3/macro/subcell:
+    macro-micro.l1_max: 40.05132549616112
+    macro-micro.w2_max: 0.6403694776745631
+    macro-micro.l1@1.02: 39.380549755640224
+    macro-micro.w2@1.02: 0.6403694776745631
+    macro-micro.kinetic_energy_macro@1.02: 6968.338656965171
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 299.25
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 1.5803036068423233
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 5.400124791776758e-15
+    conservation.momentum_drift: 3.929052291693644e-12
+    dust.max: 0.0
+    dust.walls: 5.440092820663267e-15
+    dust.first_t: -1.0
+    striping.max: 0.010422782897949236
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 6968.338656965171
+    symmetry.density: 1.965094753586527e-14
+    symmetry.momentum: 1.199040866595169e-13
+  h0.3/macro/4-neighbours:
+    macro-micro.l1_max: 47.086248088385716
+    macro-micro.w2_max: 1.0067195262028172
+    macro-micro.l1@1.02: 47.086248088385716
+    macro-micro.w2@1.02: 1.0067195262028172
+    macro-micro.kinetic_energy_macro@1.02: 8268.355904942397
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 279.0
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 0.4317014812193989
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 9.67292409029596e-06
+    conservation.momentum_drift: 1.0363616863148659e-11
+    dust.max: 4.714053432705577e-05
+    dust.walls: 9.672924090264878e-06
+    dust.first_t: 0.09
+    striping.max: 0.012872983376693658
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 8268.355904942397
+    symmetry.density: 6.480238567974084e-11
+    symmetry.momentum: 4.2450043480357635e-10
+  h0.3/macro/com:
+    macro-micro.l1_max: 46.162766514920875
+    macro-micro.w2_max: 0.9896085091392322
+    macro-micro.l1@1.02: 46.162766514920875
+    macro-micro.w2@1.02: 0.9896085091392322
+    macro-micro.kinetic_energy_macro@1.02: 8052.397744083339
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 279.0
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 0.41631633531197476
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 7.543183042599817e-06
+    conservation.momentum_drift: 1.309832232911934e-12
+    dust.max: 1.6756375955230452e-05
+    dust.walls: 7.5431830426353486e-06
+    dust.first_t: 0.09
+    striping.max: 0.010422782897949236
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 8052.397744083339
+    symmetry.density: 1.2267742377503055e-11
+    symmetry.momentum: 2.474003224506305e-10
+  h0.3/macro/com-averaged:
+    macro-micro.l1_max: 44.96724155311706
+    macro-micro.w2_max: 0.9431458407296449
+    macro-micro.l1@1.02: 44.96724155311706
+    macro-micro.w2@1.02: 0.9431458407296449
+    macro-micro.kinetic_energy_macro@1.02: 7861.615290005688
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 279.0
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 0.3792534929084157
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 3.694822225952519e-15
+    conservation.momentum_drift: 1.4737011264162933e-12
+    dust.max: 0.0
+    dust.walls: 3.6637359812630166e-15
+    dust.first_t: -1.0
+    striping.max: 0.010422782897949236
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 7861.615290005688
+    symmetry.density: 1.1586287484988134e-12
+    symmetry.momentum: 2.1512569503556733e-11
+  h0.3/macro/com-subcell:
+    macro-micro.l1_max: 40.0513254961611
+    macro-micro.w2_max: 0.6403694776745754
+    macro-micro.l1@1.02: 39.38054975564289
+    macro-micro.w2@1.02: 0.6403694776745754
+    macro-micro.kinetic_energy_macro@1.02: 6968.3386569648665
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 299.25
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 1.5803036068423215
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 5.400124791776758e-15
+    conservation.momentum_drift: 6.876139767200726e-12
+    dust.max: 0.0
+    dust.walls: 5.440092820663267e-15
+    dust.first_t: -1.0
+    striping.max: 0.010422782897949236
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 6968.3386569648665
+    symmetry.density: 1.549316230864406e-12
+    symmetry.momentum: 6.744826919202751e-12
+  h0.3/macro/com-averaged+ld:
+    macro-micro.l1_max: 29.42919219891874
+    macro-micro.w2_max: 0.8483920775008965
+    macro-micro.l1@1.02: 29.42919219891874
+    macro-micro.w2@1.02: 0.8483920775008965
+    macro-micro.kinetic_energy_macro@1.02: 7671.682408287208
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 283.5
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 0.26069455588576496
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 9.947598300641398e-16
+    conservation.momentum_drift: 1.6373782077114302e-12
+    dust.max: 0.0
+    dust.walls: 8.881784197001252e-16
+    dust.first_t: -1.0
+    striping.max: 0.006250000000000033
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 7671.682408287208
+    symmetry.density: 3.809730309001225e-12
+    symmetry.momentum: 4.131623376757432e-10
+  h0.3/macro/com-subcell+ld:
+    macro-micro.l1_max: 26.80969834195773
+    macro-micro.w2_max: 0.566912398142551
+    macro-micro.l1@1.02: 26.80969834195773
+    macro-micro.w2@1.02: 0.566912398142551
+    macro-micro.kinetic_energy_macro@1.02: 6746.177929977488
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 301.5
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 1.4740200719546963
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 1.7053025658242394e-15
+    conservation.momentum_drift: 1.22791862264264e-11
+    dust.max: 0.0
+    dust.walls: 1.3322676295501878e-15
+    dust.first_t: -1.0
+    striping.max: 0.006250000000000033
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 6746.177929977488
+    symmetry.density: 3.079758670310184e-13
+    symmetry.momentum: 2.4584778657299466e-12
+  h0.3/macro/neighbour-lp:
+    macro-micro.l1_max: 165.7361436106952
+    macro-micro.w2_max: 2.322283339223727
+    macro-micro.l1@1.02: 165.7361436106952
+    macro-micro.w2@1.02: 2.322283339223727
+    macro-micro.kinetic_energy_macro@1.02: 23061.82832713083
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 191.25
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 1.7302419708712975
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 0.00021076993953542442
+    conservation.momentum_drift: 264.8487095714374
+    dust.max: 0.08647846297019403
+    dust.walls: 0.00021076993953539347
+    dust.first_t: 0.09
+    striping.max: 0.03577264050623968
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 23061.82832713083
+    symmetry.density: 1.0
+    symmetry.momentum: 48.22960793337914
+  h0.3/macro/lp-averaged:
+    macro-micro.l1_max: 84.82485484326659
+    macro-micro.w2_max: 1.206727496184625
+    macro-micro.l1@1.02: 84.54758241846716
+    macro-micro.w2@1.02: 1.206727496184625
+    macro-micro.kinetic_energy_macro@1.02: 4119.977371709116
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 294.75
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 1.7292516005153484
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 9.379164112033317e-15
+    conservation.momentum_drift: 220.9503291573619
+    dust.max: 0.0
+    dust.walls: 9.325873406851315e-15
+    dust.first_t: -1.0
+    striping.max: 0.018470769547206112
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 4119.977371709116
+    symmetry.density: 0.9999999951230923
+    symmetry.momentum: 17.40888205672294
+  h0.3/macro/exact-ot:
+    macro-micro.l1_max: 224.51688653498783
+    macro-micro.w2_max: 2.364701811844119
+    macro-micro.l1@1.02: 224.51688653498783
+    macro-micro.w2@1.02: 2.364701811844119
+    macro-micro.kinetic_energy_macro@1.02: 24021.535643564635
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 148.5
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 2.6159835147831196
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 3.395424326555483e-06
+    conservation.momentum_drift: 538.0148383253529
+    dust.max: 0.0808379825171578
+    dust.walls: 3.3954243265910122e-06
+    dust.first_t: 0.09
+    striping.max: 0.04528029166644534
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 24021.535643564635
+    symmetry.density: 0.9999999999832652
+    symmetry.momentum: 49.916226834607855
+  h0.3/macro/exact-ot-averaged:
+    macro-micro.l1_max: 144.86122560972947
+    macro-micro.w2_max: 2.259714090955801
+    macro-micro.l1@1.02: 144.86122560972947
+    macro-micro.w2@1.02: 2.259714090955801
+    macro-micro.kinetic_energy_macro@1.02: 4996.724306999558
+    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.saturated_area_macro@1.02: 231.75
+    macro-micro.saturated_area_micro@1.02: 283.5
+    macro-micro.com_velocity_gap_max: 4.697920210362974
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 1.1937117960769676e-14
+    conservation.momentum_drift: 1151.1644578487371
+    dust.max: 0.0
+    dust.walls: 1.199040866595169e-14
+    dust.first_t: -1.0
+    striping.max: 0.030193460282590665
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 4996.724306999558
+    symmetry.density: 1.0000000000000002
+    symmetry.momentum: 17.12454664233044
+  h0.3/micro/paper:
+    conservation.mass_drift: 1.421162279124775e-15
+    conservation.momentum_drift: 1.8020748555526855e-12
+    dust.max: 0.0
+    dust.walls: 1.4432899320127035e-15
+    dust.first_t: -1.0
+    striping.max: 0.25895196962259115
+    kinetic-energy.initial: 19998.919087486305
+    kinetic-energy.final: 5613.4191859513585
+    symmetry.density: 1.0472671670395037
+    symmetry.momentum: 11.518219464374535
