@@ -15,7 +15,7 @@ from schemelab.config import load_config
 from schemelab.errors import ConfigError, StepError
 from schemelab.grid import Grid
 from schemelab_plugins.models.granular._coarse_grain import coarse_grain
-from schemelab_plugins.models.granular._contact_solver import Tolerance, kkt_residual, project
+from schemelab_plugins.models.granular._contact_solver import Tolerance, kkt_residual, kkt_residuals, project
 from schemelab_plugins.models.granular._contacts import find_contacts
 from schemelab_plugins.models.granular.model import MISS
 
@@ -198,7 +198,7 @@ def test_projection_of_random_dense_packings_agrees_with_a_qp_backend(seed, coun
     for solver in ("pgs", "ipm"):
         ours = project(contacts, c, u, np.zeros(contacts.size), [solver], tolerance, 10**6)
         assert ours.backend == solver
-        assert kkt_residual(contacts, c, ours.lam, ours.v, tolerance) <= 1
+        assert kkt_residual(contacts, c, u, ours.lam, ours.v, tolerance) <= 1
         moved = q + tau * ours.v
         distance = np.linalg.norm(moved[:, None] - moved[None], axis=-1) + np.eye(count) * 10
         assert distance.min() - 2 * R >= -1e-9 * R
@@ -261,3 +261,51 @@ def test_a_jam_that_gauss_seidel_cannot_cross_falls_back_to_the_interior_point(r
     if retry_every >= solver.size:  # never retried: every later step starts from ipm
         assert (solver[first:] == 1).all()
     assert result.diagnostics["granular_min_gap"].min() >= -1e-9 * R
+
+
+def jammed_lattice(side: int):
+    """A triangular lattice of discs of radius R touching each other and the walls (gaps 1e-6 R),
+    compressed from all sides (u = -2 q): every contact is active at once and the packing is
+    hyperstatic, the hard case of Gauss–Seidel (a rigid impulse must cross the whole cluster)."""
+    spacing = 2 * R * (1 + 1e-6)
+    rows = [(x + (j % 2) * spacing / 2, j * spacing * math.sqrt(3) / 2) for j in range(side)
+            for x in spacing * np.arange(side)]
+    q = np.array(rows) - np.mean(rows, axis=0)
+    half = np.abs(q).max(axis=0) + R * (1 + 1e-6)
+    return q, -2.0 * q, -half, half
+
+
+def test_the_kkt_certificate_has_four_residuals_and_the_solvers_pass_it_on_a_jammed_lattice():
+    """Issue 28's certificate of a contact step, measured on what a method returns: primal (gaps),
+    dual (λ ≥ 0), complementarity and stationarity (|v - u - Gᵀλ| ≤ m/τ per grain). ipm and a qpsolvers
+    back-end pass it on a jammed lattice compressed from all sides; the primal and complementarity
+    parts are the kernel's that the solvers stop on; breaking stationarity or the sign of one impulse
+    by more than the tolerance fails it."""
+    from schemelab_plugins.models.granular._pgs_kernels import scaled_residual
+
+    q, u, lower, upper = jammed_lattice(12)
+    tau, m = 0.01, 1e-6 * R
+    contacts = find_contacts(q, R, lower, upper, 2 * tau * np.linalg.norm(u, axis=1).max() + m)
+    c = contacts.rhs(u, tau, 0.0, m)
+    tolerance = Tolerance((0.5 * contacts.targets(m) + MISS * R) / tau, 0.5 * m / tau)
+    assert contacts.size > 2 * len(q)  # hyperstatic: more contacts than degrees of freedom
+    active = contacts.apply(u) - c < 0
+    assert active.mean() > 0.9  # u violates nearly every contact
+    for chain in (["ipm"], ["clarabel"]):
+        solution = project(contacts, c, u, np.zeros(contacts.size), chain, tolerance, 10)
+        residuals = kkt_residuals(contacts, c, u, solution.lam, solution.v, tolerance)
+        assert set(residuals) == {"primal", "dual", "complementarity", "stationarity"}
+        assert max(residuals.values()) <= 1, (chain, residuals)
+        kernel = scaled_residual(contacts.a, contacts.b, np.ascontiguousarray(contacts.normal), c, solution.lam,
+                                 np.ascontiguousarray(solution.v), tolerance.allowed, tolerance.slack)
+        assert kernel == pytest.approx(max(residuals["primal"], residuals["complementarity"]), rel=1e-9, abs=1e-12)
+        pushed = solution.v.copy()
+        pushed[0] += [3 * m / tau, 0.0]
+        assert kkt_residuals(contacts, c, u, solution.lam, pushed, tolerance)["stationarity"] > 1
+        flipped = solution.lam.copy()
+        flipped[np.argmax(flipped)] = -2 * tolerance.slack
+        assert kkt_residuals(contacts, c, u, flipped, solution.v, tolerance)["dual"] > 1
+    # the jam: Gauss–Seidel does not get there in a few sweeps, and says so rather than passing
+    stuck = project(contacts, c, u, np.zeros(contacts.size), ["pgs", "ipm"], tolerance, 20)
+    assert stuck.backend == "ipm"
+    assert kkt_residual(contacts, c, u, stuck.lam, stuck.v, tolerance) <= 1

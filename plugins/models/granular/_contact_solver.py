@@ -60,21 +60,51 @@ class Projection:
 @dataclass
 class Tolerance:
     """What a solution must satisfy: w_k ≥ -allowed_k (so that the gap ends at most τ·allowed_k below
-    its target) and min(λ_k, w_k) ≤ slack (complementarity)."""
+    its target) and min(λ_k, w_k) ≤ slack (complementarity); with slack = ½m/τ, each grain's
+    velocity within 2·slack = m/τ of u + Gᵀλ (stationarity, unit masses)."""
 
     allowed: np.ndarray
     slack: float
 
 
-def kkt_residual(contacts: Contacts, c, lam, v, tolerance: Tolerance) -> float:
-    """The largest violation measured against the tolerance (≤ 1: within it; inf for non-finite
-    impulses or velocities, which the comparisons of the kernel would let through)."""
-    from ._pgs_kernels import scaled_residual  # numba is imported on the first solve, not with the plugin
+def transpose_apply(contacts: Contacts, lam: np.ndarray, n_bodies: int) -> np.ndarray:
+    """Gᵀλ, (n_bodies, d): each impulse pushes b along the normal and a (a grain, not a wall) against it."""
+    d = contacts.normal.shape[1]
+    pair = contacts.a >= 0
+    out = np.empty((n_bodies, d))
+    for x in range(d):
+        push = lam * contacts.normal[:, x]
+        out[:, x] = (np.bincount(contacts.b, push, n_bodies)
+                     - np.bincount(contacts.a[pair], push[pair], n_bodies))
+    return out
 
+
+def kkt_residuals(contacts: Contacts, c, u, lam, v, tolerance: Tolerance) -> dict[str, float]:
+    """The four KKT residuals of a step's projection, each over its tolerance (≤ 1: within it), measured
+    on what a method returns, however it computed v and λ:
+
+    - ``primal``: w_k = (G v − c)_k ≥ −allowed_k, every gap at most t_k/2 (+ the model's MISS) below
+      its target;
+    - ``dual``: λ ≥ 0 (any negative impulse fails);
+    - ``complementarity``: min(λ_k, w_k) ≤ slack = ½m/τ;
+    - ``stationarity``: |v_i − u_i − (Gᵀλ)_i| ≤ m/τ for every grain (unit masses: M(v − u) = Gᵀλ).
+
+    Non-finite impulses or velocities give inf for all four. Primal and complementarity are the
+    criterion the solvers stop on (:func:`._pgs_kernels.scaled_residual`, a test checks that the two
+    agree)."""
     if not (np.isfinite(lam).all() and np.isfinite(v).all()):
-        return np.inf
-    return float(scaled_residual(contacts.a, contacts.b, np.ascontiguousarray(contacts.normal), c, lam,
-                           np.ascontiguousarray(v), tolerance.allowed, tolerance.slack))
+        return dict.fromkeys(("primal", "dual", "complementarity", "stationarity"), np.inf)
+    w = contacts.apply(v) - c
+    stationarity = np.linalg.norm(v - u - transpose_apply(contacts, lam, len(u)), axis=1).max(initial=0.0)
+    return {"primal": float(np.max(-w / tolerance.allowed, initial=0.0)),
+            "dual": float(np.max(-lam, initial=0.0)) / tolerance.slack,
+            "complementarity": float(np.max(np.where(w >= 0, np.minimum(lam, w), 0.0), initial=0.0)) / tolerance.slack,
+            "stationarity": float(stationarity) / (2 * tolerance.slack)}
+
+
+def kkt_residual(contacts: Contacts, c, u, lam, v, tolerance: Tolerance) -> float:
+    """The largest of :func:`kkt_residuals` (≤ 1: the projection is within the tolerance)."""
+    return max(kkt_residuals(contacts, c, u, lam, v, tolerance).values())
 
 
 def solve_pgs(contacts: Contacts, c, u, lam0, tolerance: Tolerance, max_sweeps) -> tuple[Projection | None, str]:
@@ -85,7 +115,7 @@ def solve_pgs(contacts: Contacts, c, u, lam0, tolerance: Tolerance, max_sweeps) 
     v = velocities(contacts.a, contacts.b, normal, lam, u)
     done, _ = sweeps(contacts.a, contacts.b, normal, c, lam, v, tolerance.allowed, tolerance.slack, max_sweeps)
     v = velocities(contacts.a, contacts.b, normal, lam, u)  # v without the round-off of the in-place updates
-    residual = kkt_residual(contacts, c, lam, v, tolerance)
+    residual = kkt_residual(contacts, c, u, lam, v, tolerance)
     if residual <= 1:
         return Projection(v, lam, PGS, done, residual), "converged"
     return None, f"not converged (scaled residual {residual:.3g} > 1 after {done} sweeps, granular.max_sweeps)"
@@ -95,7 +125,7 @@ def solve_interior_point(contacts: Contacts, c, u, lam0, tolerance: Tolerance) -
     v, lam, iterations, status = solve_ipm(contacts, c, u, lam0, tolerance)
     if v is None:
         return None, status
-    return Projection(v, lam, IPM, iterations, kkt_residual(contacts, c, lam, v, tolerance)), status
+    return Projection(v, lam, IPM, iterations, kkt_residual(contacts, c, u, lam, v, tolerance)), status
 
 
 def solve_qp(contacts: Contacts, c, u, name, tolerance: Tolerance, ctx) -> tuple[Projection | None, str]:
@@ -105,7 +135,7 @@ def solve_qp(contacts: Contacts, c, u, name, tolerance: Tolerance, ctx) -> tuple
                                     what="granular projection", ctx=ctx)
     lam = np.maximum(solution.z, 0.0)
     v = solution.x.reshape(n, d)
-    residual = kkt_residual(contacts, c, lam, v, tolerance)
+    residual = kkt_residual(contacts, c, u, lam, v, tolerance)
     if residual <= 1:
         return Projection(v, lam, name, solution.iterations, residual), solution.status
     return None, f"{solution.status} but scaled residual {residual:.3g} > 1"

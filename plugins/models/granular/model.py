@@ -366,7 +366,7 @@ class Granular(Model):
                             f"contact search ({REACH_ROUNDS} rounds)")
         q = self.q + tau * solution.v
         gaps = self._gaps(contacts, q)
-        residual = kkt_residual(contacts, c, solution.lam, solution.v, tol)
+        residual = kkt_residual(contacts, c, self.u, solution.lam, solution.v, tol)
         worst = float(gaps.min()) if gaps.size else self._smallest_gap(q)
         if not (worst >= -OVERLAP_TOL * r and residual <= 1 and np.isfinite(solution.v).all()):  # NaN fails too
             raise StepError(f"{ctx.where('granular projection')}: verification failed (smallest gap "
