@@ -67,18 +67,6 @@ class Tolerance:
     slack: float
 
 
-def transpose_apply(contacts: Contacts, lam: np.ndarray, n_bodies: int) -> np.ndarray:
-    """Gᵀλ, (n_bodies, d): each impulse pushes b along the normal and a (a grain, not a wall) against it."""
-    d = contacts.normal.shape[1]
-    pair = contacts.a >= 0
-    out = np.empty((n_bodies, d))
-    for x in range(d):
-        push = lam * contacts.normal[:, x]
-        out[:, x] = (np.bincount(contacts.b, push, n_bodies)
-                     - np.bincount(contacts.a[pair], push[pair], n_bodies))
-    return out
-
-
 def kkt_residuals(contacts: Contacts, c, u, lam, v, tolerance: Tolerance) -> dict[str, float]:
     """The four KKT residuals of a step's projection, each over its tolerance (≤ 1: within it), measured
     on what a method returns, however it computed v and λ:
@@ -92,10 +80,13 @@ def kkt_residuals(contacts: Contacts, c, u, lam, v, tolerance: Tolerance) -> dic
     Non-finite impulses or velocities give inf for all four. Primal and complementarity are the
     criterion the solvers stop on (:func:`._pgs_kernels.scaled_residual`, a test checks that the two
     agree)."""
+    from ._pgs_kernels import velocities  # numba is imported on the first solve, not with the plugin
+
     if not (np.isfinite(lam).all() and np.isfinite(v).all()):
         return dict.fromkeys(("primal", "dual", "complementarity", "stationarity"), np.inf)
     w = contacts.apply(v) - c
-    stationarity = np.linalg.norm(v - u - transpose_apply(contacts, lam, len(u)), axis=1).max(initial=0.0)
+    pushed = velocities(contacts.a, contacts.b, np.ascontiguousarray(contacts.normal), lam, u)  # u + Gᵀλ
+    stationarity = np.linalg.norm(v - pushed, axis=1).max(initial=0.0)
     return {"primal": float(np.max(-w / tolerance.allowed, initial=0.0)),
             "dual": float(np.max(-lam, initial=0.0)) / tolerance.slack,
             "complementarity": float(np.max(np.where(w >= 0, np.minimum(lam, w), 0.0), initial=0.0)) / tolerance.slack,
