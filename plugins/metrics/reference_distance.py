@@ -33,8 +33,7 @@ class ReferenceDistance(Metric):
                                            "{next: <parameter>}, the case at that parameter's next value")
         time: float | list[float] = option(-1.0, "output time(s) to compare at (-1: the last output)", _times)
         coarse_h: float | None = option(None, "compare on a common grid of cells this size, both densities "
-                                              "averaged onto it (null: each on its own grid)",
-                                        lambda h: None if h is None or h > 0 else "must be positive")
+                                              "averaged onto it (null: each on its own grid)", positive)
         max_cells: int = option(3000, "2D/3D W2 (dense emd): most occupied cells; beyond, blocks of k^d cells "
                                       "are summed and w2_bound gives the error bound", positive)
 
