@@ -114,7 +114,14 @@ def _study_name(directory: Path) -> str:
 def _dump(baseline: dict) -> str:
     head = ["# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running",
             f"# schemelab study studies/{baseline['study']}.yaml -o DIR, and say in the commit what moved and why."]
-    return "\n".join(head) + "\n" + yaml.safe_dump(baseline, sort_keys=False, width=110)
+    return "\n".join(head) + "\n" + yaml.dump(baseline, Dumper=_NoAliases, sort_keys=False, width=110)
+
+
+class _NoAliases(yaml.SafeDumper):
+    """Writes a tolerance shared by several columns out in full at each, not as an anchor and aliases."""
+
+    def ignore_aliases(self, data):
+        return True
 
 
 if __name__ == "__main__":

@@ -20,12 +20,16 @@ tolerance:
     why: bitwise the same from run to run on one machine; Step 1's QP back-end and Step 3's dual Newton stop at
       1e-10 to 1e-12, so a value may move by round-off with another BLAS or back-end release, which 1e-6 relative
       allows, while a change of any step moves the kinetic energy and the cloud velocities by 1e-3 or more
-  saturated-area.area@0.3: &id001
+  saturated-area.area@0.3:
     abs: 0.001
     rel: 0
     why: 'a count of cells (1e-3 each, h = 0.1 in 3D) with density >= 0.999: an arbitrarily small change of one
       cell''s density at the threshold flips it'
-  saturated-area.area@0.6: *id001
+  saturated-area.area@0.6:
+    abs: 0.001
+    rel: 0
+    why: 'a count of cells (1e-3 each, h = 0.1 in 3D) with density >= 0.999: an arbitrarily small change of one
+      cell''s density at the threshold flips it'
   conservation.momentum_drift:
     abs: 1.0e-12
     rel: 0

@@ -19,16 +19,22 @@ tolerance:
       Newton stop at 1e-10 to 1e-12 and every plan is verified to 1e-9, so a value at round-off may move by up to
       1e-9 with another BLAS or back-end release, and 1e-6 relative leaves room for that while a change of any step
       moves the scheme's errors and energies by 1e-3 or more
-  exact.inexact_outputs: &id002
+  exact.inexact_outputs:
     abs: 0
     rel: 0
     why: 'a count (of output times, collisions or steps): it must not change'
-  exact.first_inexact_t: &id001
+  exact.first_inexact_t:
     abs: 1.0e-09
     rel: 0
     why: 'an output time (or -1: none), exact'
-  exact.last_inexact_t: *id001
-  exact.collisions: *id002
+  exact.last_inexact_t:
+    abs: 1.0e-09
+    rel: 0
+    why: 'an output time (or -1: none), exact'
+  exact.collisions:
+    abs: 0
+    rel: 0
+    why: 'a count (of output times, collisions or steps): it must not change'
 cases:
   neighbour-qp-0.02-0.01:
     exact.l1_density@0.3: 2.753362059628728e-06

@@ -1,7 +1,5 @@
 # Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
 # schemelab study studies/convergence-2d-coarse.yaml -o DIR, and say in the commit what moved and why.
-# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
-# schemelab study studies/convergence-2d-coarse.yaml -o DIR, and say in the commit what moved and why.
 study: convergence-2d-coarse
 columns:
 - refinement.l1@0.48
@@ -26,12 +24,16 @@ tolerance:
       at their tolerance, so a value may move by round-off with another BLAS or back-end release, which 1e-6 relative
       allows, while a change of any step moves the distances between resolutions and to the grains by 1e-3 or more;
       checked under -m slow (about 1.5 min)
-  saturated-area.area@0.96: &id001
+  saturated-area.area@0.96:
     abs: 1.44
     rel: 0
     why: 'a count of cells (h^2 each) with density >= 0.999: an arbitrarily small change of one cell''s density
       at the threshold flips it (1.44: one cell of h = 1.2)'
-  saturated-area.max: *id001
+  saturated-area.max:
+    abs: 1.44
+    rel: 0
+    why: 'a count of cells (h^2 each) with density >= 0.999: an arbitrarily small change of one cell''s density
+      at the threshold flips it (1.44: one cell of h = 1.2)'
   conservation.momentum_drift:
     abs: 1.0e-08
     rel: 0

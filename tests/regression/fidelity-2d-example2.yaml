@@ -1,7 +1,5 @@
 # Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
 # schemelab study studies/fidelity-2d-example2.yaml -o DIR, and say in the commit what moved and why.
-# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
-# schemelab study studies/fidelity-2d-example2.yaml -o DIR, and say in the commit what moved and why.
 study: fidelity-2d-example2
 columns:
 - macro-micro.l1_max
@@ -44,14 +42,14 @@ tolerance:
     abs: 9.0
     rel: 0
     why: 'a count of 5 x 5 blocks (9 each at h = 0.6, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
-      small change of one block''s density at the threshold flips it; one block of the coarser grid (four of
-      the finer) for every case, as a tolerance is per column'
+      small change of one block''s density at the threshold flips it; one block of the coarser grid (four of the
+      finer) for every case, as a tolerance is per column'
   macro-micro.saturated_area_micro@1.02:
     abs: 9.0
     rel: 0
     why: 'a count of 5 x 5 blocks (9 each at h = 0.6, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
-      small change of one block''s density at the threshold flips it; one block of the coarser grid (four of
-      the finer) for every case, as a tolerance is per column'
+      small change of one block''s density at the threshold flips it; one block of the coarser grid (four of the
+      finer) for every case, as a tolerance is per column'
   conservation.momentum_drift:
     abs: 1.0e-09
     rel: 1.0e-06

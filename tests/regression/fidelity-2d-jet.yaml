@@ -1,7 +1,5 @@
 # Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
 # schemelab study studies/fidelity-2d-jet.yaml -o DIR, and say in the commit what moved and why.
-# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
-# schemelab study studies/fidelity-2d-jet.yaml -o DIR, and say in the commit what moved and why.
 study: fidelity-2d-jet
 columns:
 - impact-pressure.peak_ratio

@@ -1,7 +1,5 @@
 # Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
 # schemelab study studies/fidelity-2d-squares-grains.yaml -o DIR, and say in the commit what moved and why.
-# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
-# schemelab study studies/fidelity-2d-squares-grains.yaml -o DIR, and say in the commit what moved and why.
 study: fidelity-2d-squares-grains
 columns:
 - macro-micro.l1_max

@@ -1,7 +1,5 @@
 # Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
 # schemelab study studies/paper-example1-micro-coarse.yaml -o DIR, and say in the commit what moved and why.
-# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
-# schemelab study studies/paper-example1-micro-coarse.yaml -o DIR, and say in the commit what moved and why.
 study: paper-example1-micro-coarse
 columns:
 - macro-micro.l1_max

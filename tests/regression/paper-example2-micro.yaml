@@ -1,9 +1,5 @@
 # Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
 # schemelab study studies/paper-example2-micro.yaml -o DIR, and say in the commit what moved and why.
-# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
-# schemelab study studies/paper-example2-micro.yaml -o DIR, and say in the commit what moved and why.
-# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
-# schemelab study studies/paper-example2-micro.yaml -o DIR, and say in the commit what moved and why.
 study: paper-example2-micro
 columns:
 - macro-micro.l1_max

@@ -1,7 +1,5 @@
 # Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
 # schemelab study studies/projector-comparison.yaml -o DIR, and say in the commit what moved and why.
-# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
-# schemelab study studies/projector-comparison.yaml -o DIR, and say in the commit what moved and why.
 study: projector-comparison
 columns:
 - projector-benchmark.densities
@@ -19,11 +17,14 @@ tolerance:
     why: bitwise the same from run to run on one machine; the QP back-ends, Step 3's dual Newton and the grains'
       contact solver stop at their tolerances, so a value may move by round-off with another BLAS or back-end release,
       which 1e-6 relative allows, while a change of any step moves these by 1e-3 or more; checked under -m slow
-  projector-benchmark.densities: &id001
+  projector-benchmark.densities:
     abs: 0
     rel: 0
     why: 'a count (of problems, failures, steps or outputs): it must not change'
-  projector-benchmark.failed: *id001
+  projector-benchmark.failed:
+    abs: 0
+    rel: 0
+    why: 'a count (of problems, failures, steps or outputs): it must not change'
 cases:
   example2-coarse/neighbour-qp:
     projector-benchmark.densities: 10.0

@@ -1,7 +1,5 @@
 # Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
 # schemelab study studies/qp-backends.yaml -o DIR, and say in the commit what moved and why.
-# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
-# schemelab study studies/qp-backends.yaml -o DIR, and say in the commit what moved and why.
 study: qp-backends
 columns:
 - qp-benchmark.problems
@@ -16,11 +14,14 @@ tolerance:
     why: bitwise the same from run to run on one machine; the QP back-ends, Step 3's dual Newton and the grains'
       contact solver stop at their tolerances, so a value may move by round-off with another BLAS or back-end release,
       which 1e-6 relative allows, while a change of any step moves these by 1e-3 or more; checked under -m slow
-  qp-benchmark.problems: &id001
+  qp-benchmark.problems:
     abs: 0
     rel: 0
     why: 'a count (of problems, failures, steps or outputs): it must not change'
-  qp-benchmark.failed: *id001
+  qp-benchmark.failed:
+    abs: 0
+    rel: 0
+    why: 'a count (of problems, failures, steps or outputs): it must not change'
   qp-benchmark.max_gap:
     abs: 1.0e-07
     rel: 0.5
