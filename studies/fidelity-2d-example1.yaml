@@ -7,7 +7,7 @@
 # crescent's alternating rows (issue 14). Every combination runs at the paper's h = 0.3 too since
 # Step 1 poses its QP on working sets of pairs (before, the paper's scheme reached t = 8.8 in 25 min,
 # then its Step 1 QP took 90-106 s per step on the 117 000 pairs of the connected support).
-# Tens of minutes (the grains about 8 min per resolution): python -m pytest -m slow.
+# 38 min with one job (the grains about 3 min per resolution): python -m pytest -m slow.
 title: "Example 1: Step 3 x Step 4 combinations against the grains, h = 1.2, 0.6 and 0.3"
 base: paper-example1-coarse.yaml
 cases:

@@ -1,0 +1,871 @@
+# Regression baseline: rewrite with python -m schemelab.study.baseline DIR --write after running
+# schemelab study studies/fidelity-2d-example1.yaml -o DIR, and say in the commit what moved and why.
+study: fidelity-2d-example1
+columns:
+- macro-micro.l1_max
+- macro-micro.w2_max
+- macro-micro.l1@12
+- macro-micro.w2@12
+- macro-micro.kinetic_energy_macro@12
+- macro-micro.kinetic_energy_micro@12
+- macro-micro.saturated_area_macro@12
+- macro-micro.saturated_area_micro@12
+- macro-micro.com_velocity_gap_max
+- macro-micro.outputs
+- conservation.mass_drift
+- conservation.momentum_drift
+- dust.max
+- dust.walls
+- dust.first_t
+- striping.max
+- striping.first_t
+- kinetic-energy.initial
+- kinetic-energy.final
+tolerance:
+  default:
+    abs: 1.0e-09
+    rel: 1.0e-06
+    why: bitwise the same from run to run on one machine; the QP and LP back-ends, Step 3's dual Newton, POT's emd
+      and the grains' contact solver stop at their tolerances, so a value may move by round-off with another release,
+      which 1e-6 relative allows, while a change of any step moves these by 1e-3 or more; checked under -m slow
+      (38 min with one job)
+  macro-micro.outputs:
+    abs: 0
+    rel: 0
+    why: 'a count (of outputs): it must not change'
+  dust.first_t:
+    abs: 1.0e-09
+    rel: 0
+    why: 'an output time (or -1: none), exact'
+  conservation.momentum_drift:
+    abs: 1.0e-09
+    rel: 1.0e-06
+    why: 'round-off where nothing leaves; the dust''s momentum through the walls otherwise (Example 1''s dust reaches
+      them: 0.72 of 157 at h = 0.3), to 1e-6 relative'
+  macro-micro.saturated_area_macro@12:
+    abs: 36.0
+    rel: 0
+    why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+      small change of one block''s density at the threshold flips it; one block of the coarsest grid for every case,
+      as a tolerance is per column'
+  macro-micro.saturated_area_micro@12:
+    abs: 36.0
+    rel: 0
+    why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+      small change of one block''s density at the threshold flips it; one block of the coarsest grid for every case,
+      as a tolerance is per column'
+  striping.first_t:
+    abs: 1.0e-09
+    rel: 0
+    why: 'an output time (or -1: none), exact'
+cases:
+  h1.2/macro/paper:
+    macro-micro.l1_max: 107.26898229994015
+    macro-micro.w2_max: 2.7710600670857826
+    macro-micro.l1@12: 102.94242861770634
+    macro-micro.w2@12: 2.7710600670857826
+    macro-micro.kinetic_energy_macro@12: 119.99411456968643
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.01059691356714e-15
+    conservation.momentum_drift: 0.04566893214223455
+    dust.max: 0.0
+    dust.walls: 4.884981308350689e-15
+    dust.first_t: -1.0
+    striping.max: 0.0789414538313878
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 119.99411456968643
+  h1.2/macro/averaged:
+    macro-micro.l1_max: 120.1053385637195
+    macro-micro.w2_max: 3.01642583874697
+    macro-micro.l1@12: 119.79620527521293
+    macro-micro.w2@12: 3.01642583874697
+    macro-micro.kinetic_energy_macro@12: 114.61956843860476
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.288963408765314e-15
+    conservation.momentum_drift: 0.2915181650661225
+    dust.max: 0.0
+    dust.walls: 4.9960036108132044e-15
+    dust.first_t: -1.0
+    striping.max: 0.021780193561361644
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 114.61956843860476
+  h1.2/macro/subcell:
+    macro-micro.l1_max: 153.4372474131202
+    macro-micro.w2_max: 3.6889889767944264
+    macro-micro.l1@12: 149.135386263913
+    macro-micro.w2@12: 3.6889889767944264
+    macro-micro.kinetic_energy_macro@12: 143.65922111760045
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.01059691356714e-15
+    conservation.momentum_drift: 7.477126654924291
+    dust.max: 0.0
+    dust.walls: 4.9960036108132044e-15
+    dust.first_t: -1.0
+    striping.max: 0.02216982790091205
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 143.65922111760045
+  h1.2/macro/4-neighbours:
+    macro-micro.l1_max: 128.90908187797228
+    macro-micro.w2_max: 3.1276425005913007
+    macro-micro.l1@12: 128.90908187797228
+    macro-micro.w2@12: 3.1276425005913007
+    macro-micro.kinetic_energy_macro@12: 120.02720492754642
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.01059691356714e-15
+    conservation.momentum_drift: 0.06339116752337759
+    dust.max: 0.0
+    dust.walls: 4.884981308350689e-15
+    dust.first_t: -1.0
+    striping.max: 0.08088283685221358
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 120.02720492754642
+  h1.2/macro/com:
+    macro-micro.l1_max: 107.23548813642255
+    macro-micro.w2_max: 2.770444228445567
+    macro-micro.l1@12: 102.88291927760392
+    macro-micro.w2@12: 2.770444228445567
+    macro-micro.kinetic_energy_macro@12: 119.94919559515832
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.01059691356714e-15
+    conservation.momentum_drift: 1.719513440773257e-11
+    dust.max: 0.0
+    dust.walls: 4.9960036108132044e-15
+    dust.first_t: -1.0
+    striping.max: 0.07892566284871427
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 119.94919559515832
+  h1.2/macro/com-averaged:
+    macro-micro.l1_max: 119.94204632460355
+    macro-micro.w2_max: 3.0126338057704487
+    macro-micro.l1@12: 119.7500262980104
+    macro-micro.w2@12: 3.0126338057704487
+    macro-micro.kinetic_energy_macro@12: 114.32274293863016
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.288963408765314e-15
+    conservation.momentum_drift: 1.733724275918048e-11
+    dust.max: 0.0
+    dust.walls: 4.9960036108132044e-15
+    dust.first_t: -1.0
+    striping.max: 0.02180792055740225
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 114.32274293863016
+  h1.2/macro/com-subcell:
+    macro-micro.l1_max: 148.26833910755377
+    macro-micro.w2_max: 3.621212178083414
+    macro-micro.l1@12: 148.204497132129
+    macro-micro.w2@12: 3.621212178083414
+    macro-micro.kinetic_energy_macro@12: 132.45508125998686
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 4.871413665968052e-15
+    conservation.momentum_drift: 2.249843606044277e-11
+    dust.max: 0.0
+    dust.walls: 4.884981308350689e-15
+    dust.first_t: -1.0
+    striping.max: 0.022329544759523322
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 132.45508125998686
+  h1.2/macro/com-averaged+ld:
+    macro-micro.l1_max: 75.67882336071202
+    macro-micro.w2_max: 2.2446901802065495
+    macro-micro.l1@12: 75.67882336071202
+    macro-micro.w2@12: 2.2446901802065495
+    macro-micro.kinetic_energy_macro@12: 88.58970772173475
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.008506453473644537
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 3.062031447179919e-15
+    conservation.momentum_drift: 4.462208502131777e-12
+    dust.max: 0.0
+    dust.walls: 3.1086244689504383e-15
+    dust.first_t: -1.0
+    striping.max: 0.06097375677584014
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 88.58970772173475
+  h1.2/macro/com-subcell+ld:
+    macro-micro.l1_max: 139.49069671311844
+    macro-micro.w2_max: 3.3696228037426272
+    macro-micro.l1@12: 137.6683437104311
+    macro-micro.w2@12: 3.3696228037426272
+    macro-micro.kinetic_energy_macro@12: 110.2781032854398
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.008506453473644537
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 3.062031447179919e-15
+    conservation.momentum_drift: 2.3190601171761303e-10
+    dust.max: 0.0
+    dust.walls: 2.886579864025407e-15
+    dust.first_t: -1.0
+    striping.max: 0.01811036935089024
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 110.2781032854398
+  h1.2/macro/neighbour-lp:
+    macro-micro.l1_max: 153.0332095919337
+    macro-micro.w2_max: 3.514326394569151
+    macro-micro.l1@12: 153.0332095919337
+    macro-micro.w2@12: 3.514326394569151
+    macro-micro.kinetic_energy_macro@12: 172.29650741131448
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.06224212837696669
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.288963408765314e-15
+    conservation.momentum_drift: 26.076793548322964
+    dust.max: 5.958866855448937e-05
+    dust.walls: 5.329070518200751e-15
+    dust.first_t: 11.16
+    striping.max: 0.04751376896811186
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 172.29650741131448
+  h1.2/macro/lp-averaged:
+    macro-micro.l1_max: 182.40945344778044
+    macro-micro.w2_max: 3.9998257727302264
+    macro-micro.l1@12: 182.40945344778044
+    macro-micro.w2@12: 3.9998257727302264
+    macro-micro.kinetic_energy_macro@12: 204.55105489259574
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.14256970245715794
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.706513151562576e-15
+    conservation.momentum_drift: 59.40524594941693
+    dust.max: 0.0
+    dust.walls: 5.662137425588298e-15
+    dust.first_t: -1.0
+    striping.max: 0.028475806962221246
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 204.55105489259574
+  h1.2/macro/exact-ot:
+    macro-micro.l1_max: 189.04014256685193
+    macro-micro.w2_max: 3.752401693440423
+    macro-micro.l1@12: 189.04014256685193
+    macro-micro.w2@12: 3.752401693440423
+    macro-micro.kinetic_energy_macro@12: 197.21588790517362
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.13448200607108388
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.680795884756187e-15
+    conservation.momentum_drift: 60.43985560858226
+    dust.max: 0.0
+    dust.walls: 6.661338147750939e-15
+    dust.first_t: -1.0
+    striping.max: 0.05254515048089261
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 197.21588790517362
+  h1.2/macro/exact-ot-averaged:
+    macro-micro.l1_max: 160.91060706439328
+    macro-micro.w2_max: 3.421142010724646
+    macro-micro.l1@12: 160.91060706439328
+    macro-micro.w2@12: 3.421142010724646
+    macro-micro.kinetic_energy_macro@12: 105.2001732736617
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.06839635307114367
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.541612637157099e-15
+    conservation.momentum_drift: 29.200822981513596
+    dust.max: 0.0
+    dust.walls: 6.217248937900877e-15
+    dust.first_t: -1.0
+    striping.max: 0.03459047449619596
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.final: 105.2001732736617
+  h1.2/micro/paper:
+    conservation.mass_drift: 1.3918324759908727e-15
+    conservation.momentum_drift: 1.4495381314135697e-12
+    dust.max: 0.0
+    dust.walls: 0.0
+    dust.first_t: -1.0
+    striping.max: 0.15542674858253736
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.3981633974441
+    kinetic-energy.final: 95.41398343387507
+  h0.6/macro/paper:
+    macro-micro.l1_max: 122.76616537642045
+    macro-micro.w2_max: 1.6726507488236375
+    macro-micro.l1@12: 122.76616537642045
+    macro-micro.w2@12: 1.6726507488236375
+    macro-micro.kinetic_energy_macro@12: 102.47644656585238
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 9.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.019973407148359934
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.402429389590534e-15
+    conservation.momentum_drift: 0.3339182079778233
+    dust.max: 0.0
+    dust.walls: 6.439293542825908e-15
+    dust.first_t: -1.0
+    striping.max: 0.006227037504328818
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 102.47644656585238
+  h0.6/macro/averaged:
+    macro-micro.l1_max: 108.79911533954044
+    macro-micro.w2_max: 1.5550541821777213
+    macro-micro.l1@12: 108.79911533954044
+    macro-micro.w2@12: 1.5550541821777213
+    macro-micro.kinetic_energy_macro@12: 101.6404419017383
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 45.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.01997183314481371
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.541612637190328e-15
+    conservation.momentum_drift: 1.0983917026132417
+    dust.max: 0.0
+    dust.walls: 6.5503158452884236e-15
+    dust.first_t: -1.0
+    striping.max: 0.0066297960102087794
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 101.6404419017383
+  h0.6/macro/subcell:
+    macro-micro.l1_max: 222.8797757087068
+    macro-micro.w2_max: 2.8149982300840697
+    macro-micro.l1@12: 221.63514741441293
+    macro-micro.w2@12: 2.8149982300840697
+    macro-micro.kinetic_energy_macro@12: 161.91201769219947
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 36.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.07586711349851577
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.819979132389917e-15
+    conservation.momentum_drift: 31.04721108168468
+    dust.max: 0.0
+    dust.walls: 6.772360450213455e-15
+    dust.first_t: -1.0
+    striping.max: 0.004099500466740384
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 161.91201769219947
+  h0.6/macro/4-neighbours:
+    macro-micro.l1_max: 136.88273004623463
+    macro-micro.w2_max: 1.8418784952598735
+    macro-micro.l1@12: 136.88273004623463
+    macro-micro.w2@12: 1.8418784952598735
+    macro-micro.kinetic_energy_macro@12: 112.88653722626397
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 36.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.019973407148360156
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.541612637190328e-15
+    conservation.momentum_drift: 0.6211039480199646
+    dust.max: 1.7614803308408194e-05
+    dust.walls: 6.439293542825908e-15
+    dust.first_t: 8.16
+    striping.max: 0.026187873737199475
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 112.88653722626397
+  h0.6/macro/com:
+    macro-micro.l1_max: 122.0263213444459
+    macro-micro.w2_max: 1.667960940050416
+    macro-micro.l1@12: 122.0263213444459
+    macro-micro.w2@12: 1.667960940050416
+    macro-micro.kinetic_energy_macro@12: 101.93084952177752
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 9.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.019973407148359934
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.402429389590534e-15
+    conservation.momentum_drift: 2.0293146744064385e-11
+    dust.max: 0.0
+    dust.walls: 6.439293542825908e-15
+    dust.first_t: -1.0
+    striping.max: 0.00505008238645926
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 101.93084952177752
+  h0.6/macro/com-averaged:
+    macro-micro.l1_max: 107.9460599687174
+    macro-micro.w2_max: 1.545082441693335
+    macro-micro.l1@12: 107.9460599687174
+    macro-micro.w2@12: 1.545082441693335
+    macro-micro.kinetic_energy_macro@12: 100.5839535684463
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 36.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.019973407148360156
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.541612637190328e-15
+    conservation.momentum_drift: 2.1032074992641747e-11
+    dust.max: 0.0
+    dust.walls: 6.5503158452884236e-15
+    dust.first_t: -1.0
+    striping.max: 0.005956005100253154
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 100.5839535684463
+  h0.6/macro/com-subcell:
+    macro-micro.l1_max: 200.09208502680934
+    macro-micro.w2_max: 2.4966093374978247
+    macro-micro.l1@12: 200.09208502680934
+    macro-micro.w2@12: 2.4966093374978247
+    macro-micro.kinetic_energy_macro@12: 120.8041582481703
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 36.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.019973407148360045
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.819979132389917e-15
+    conservation.momentum_drift: 5.447134088909218e-11
+    dust.max: 0.0
+    dust.walls: 6.439293542825908e-15
+    dust.first_t: -1.0
+    striping.max: 0.0033978633789396133
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 120.8041582481703
+  h0.6/macro/com-averaged+ld:
+    macro-micro.l1_max: 103.31506306259716
+    macro-micro.w2_max: 1.3842256900951362
+    macro-micro.l1@12: 103.31506306259716
+    macro-micro.w2@12: 1.3842256900951362
+    macro-micro.kinetic_energy_macro@12: 91.84301680935263
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 72.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.009612280621110483
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 1.3918324759979421e-15
+    conservation.momentum_drift: 1.1368760823706886e-12
+    dust.max: 0.0
+    dust.walls: 1.4432899320127035e-15
+    dust.first_t: -1.0
+    striping.max: 0.00798638324594184
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 91.84301680935263
+  h0.6/macro/com-subcell+ld:
+    macro-micro.l1_max: 197.44497143024552
+    macro-micro.w2_max: 2.2416684276486705
+    macro-micro.l1@12: 197.44497143024552
+    macro-micro.w2@12: 2.2416684276486705
+    macro-micro.kinetic_energy_macro@12: 108.43121044367128
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 45.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.009612280621110483
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 1.1134659807983537e-15
+    conservation.momentum_drift: 3.581537728769702e-11
+    dust.max: 0.0
+    dust.walls: 1.1102230246251565e-15
+    dust.first_t: -1.0
+    striping.max: 0.005891430331510433
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 108.43121044367128
+  h0.6/macro/neighbour-lp:
+    macro-micro.l1_max: 290.3449675041053
+    macro-micro.w2_max: 4.652166586972826
+    macro-micro.l1@12: 290.3449675041053
+    macro-micro.w2@12: 4.652166586972826
+    macro-micro.kinetic_energy_macro@12: 299.92362497102033
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.3450731327523814
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.936967205637398e-10
+    conservation.momentum_drift: 141.14786449404042
+    dust.max: 0.0
+    dust.walls: 5.936967584219133e-10
+    dust.first_t: -1.0
+    striping.max: 0.029149910060139398
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 299.92362497102033
+  h0.6/macro/lp-averaged:
+    macro-micro.l1_max: 376.8555554041467
+    macro-micro.w2_max: 7.274368034861189
+    macro-micro.l1@12: 376.8555554041467
+    macro-micro.w2@12: 7.274368034861189
+    macro-micro.kinetic_energy_macro@12: 550.4246459043179
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 9.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.6347578640426623
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 1.2412913186610143e-08
+    conservation.momentum_drift: 268.3599212220548
+    dust.max: 0.0
+    dust.walls: 1.2412913141801596e-08
+    dust.first_t: -1.0
+    striping.max: 0.015084977784318663
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 550.4246459043179
+  h0.6/macro/exact-ot:
+    macro-micro.l1_max: 379.7585661126377
+    macro-micro.w2_max: 6.103744019616714
+    macro-micro.l1@12: 379.7585661126377
+    macro-micro.w2@12: 6.103744019616714
+    macro-micro.kinetic_energy_macro@12: 439.87266663777484
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.568092164608771
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 0.0046591001031288225
+    conservation.momentum_drift: 242.7482921020903
+    dust.max: 2.0887228234947853e-05
+    dust.walls: 0.004659100103128866
+    dust.first_t: 5.04
+    striping.max: 0.035673442923985846
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 439.87266663777484
+  h0.6/macro/exact-ot-averaged:
+    macro-micro.l1_max: 230.9193565363822
+    macro-micro.w2_max: 3.1615393221008885
+    macro-micro.l1@12: 230.9193565363822
+    macro-micro.w2@12: 3.1615393221008885
+    macro-micro.kinetic_energy_macro@12: 194.17835578911837
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 18.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.12543628279740715
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.1240628943909456e-15
+    conservation.momentum_drift: 51.452470839072156
+    dust.max: 0.0
+    dust.walls: 6.106226635438361e-15
+    dust.first_t: -1.0
+    striping.max: 0.03197446806563133
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 194.17835578911837
+  h0.6/micro/paper:
+    conservation.mass_drift: 1.252649228391784e-15
+    conservation.momentum_drift: 1.165395407391453e-12
+    dust.max: 0.0
+    dust.walls: 0.0
+    dust.first_t: -1.0
+    striping.max: 0.3127399407358867
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.3981633974456
+    kinetic-energy.final: 96.6974215489423
+  h0.3/macro/paper:
+    macro-micro.l1_max: 130.00931460071274
+    macro-micro.w2_max: 1.0300289342155156
+    macro-micro.l1@12: 130.00931460071274
+    macro-micro.w2@12: 1.0300289342155156
+    macro-micro.kinetic_energy_macro@12: 100.83665101824441
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 92.25
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013181534742762402
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.9591623799543625e-15
+    conservation.momentum_drift: 0.7247132632480158
+    dust.max: 2.0781184529459677e-06
+    dust.walls: 6.994405055138486e-15
+    dust.first_t: 8.04
+    striping.max: 0.006796272198277518
+    striping.first_t: 1.2
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 100.83665101824441
+  h0.3/macro/averaged:
+    macro-micro.l1_max: 120.12001319340769
+    macro-micro.w2_max: 0.9842637893179601
+    macro-micro.l1@12: 120.03172192871564
+    macro-micro.w2@12: 0.9842637893179601
+    macro-micro.kinetic_energy_macro@12: 99.90542508665433
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 92.25
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013555598487187515
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.9591623799543625e-15
+    conservation.momentum_drift: 1.9305928376253938
+    dust.max: 0.0
+    dust.walls: 6.994405055138486e-15
+    dust.first_t: -1.0
+    striping.max: 0.010557611702740657
+    striping.first_t: 2.4
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 99.90542508665433
+  h0.3/macro/subcell:
+    macro-micro.l1_max: 282.4891413093294
+    macro-micro.w2_max: 2.758870720450887
+    macro-micro.l1@12: 282.4891413093294
+    macro-micro.w2@12: 2.758870720450887
+    macro-micro.kinetic_energy_macro@12: 192.21362704525342
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 76.5
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.14943342932895765
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 8.350994855945236e-15
+    conservation.momentum_drift: 61.09842335836214
+    dust.max: 0.0
+    dust.walls: 8.326672684688674e-15
+    dust.first_t: -1.0
+    striping.max: 0.0012881361287184223
+    striping.first_t: 3.5999999999999996
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 192.21362704525342
+  h0.3/macro/4-neighbours:
+    macro-micro.l1_max: 130.48908689194366
+    macro-micro.w2_max: 1.0685619644923396
+    macro-micro.l1@12: 130.1984544145031
+    macro-micro.w2@12: 1.0685619644923396
+    macro-micro.kinetic_energy_macro@12: 102.53911384429716
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 87.75
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013162913541634125
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 7.237528875152537e-15
+    conservation.momentum_drift: 1.1469973706438727
+    dust.max: 3.903620272600852e-06
+    dust.walls: 6.994405055138486e-15
+    dust.first_t: 9.48
+    striping.max: 0.0106662905869215
+    striping.first_t: 0.48
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 102.53911384429716
+  h0.3/macro/com:
+    macro-micro.l1_max: 127.74049115937325
+    macro-micro.w2_max: 1.020834072024367
+    macro-micro.l1@12: 127.74049115937325
+    macro-micro.w2@12: 1.020834072024367
+    macro-micro.kinetic_energy_macro@12: 100.10499313189314
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 90.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013300941424669921
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.9591623799543625e-15
+    conservation.momentum_drift: 2.0946275375506986e-11
+    dust.max: 3.015043305300268e-06
+    dust.walls: 6.994405055138486e-15
+    dust.first_t: 8.4
+    striping.max: 0.006887496809410217
+    striping.first_t: 1.2
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 100.10499313189314
+  h0.3/macro/com-averaged:
+    macro-micro.l1_max: 118.02889520759803
+    macro-micro.w2_max: 0.9747714067468768
+    macro-micro.l1@12: 117.82930476342935
+    macro-micro.w2@12: 0.9747714067468768
+    macro-micro.kinetic_energy_macro@12: 98.21469781475008
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 92.25
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013300941424668589
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.9591623799543625e-15
+    conservation.momentum_drift: 2.080469158699868e-11
+    dust.max: 0.0
+    dust.walls: 6.994405055138486e-15
+    dust.first_t: -1.0
+    striping.max: 0.009588566191648462
+    striping.first_t: 2.4
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 98.21469781475008
+  h0.3/macro/com-subcell:
+    macro-micro.l1_max: 223.2109085716727
+    macro-micro.w2_max: 1.911461856463647
+    macro-micro.l1@12: 223.2109085716727
+    macro-micro.w2@12: 1.911461856463647
+    macro-micro.kinetic_energy_macro@12: 115.60897096660037
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 72.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013300941424669421
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 7.794261865548886e-15
+    conservation.momentum_drift: 2.285863930615843e-11
+    dust.max: 0.0
+    dust.walls: 7.66053886991358e-15
+    dust.first_t: -1.0
+    striping.max: 0.0012168219447886116
+    striping.first_t: 3.7199999999999998
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 115.60897096660037
+  h0.3/macro/com-averaged+ld:
+    macro-micro.l1_max: 133.7901830427723
+    macro-micro.w2_max: 1.0101066749772636
+    macro-micro.l1@12: 133.7901830427723
+    macro-micro.w2@12: 1.0101066749772636
+    macro-micro.kinetic_energy_macro@12: 94.13000690275364
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 112.5
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.010418842297443748
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 9.60364408433702e-15
+    conservation.momentum_drift: 7.145264793567194e-12
+    dust.max: 0.0
+    dust.walls: 9.658940314238862e-15
+    dust.first_t: -1.0
+    striping.max: 0.013476632777921034
+    striping.first_t: 0.36
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 94.13000690275364
+  h0.3/macro/com-subcell+ld:
+    macro-micro.l1_max: 224.30833229075154
+    macro-micro.w2_max: 1.8735173788495019
+    macro-micro.l1@12: 224.30833229075154
+    macro-micro.w2@12: 1.8735173788495019
+    macro-micro.kinetic_energy_macro@12: 110.89020776767694
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 92.25
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.01041884229744347
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 2.783664951981745e-15
+    conservation.momentum_drift: 7.801212268355797e-12
+    dust.max: 0.0
+    dust.walls: 2.7755575615628914e-15
+    dust.first_t: -1.0
+    striping.max: 0.0012867551235699784
+    striping.first_t: 0.36
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 110.89020776767694
+  h0.3/macro/neighbour-lp:
+    macro-micro.l1_max: 600.8504359461414
+    macro-micro.w2_max: 14.059330651653
+    macro-micro.l1@12: 600.8504359461414
+    macro-micro.w2@12: 14.059330651653
+    macro-micro.kinetic_energy_macro@12: 1498.901875856986
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 2.25
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 1.518216922198419
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 0.00024411195326214845
+    conservation.momentum_drift: 620.1869917427827
+    dust.max: 0.0
+    dust.walls: 0.0002441119532621272
+    dust.first_t: -1.0
+    striping.max: 0.015531361341056876
+    striping.first_t: 0.48
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 1498.901875856986
+  h0.3/macro/lp-averaged:
+    macro-micro.l1_max: 449.01404547714833
+    macro-micro.w2_max: 7.8879070361760295
+    macro-micro.l1@12: 449.01404547714833
+    macro-micro.w2@12: 7.8879070361760295
+    macro-micro.kinetic_energy_macro@12: 845.9892097630329
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 49.5
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.9294990457563345
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 1.6841172959489557e-14
+    conservation.momentum_drift: 385.10293352605936
+    dust.max: 0.0
+    dust.walls: 1.687538997430238e-14
+    dust.first_t: -1.0
+    striping.max: 0.005632671622573539
+    striping.first_t: 0.6
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 845.9892097630329
+  h0.3/macro/exact-ot:
+    macro-micro.l1_max: 586.1920712667145
+    macro-micro.w2_max: 15.655196115960846
+    macro-micro.l1@12: 586.1920712667145
+    macro-micro.w2@12: 15.655196115960846
+    macro-micro.kinetic_energy_macro@12: 1557.2295870838527
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 2.25
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 1.4924509244932678
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 0.007815027748542371
+    conservation.momentum_drift: 616.1333411215722
+    dust.max: 0.0
+    dust.walls: 0.00781502774854237
+    dust.first_t: -1.0
+    striping.max: 0.02420308904205636
+    striping.first_t: 0.48
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 1557.2295870838527
+  h0.3/macro/exact-ot-averaged:
+    macro-micro.l1_max: 325.45425254085234
+    macro-micro.w2_max: 6.055496760425529
+    macro-micro.l1@12: 325.45425254085234
+    macro-micro.w2@12: 6.055496760425529
+    macro-micro.kinetic_energy_macro@12: 562.0841453793108
+    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.saturated_area_macro@12: 24.75
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.5181412714860699
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 1.4193072490669324e-10
+    conservation.momentum_drift: 211.72643662662827
+    dust.max: 0.0
+    dust.walls: 1.419306894234751e-10
+    dust.first_t: -1.0
+    striping.max: 0.023321497599912526
+    striping.first_t: 0.6
+    kinetic-energy.initial: 785.3981633974479
+    kinetic-energy.final: 562.0841453793108
+  h0.3/micro/paper:
+    conservation.mass_drift: 1.531015723589955e-15
+    conservation.momentum_drift: 2.245330140629044e-12
+    dust.max: 0.0
+    dust.walls: 0.0
+    dust.first_t: -1.0
+    striping.max: 0.6481943922008461
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.3981633974423
+    kinetic-energy.final: 97.36996095034753
