@@ -12,7 +12,6 @@ import numpy as np
 
 from schemelab import backends, hookimpl
 from schemelab_plugins.congestion.neighbour_problem import NeighbourProjection
-from schemelab.options import option
 
 
 class NeighbourLPProjection(NeighbourProjection):

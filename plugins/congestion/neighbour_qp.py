@@ -22,7 +22,6 @@ from schemelab import backends, hookimpl
 from schemelab.errors import SolverError
 from schemelab_plugins.congestion._dual_newton import RestrictedInfeasible, solve_dual_newton
 from schemelab_plugins.congestion.neighbour_problem import NeedsSlack, NeighbourProjection
-from schemelab.options import option
 
 log = logging.getLogger(__name__)
 

@@ -11,12 +11,14 @@ The first ``warmup`` steps are not timed; the median wall time of the others is 
 
 from __future__ import annotations
 
+import copy
 import math
 import time
 
 import numpy as np
 
 from schemelab import run
+from schemelab_plugins.jobs._bench_grid import STUDIES
 from schemelab_plugins.models.granular.grain_groups import place_group
 
 RADIUS = 0.1
@@ -52,16 +54,15 @@ def time_steps(q, u, half, backend, steps: int, warmup: int, tau: float = 0.003)
 
 
 def example2(backend: str | list[str] | None = None, **granular) -> dict:
-    """The paper's Example 2 with 2 × 5220 discs of radius 0.1 (τ = 0.003) to t = 1, timed, with the
+    """The paper's Example 2 with 2 × 5220 discs of radius 0.1 (τ = 0.003; paper-example2-micro's first
+    seed) to t = 1, timed, with the
     projection's solver chain ``backend`` (the model's default when None) and other ``granular`` options."""
-    solver = ({} if backend is None else {"backend": backend}) | granular
-    config = {"model": "granular", "domain": {"lower": [-40.0, -40.0], "upper": [40.0, 40.0], "h": 0.3},
-              "time": {"tau": 0.003, "t_end": 1.0, "output_every": 0.25},
-              "granular": {"radius": 0.1, "max_fraction": 0.82, **solver, "groups": [
-                  {"shape": "box", "lower": [0.5, -10.0], "upper": [20.5, 10.0], "count": 5220,
-                   "velocity": [-10.0, 0.0], "seed": 1},
-                  {"shape": "box", "lower": [-20.5, -10.0], "upper": [-0.5, 10.0], "count": 5220,
-                   "velocity": [10.0, 0.0], "seed": 2}]}}
+    from schemelab.study.spec import load_study
+
+    micro = next(case for case in load_study(STUDIES / "paper-example2-micro.yaml").cases if case.name == "micro")
+    config = copy.deepcopy(micro.config)
+    config["time"].update(t_end=1.0, output_every=0.25)
+    config["granular"].update(({} if backend is None else {"backend": backend}) | granular)
     start = time.perf_counter()
     result = run(config, progress=False)
     d = result.diagnostics

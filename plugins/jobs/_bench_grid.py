@@ -15,6 +15,7 @@ import multiprocessing
 import queue as queue_module
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
 
@@ -22,37 +23,29 @@ from schemelab import backends
 from schemelab.errors import SolverError
 from schemelab.grid import velocity_of
 from schemelab.steps import Observer, StepContext
+from schemelab.yamlio import read_yaml_file
 from schemelab_plugins.congestion.neighbour_problem import assemble
 from schemelab_plugins.congestion.neighbour_qp import NeighbourQPProjection
 from schemelab_plugins.velocity.pairwise_qp import PairwiseQPVelocityProjection
 
+STUDIES = Path(__file__).resolve().parents[2] / "studies"  # the bench runs from a checkout, as the gallery
 STEPS = ("velocity_projection", "transport", "congestion_projection", "reconstruction")
 
 
 def example2(h: float, t_end: float = 2.0) -> dict:
-    """The paper's Example 2 with the default scheme (the study file's), at cell size ``h``."""
-    return {"domain": {"lower": [-40.0, -40.0], "upper": [40.0, 40.0], "h": h},
-            "time": {"tau": h / 40, "t_end": t_end, "output_every": 0.25},
-            "initial": [{"shape": "box", "lower": [0.5, -10.0], "upper": [20.5, 10.0], "density": 0.5,
-                         "velocity": [-10.0, 0.0]},
-                        {"shape": "box", "lower": [-20.5, -10.0], "upper": [-0.5, 10.0], "density": 0.5,
-                         "velocity": [10.0, 0.0]}],
-            "scheme": {"velocity_projection": {"plugin": "pairwise-qp", "c": 0.1},
-                       "transport": {"plugin": "lagrangian", "outflow": "remove"},
-                       "congestion_projection": {"plugin": "neighbour-qp"},
-                       "reconstruction": {"plugin": "momentum"}}}
+    """The paper's Example 2 with the default scheme (studies/paper-example2.yaml), at cell size ``h``
+    and τ = h/40."""
+    config = read_yaml_file(STUDIES / "paper-example2.yaml", "configuration")
+    config["domain"]["h"] = h
+    config["time"].update(tau=h / 40, t_end=t_end)
+    return config
 
 
-def balls_3d(h: float = 0.1, t_end: float = 0.5) -> dict:
-    """Two balls of density 0.8 and radius 0.6 thrown head-on at ±1 in [-2, 2]³ (studies/collision-3d.yaml's
-    head-on case), τ = h/4 (τ|v|/h = 1/4 as in Example 2), with the recommended combination."""
-    return {"domain": {"lower": [-2.0] * 3, "upper": [2.0] * 3, "h": h},
-            "time": {"tau": h / 4, "t_end": t_end, "output_every": 0.1},
-            "initial": [{"shape": "disc", "center": [-0.7, 0.0, 0.0], "radius": 0.6, "density": 0.8,
-                         "velocity": [1.0, 0.0, 0.0]},
-                        {"shape": "disc", "center": [0.7, 0.0, 0.0], "radius": 0.6, "density": 0.8,
-                         "velocity": [-1.0, 0.0, 0.0]}],
-            "scheme": {"preset": "recommended"}}
+def balls_3d() -> dict:
+    """Two balls of density 0.8 and radius 0.6 thrown head-on at ±1 in [-2, 2]³, h = 0.1, τ = h/4
+    (τ|v|/h = 1/4 as in Example 2), with the recommended combination: studies/collision-3d.yaml's
+    head-on case."""
+    return read_yaml_file(STUDIES / "collision-3d.yaml", "study")["base"]
 
 
 class _TransportedDensities(Observer):

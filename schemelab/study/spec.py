@@ -37,7 +37,6 @@ from ..errors import ConfigError, PluginNotFound, SchemelabError, did_you_mean
 from ..metrics import Metric
 from ..options import given, option, parse_fields, parse_options, required
 from ..registry import JOB_KIND, METRIC_KIND, get_registry
-from . import jobs
 
 Values = Annotated[dict[str, list[Any]], "a mapping of dotted keys to non-empty lists of values"]
 #: a case: its name, only, and dotted keys of the configuration (checked once applied to the base)
