@@ -328,3 +328,20 @@ def test_next_names_the_case_at_the_following_value_and_orders_come_from_success
     direct = l1_between(common, remap(a.grid, a.at(0.2)[0], common), common, remap(b.grid, b.at(0.2)[0], common))
     assert float(rows[0.02]["refinement.l1@0.2"]) == pytest.approx(direct, rel=1e-12)
     assert "Observed orders" in (tmp_path / "out" / "report.md").read_text()
+
+
+def test_workers_share_the_cores_among_their_blas_threads(monkeypatch):
+    """A study's worker processes get cores // jobs BLAS and OpenMP threads each (OpenBLAS threads spin
+    while they wait, so two workers on two cores would each run two), and a setting of the user's stays."""
+    import os
+
+    from schemelab.study import execute
+
+    monkeypatch.setattr(os, "cpu_count", lambda: 8)
+    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    monkeypatch.setenv("OMP_NUM_THREADS", "3")
+    with execute._threads_per_worker(4):
+        assert os.environ["OPENBLAS_NUM_THREADS"] == "2" and os.environ["OMP_NUM_THREADS"] == "3"
+    assert "OPENBLAS_NUM_THREADS" not in os.environ and os.environ["OMP_NUM_THREADS"] == "3"
+    with execute._threads_per_worker(16):
+        assert os.environ["OPENBLAS_NUM_THREADS"] == "1"

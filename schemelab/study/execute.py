@@ -14,6 +14,7 @@ import os
 import shutil
 import sys
 from collections import Counter
+from contextlib import contextmanager
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,6 +33,7 @@ from .spec import Case, Study, load_study
 
 STUDY_COPY = "study.yaml"
 WORKER_GRACE = 30.0  # seconds a terminated worker has to record its case before it is killed
+THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
 
 @dataclass
@@ -84,15 +86,35 @@ def _end_with_parent(parent: int) -> None:
         threading.Thread(target=watch, daemon=True).start()
 
 
+@contextmanager
+def _threads_per_worker(jobs: int):
+    """The BLAS and OpenMP threads of each worker started inside: the cores shared among the ``jobs``
+    (one each on a machine with as many cores as jobs), unless the user set them. OpenBLAS threads
+    spin while they wait: Example 2 at h = 0.3 took 13-15 s of CPU for 7.6-8.7 s of wall time with
+    two of them, 7.1-8.6 s of CPU with one, so two workers on two cores each ran four threads."""
+    added = [name for name in THREAD_VARIABLES if name not in os.environ]
+    os.environ.update(dict.fromkeys(added, str(max(1, (os.cpu_count() or 1) // jobs))))
+    try:
+        yield
+    finally:
+        for name in added:
+            os.environ.pop(name, None)
+
+
 def _local(cases, output, jobs):
     """Yield ``(case, outcome)`` as cases finish, in ``jobs`` processes (in this one for jobs = 1)."""
     if jobs == 1:
         for case in cases:
             yield case, execute_case(case.job, case.config, str(case_dir(output, case)))
         return
+    with _threads_per_worker(jobs):  # the workers are spawned fresh and read these when they load numpy
+        yield from _pooled(cases, output, jobs)
+
+
+def _pooled(cases, output, jobs):
     pool = ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn"),
                                initializer=_end_with_parent, initargs=(os.getpid(),))
-    finished = False
+    finished, pending = False, {}
     try:
         pending = {pool.submit(worker_case, c.job, c.config, str(case_dir(output, c))): c for c in cases}
         while pending:
