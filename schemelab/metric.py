@@ -30,6 +30,9 @@ class Metric:
     multiple_references: ClassVar[bool] = False
     #: whether a study that names no metrics computes this one (in registration order)
     in_default_study: ClassVar[bool] = False
+    #: raised whenever compute changes what it returns for the same outputs: a study's cached values
+    #: of an earlier revision are computed again (a metric's options and cases are in the cache key)
+    revision: ClassVar[int] = 0
 
     @dataclass
     class Options:

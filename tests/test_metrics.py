@@ -234,3 +234,32 @@ def test_reference_distance_takes_one_time_or_a_list():
     assert parse_options(ReferenceDistance.Options, {"time": [0.5, -2]}, "m")[1] == [
         ("m.time", "got [0.5, -2]; expected output times (t >= 0), or -1 for the last output")]
     assert parse_options(ReferenceDistance.Options, {"coarse_h": 0}, "m")[1] == [("m.coarse_h", "got 0; must be positive")]
+
+
+def test_cloud_velocities_split_the_cells_on_the_line_in_half():
+    """Two mirror-image clouds on a grid with an odd number of cells across [-1, 1] (a column of centres on
+    x = 0, moving at 0): the clouds' velocities are opposite, exactly; counting that column on one side
+    would give 1 and -3/4 here (three columns a side and the middle one)."""
+    from schemelab.grid import Grid
+    from schemelab_plugins.metrics.cloud_velocities import cloud_velocities
+
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 2.0 / 9)  # 9 × 9 cells, the middle column centred on x = 0
+    x = grid.flat_centres[:, 0]
+    rho = np.where(np.abs(x) < 0.8, 1.0, 0.0)[None]
+    momentum = np.zeros((1, grid.size, 2))
+    momentum[0, :, 0] = -np.sign(np.round(x, 12)) * rho[0]  # +1 on the left, -1 on the right, 0 on the line
+    clouds = cloud_velocities(grid, rho, momentum, 0.0)
+    assert clouds["left"][0, 0] == -clouds["right"][0, 0] == pytest.approx(6 / 7, rel=1e-14)
+
+
+def test_a_metric_of_a_new_revision_is_computed_again(tmp_path, monkeypatch):
+    """The cache key of a metric value holds the metric's revision: a cached value computed by an earlier
+    revision of the code is computed again, not reported as if the new code had made it."""
+    from schemelab.study.results import _cache_key
+    from schemelab.study.spec import MetricSpec
+    from schemelab_plugins.metrics.cloud_velocities import CloudVelocities
+
+    spec = MetricSpec("cloud-velocities", CloudVelocities())
+    before = _cache_key(spec, tmp_path, None, [])
+    monkeypatch.setattr(CloudVelocities, "revision", CloudVelocities.revision + 1)
+    assert _cache_key(spec, tmp_path, None, []) != before

@@ -3,7 +3,10 @@
 For two clouds thrown against each other along x (the head-on squares, Example 2): the velocity
 Σ ρu / Σ ρ of the cells with centres left and right of x = ``split``, at the given times, and the
 restitution the separation implies, e_eff = -(u_right - u_left) / (u_right0 - u_left0) (the 1D
-law for two bodies: 1 for an elastic impact, 0 when they stick).
+law for two bodies: 1 for an elastic impact, 0 when they stick). A cell whose centre lies on the
+line counts half on each side: on a grid with an odd number of cells across a symmetric domain
+(Example 2 at h = 0.3 and 0.075) its column sits on x = 0, and counted on one side it made the two
+clouds of a symmetric collision move at 3.598 and -3.544 (h = 0.075, t = 0.96).
 """
 
 from dataclasses import dataclass
@@ -17,17 +20,20 @@ from schemelab.options import option
 
 def cloud_velocities(grid, density, momentum, split: float) -> dict[str, np.ndarray]:
     """Centre-of-mass velocity of the cells left and right of x = split, per output: (n, d) each."""
-    left = grid.flat_centres[:, 0] < split
+    x = grid.flat_centres[:, 0]
+    on_line = np.abs(x - split) <= 1e-6 * grid.h
+    left = np.where(on_line, 0.5, (x < split).astype(float))
     out = {}
-    for side, cells in (("left", left), ("right", ~left)):
-        mass = density[:, cells].sum(axis=1)
-        flow = momentum[:, cells].sum(axis=1)
+    for side, weight in (("left", left), ("right", 1.0 - left)):
+        mass = density @ weight
+        flow = np.einsum("ncd,c->nd", momentum, weight)
         out[side] = np.divide(flow, mass[:, None], out=np.full(flow.shape, np.nan), where=mass[:, None] > 0)
     return out
 
 
 class CloudVelocities(Metric):
     name = "cloud-velocities"
+    revision = 1  # the cells on the line count half on each side
     summary = "centre-of-mass velocity of the mass left and right of x = split, and the restitution it implies"
 
     @dataclass

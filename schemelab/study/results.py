@@ -125,21 +125,22 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
 
 
 def _cache_key(spec: MetricSpec, output: Path, case: Case, references: list[Case]) -> str:
-    """The metric, its options, and the outcomes (case.json) of the case and of its references: a value
+    """The metric (and its revision), its options, and the outcomes (case.json) of the case and of its references: a value
     is computed again when any of them was run again, not only when a reference changes (a value cached
     against an earlier run of the reference was reported beside values of the new one). A metric with
     one reference keeps the key it had before references could be several."""
     def outcome(c: Case | None):
         return None if c is None else outcome_of(output, c)
 
+    revision = {"revision": spec.metric.revision} if spec.metric.revision else {}  # revision 0 keeps the keys it had
     if not spec.metric.multiple_references:
         reference = references[0] if references else None
         return digest({"metric": spec.metric.name, "options": dataclasses.asdict(spec.metric.options),
                        "reference": reference.case_id if reference else None,
-                       "outcomes": [outcome(case), outcome(reference)]})
+                       "outcomes": [outcome(case), outcome(reference)], **revision})
     return digest({"metric": spec.metric.name, "options": dataclasses.asdict(spec.metric.options),
                    "references": [r.case_id for r in references],
-                   "outcomes": [outcome(case), *(outcome(r) for r in references)]})
+                   "outcomes": [outcome(case), *(outcome(r) for r in references)], **revision})
 
 
 def result_rows(study: Study, output: Path, with_reference: bool = True, compute: bool = True) -> list[dict]:
