@@ -65,6 +65,7 @@ metrics:
   - {metric: cloud-velocities, split: 0.0, times: [0.48, 0.96]}
   - kinetic-energy
   - conservation
+  - {metric: symmetry, axes: [0, 1]}
   - wall-time
 report:
   tables:
@@ -76,7 +77,7 @@ report:
       where: {model: macro}
       columns: [geometry, scheme, resolution, saturated-area.area@0.96, saturated-area.max,
                 cloud-velocities.ux_left@0.96, cloud-velocities.ux_right@0.96, kinetic-energy.final,
-                conservation.momentum_drift, wall-time.total]
+                conservation.momentum_drift, symmetry.density, wall-time.total]
   orders:
     - {x: resolution, y: refinement.w2@0.96, group: [geometry, scheme], where: {model: macro},
        title: "Observed orders: W2 between successive resolutions at t = 0.96"}

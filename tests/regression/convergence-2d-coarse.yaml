@@ -16,6 +16,8 @@ columns:
 - kinetic-energy.final
 - conservation.mass_drift
 - conservation.momentum_drift
+- symmetry.density
+- symmetry.momentum
 tolerance:
   default:
     abs: 1.0e-09
@@ -44,6 +46,18 @@ tolerance:
     rel: 1.0e-06
     why: round-off where nothing leaves the domain (the squares, before t = 0.96); Example 2's dust reaches the
       walls from t = 0.87 and its loss is the value, to 1e-6 relative as the default
+  symmetry.density:
+    abs: 1.0e-06
+    rel: 1.0e-06
+    why: the mirror symmetries in x and y of the macroscopic cases hold to round-off amplified by the flow (at most
+      5e-8, the squares at h = 0.3 with the recommended combination), which another BLAS may change by orders of
+      magnitude below 1e-6, while a step that breaks the symmetry does so at O(1e-3) or more; the grains' O(1) asymmetry
+      is their sampling, deterministic
+  symmetry.momentum:
+    abs: 0.01
+    rel: 1.0e-06
+    why: 'as symmetry.density, in momentum per cell (about 1 in the clouds): amplified round-off reaches 2.5e-3
+      (the squares at h = 0.3 with the recommended combination), a broken symmetry O(0.1) or more'
 cases:
   example2/1.2/paper/macro:
     refinement.l1@0.48: 19.241052183900088
@@ -60,6 +74,8 @@ cases:
     kinetic-energy.final: 6557.856244468357
     conservation.mass_drift: 0.0001269141292929987
     conservation.momentum_drift: 4.937844851525501e-13
+    symmetry.density: 1.4210854715202004e-14
+    symmetry.momentum: 1.3500311979441904e-13
   example2/1.2/recommended/macro:
     refinement.l1@0.48: 7.589191499497626
     refinement.w2@0.48: 0.29193257823962565
@@ -75,6 +91,8 @@ cases:
     kinetic-energy.final: 5853.660467950788
     conservation.mass_drift: 8.526512829121201e-16
     conservation.momentum_drift: 1.9654675544494117e-12
+    symmetry.density: 2.4918400676199326e-12
+    symmetry.momentum: 8.482103908136196e-12
   example2/0.6/paper/macro:
     refinement.l1@0.48: 6.460244185900278
     refinement.w2@0.48: 0.2939272520500446
@@ -90,6 +108,8 @@ cases:
     kinetic-energy.final: 6363.917798404244
     conservation.mass_drift: 5.11590769747272e-15
     conservation.momentum_drift: 1.4735327171592196e-12
+    symmetry.density: 5.979661210631093e-13
+    symmetry.momentum: 4.983569112937403e-12
   example2/0.6/paper/grains-example2:
     refinement.l1@0.48: 66.31352468108031
     refinement.w2@0.48: 1.0929987952663356
@@ -105,6 +125,8 @@ cases:
     kinetic-energy.final: 2912.389047113842
     conservation.mass_drift: 5.679209260885244e-16
     conservation.momentum_drift: 1.8174653614602962e-12
+    symmetry.density: 1.2953044272555208
+    symmetry.momentum: 16.992971667698363
   example2/0.6/recommended/macro:
     refinement.l1@0.48: 3.911707943743771
     refinement.w2@0.48: 0.18601733979707077
@@ -120,6 +142,8 @@ cases:
     kinetic-energy.final: 5900.4546519329315
     conservation.mass_drift: 1.4210854715202003e-15
     conservation.momentum_drift: 8.215787173369548e-13
+    symmetry.density: 4.330813485609042e-12
+    symmetry.momentum: 1.6671330982376276e-10
   example2/0.3/paper/macro:
     grains.l1@0.96: 68.1318461876325
     grains.w2@0.96: 1.3563571440388713
@@ -131,6 +155,8 @@ cases:
     kinetic-energy.final: 6593.142509391696
     conservation.mass_drift: 7.543183081253342e-06
     conservation.momentum_drift: 1.3936412418655028e-12
+    symmetry.density: 2.8222979508996104e-12
+    symmetry.momentum: 2.9742430740498094e-11
   example2/0.3/recommended/macro:
     grains.l1@0.96: 60.160913484259744
     grains.w2@0.96: 1.2487491356407543
@@ -142,6 +168,8 @@ cases:
     kinetic-energy.final: 6049.591289231121
     conservation.mass_drift: 1.4210854715201997e-15
     conservation.momentum_drift: 1.6373782077114302e-12
+    symmetry.density: 6.888012382688657e-11
+    symmetry.momentum: 8.611500401656258e-10
   squares/1.2/paper/macro:
     refinement.l1@0.48: 20.235605065710345
     refinement.w2@0.48: 1.1182025856474822
@@ -157,6 +185,8 @@ cases:
     kinetic-energy.final: 7113.347899130085
     conservation.mass_drift: 0.020944955657731593
     conservation.momentum_drift: 1.7102400707820977e-13
+    symmetry.density: 9.2148511043888e-15
+    symmetry.momentum: 8.870681966755001e-14
   squares/1.2/recommended/macro:
     refinement.l1@0.48: 7.113757090386242
     refinement.w2@0.48: 0.34090106633713285
@@ -172,6 +202,8 @@ cases:
     kinetic-energy.final: 8945.42407646005
     conservation.mass_drift: 3.9474596431116675e-16
     conservation.momentum_drift: 7.281692927569398e-13
+    symmetry.density: 4.784783680378268e-13
+    symmetry.momentum: 9.283240842705709e-12
   squares/0.6/paper/macro:
     refinement.l1@0.48: 11.944399053101513
     refinement.w2@0.48: 0.7198064497099714
@@ -187,6 +219,8 @@ cases:
     kinetic-energy.final: 8322.794866991419
     conservation.mass_drift: 0.01092665524800434
     conservation.momentum_drift: 1.6540051831555709e-13
+    symmetry.density: 5.1736392947532295e-14
+    symmetry.momentum: 4.405364961712621e-13
   squares/0.6/paper/grains-squares:
     refinement.l1@0.48: 126.40596898611912
     refinement.w2@0.48: 2.913405088623961
@@ -202,6 +236,8 @@ cases:
     kinetic-energy.final: 192.61343617878984
     conservation.mass_drift: 3.943895320059197e-16
     conservation.momentum_drift: 3.2741809263825415e-13
+    symmetry.density: 1.0749816134565666
+    symmetry.momentum: 8.680225268921543
   squares/0.6/recommended/macro:
     refinement.l1@0.48: 2.896743088145427
     refinement.w2@0.48: 0.2409649654228766
@@ -217,6 +253,8 @@ cases:
     kinetic-energy.final: 9891.12108973693
     conservation.mass_drift: 3.9474596431116675e-16
     conservation.momentum_drift: 3.4724857422022853e-13
+    symmetry.density: 4.9570347826488614e-12
+    symmetry.momentum: 1.137555050156891e-10
   squares/0.3/paper/macro:
     grains.l1@0.96: 233.21386325454208
     grains.w2@0.96: 5.880044371047316
@@ -228,6 +266,8 @@ cases:
     kinetic-energy.final: 9103.361727536752
     conservation.mass_drift: 0.006495925541854951
     conservation.momentum_drift: 8.903724795716053e-13
+    symmetry.density: 2.344241467611141e-11
+    symmetry.momentum: 1.0780060732962227e-09
   squares/0.3/recommended/macro:
     grains.l1@0.96: 239.36547094866
     grains.w2@0.96: 5.981598788817411
@@ -239,3 +279,5 @@ cases:
     kinetic-energy.final: 9802.98459041626
     conservation.mass_drift: 0.007164942657000061
     conservation.momentum_drift: 6.784773791552941e-10
+    symmetry.density: 4.7453648566175843e-08
+    symmetry.momentum: 0.0025136857912152755
