@@ -34,12 +34,13 @@ def test_the_findings_numbers_are_the_baselines():
     stored regression value (tests/regression/<study>.yaml), to the digits quoted; so the page cannot
     drift from what the studies compute (the baselines themselves are checked by test_regression.py)."""
     import math
-    import re
 
     import yaml
 
+    from schemelab.study.baseline import QUOTE
+
     text = (ROOT / "docs" / "findings.md").read_text()
-    quoted = re.findall(r"(-?[0-9][0-9.]*) <!-- baseline: ([\w.-]+)/(\S+)/([^/\s]+) -->", text)  # a case label may hold /
+    quoted = QUOTE.findall(text)
     assert len(quoted) >= 30
     baselines = {}
     for value, study, case, column in quoted:
@@ -48,6 +49,22 @@ def test_the_findings_numbers_are_the_baselines():
         stored = baselines[study]["cases"][case][column]
         digits = len(value.split(".")[1]) if "." in value else 0
         assert math.isclose(round(stored, digits), float(value), abs_tol=1e-12), (study, case, column, stored)
+
+
+def test_quotes_are_rewritten_from_the_baselines_at_their_precision():
+    """``python -m schemelab.study.baseline --quotes FILE`` puts each quoted number back to its baseline's
+    value, with the decimals it was quoted with, and says which changed."""
+    import yaml
+
+    from schemelab.study.baseline import refresh_quotes
+
+    stored = yaml.safe_load((ROOT / "tests" / "regression" / "paper-examples.yaml").read_text())
+    case, values = next(iter(stored["cases"].items()))
+    column, value = next((c, v) for c, v in values.items() if abs(v) > 1e-3)
+    mark = f"<!-- baseline: paper-examples/{case}/{column} -->"
+    text, changed = refresh_quotes(f"W2 {value + 1:.3f} {mark}, then {value:.1f} {mark}.")
+    assert text == f"W2 {value:.3f} {mark}, then {value:.1f} {mark}."
+    assert changed == [f"paper-examples/{case}/{column}: {value + 1:.3f} -> {value:.3f}"]
 
 
 def test_the_gallery_page_is_generated_and_complete(tmp_path):

@@ -236,10 +236,10 @@ def test_reference_distance_takes_one_time_or_a_list():
     assert parse_options(ReferenceDistance.Options, {"coarse_h": 0}, "m")[1] == [("m.coarse_h", "got 0; must be positive")]
 
 
-def test_cloud_velocities_split_the_cells_on_the_line_in_half():
+def test_cloud_velocities_leave_out_the_cells_on_the_line():
     """Two mirror-image clouds on a grid with an odd number of cells across [-1, 1] (a column of centres on
-    x = 0, moving at 0): the clouds' velocities are opposite, exactly; counting that column on one side
-    would give 1 and -3/4 here (three columns a side and the middle one)."""
+    x = 0, holding both clouds' edges and no momentum): the clouds move at +1 and -1, exactly; counting
+    that column on one side would give 1 and -3/4 here (three columns a side and the middle one)."""
     from schemelab.grid import Grid
     from schemelab_plugins.metrics.cloud_velocities import cloud_velocities
 
@@ -249,7 +249,7 @@ def test_cloud_velocities_split_the_cells_on_the_line_in_half():
     momentum = np.zeros((1, grid.size, 2))
     momentum[0, :, 0] = -np.sign(np.round(x, 12)) * rho[0]  # +1 on the left, -1 on the right, 0 on the line
     clouds = cloud_velocities(grid, rho, momentum, 0.0)
-    assert clouds["left"][0, 0] == -clouds["right"][0, 0] == pytest.approx(6 / 7, rel=1e-14)
+    assert clouds["left"][0, 0] == -clouds["right"][0, 0] == 1.0
 
 
 def test_a_metric_of_a_new_revision_is_computed_again(tmp_path, monkeypatch):

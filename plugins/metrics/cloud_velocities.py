@@ -4,9 +4,11 @@ For two clouds thrown against each other along x (the head-on squares, Example 2
 Σ ρu / Σ ρ of the cells with centres left and right of x = ``split``, at the given times, and the
 restitution the separation implies, e_eff = -(u_right - u_left) / (u_right0 - u_left0) (the 1D
 law for two bodies: 1 for an elastic impact, 0 when they stick). A cell whose centre lies on the
-line counts half on each side: on a grid with an odd number of cells across a symmetric domain
-(Example 2 at h = 0.3 and 0.075) its column sits on x = 0, and counted on one side it made the two
-clouds of a symmetric collision move at 3.598 and -3.544 (h = 0.075, t = 0.96).
+line belongs to neither side: it holds both clouds' edges (Example 2's grids at h = 1.2, 0.3 and
+0.075 have an odd number of cells across [-40, 40], so a column sits on x = 0), its average
+velocity is theirs mixed, and counted on one side it made a symmetric collision asymmetric (3.628
+and -3.021 at h = 1.2, t = 0.96); left out, the clouds move at exactly ±10 at t = 0 and opposite
+velocities whenever the flow is symmetric.
 """
 
 from dataclasses import dataclass
@@ -22,18 +24,17 @@ def cloud_velocities(grid, density, momentum, split: float) -> dict[str, np.ndar
     """Centre-of-mass velocity of the cells left and right of x = split, per output: (n, d) each."""
     x = grid.flat_centres[:, 0]
     on_line = np.abs(x - split) <= 1e-6 * grid.h
-    left = np.where(on_line, 0.5, (x < split).astype(float))
     out = {}
-    for side, weight in (("left", left), ("right", 1.0 - left)):
-        mass = density @ weight
-        flow = np.einsum("ncd,c->nd", momentum, weight)
+    for side, cells in (("left", (x < split) & ~on_line), ("right", (x > split) & ~on_line)):
+        mass = density[:, cells].sum(axis=1)
+        flow = momentum[:, cells].sum(axis=1)
         out[side] = np.divide(flow, mass[:, None], out=np.full(flow.shape, np.nan), where=mass[:, None] > 0)
     return out
 
 
 class CloudVelocities(Metric):
     name = "cloud-velocities"
-    revision = 1  # the cells on the line count half on each side
+    revision = 1  # the cells centred on the line belong to neither side
     summary = "centre-of-mass velocity of the mass left and right of x = split, and the restitution it implies"
 
     @dataclass

@@ -70,7 +70,7 @@ def common_outputs(times_a, times_b) -> tuple[np.ndarray, np.ndarray]:
 
 class MacroMicro(Metric):
     name = "macro-micro"
-    revision = 1  # the clouds' velocities count the cells on the split line half on each side
+    revision = 1  # the clouds' velocities leave out the cells centred on the split line
     summary = ("L1 and W2 distances to a granular reference case over time, saturated areas, kinetic energies and "
                "centre-of-mass velocities of each cloud (curves in macro-micro.csv / .png)")
     needs_reference = True

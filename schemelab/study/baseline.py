@@ -13,7 +13,10 @@ A baseline is ``tests/regression/<study>.yaml``::
 
 ``python -m schemelab.study.baseline DIR`` compares a study directory's results.csv with its
 baseline and prints what moved; ``--write`` rewrites the baseline's values (keeping its columns and
-tolerances), for a change that moves them on purpose.
+tolerances), for a change that moves them on purpose. Documentation quotes a stored value as
+``0.973 <!-- baseline: study/case/column -->`` (tests/test_docs.py holds every quote to its
+baseline, to the digits quoted); ``--quotes FILE`` rewrites the quoted numbers of FILE from the
+baselines, at the precision each is quoted to, and prints those that changed.
 """
 
 from __future__ import annotations
@@ -80,16 +83,46 @@ def with_values(rows: list[dict], baseline: dict) -> dict:
     return {**baseline, "cases": cases}
 
 
+QUOTE = re.compile(r"(-?[0-9][0-9.]*) <!-- baseline: ([\w.-]+)/(\S+)/([^/\s]+) -->")  # a case label may hold /
+
+
+def refresh_quotes(text: str) -> tuple[str, list[str]]:
+    """``text`` with every number quoted from a baseline (see the module docstring) replaced by the stored
+    value at the number of decimals quoted, and a line for each that changed."""
+    baselines, changed = {}, []
+
+    def replace(match):
+        value, study, case, column = match.groups()
+        if study not in baselines:
+            baselines[study] = read_yaml_file(baseline_path(study), "baseline")
+        digits = len(value.split(".")[1]) if "." in value else 0
+        now = f"{baselines[study]['cases'][case][column]:.{digits}f}"
+        if now != value:
+            changed.append(f"{study}/{case}/{column}: {value} -> {now}")
+        return match.group(0).replace(value, now, 1)
+
+    return QUOTE.sub(replace, text), changed
+
+
 def baseline_path(study_name: str) -> Path:
     return BASELINES / f"{study_name}.yaml"
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m schemelab.study.baseline", description=__doc__.split("\n")[0])
-    parser.add_argument("directory", help="a study's output directory (its results.csv)")
+    parser.add_argument("directory", nargs="?", help="a study's output directory (its results.csv)")
+    parser.add_argument("--quotes", metavar="FILE", help="rewrite the numbers FILE quotes from the baselines")
     parser.add_argument("--baseline", help="the baseline file (default: tests/regression/<study>.yaml)")
     parser.add_argument("--write", action="store_true", help="rewrite the baseline's values from results.csv")
     args = parser.parse_args(argv)
+    if args.quotes:
+        path = Path(args.quotes)
+        text, changed = refresh_quotes(path.read_text())
+        path.write_text(text)
+        print("\n".join(changed) if changed else f"every number {path} quotes is its baseline's")
+        return 0
+    if args.directory is None:
+        parser.error("give a study's output directory, or --quotes FILE")
     directory = Path(args.directory)
     path = Path(args.baseline) if args.baseline else baseline_path(_study_name(directory))
     baseline = read_yaml_file(path, "baseline")

@@ -69,8 +69,8 @@ cases:
     grains.w2_max: 1.5014666019214158
     saturated-area.area@0.96: 234.72
     saturated-area.max: 266.4
-    cloud-velocities.ux_left@0.96: 3.296825806459688
-    cloud-velocities.ux_right@0.96: -3.2968258064596756
+    cloud-velocities.ux_left@0.96: 3.6277457436108524
+    cloud-velocities.ux_right@0.96: -3.6277457436108445
     kinetic-energy.final: 6557.856244468357
     conservation.mass_drift: 0.0001269141292929987
     conservation.momentum_drift: 4.937844851525501e-13
@@ -86,8 +86,8 @@ cases:
     grains.w2_max: 1.3276863700321369
     saturated-area.area@0.96: 275.03999999999996
     saturated-area.max: 332.64
-    cloud-velocities.ux_left@0.96: 3.1504303490963292
-    cloud-velocities.ux_right@0.96: -3.1504303490963173
+    cloud-velocities.ux_left@0.96: 3.5295777610882864
+    cloud-velocities.ux_right@0.96: -3.5295777610882557
     kinetic-energy.final: 5853.660467950788
     conservation.mass_drift: 8.526512829121201e-16
     conservation.momentum_drift: 1.9654675544494117e-12
@@ -103,8 +103,8 @@ cases:
     grains.w2_max: 1.3757658188126132
     saturated-area.area@0.96: 269.28
     saturated-area.max: 321.12
-    cloud-velocities.ux_left@0.96: 3.5819083661416338
-    cloud-velocities.ux_right@0.96: -3.581908366141647
+    cloud-velocities.ux_left@0.96: 3.581908366141637
+    cloud-velocities.ux_right@0.96: -3.58190836614161
     kinetic-energy.final: 6363.917798404244
     conservation.mass_drift: 5.11590769747272e-15
     conservation.momentum_drift: 1.4735327171592196e-12
@@ -120,8 +120,8 @@ cases:
     grains.w2_max: 3.296220357993916e-08
     saturated-area.area@0.96: 185.4
     saturated-area.max: 195.12
-    cloud-velocities.ux_left@0.96: 2.948702634178146
-    cloud-velocities.ux_right@0.96: -3.0577179715644838
+    cloud-velocities.ux_left@0.96: 2.948702634178142
+    cloud-velocities.ux_right@0.96: -3.0577179715644855
     kinetic-energy.final: 2912.389047113842
     conservation.mass_drift: 5.679209260885244e-16
     conservation.momentum_drift: 1.8174653614602962e-12
@@ -137,8 +137,8 @@ cases:
     grains.w2_max: 1.2549018324235166
     saturated-area.area@0.96: 286.56
     saturated-area.max: 351.36
-    cloud-velocities.ux_left@0.96: 3.3000968835224676
-    cloud-velocities.ux_right@0.96: -3.300096883522479
+    cloud-velocities.ux_left@0.96: 3.300096883522466
+    cloud-velocities.ux_right@0.96: -3.300096883522471
     kinetic-energy.final: 5900.4546519329315
     conservation.mass_drift: 1.4210854715202003e-15
     conservation.momentum_drift: 8.215787173369548e-13
@@ -150,8 +150,8 @@ cases:
     grains.w2_max: 1.3563571440388713
     saturated-area.area@0.96: 282.87
     saturated-area.max: 353.96999999999997
-    cloud-velocities.ux_left@0.96: 3.5597112387826773
-    cloud-velocities.ux_right@0.96: -3.5597112387826555
+    cloud-velocities.ux_left@0.96: 3.665503172206096
+    cloud-velocities.ux_right@0.96: -3.665503172206188
     kinetic-energy.final: 6593.142509391696
     conservation.mass_drift: 7.543183081253342e-06
     conservation.momentum_drift: 1.3936412418655028e-12
@@ -163,8 +163,8 @@ cases:
     grains.w2_max: 1.2487491356407543
     saturated-area.area@0.96: 300.51
     saturated-area.max: 373.05
-    cloud-velocities.ux_left@0.96: 3.409667791594973
-    cloud-velocities.ux_right@0.96: -3.4096677915949662
+    cloud-velocities.ux_left@0.96: 3.510060320914047
+    cloud-velocities.ux_right@0.96: -3.510060320914059
     kinetic-energy.final: 6049.591289231121
     conservation.mass_drift: 1.4210854715201997e-15
     conservation.momentum_drift: 1.6373782077114302e-12
@@ -180,8 +180,8 @@ cases:
     grains.w2_max: 5.241247628344552
     saturated-area.area@0.96: 161.28
     saturated-area.max: 288.0
-    cloud-velocities.ux_left@0.96: 2.239323038078101
-    cloud-velocities.ux_right@0.96: -2.239323038078095
+    cloud-velocities.ux_left@0.96: 2.2393230380781013
+    cloud-velocities.ux_right@0.96: -2.239323038078097
     kinetic-energy.final: 7113.347899130085
     conservation.mass_drift: 0.020944955657731593
     conservation.momentum_drift: 1.7102400707820977e-13
@@ -198,7 +198,7 @@ cases:
     saturated-area.area@0.96: 218.88
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 1.565817695495568
-    cloud-velocities.ux_right@0.96: -1.5658176954955707
+    cloud-velocities.ux_right@0.96: -1.565817695495571
     kinetic-energy.final: 8945.42407646005
     conservation.mass_drift: 3.9474596431116675e-16
     conservation.momentum_drift: 7.281692927569398e-13
@@ -214,8 +214,8 @@ cases:
     grains.w2_max: 5.679320417591136
     saturated-area.area@0.96: 207.35999999999999
     saturated-area.max: 288.0
-    cloud-velocities.ux_left@0.96: 2.1558400333364043
-    cloud-velocities.ux_right@0.96: -2.1558400333364074
+    cloud-velocities.ux_left@0.96: 2.155840033336402
+    cloud-velocities.ux_right@0.96: -2.1558400333364056
     kinetic-energy.final: 8322.794866991419
     conservation.mass_drift: 0.01092665524800434
     conservation.momentum_drift: 1.6540051831555709e-13
@@ -231,8 +231,8 @@ cases:
     grains.w2_max: 0.0
     saturated-area.area@0.96: 156.96
     saturated-area.max: 237.95999999999998
-    cloud-velocities.ux_left@0.96: 0.2386534099517617
-    cloud-velocities.ux_right@0.96: -0.2346382227213855
+    cloud-velocities.ux_left@0.96: 0.2386534099517618
+    cloud-velocities.ux_right@0.96: -0.2346382227213856
     kinetic-energy.final: 192.61343617878984
     conservation.mass_drift: 3.943895320059197e-16
     conservation.momentum_drift: 3.2741809263825415e-13
@@ -248,8 +248,8 @@ cases:
     grains.w2_max: 6.076826151626629
     saturated-area.area@0.96: 246.23999999999998
     saturated-area.max: 288.0
-    cloud-velocities.ux_left@0.96: 1.8046784823323725
-    cloud-velocities.ux_right@0.96: -1.8046784823323765
+    cloud-velocities.ux_left@0.96: 1.804678482332371
+    cloud-velocities.ux_right@0.96: -1.8046784823323723
     kinetic-energy.final: 9891.12108973693
     conservation.mass_drift: 3.9474596431116675e-16
     conservation.momentum_drift: 3.4724857422022853e-13
@@ -261,8 +261,8 @@ cases:
     grains.w2_max: 5.880044371047316
     saturated-area.area@0.96: 240.48
     saturated-area.max: 288.0
-    cloud-velocities.ux_left@0.96: 2.0562596536825604
-    cloud-velocities.ux_right@0.96: -2.0562596536825426
+    cloud-velocities.ux_left@0.96: 2.056259653682562
+    cloud-velocities.ux_right@0.96: -2.056259653682554
     kinetic-energy.final: 9103.361727536752
     conservation.mass_drift: 0.006495925541854951
     conservation.momentum_drift: 8.903724795716053e-13
@@ -274,8 +274,8 @@ cases:
     grains.w2_max: 5.981598788817411
     saturated-area.area@0.96: 264.96
     saturated-area.max: 288.0
-    cloud-velocities.ux_left@0.96: 1.9196987913247616
-    cloud-velocities.ux_right@0.96: -1.91969879148967
+    cloud-velocities.ux_left@0.96: 1.9196987913247614
+    cloud-velocities.ux_right@0.96: -1.9196987914896702
     kinetic-energy.final: 9802.98459041626
     conservation.mass_drift: 0.007164942657000061
     conservation.momentum_drift: 6.784773791552941e-10

@@ -74,7 +74,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.4432729993923199
+    macro-micro.com_velocity_gap_max: 0.4432729993922768
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.4735327171592196e-12
@@ -95,7 +95,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.37110058747874364
+    macro-micro.com_velocity_gap_max: 0.3711005874787001
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.3097176975181509e-12
@@ -116,7 +116,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.185570610239504
+    macro-micro.com_velocity_gap_max: 2.1855706102394725
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.8421709430404005e-15
     conservation.momentum_drift: 1.0313670574434392e-11
@@ -137,7 +137,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.42862979150338587
+    macro-micro.com_velocity_gap_max: 0.4286297915033681
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.9895196601282803e-15
     conservation.momentum_drift: 1.1433343671829712e-11
@@ -158,7 +158,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.4432729993916058
+    macro-micro.com_velocity_gap_max: 0.4432729993915627
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 3.314865420027731e-13
@@ -179,7 +179,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.37110058747871344
+    macro-micro.com_velocity_gap_max: 0.37110058747866903
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.165497557580994e-11
@@ -200,7 +200,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.18557061023941
+    macro-micro.com_velocity_gap_max: 2.1855706102393766
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.7000623958883803e-15
     conservation.momentum_drift: 2.2921287976648747e-12
@@ -221,7 +221,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.28767484603026894
+    macro-micro.com_velocity_gap_max: 0.2876748460302778
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.526512829121201e-16
     conservation.momentum_drift: 8.215787173369548e-13
@@ -242,7 +242,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.019988182833857
+    macro-micro.com_velocity_gap_max: 2.01998818283384
     macro-micro.outputs: 35.0
     conservation.mass_drift: 4.2632564145606005e-16
     conservation.momentum_drift: 3.1107905558633844e-12
@@ -263,7 +263,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 225.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.3933659656162538
+    macro-micro.com_velocity_gap_max: 0.393365965616268
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.242295734817162e-15
     conservation.momentum_drift: 93.35892076687799
@@ -284,7 +284,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.850512053474588
+    macro-micro.com_velocity_gap_max: 1.8505120534745898
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.5265128291212e-15
     conservation.momentum_drift: 327.69677413714277
@@ -305,7 +305,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 225.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.331469629935258
+    macro-micro.com_velocity_gap_max: 1.3314696299352675
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.3073986337985841e-14
     conservation.momentum_drift: 344.56555717367144
@@ -326,7 +326,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 270.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.9048886712660003
+    macro-micro.com_velocity_gap_max: 1.904888671265998
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.5265128291212e-15
     conservation.momentum_drift: 268.1895983732784
@@ -358,7 +358,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.4222341121620903
+    macro-micro.com_velocity_gap_max: 0.4487466193048655
     macro-micro.outputs: 35.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.3936412418655028e-12
@@ -379,7 +379,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.3864962447340541
+    macro-micro.com_velocity_gap_max: 0.41186270503566735
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.552713678800499e-15
     conservation.momentum_drift: 1.310032033427597e-12
@@ -400,7 +400,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 299.25
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.5780341536082352
+    macro-micro.com_velocity_gap_max: 1.61291281896936
     macro-micro.outputs: 35.0
     conservation.mass_drift: 5.400124791776758e-15
     conservation.momentum_drift: 3.929052291693644e-12
@@ -421,7 +421,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.4336230720674301
+    macro-micro.com_velocity_gap_max: 0.4643106933464263
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.67292409029596e-06
     conservation.momentum_drift: 1.0363616863148659e-11
@@ -442,7 +442,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.42223411216298556
+    macro-micro.com_velocity_gap_max: 0.44874661930597437
     macro-micro.outputs: 35.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.309832232911934e-12
@@ -463,7 +463,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.38649624473384137
+    macro-micro.com_velocity_gap_max: 0.4118627050354715
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.694822225952519e-15
     conservation.momentum_drift: 1.4737011264162933e-12
@@ -484,7 +484,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 299.25
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.5780341536082423
+    macro-micro.com_velocity_gap_max: 1.6129128189693644
     macro-micro.outputs: 35.0
     conservation.mass_drift: 5.400124791776758e-15
     conservation.momentum_drift: 6.876139767200726e-12
@@ -505,7 +505,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 283.5
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.2721906649744019
+    macro-micro.com_velocity_gap_max: 0.2933037680127364
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.947598300641398e-16
     conservation.momentum_drift: 1.6373782077114302e-12
@@ -526,7 +526,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 301.5
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.476263882404865
+    macro-micro.com_velocity_gap_max: 1.506629284081583
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.7053025658242394e-15
     conservation.momentum_drift: 1.22791862264264e-11
@@ -547,7 +547,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 191.25
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.6749441235253852
+    macro-micro.com_velocity_gap_max: 1.7302419708712975
     macro-micro.outputs: 35.0
     conservation.mass_drift: 0.00021076993953542442
     conservation.momentum_drift: 264.8487095714374
@@ -568,7 +568,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 294.75
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.7749407314660126
+    macro-micro.com_velocity_gap_max: 1.8235887186658017
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.379164112033317e-15
     conservation.momentum_drift: 220.9503291573619
@@ -589,7 +589,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 148.5
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 2.666355695200269
+    macro-micro.com_velocity_gap_max: 2.719558561383898
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.395424326555483e-06
     conservation.momentum_drift: 538.0148383253529
@@ -610,7 +610,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 231.75
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 4.7709969562006185
+    macro-micro.com_velocity_gap_max: 4.847915446193061
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.1937117960769676e-14
     conservation.momentum_drift: 1151.1644578487371

@@ -65,7 +65,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.5: 2878.464378421334
     macro-micro.saturated_area_macro@1.5: 161.28
     macro-micro.saturated_area_micro@1.5: 230.39999999999998
-    macro-micro.com_velocity_gap_max: 0.8405095830211875
+    macro-micro.com_velocity_gap_max: 0.9721715225396175
     macro-micro.outputs: 11.0
     macro-micro.l1_floor_max: 47.895637009823275
     macro-micro.w2_floor_max: 1.719392897022376
@@ -92,7 +92,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.5: 2878.464378421334
     macro-micro.saturated_area_macro@1.5: 253.44
     macro-micro.saturated_area_micro@1.5: 230.39999999999998
-    macro-micro.com_velocity_gap_max: 0.6029981660196531
+    macro-micro.com_velocity_gap_max: 0.7577332224449305
     macro-micro.outputs: 11.0
     macro-micro.l1_floor_max: 47.895637009823275
     macro-micro.w2_floor_max: 1.719392897022376

@@ -66,7 +66,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.4222341121620903
+    macro-micro.com_velocity_gap_max: 0.4487466193048655
     macro-micro.outputs: 35.0
     macro-micro.l1_floor_max: 28.33008473289739
     macro-micro.w2_floor_max: 0.42912452088265385
@@ -93,7 +93,7 @@ cases:
     macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
     macro-micro.saturated_area_macro@1.02: 283.5
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.2721906649744019
+    macro-micro.com_velocity_gap_max: 0.2933037680127364
     macro-micro.outputs: 35.0
     macro-micro.l1_floor_max: 28.33008473289739
     macro-micro.w2_floor_max: 0.42912452088265385
