@@ -338,7 +338,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.019973407148359934
+    macro-micro.com_velocity_gap_max: 0.019168673115868062
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.402429389590534e-15
     conservation.momentum_drift: 0.3339182079778233
@@ -358,7 +358,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 45.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.01997183314481371
+    macro-micro.com_velocity_gap_max: 0.0191670968812776
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.541612637190328e-15
     conservation.momentum_drift: 1.0983917026132417
@@ -378,7 +378,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.07586711349851577
+    macro-micro.com_velocity_gap_max: 0.07577780304144621
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.819979132389917e-15
     conservation.momentum_drift: 31.04721108168468
@@ -398,7 +398,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.019973407148360156
+    macro-micro.com_velocity_gap_max: 0.019168673115868284
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.541612637190328e-15
     conservation.momentum_drift: 0.6211039480199646
@@ -418,7 +418,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.019973407148359934
+    macro-micro.com_velocity_gap_max: 0.019168673115868062
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.402429389590534e-15
     conservation.momentum_drift: 2.0293146744064385e-11
@@ -438,7 +438,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.019973407148360156
+    macro-micro.com_velocity_gap_max: 0.01916867311586823
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.541612637190328e-15
     conservation.momentum_drift: 2.1032074992641747e-11
@@ -458,7 +458,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.019973407148360045
+    macro-micro.com_velocity_gap_max: 0.019168673115868118
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.819979132389917e-15
     conservation.momentum_drift: 5.447134088909218e-11
@@ -478,7 +478,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 72.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.009612280621110483
+    macro-micro.com_velocity_gap_max: 0.010904679003408413
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.3918324759979421e-15
     conservation.momentum_drift: 1.1368760823706886e-12
@@ -498,7 +498,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 45.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.009612280621110483
+    macro-micro.com_velocity_gap_max: 0.010904679003408413
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.1134659807983537e-15
     conservation.momentum_drift: 3.581537728769702e-11
@@ -518,7 +518,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.3450731327523814
+    macro-micro.com_velocity_gap_max: 0.3449838222953118
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.936967205637398e-10
     conservation.momentum_drift: 141.14786449404042
@@ -538,7 +538,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.6347578640426623
+    macro-micro.com_velocity_gap_max: 0.6346685535855927
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.2412913186610143e-08
     conservation.momentum_drift: 268.3599212220548
@@ -558,7 +558,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.568092164608771
+    macro-micro.com_velocity_gap_max: 0.5680274652442777
     macro-micro.outputs: 101.0
     conservation.mass_drift: 0.0046591001031288225
     conservation.momentum_drift: 242.7482921020903
@@ -578,7 +578,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 18.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.12543628279740715
+    macro-micro.com_velocity_gap_max: 0.1253469723403376
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.1240628943909456e-15
     conservation.momentum_drift: 51.452470839072156
@@ -608,7 +608,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 92.25
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013181534742762402
+    macro-micro.com_velocity_gap_max: 0.013051085242908766
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.9591623799543625e-15
     conservation.momentum_drift: 0.7247132632480158
@@ -628,7 +628,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 92.25
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013555598487187515
+    macro-micro.com_velocity_gap_max: 0.013425567793770354
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.9591623799543625e-15
     conservation.momentum_drift: 1.9305928376253938
@@ -648,7 +648,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 76.5
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.14943342932895765
+    macro-micro.com_velocity_gap_max: 0.14938855365943432
     macro-micro.outputs: 101.0
     conservation.mass_drift: 8.350994855945236e-15
     conservation.momentum_drift: 61.09842335836214
@@ -668,7 +668,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 87.75
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013162913541634125
+    macro-micro.com_velocity_gap_max: 0.013032443193251197
     macro-micro.outputs: 101.0
     conservation.mass_drift: 7.237528875152537e-15
     conservation.momentum_drift: 1.1469973706438727
@@ -688,7 +688,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 90.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013300941424669921
+    macro-micro.com_velocity_gap_max: 0.013170625614027431
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.9591623799543625e-15
     conservation.momentum_drift: 2.0946275375506986e-11
@@ -708,7 +708,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 92.25
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013300941424668589
+    macro-micro.com_velocity_gap_max: 0.013170625614026266
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.9591623799543625e-15
     conservation.momentum_drift: 2.080469158699868e-11
@@ -728,7 +728,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 72.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013300941424669421
+    macro-micro.com_velocity_gap_max: 0.013170625614026987
     macro-micro.outputs: 101.0
     conservation.mass_drift: 7.794261865548886e-15
     conservation.momentum_drift: 2.285863930615843e-11
@@ -748,7 +748,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 112.5
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.010418842297443748
+    macro-micro.com_velocity_gap_max: 0.010828022269602083
     macro-micro.outputs: 101.0
     conservation.mass_drift: 9.60364408433702e-15
     conservation.momentum_drift: 7.145264793567194e-12
@@ -768,7 +768,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 92.25
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.01041884229744347
+    macro-micro.com_velocity_gap_max: 0.010828022269601889
     macro-micro.outputs: 101.0
     conservation.mass_drift: 2.783664951981745e-15
     conservation.momentum_drift: 7.801212268355797e-12
@@ -788,7 +788,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 2.25
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 1.518216922198419
+    macro-micro.com_velocity_gap_max: 1.5181895360004019
     macro-micro.outputs: 101.0
     conservation.mass_drift: 0.00024411195326214845
     conservation.momentum_drift: 620.1869917427827
@@ -808,7 +808,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 49.5
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.9294990457563345
+    macro-micro.com_velocity_gap_max: 0.9294541700868111
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.6841172959489557e-14
     conservation.momentum_drift: 385.10293352605936
@@ -828,7 +828,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 2.25
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 1.4924509244932678
+    macro-micro.com_velocity_gap_max: 1.4923995689315084
     macro-micro.outputs: 101.0
     conservation.mass_drift: 0.007815027748542371
     conservation.momentum_drift: 616.1333411215722
@@ -848,7 +848,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 24.75
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.5181412714860699
+    macro-micro.com_velocity_gap_max: 0.5180963958165465
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.4193072490669324e-10
     conservation.momentum_drift: 211.72643662662827

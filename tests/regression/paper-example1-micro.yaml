@@ -66,7 +66,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 92.25
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.01311638762924422
+    macro-micro.com_velocity_gap_max: 0.013051085242908766
     macro-micro.outputs: 101.0
     macro-micro.l1_floor_max: 120.74546736040996
     macro-micro.w2_floor_max: 0.9441877646761546
@@ -93,7 +93,7 @@ cases:
     macro-micro.kinetic_energy_micro@12: 97.87440732890573
     macro-micro.saturated_area_macro@12: 112.5
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.01062312977979224
+    macro-micro.com_velocity_gap_max: 0.010828022269602083
     macro-micro.outputs: 101.0
     macro-micro.l1_floor_max: 120.74546736040996
     macro-micro.w2_floor_max: 0.9441877646761546
