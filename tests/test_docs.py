@@ -47,8 +47,12 @@ def test_the_findings_numbers_are_the_baselines():
         if study not in baselines:
             baselines[study] = yaml.safe_load((ROOT / "tests" / "regression" / f"{study}.yaml").read_text())
         stored = baselines[study]["cases"][case][column]
-        digits = len(value.split(".")[1]) if "." in value else 0
-        assert math.isclose(round(stored, digits), float(value), abs_tol=1e-12), (study, case, column, stored)
+        if "e" in value:  # scientific notation: the mantissa's digits
+            digits = len(value.split("e")[0].split(".")[1]) if "." in value.split("e")[0] else 0
+            assert f"{stored:.{digits}e}" == value, (study, case, column, stored)
+        else:
+            digits = len(value.split(".")[1]) if "." in value else 0
+            assert math.isclose(round(stored, digits), float(value), abs_tol=1e-12), (study, case, column, stored)
 
 
 def test_quotes_are_rewritten_from_the_baselines_at_their_precision():

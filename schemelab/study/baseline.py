@@ -14,8 +14,8 @@ A baseline is ``tests/regression/<study>.yaml``::
 ``python -m schemelab.study.baseline DIR`` compares a study directory's results.csv with its
 baseline and prints what moved; ``--write`` rewrites the baseline's values (keeping its columns and
 tolerances), for a change that moves them on purpose. Documentation quotes a stored value as
-``0.973 <!-- baseline: study/case/column -->`` (tests/test_docs.py holds every quote to its
-baseline, to the digits quoted); ``--quotes FILE`` rewrites the quoted numbers of FILE from the
+``0.973 <!-- baseline: study/case/column -->`` or ``2.5e-03 <!-- ... -->`` (tests/test_docs.py holds
+every quote to its baseline, to the digits quoted); ``--quotes FILE`` rewrites the quoted numbers of FILE from the
 baselines, at the precision each is quoted to, and prints those that changed.
 """
 
@@ -83,7 +83,14 @@ def with_values(rows: list[dict], baseline: dict) -> dict:
     return {**baseline, "cases": cases}
 
 
-QUOTE = re.compile(r"(-?[0-9][0-9.]*) <!-- baseline: ([\w.-]+)/(\S+)/([^/\s]+) -->")  # a case label may hold /
+QUOTE = re.compile(r"(-?[0-9][0-9.]*(?:e[-+]?[0-9]+)?) <!-- baseline: ([\w.-]+)/(\S+)/([^/\s]+) -->")  # a label may hold /
+
+
+def quoted_as(value: float, quote: str) -> str:
+    """``value`` written as ``quote`` is: the same number of decimals, in scientific notation if it is."""
+    mantissa = quote.split("e")[0]
+    digits = len(mantissa.split(".")[1]) if "." in mantissa else 0
+    return f"{value:.{digits}e}" if "e" in quote else f"{value:.{digits}f}"
 
 
 def refresh_quotes(text: str) -> tuple[str, list[str]]:
@@ -95,8 +102,7 @@ def refresh_quotes(text: str) -> tuple[str, list[str]]:
         value, study, case, column = match.groups()
         if study not in baselines:
             baselines[study] = read_yaml_file(baseline_path(study), "baseline")
-        digits = len(value.split(".")[1]) if "." in value else 0
-        now = f"{baselines[study]['cases'][case][column]:.{digits}f}"
+        now = quoted_as(baselines[study]["cases"][case][column], value)
         if now != value:
             changed.append(f"{study}/{case}/{column}: {value} -> {now}")
         return match.group(0).replace(value, now, 1)

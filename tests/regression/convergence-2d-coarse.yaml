@@ -56,8 +56,8 @@ tolerance:
   symmetry.momentum:
     abs: 0.01
     rel: 1.0e-06
-    why: 'as symmetry.density, in momentum per cell (about 1 in the clouds): amplified round-off reaches 2.5e-3
-      (the squares at h = 0.3 with the recommended combination), a broken symmetry O(0.1) or more'
+    why: "as symmetry.density, in momentum \u03C1v (5 in Example 2's clouds, 10 in the squares'): amplified round-off\
+      \ reaches 2.5e-3 (the squares at h = 0.3 with the recommended combination), a broken symmetry O(0.1) or more"
 cases:
   example2/1.2/paper/macro:
     refinement.l1@0.48: 19.241052183900088
