@@ -90,6 +90,51 @@ def test_the_working_set_poses_only_the_colliding_pairs(rng, monkeypatch):
     np.testing.assert_allclose(posed.velocity, whole.velocity, atol=1e-9)
 
 
+def test_a_cloud_of_dust_is_solved_with_its_cost_scaled():
+    """Step 1's QP on a cloud of dust of the head-on squares at h = 0.075 (the paper's scheme, step 108;
+    128 cells of density 1e-13 to 5e-3, 212 pairs; tests/data/dust-velocity-qp.npz): with its cost
+    divided by its largest weight the default chain solves it and the polish certifies the optimum
+    (unscaled, piqp 0.7.0, Clarabel 0.11.1 and OSQP 1.1.3 each stopped short on it)."""
+    import scipy.sparse as sp
+
+    from schemelab import backends
+
+    data = np.load(os.path.join(os.path.dirname(__file__), "data", "dust-velocity-qp.npz"))
+    G = sp.csr_matrix((data["G_data"], (data["G_row"], data["G_col"])), shape=tuple(data["G_shape"]))
+    weight, h = data["weight"], data["h"]
+    assert weight.max() / weight.min() > 1e9
+    P = sp.diags(weight / weight.max())
+    solution = backends.solve_qp(P, np.zeros(weight.size), G, h, backends=["piqp", "clarabel", "osqp"], what="dust")
+    x, polished = backends.polish_diagonal_qp(P.diagonal(), G, h, solution.x, solution.z, scale=np.abs(h).max())
+    assert polished and (G @ x - h).max() <= 1e-12 * np.abs(h).max()
+
+
+def test_step_1_retries_a_failed_qp_with_its_cost_scaled(rng, monkeypatch):
+    """When every back-end fails on Step 1's QP, the step poses it again with its cost divided by its
+    largest weight, and its result is the optimum; the first attempt keeps the unscaled cost, so a run
+    whose back-ends succeed is unchanged."""
+    import schemelab_plugins.velocity.pairwise_qp as pairwise_qp
+
+    from schemelab.errors import SolverError
+
+    grid = Grid([-1.0, -1.0], [1.0, 1.0], 0.1)
+    density, velocity = random_state(rng, grid)
+    step = PairwiseQPVelocityProjection(qp_options(), grid)
+    expected = step.project(density, velocity, CTX)
+    solve, weights = pairwise_qp.backends.solve_qp, []
+
+    def failing_unscaled(P, *args, **kwargs):
+        weights.append(float(P.diagonal().max()))
+        if len(weights) == 1:
+            raise SolverError("every back-end failed (a test)")
+        return solve(P, *args, **kwargs)
+
+    monkeypatch.setattr(pairwise_qp.backends, "solve_qp", failing_unscaled)
+    retried = step.project(density, velocity, CTX)
+    assert weights[0] == pytest.approx(2 * density.max(), rel=0.5) and weights[1] == pytest.approx(1.0, rel=1e-15)
+    np.testing.assert_allclose(retried.velocity, expected.velocity, atol=1e-9)
+
+
 @pytest.mark.parametrize("dim", [1, 2, 3])
 def test_the_stencil_check_sees_what_the_pair_list_sees(rng, dim):
     """Step 1's first check on shifted grid arrays: the same pairs and the same largest violation as

@@ -203,8 +203,18 @@ class PairwiseQPVelocityProjection(VelocityProjection):
             solution = backends.solve_qp(P, np.zeros(cells.size * d), G, h, backends=self.options.backend,
                                          what="velocity projection QP", ctx=ctx)
         except SolverError as exc:
-            raise SolverError(f"velocity projection at step {ctx.step} (t = {ctx.t:g}) on {cells.size} cells "
-                              f"and {i.size} pairs: {exc}") from None
+            # The back-ends' tolerances are absolute: a cloud of dust (ρ from 1e-13 to 5e-3, the head-on
+            # squares at h = 0.075) failed in piqp, Clarabel and OSQP, and each solves it with the cost
+            # divided by its largest weight (the same minimiser; the polish's certificate is relative).
+            # Only then: scaled, the back-ends stop elsewhere within their tolerances, which moves the
+            # runs whose Step 1 is not polished to an exact optimum.
+            P = P / P.diagonal().max()
+            try:
+                solution = backends.solve_qp(P, np.zeros(cells.size * d), G, h, backends=self.options.backend,
+                                             what="velocity projection QP (cost scaled to 1)", ctx=ctx)
+            except SolverError as scaled:
+                raise SolverError(f"velocity projection at step {ctx.step} (t = {ctx.t:g}) on {cells.size} cells "
+                                  f"and {i.size} pairs: {exc}; {scaled}") from None
         info["backend"] = solution.backend
         delta, polished = solution.x, False
         if self.options.polish:
