@@ -44,3 +44,10 @@ class Job(abc.ABC):
     @abc.abstractmethod
     def execute(cls, config: dict, directory: Path) -> None:
         """Do the case's work, writing its outputs into ``directory``; raise on failure."""
+
+    @classmethod
+    def continues(cls, directory: Path) -> bool:
+        """Whether :meth:`execute` continues the unfinished attempt left in ``directory`` (its outcome,
+        case.json, says how it ended) instead of starting over; the study then keeps the directory, which
+        it otherwise empties. None does by default."""
+        return False

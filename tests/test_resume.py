@@ -101,3 +101,30 @@ def test_resume_continues_further_and_refuses_another_grid(tmp_path):
         schemelab.run(CONFIG_1D, tmp_path, overrides=["domain.h=0.01"], resume=True)
     with pytest.raises(ConfigError, match="no run to resume"):
         schemelab.run(CONFIG_1D, tmp_path / "empty", resume=True)
+
+
+def test_an_interrupted_study_case_continues_from_its_checkpoint(tmp_path):
+    """A study case interrupted by this code continues from its checkpoint (its summary says from which
+    step) and ends bit for bit as an uninterrupted run; interrupted under another commit, it starts over."""
+    import json
+
+    from schemelab.output import write_atomic
+    from schemelab.provenance import code_identity
+    from schemelab.study import run_study
+    from schemelab.study.spec import load_study
+
+    study = tmp_path / "study.yaml"
+    study.write_text(yaml.safe_dump({"title": "resume", "base": CONFIG_1D, "cases": [{"name": "blocks"}],
+                                     "metrics": ["conservation"]}))
+    (case,) = load_study(study).cases
+    directory = tmp_path / "out" / "cases" / case.case_id
+    straight = schemelab.run(case.config, None)
+    for commit, resumed in ((code_identity()["commit"], 100), ("another commit", None)):
+        schemelab.run(case.config, directory, overrides=["time.t_end=0.25"], overwrite=True)  # checkpoint at step 100
+        write_atomic(directory / "case.json", json.dumps({"status": "interrupted", "error": "interrupted (a test)",
+                                                          "wall_time": 1.0, **code_identity(), "commit": commit}))
+        assert run_study(study, tmp_path / "out", jobs=1, progress=False, log=lambda *a: None).ran == 1
+        summary = json.loads((directory / "summary.json").read_text())
+        assert summary["status"] == "completed" and summary["resumed_from_step"] == resumed
+        with xr.open_dataset(directory / "fields.nc") as fields:
+            assert np.array_equal(fields["density"].values, straight.density)

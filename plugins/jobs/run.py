@@ -1,9 +1,19 @@
-"""Job ``run`` (the default): a schemelab run of the case's configuration."""
+"""Job ``run`` (the default): a schemelab run of the case's configuration.
 
+A case whose last attempt was interrupted (Ctrl-C, SIGTERM) by the same code continues from its last
+checkpoint, which gives bit for bit what an uninterrupted run gives (tests/test_resume.py), so that
+an interrupted study of hours loses at most the steps since a case's last checkpoint; a case
+interrupted under other code, or failed, starts over.
+"""
+
+import json
+import shutil
 import warnings
+from pathlib import Path
 
 from schemelab import hookimpl
-from schemelab.errors import SchemelabError
+from schemelab.errors import ConfigError, SchemelabError
+from schemelab.output import DamagedOutput
 from schemelab.job import Job
 
 
@@ -27,9 +37,31 @@ class RunJob(Job):
 
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            result = run(config, directory, progress=False, overwrite=True)
+            result = None
+            if cls.continues(Path(directory)):
+                try:
+                    result = run(config, directory, progress=False, resume=True)
+                except (ConfigError, DamagedOutput):  # refused before any step: start over
+                    shutil.rmtree(directory)
+                    Path(directory).mkdir()
+            if result is None:
+                result = run(config, directory, progress=False, overwrite=True)
         if result.summary["status"] != "completed":
             raise SchemelabError(result.summary["error"])
+
+    @classmethod
+    def continues(cls, directory):
+        """Whether the case in ``directory`` was interrupted by this code (its version and commit) after a
+        checkpoint was written."""
+        from schemelab.provenance import code_identity
+        from schemelab.study.jobs import CASE_FILE
+
+        try:
+            outcome = json.loads((Path(directory) / CASE_FILE).read_text())
+        except (OSError, ValueError):
+            return False
+        return (outcome.get("status") == "interrupted" and (Path(directory) / "checkpoint.npz").is_file()
+                and all(outcome.get(key) == value for key, value in code_identity().items()))
 
 
 @hookimpl

@@ -26,7 +26,7 @@ from ..output import write_atomic
 from ..rundir import claim, output_directory
 from ..runner import sigterm_as_interrupt
 from ..provenance import code_identity
-from .jobs import CASE_FILE, describe_identity, execute_case, identity_of, worker_case
+from .jobs import CASE_FILE, describe_identity, execute_case, identity_of, job_class, worker_case
 from .report import write_report
 from .results import case_dir, outcome_of, result_rows, write_results
 from .spec import Case, Study, load_study
@@ -201,7 +201,7 @@ def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log
                 skipped += 1
                 continue
         directory = case_dir(output, case)
-        if directory.exists():  # a failed or interrupted attempt: start that case afresh
+        if directory.exists() and not job_class(case.job).continues(directory):  # start that case afresh
             shutil.rmtree(directory)
         if case.error is not None:  # invalid configuration: failed without running
             directory.mkdir(parents=True)
