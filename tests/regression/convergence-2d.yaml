@@ -25,8 +25,7 @@ tolerance:
     why: 'bitwise the same from run to run on one machine; Step 3''s dual Newton stops at 1e-12 and the grains''
       contacts at their tolerance, so a value may move by round-off with another BLAS or back-end release, which
       1e-6 relative allows, while a change of any step moves the distances between resolutions and to the grains
-      by 1e-3 or more; checked under -m slow (hours: the h = 0.075 cases take 20 to 60 min each with one job). Example
-      2 only: the head-on squares'' cases are added when the study has completed'
+      by 1e-3 or more; checked under -m slow (hours: the h = 0.075 cases take 20 to 60 min each with one job).'
   saturated-area.area@0.96:
     abs: 1.44
     rel: 0
@@ -248,3 +247,182 @@ cases:
     conservation.momentum_drift: 6.920305285698347e-13
     symmetry.density: 0.006345173350178368
     symmetry.momentum: 0.14170067975145884
+  squares/1.2/paper/macro:
+    refinement.l1@0.48: 20.235605065710345
+    refinement.w2@0.48: 1.1182025856474822
+    refinement.l1@0.96: 31.78868418568701
+    refinement.w2@0.96: 1.0814643324524862
+    grains.l1@0.96: 139.9772785791584
+    grains.w2@0.96: 4.007851148219062
+    grains.w2_max: 4.007851148219062
+    saturated-area.area@0.96: 161.28
+    saturated-area.max: 288.0
+    cloud-velocities.ux_left@0.96: 2.2393230380781013
+    cloud-velocities.ux_right@0.96: -2.239323038078097
+    kinetic-energy.final: 7113.347899130085
+    conservation.mass_drift: 0.020944955657731593
+    conservation.momentum_drift: 1.7102400707820977e-13
+    symmetry.density: 9.2148511043888e-15
+    symmetry.momentum: 8.870681966755001e-14
+  squares/1.2/recommended/macro:
+    refinement.l1@0.48: 7.113757090386242
+    refinement.w2@0.48: 0.34090106633713285
+    refinement.l1@0.96: 18.545119000992887
+    refinement.w2@0.96: 0.6162220973206942
+    grains.l1@0.96: 167.2425592099537
+    grains.w2@0.96: 4.630834355309605
+    grains.w2_max: 4.630834355309605
+    saturated-area.area@0.96: 218.88
+    saturated-area.max: 288.0
+    cloud-velocities.ux_left@0.96: 1.565817695495568
+    cloud-velocities.ux_right@0.96: -1.565817695495571
+    kinetic-energy.final: 8945.42407646005
+    conservation.mass_drift: 3.9474596431116675e-16
+    conservation.momentum_drift: 7.281692927569398e-13
+    symmetry.density: 4.784783680378268e-13
+    symmetry.momentum: 9.283240842705709e-12
+  squares/0.6/paper/macro:
+    refinement.l1@0.48: 11.944399053101513
+    refinement.w2@0.48: 0.7198064497099714
+    refinement.l1@0.96: 12.82296540581683
+    refinement.w2@0.96: 0.6791948243430621
+    grains.l1@0.96: 154.2661854677148
+    grains.w2@0.96: 4.4395451448779015
+    grains.w2_max: 4.4395451448779015
+    saturated-area.area@0.96: 207.35999999999999
+    saturated-area.max: 288.0
+    cloud-velocities.ux_left@0.96: 2.155840033336402
+    cloud-velocities.ux_right@0.96: -2.1558400333364056
+    kinetic-energy.final: 8322.794866991419
+    conservation.mass_drift: 0.01092665524800434
+    conservation.momentum_drift: 1.6540051831555709e-13
+    symmetry.density: 5.1736392947532295e-14
+    symmetry.momentum: 4.405364961712621e-13
+  squares/0.6/recommended/macro:
+    refinement.l1@0.48: 2.896743088145427
+    refinement.w2@0.48: 0.2409649654228766
+    refinement.l1@0.96: 6.897335222345376
+    refinement.w2@0.96: 0.556815564668218
+    grains.l1@0.96: 167.34169259460953
+    grains.w2@0.96: 4.836383354818442
+    grains.w2_max: 4.836383354818442
+    saturated-area.area@0.96: 246.23999999999998
+    saturated-area.max: 288.0
+    cloud-velocities.ux_left@0.96: 1.804678482332371
+    cloud-velocities.ux_right@0.96: -1.8046784823323723
+    kinetic-energy.final: 9891.12108973693
+    conservation.mass_drift: 3.9474596431116675e-16
+    conservation.momentum_drift: 3.4724857422022853e-13
+    symmetry.density: 4.9570347826488614e-12
+    symmetry.momentum: 1.137555050156891e-10
+  squares/0.3/paper/macro:
+    refinement.l1@0.48: 4.5895249306493096
+    refinement.w2@0.48: 0.4218967671908166
+    refinement.l1@0.96: 7.927025711576916
+    refinement.w2@0.96: 0.428011206832927
+    grains.l1@0.96: 158.45822488801008
+    grains.w2@0.96: 4.645904428666446
+    grains.w2_max: 4.645904428666446
+    saturated-area.area@0.96: 240.48
+    saturated-area.max: 288.0
+    cloud-velocities.ux_left@0.96: 2.056259653682562
+    cloud-velocities.ux_right@0.96: -2.056259653682554
+    kinetic-energy.final: 9103.361727536752
+    conservation.mass_drift: 0.006495925541854951
+    conservation.momentum_drift: 8.903724795716053e-13
+    symmetry.density: 2.344241467611141e-11
+    symmetry.momentum: 1.0780060732962227e-09
+  squares/0.3/paper/grains-squares:
+    refinement.l1@0.48: 92.80070185437498
+    refinement.w2@0.48: 2.458287503048393
+    refinement.l1@0.96: 162.04751577619822
+    refinement.w2@0.96: 4.710179594778593
+    grains.l1@0.96: 0.0
+    grains.w2@0.96: 0.0
+    grains.w2_max: 0.0
+    saturated-area.area@0.96: 109.25999999999999
+    saturated-area.max: 222.12
+    cloud-velocities.ux_left@0.96: 1.1988467731434154
+    cloud-velocities.ux_right@0.96: -1.186511240323184
+    kinetic-energy.final: 1086.3199555236424
+    conservation.mass_drift: 9.87154636996851e-16
+    conservation.momentum_drift: 1.6370904631912709e-12
+    symmetry.density: 1.1033808814928836
+    symmetry.momentum: 8.816780834636871
+  squares/0.3/recommended/macro:
+    refinement.l1@0.48: 1.9813337767126593
+    refinement.w2@0.48: 0.1678938265230947
+    refinement.l1@0.96: 1.817357402796205
+    refinement.w2@0.96: 0.2651592838634316
+    grains.l1@0.96: 164.2634105942224
+    grains.w2@0.96: 4.744098554246326
+    grains.w2_max: 4.744098554246326
+    saturated-area.area@0.96: 264.96
+    saturated-area.max: 288.0
+    cloud-velocities.ux_left@0.96: 1.9196987913247614
+    cloud-velocities.ux_right@0.96: -1.9196987914896702
+    kinetic-energy.final: 9802.98459041626
+    conservation.mass_drift: 0.007164942657000061
+    conservation.momentum_drift: 6.784773791552941e-10
+    symmetry.density: 4.7453648566175843e-08
+    symmetry.momentum: 0.0025136857912152755
+  squares/0.15/paper/macro:
+    refinement.l1@0.48: 4.483826986159911
+    refinement.w2@0.48: 0.29865359208120806
+    refinement.l1@0.96: 3.795566188206701
+    refinement.w2@0.96: 0.31208125415396104
+    grains.l1@0.96: 162.04751577619822
+    grains.w2@0.96: 4.710179594778594
+    grains.w2_max: 4.710179594778594
+    saturated-area.area@0.96: 254.88
+    saturated-area.max: 288.0
+    cloud-velocities.ux_left@0.96: 2.0479330787195154
+    cloud-velocities.ux_right@0.96: -2.0479330787194425
+    kinetic-energy.final: 9439.741234848065
+    conservation.mass_drift: 0.006908357622137768
+    conservation.momentum_drift: 1.644840648113909e-11
+    symmetry.density: 2.0924673105326974e-10
+    symmetry.momentum: 1.9855845612148926e-07
+  squares/0.15/recommended/macro:
+    refinement.l1@0.48: 0.5493285332693056
+    refinement.w2@0.48: 0.10873434479199681
+    refinement.l1@0.96: 0.8741655377019282
+    refinement.w2@0.96: 0.200671742663929
+    grains.l1@0.96: 163.3405878871988
+    grains.w2@0.96: 4.724610448344228
+    grains.w2_max: 4.724610448344228
+    saturated-area.area@0.96: 275.94
+    saturated-area.max: 288.0
+    cloud-velocities.ux_left@0.96: 1.9551352993696267
+    cloud-velocities.ux_right@0.96: -1.9551376979428086
+    kinetic-energy.final: 9749.039226553188
+    conservation.mass_drift: 0.008215723421631202
+    conservation.momentum_drift: 0.0003647584228909074
+    symmetry.density: 9.392293952592556e-05
+    symmetry.momentum: 0.6288921158047599
+  squares/0.075/paper/macro:
+    grains.l1@0.96: 163.7772586644029
+    grains.w2@0.96: 4.7171428237064905
+    grains.w2_max: 4.7171428237064905
+    saturated-area.area@0.96: 268.25624999999997
+    saturated-area.max: 288.0
+    cloud-velocities.ux_left@0.96: 2.0020982491569437
+    cloud-velocities.ux_right@0.96: -2.0020982274225707
+    kinetic-energy.final: 9525.06598396357
+    conservation.mass_drift: 0.007694790947031491
+    conservation.momentum_drift: 1.7633423581694285e-05
+    symmetry.density: 0.0037172183965273886
+    symmetry.momentum: 0.03302001906176244
+  squares/0.075/recommended/macro:
+    grains.l1@0.96: 162.83659500845295
+    grains.w2@0.96: 4.710392370953191
+    grains.w2_max: 4.710392370953191
+    saturated-area.area@0.96: 280.051875
+    saturated-area.max: 288.0
+    cloud-velocities.ux_left@0.96: 1.9755819983216847
+    cloud-velocities.ux_right@0.96: -1.9755797349114044
+    kinetic-energy.final: 9677.488478562556
+    conservation.mass_drift: 0.00893451276490451
+    conservation.momentum_drift: 0.0004793257817660216
+    symmetry.density: 0.15333815675582985
+    symmetry.momentum: 2.909279657515924
