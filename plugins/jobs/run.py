@@ -54,14 +54,14 @@ class RunJob(Job):
         """Whether the case in ``directory`` was interrupted by this code (its version and commit) after a
         checkpoint was written."""
         from schemelab.provenance import code_identity
-        from schemelab.study.jobs import CASE_FILE
+        from schemelab.study.jobs import CASE_FILE, identity_of
 
         try:
             outcome = json.loads((Path(directory) / CASE_FILE).read_text())
         except (OSError, ValueError):
             return False
         return (outcome.get("status") == "interrupted" and (Path(directory) / "checkpoint.npz").is_file()
-                and all(outcome.get(key) == value for key, value in code_identity().items()))
+                and identity_of(outcome) == identity_of(code_identity()))
 
 
 @hookimpl
