@@ -15,8 +15,8 @@ A baseline is ``tests/regression/<study>.yaml``::
 baseline and prints what moved; ``--write`` rewrites the baseline's values (keeping its columns and
 tolerances), for a change that moves them on purpose. Documentation quotes a stored value as
 ``0.973 <!-- baseline: study/case/column -->`` or ``2.5e-03 <!-- ... -->`` (tests/test_docs.py holds
-every quote to its baseline, to the digits quoted); ``--quotes FILE`` rewrites the quoted numbers of FILE from the
-baselines, at the precision each is quoted to, and prints those that changed.
+every quote to its baseline, to the digits quoted); ``--quotes FILE`` rewrites the quoted numbers of
+FILE from the baselines, at the precision each is quoted to, and prints those that changed.
 """
 
 from __future__ import annotations
@@ -83,7 +83,8 @@ def with_values(rows: list[dict], baseline: dict) -> dict:
     return {**baseline, "cases": cases}
 
 
-QUOTE = re.compile(r"(-?[0-9][0-9.]*(?:e[-+]?[0-9]+)?) <!-- baseline: ([\w.-]+)/(\S+)/([^/\s]+) -->")  # a label may hold /
+# a number, then its mark: study, case label (which may hold /), column
+QUOTE = re.compile(r"(-?[0-9][0-9.]*(?:e[-+]?[0-9]+)?) <!-- baseline: ([\w.-]+)/(\S+)/([^/\s]+) -->")
 
 
 def quoted_as(value: float, quote: str) -> str:

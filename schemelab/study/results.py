@@ -125,10 +125,10 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
 
 
 def _cache_key(spec: MetricSpec, output: Path, case: Case, references: list[Case]) -> str:
-    """The metric (and its revision), its options, and the outcomes (case.json) of the case and of its references: a value
-    is computed again when any of them was run again, not only when a reference changes (a value cached
-    against an earlier run of the reference was reported beside values of the new one). A metric with
-    one reference keeps the key it had before references could be several."""
+    """The metric (and its revision), its options, and the outcomes (case.json) of the case and of its
+    references: a value is computed again when any of them was run again, not only when a reference
+    changes (a value cached against an earlier run of the reference was reported beside values of the
+    new one). A metric with one reference keeps the key it had before references could be several."""
     def outcome(c: Case | None):
         return None if c is None else outcome_of(output, c)
 
