@@ -37,7 +37,7 @@ def test_the_findings_numbers_are_the_baselines():
 
     import yaml
 
-    from schemelab.study.baseline import QUOTE
+    from schemelab.study.baseline import QUOTE, quoted_as
 
     text = (ROOT / "docs" / "findings.md").read_text()
     quoted = QUOTE.findall(text)
@@ -48,8 +48,7 @@ def test_the_findings_numbers_are_the_baselines():
             baselines[study] = yaml.safe_load((ROOT / "tests" / "regression" / f"{study}.yaml").read_text())
         stored = baselines[study]["cases"][case][column]
         if "e" in value:  # scientific notation: the mantissa's digits
-            digits = len(value.split("e")[0].split(".")[1]) if "." in value.split("e")[0] else 0
-            assert f"{stored:.{digits}e}" == value, (study, case, column, stored)
+            assert quoted_as(stored, value) == value, (study, case, column, stored)
         else:
             digits = len(value.split(".")[1]) if "." in value else 0
             assert math.isclose(round(stored, digits), float(value), abs_tol=1e-12), (study, case, column, stored)

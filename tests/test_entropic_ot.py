@@ -1,5 +1,7 @@
 """entropic-ot: both methods solve the same regularised problem, and tend to exact-ot as ε → 0."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -9,6 +11,7 @@ from schemelab.registry import get_registry
 from schemelab.steps import StepContext
 
 CTX = StepContext(1, 0.0, 0.01)
+ROOT_DATA = Path(__file__).parent / "data"
 
 
 def projector(name, grid, **options):
@@ -63,3 +66,21 @@ def test_non_convergence_is_an_error_with_the_numbers():
     grid, rho = band_1d()
     with pytest.raises(SolverError, match=r"marginals off by .* after \d+ iterations"):
         projector("entropic-ot", grid, epsilon=0.1, max_iterations=3).project(rho, CTX)
+
+
+def test_the_plan_does_not_depend_on_the_blas_threads():
+    """L-BFGS-B's BLAS rounds differently on one and two threads, and a solver stopping at 1e-8 then
+    follows other iterates: on this density (the three-block collision of collisions-1d-projectors at
+    ε = 0.1, captured) it took 141 iterations on one thread and 142 on two, and the study's kinetic
+    energy moved by 4 %. The solver runs on one thread, so the plan is bitwise the same either way."""
+    import scipy.optimize  # noqa: F401 (loads scipy's BLAS, so that threadpool_limits reaches it)
+    from threadpoolctl import threadpool_limits
+
+    data = np.load(ROOT_DATA / "entropic-three-blocks-density.npz")
+    grid = Grid([float(data["lower"])], [float(data["upper"])], float(data["h"]))
+    plans = []
+    for threads in (1, 2):
+        with threadpool_limits(limits=threads, user_api="blas"):
+            plans.append(projector("entropic-ot", grid, epsilon=0.1).project(data["density"], CTX))
+    assert plans[0].info["iterations"] == plans[1].info["iterations"]
+    np.testing.assert_array_equal(plans[0].mass, plans[1].mass)

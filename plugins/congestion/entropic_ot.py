@@ -186,6 +186,7 @@ class EntropicOTProjection(CongestionProjection):
         line search stalls before the columns are within ``tolerance``.
         """
         from scipy.optimize import minimize  # scipy.optimize takes 0.4 s to import
+        from threadpoolctl import threadpool_limits
 
         occupied, shape = np.isfinite(log_a), psi.shape
 
@@ -205,10 +206,13 @@ class EntropicOTProjection(CongestionProjection):
         used = 0
         for _ in range(8):
             objective = centred_at(psi.copy())
-            result = minimize(objective, psi.ravel(), jac=True, method="L-BFGS-B",
-                              bounds=[(None, 0.0)] * psi.size,
-                              options={"maxiter": max(1, budget - used), "maxcor": 20, "gtol": tolerance,
-                                       "ftol": 1e-15})
+            # L-BFGS-B's BLAS rounds differently on 1 and 2 threads; stopping at 1e-8, the iterates then
+            # differ (141 and 142 iterations on one captured density) and a run's kinetic energy by 4 %
+            with threadpool_limits(limits=1, user_api="blas"):
+                result = minimize(objective, psi.ravel(), jac=True, method="L-BFGS-B",
+                                  bounds=[(None, 0.0)] * psi.size,
+                                  options={"maxiter": max(1, budget - used), "maxcor": 20, "gtol": tolerance,
+                                           "ftol": 1e-15})
             psi, used = result.x.reshape(psi.shape), used + result.nit
             if (result.status == 0 and "PROJECTED GRADIENT" in str(result.message)) or used >= budget:
                 break

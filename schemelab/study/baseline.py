@@ -88,10 +88,16 @@ QUOTE = re.compile(r"(-?[0-9][0-9.]*(?:e[-+]?[0-9]+)?) <!-- baseline: ([\w.-]+)/
 
 
 def quoted_as(value: float, quote: str) -> str:
-    """``value`` written as ``quote`` is: the same number of decimals, in scientific notation if it is."""
-    mantissa = quote.split("e")[0]
+    """``value`` written as ``quote`` is: the same number of decimals, in scientific notation if it is
+    (with the exponent's leading zero, ``2.5e-03``, or without, ``2.5e-3``, as in ``quote``)."""
+    mantissa, _, exponent = quote.partition("e")
     digits = len(mantissa.split(".")[1]) if "." in mantissa else 0
-    return f"{value:.{digits}e}" if "e" in quote else f"{value:.{digits}f}"
+    if not exponent:
+        return f"{value:.{digits}f}"
+    written, power = f"{value:.{digits}e}".split("e")
+    sign = "-" if int(power) < 0 else "+" if exponent.startswith("+") else ""
+    width = 2 if exponent.lstrip("+-").startswith("0") else 1
+    return f"{written}e{sign}{abs(int(power)):0{width}d}"
 
 
 def refresh_quotes(text: str) -> tuple[str, list[str]]:

@@ -139,69 +139,69 @@ cases:
     kinetic-energy.ratio: 1.0138075842409828
     kinetic-energy.largest_increase: 0.02829461215723658
   entropic-ot-0.3/three:
-    exact.l1_density@0.3: 0.40092749429640184
-    exact.l1_momentum@0.3: 0.5013048926914684
-    exact.l1_density@0.6: 0.48198734668985027
-    exact.l1_momentum@0.6: 0.36553324409643184
+    exact.l1_density@0.3: 0.40092749436966335
+    exact.l1_momentum@0.3: 0.5013048926846206
+    exact.l1_density@0.6: 0.48198734672555804
+    exact.l1_momentum@0.6: 0.3655332440274965
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05
     exact.last_inexact_t: 0.6
-    exact.momentum_error: 0.16980378525440143
+    exact.momentum_error: 0.16980378510510907
     exact.collisions: 2.0
-    conservation.mass_drift: 0.19092706994468173
-    conservation.momentum_drift: 0.16980378525440154
+    conservation.mass_drift: 0.1909270700164729
+    conservation.momentum_drift: 0.16980378510510918
     kinetic-energy.initial: 0.6
-    kinetic-energy.final: 0.12292338425018075
-    kinetic-energy.ratio: 0.20487230708363457
-    kinetic-energy.largest_increase: 0.012122640909061788
+    kinetic-energy.final: 0.12292338432836518
+    kinetic-energy.ratio: 0.20487230721394198
+    kinetic-energy.largest_increase: 0.012122640913004412
   entropic-ot-0.3/two:
-    exact.l1_density@0.3: 0.2619264165690734
-    exact.l1_momentum@0.3: 0.24968480586334935
-    exact.l1_density@0.6: 0.2845243116737285
-    exact.l1_momentum@0.6: 0.14773197475878744
+    exact.l1_density@0.3: 0.26192641472643635
+    exact.l1_momentum@0.3: 0.24968480720567673
+    exact.l1_density@0.6: 0.2845243058361907
+    exact.l1_momentum@0.6: 0.1477319788594693
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05
     exact.last_inexact_t: 0.6
-    exact.momentum_error: 0.036826659423565694
+    exact.momentum_error: 0.03682665969222723
     exact.collisions: 1.0
-    conservation.mass_drift: 0.111023821991559
-    conservation.momentum_drift: 0.03682665942356572
+    conservation.mass_drift: 0.11102382094757113
+    conservation.momentum_drift: 0.03682665969222726
     kinetic-energy.initial: 0.3
-    kinetic-energy.final: 0.07535459753563906
-    kinetic-energy.ratio: 0.2511819917854635
-    kinetic-energy.largest_increase: 0.017274793785942044
+    kinetic-energy.final: 0.0753545976775126
+    kinetic-energy.ratio: 0.25118199225837534
+    kinetic-energy.largest_increase: 0.017274793706156977
   entropic-ot-0.1/three:
-    exact.l1_density@0.3: 0.19645820852367382
-    exact.l1_momentum@0.3: 0.3903336276773382
-    exact.l1_density@0.6: 0.581619897535575
-    exact.l1_momentum@0.6: 0.38818662809709564
+    exact.l1_density@0.3: 0.19652652729856207
+    exact.l1_momentum@0.3: 0.3906956557284609
+    exact.l1_density@0.6: 0.5815054416651796
+    exact.l1_momentum@0.6: 0.38844983052650917
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05
     exact.last_inexact_t: 0.6
-    exact.momentum_error: 0.37682519424405964
+    exact.momentum_error: 0.3767477285129366
     exact.collisions: 2.0
-    conservation.mass_drift: 0.00361397785343572
-    conservation.momentum_drift: 0.37682519424405975
+    conservation.mass_drift: 0.0036796959342594304
+    conservation.momentum_drift: 0.3767477285129367
     kinetic-energy.initial: 0.6
-    kinetic-energy.final: 0.0035555762186684848
-    kinetic-energy.ratio: 0.005925960364447475
-    kinetic-energy.largest_increase: 0.0007232990327738133
+    kinetic-energy.final: 0.0034260796155196178
+    kinetic-energy.ratio: 0.005710132692532697
+    kinetic-energy.largest_increase: 0.0007241612623377722
   entropic-ot-0.1/two:
-    exact.l1_density@0.3: 0.183845623177895
-    exact.l1_momentum@0.3: 0.33067863057552904
-    exact.l1_density@0.6: 0.45329674540636833
-    exact.l1_momentum@0.6: 0.41092277138459377
+    exact.l1_density@0.3: 0.18384550944413275
+    exact.l1_momentum@0.3: 0.33067852844656787
+    exact.l1_density@0.6: 0.4532955727722572
+    exact.l1_momentum@0.6: 0.4109218596518205
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05
     exact.last_inexact_t: 0.6
-    exact.momentum_error: 0.288774923229563
+    exact.momentum_error: 0.28877482846820257
     exact.collisions: 1.0
-    conservation.mass_drift: 1.390405551304763e-05
-    conservation.momentum_drift: 0.28877492322956305
+    conservation.mass_drift: 1.390430957296888e-05
+    conservation.momentum_drift: 0.28877482846820257
     kinetic-energy.initial: 0.3
-    kinetic-energy.final: 0.20027220829105902
-    kinetic-energy.ratio: 0.6675740276368635
-    kinetic-energy.largest_increase: 0.002825180211210143
+    kinetic-energy.final: 0.2002715445097417
+    kinetic-energy.ratio: 0.6675718150324723
+    kinetic-energy.largest_increase: 0.0028252095050853576
   isotonic-1d/three:
     exact.l1_density@0.3: 0.025870082006671832
     exact.l1_momentum@0.3: 0.017990591387705215

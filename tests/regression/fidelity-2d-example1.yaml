@@ -21,6 +21,7 @@ columns:
 - striping.first_t
 - kinetic-energy.initial
 - kinetic-energy.final
+- dust.max_speed
 tolerance:
   default:
     abs: 1.0e-09
@@ -79,6 +80,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 119.99411456968643
+    dust.max_speed: 1.0000000000000022
   h1.2/macro/averaged:
     macro-micro.l1_max: 120.1053385637195
     macro-micro.w2_max: 3.01642583874697
@@ -99,6 +101,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 114.61956843860476
+    dust.max_speed: 1.0000000000000022
   h1.2/macro/subcell:
     macro-micro.l1_max: 153.4372474131202
     macro-micro.w2_max: 3.6889889767944264
@@ -119,6 +122,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 143.65922111760045
+    dust.max_speed: 1.0000000000000022
   h1.2/macro/4-neighbours:
     macro-micro.l1_max: 128.90908187797228
     macro-micro.w2_max: 3.1276425005913007
@@ -139,6 +143,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 120.02720492754642
+    dust.max_speed: 1.0000000000000022
   h1.2/macro/com:
     macro-micro.l1_max: 107.23548813642255
     macro-micro.w2_max: 2.770444228445567
@@ -159,6 +164,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 119.94919559515832
+    dust.max_speed: 1.0000000000000022
   h1.2/macro/com-averaged:
     macro-micro.l1_max: 119.94204632460355
     macro-micro.w2_max: 3.0126338057704487
@@ -179,6 +185,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 114.32274293863016
+    dust.max_speed: 1.0000000000000022
   h1.2/macro/com-subcell:
     macro-micro.l1_max: 148.26833910755377
     macro-micro.w2_max: 3.621212178083414
@@ -199,6 +206,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 132.45508125998686
+    dust.max_speed: 1.0000000000000022
   h1.2/macro/com-averaged+ld:
     macro-micro.l1_max: 75.67882336071202
     macro-micro.w2_max: 2.2446901802065495
@@ -219,6 +227,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 88.58970772173475
+    dust.max_speed: 1.0000000000000004
   h1.2/macro/com-subcell+ld:
     macro-micro.l1_max: 139.49069671311844
     macro-micro.w2_max: 3.3696228037426272
@@ -239,6 +248,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 110.2781032854398
+    dust.max_speed: 1.0000000000000004
   h1.2/macro/neighbour-lp:
     macro-micro.l1_max: 153.0332095919337
     macro-micro.w2_max: 3.514326394569151
@@ -259,6 +269,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 172.29650741131448
+    dust.max_speed: 1.8565948426346932
   h1.2/macro/lp-averaged:
     macro-micro.l1_max: 182.40945344778044
     macro-micro.w2_max: 3.9998257727302264
@@ -279,6 +290,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 204.55105489259574
+    dust.max_speed: 1.0000000000000022
   h1.2/macro/exact-ot:
     macro-micro.l1_max: 189.04014256685193
     macro-micro.w2_max: 3.752401693440423
@@ -299,6 +311,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 197.21588790517362
+    dust.max_speed: 1.0447474257622953
   h1.2/macro/exact-ot-averaged:
     macro-micro.l1_max: 160.91060706439328
     macro-micro.w2_max: 3.421142010724646
@@ -319,6 +332,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.398163397449
     kinetic-energy.final: 105.2001732736617
+    dust.max_speed: 1.0000000000000022
   h1.2/micro/paper:
     conservation.mass_drift: 1.3918324759908727e-15
     conservation.momentum_drift: 1.4495381314135697e-12
@@ -329,6 +343,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974441
     kinetic-energy.final: 95.41398343387507
+    dust.max_speed: 1.0000000000000002
   h0.6/macro/paper:
     macro-micro.l1_max: 122.76616537642045
     macro-micro.w2_max: 1.6726507488236375
@@ -349,6 +364,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 102.47644656585238
+    dust.max_speed: 1.0000000000000018
   h0.6/macro/averaged:
     macro-micro.l1_max: 108.79911533954044
     macro-micro.w2_max: 1.5550541821777213
@@ -369,6 +385,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 101.6404419017383
+    dust.max_speed: 1.0000000000000018
   h0.6/macro/subcell:
     macro-micro.l1_max: 222.8797757087068
     macro-micro.w2_max: 2.8149982300840697
@@ -389,6 +406,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 161.91201769219947
+    dust.max_speed: 1.0000000000000018
   h0.6/macro/4-neighbours:
     macro-micro.l1_max: 136.88273004623463
     macro-micro.w2_max: 1.8418784952598735
@@ -409,6 +427,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 112.88653722626397
+    dust.max_speed: 2.009159712460595
   h0.6/macro/com:
     macro-micro.l1_max: 122.0263213444459
     macro-micro.w2_max: 1.667960940050416
@@ -429,6 +448,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 101.93084952177752
+    dust.max_speed: 1.0000000000000018
   h0.6/macro/com-averaged:
     macro-micro.l1_max: 107.9460599687174
     macro-micro.w2_max: 1.545082441693335
@@ -449,6 +469,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 100.5839535684463
+    dust.max_speed: 1.0000000000000018
   h0.6/macro/com-subcell:
     macro-micro.l1_max: 200.09208502680934
     macro-micro.w2_max: 2.4966093374978247
@@ -469,6 +490,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 120.8041582481703
+    dust.max_speed: 1.0000000000000018
   h0.6/macro/com-averaged+ld:
     macro-micro.l1_max: 103.31506306259716
     macro-micro.w2_max: 1.3842256900951362
@@ -489,6 +511,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 91.84301680935263
+    dust.max_speed: 1.0000000000000002
   h0.6/macro/com-subcell+ld:
     macro-micro.l1_max: 197.44497143024552
     macro-micro.w2_max: 2.2416684276486705
@@ -509,6 +532,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 108.43121044367128
+    dust.max_speed: 1.0000000000000002
   h0.6/macro/neighbour-lp:
     macro-micro.l1_max: 290.3449675041053
     macro-micro.w2_max: 4.652166586972826
@@ -529,6 +553,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 299.92362497102033
+    dust.max_speed: 1.058028666840631
   h0.6/macro/lp-averaged:
     macro-micro.l1_max: 376.8555554041467
     macro-micro.w2_max: 7.274368034861189
@@ -549,6 +574,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 550.4246459043179
+    dust.max_speed: 1.0000000000000018
   h0.6/macro/exact-ot:
     macro-micro.l1_max: 379.7585661126377
     macro-micro.w2_max: 6.103744019616714
@@ -569,6 +595,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 439.87266663777484
+    dust.max_speed: 2.046536738473678
   h0.6/macro/exact-ot-averaged:
     macro-micro.l1_max: 230.9193565363822
     macro-micro.w2_max: 3.1615393221008885
@@ -589,6 +616,7 @@ cases:
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
     kinetic-energy.final: 194.17835578911837
+    dust.max_speed: 1.0000000000000018
   h0.6/micro/paper:
     conservation.mass_drift: 1.252649228391784e-15
     conservation.momentum_drift: 1.165395407391453e-12
@@ -599,6 +627,7 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974456
     kinetic-energy.final: 96.6974215489423
+    dust.max_speed: 1.0
   h0.3/macro/paper:
     macro-micro.l1_max: 130.00931460071274
     macro-micro.w2_max: 1.0300289342155156
@@ -619,6 +648,7 @@ cases:
     striping.first_t: 1.2
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 100.83665101824441
+    dust.max_speed: 2.1535152270022095
   h0.3/macro/averaged:
     macro-micro.l1_max: 120.12001319340769
     macro-micro.w2_max: 0.9842637893179601
@@ -639,6 +669,7 @@ cases:
     striping.first_t: 2.4
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 99.90542508665433
+    dust.max_speed: 1.0000000000000018
   h0.3/macro/subcell:
     macro-micro.l1_max: 282.4891413093294
     macro-micro.w2_max: 2.758870720450887
@@ -659,6 +690,7 @@ cases:
     striping.first_t: 3.5999999999999996
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 192.21362704525342
+    dust.max_speed: 1.0000000000000018
   h0.3/macro/4-neighbours:
     macro-micro.l1_max: 130.48908689194366
     macro-micro.w2_max: 1.0685619644923396
@@ -679,6 +711,7 @@ cases:
     striping.first_t: 0.48
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 102.53911384429716
+    dust.max_speed: 2.0058381451527167
   h0.3/macro/com:
     macro-micro.l1_max: 127.74049115937325
     macro-micro.w2_max: 1.020834072024367
@@ -699,6 +732,7 @@ cases:
     striping.first_t: 1.2
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 100.10499313189314
+    dust.max_speed: 2.1515706307423224
   h0.3/macro/com-averaged:
     macro-micro.l1_max: 118.02889520759803
     macro-micro.w2_max: 0.9747714067468768
@@ -719,6 +753,7 @@ cases:
     striping.first_t: 2.4
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 98.21469781475008
+    dust.max_speed: 1.0000000000000018
   h0.3/macro/com-subcell:
     macro-micro.l1_max: 223.2109085716727
     macro-micro.w2_max: 1.911461856463647
@@ -739,6 +774,7 @@ cases:
     striping.first_t: 3.7199999999999998
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 115.60897096660037
+    dust.max_speed: 1.0000000000000018
   h0.3/macro/com-averaged+ld:
     macro-micro.l1_max: 133.7901830427723
     macro-micro.w2_max: 1.0101066749772636
@@ -759,6 +795,7 @@ cases:
     striping.first_t: 0.36
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 94.13000690275364
+    dust.max_speed: 1.0000000000000002
   h0.3/macro/com-subcell+ld:
     macro-micro.l1_max: 224.30833229075154
     macro-micro.w2_max: 1.8735173788495019
@@ -779,6 +816,7 @@ cases:
     striping.first_t: 0.36
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 110.89020776767694
+    dust.max_speed: 1.0000000000000002
   h0.3/macro/neighbour-lp:
     macro-micro.l1_max: 600.8504359461414
     macro-micro.w2_max: 14.059330651653
@@ -799,6 +837,7 @@ cases:
     striping.first_t: 0.48
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 1498.901875856986
+    dust.max_speed: 1.0577860429823507
   h0.3/macro/lp-averaged:
     macro-micro.l1_max: 449.01404547714833
     macro-micro.w2_max: 7.8879070361760295
@@ -819,6 +858,7 @@ cases:
     striping.first_t: 0.6
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 845.9892097630329
+    dust.max_speed: 1.0000000000000018
   h0.3/macro/exact-ot:
     macro-micro.l1_max: 586.1920712667145
     macro-micro.w2_max: 15.655196115960846
@@ -839,6 +879,7 @@ cases:
     striping.first_t: 0.48
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 1557.2295870838527
+    dust.max_speed: 1.388690297968118
   h0.3/macro/exact-ot-averaged:
     macro-micro.l1_max: 325.45425254085234
     macro-micro.w2_max: 6.055496760425529
@@ -859,6 +900,7 @@ cases:
     striping.first_t: 0.6
     kinetic-energy.initial: 785.3981633974479
     kinetic-energy.final: 562.0841453793108
+    dust.max_speed: 1.0000000000000018
   h0.3/micro/paper:
     conservation.mass_drift: 1.531015723589955e-15
     conservation.momentum_drift: 2.245330140629044e-12
@@ -869,3 +911,4 @@ cases:
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974423
     kinetic-energy.final: 97.36996095034753
+    dust.max_speed: 1.0

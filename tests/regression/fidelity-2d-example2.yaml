@@ -22,6 +22,7 @@ columns:
 - kinetic-energy.final
 - symmetry.density
 - symmetry.momentum
+- dust.max_speed
 tolerance:
   default:
     abs: 1.0e-09
@@ -86,6 +87,7 @@ cases:
     kinetic-energy.final: 7764.122311529444
     symmetry.density: 7.016609515630989e-13
     symmetry.momentum: 6.199485369506874e-12
+    dust.max_speed: 1.0388118915405364
   h0.6/macro/averaged:
     macro-micro.l1_max: 56.47983970242073
     macro-micro.w2_max: 1.3655454064639194
@@ -107,6 +109,7 @@ cases:
     kinetic-energy.final: 7834.977320201509
     symmetry.density: 5.873079800267078e-14
     symmetry.momentum: 7.441269822550112e-13
+    dust.max_speed: 1.0016463390929697
   h0.6/macro/subcell:
     macro-micro.l1_max: 49.53193662400847
     macro-micro.w2_max: 1.0333948934699493
@@ -128,6 +131,7 @@ cases:
     kinetic-energy.final: 7584.893293635958
     symmetry.density: 7.72715225139109e-14
     symmetry.momentum: 4.802824804528427e-13
+    dust.max_speed: 1.0000000000000013
   h0.6/macro/4-neighbours:
     macro-micro.l1_max: 56.66142349147369
     macro-micro.w2_max: 1.3431050094371488
@@ -149,6 +153,7 @@ cases:
     kinetic-energy.final: 8168.999298663344
     symmetry.density: 1.952948913697128e-11
     symmetry.momentum: 1.7824941522803783e-10
+    dust.max_speed: 1.3525886625616446
   h0.6/macro/com:
     macro-micro.l1_max: 55.905691555282615
     macro-micro.w2_max: 1.3579437214256949
@@ -170,6 +175,7 @@ cases:
     kinetic-energy.final: 7764.122311528694
     symmetry.density: 7.65831842386433e-13
     symmetry.momentum: 1.4609757847949822e-11
+    dust.max_speed: 5.353950222817529
   h0.6/macro/com-averaged:
     macro-micro.l1_max: 56.47983970242031
     macro-micro.w2_max: 1.3655454064639017
@@ -191,6 +197,7 @@ cases:
     kinetic-energy.final: 7834.977320201443
     symmetry.density: 6.182832024137497e-13
     symmetry.momentum: 5.255407220516872e-11
+    dust.max_speed: 1.0016463390929604
   h0.6/macro/com-subcell:
     macro-micro.l1_max: 49.53193662400985
     macro-micro.w2_max: 1.0333948934699826
@@ -212,6 +219,7 @@ cases:
     kinetic-energy.final: 7584.8932936357405
     symmetry.density: 4.1611158962950867e-13
     symmetry.momentum: 3.575806317712704e-12
+    dust.max_speed: 1.0000000000000013
   h0.6/macro/com-averaged+ld:
     macro-micro.l1_max: 28.382254068470907
     macro-micro.w2_max: 1.1680001062544787
@@ -233,6 +241,7 @@ cases:
     kinetic-energy.final: 7610.195139978718
     symmetry.density: 1.872058064122939e-12
     symmetry.momentum: 3.047384566912115e-11
+    dust.max_speed: 1.056886108486135
   h0.6/macro/com-subcell+ld:
     macro-micro.l1_max: 24.848322786527934
     macro-micro.w2_max: 0.8313965186713967
@@ -254,6 +263,7 @@ cases:
     kinetic-energy.final: 7231.232078891208
     symmetry.density: 1.2182477249211843e-12
     symmetry.momentum: 6.607159264149232e-12
+    dust.max_speed: 1.0000000000000004
   h0.6/macro/neighbour-lp:
     macro-micro.l1_max: 67.25728942416978
     macro-micro.w2_max: 1.4380057829867052
@@ -275,6 +285,7 @@ cases:
     kinetic-energy.final: 10125.22687405385
     symmetry.density: 0.9284895060893362
     symmetry.momentum: 16.14147262850623
+    dust.max_speed: 4.105983970030597
   h0.6/macro/lp-averaged:
     macro-micro.l1_max: 75.78837129225863
     macro-micro.w2_max: 1.7560178093698358
@@ -296,6 +307,7 @@ cases:
     kinetic-energy.final: 5162.596489945211
     symmetry.density: 0.9999599787701137
     symmetry.momentum: 15.791994914992761
+    dust.max_speed: 1.1146380787062928
   h0.6/macro/exact-ot:
     macro-micro.l1_max: 79.46602906396257
     macro-micro.w2_max: 1.7385521113976738
@@ -317,6 +329,7 @@ cases:
     kinetic-energy.final: 9519.215041194375
     symmetry.density: 0.9999916535727366
     symmetry.momentum: 19.763573248472593
+    dust.max_speed: 4.116306936254982
   h0.6/macro/exact-ot-averaged:
     macro-micro.l1_max: 82.12804587629735
     macro-micro.w2_max: 1.8260721314189328
@@ -338,6 +351,7 @@ cases:
     kinetic-energy.final: 4846.562988762163
     symmetry.density: 0.9999999989103645
     symmetry.momentum: 15.310905088664711
+    dust.max_speed: 1.122825293832903
   h0.6/micro/paper:
     conservation.mass_drift: 9.948135953873443e-16
     conservation.momentum_drift: 1.3146097318971194e-12
@@ -349,6 +363,7 @@ cases:
     kinetic-energy.final: 5558.708553159355
     symmetry.density: 0.7806293628594346
     symmetry.momentum: 6.369545446808877
+    dust.max_speed: 1.0001497578433347
   h0.3/macro/paper:
     macro-micro.l1_max: 46.16276651493574
     macro-micro.w2_max: 0.9896085091390661
@@ -370,6 +385,7 @@ cases:
     kinetic-energy.final: 8052.3977440826175
     symmetry.density: 6.685763054292693e-13
     symmetry.momentum: 1.674660410344586e-11
+    dust.max_speed: 5.656854249492381
   h0.3/macro/averaged:
     macro-micro.l1_max: 44.967241553109886
     macro-micro.w2_max: 0.943145840729623
@@ -391,6 +407,7 @@ cases:
     kinetic-energy.final: 7861.615290005304
     symmetry.density: 1.4921397450962104e-13
     symmetry.momentum: 2.787103881018993e-12
+    dust.max_speed: 1.122725895538525
   h0.3/macro/subcell:
     macro-micro.l1_max: 40.05132549616112
     macro-micro.w2_max: 0.6403694776745631
@@ -412,6 +429,7 @@ cases:
     kinetic-energy.final: 6968.338656965171
     symmetry.density: 1.965094753586527e-14
     symmetry.momentum: 1.199040866595169e-13
+    dust.max_speed: 1.0000000000000018
   h0.3/macro/4-neighbours:
     macro-micro.l1_max: 47.086248088385716
     macro-micro.w2_max: 1.0067195262028172
@@ -433,6 +451,7 @@ cases:
     kinetic-energy.final: 8268.355904942397
     symmetry.density: 6.480238567974084e-11
     symmetry.momentum: 4.2450043480357635e-10
+    dust.max_speed: 4.0
   h0.3/macro/com:
     macro-micro.l1_max: 46.162766514920875
     macro-micro.w2_max: 0.9896085091392322
@@ -454,6 +473,7 @@ cases:
     kinetic-energy.final: 8052.397744083339
     symmetry.density: 1.2267742377503055e-11
     symmetry.momentum: 2.474003224506305e-10
+    dust.max_speed: 5.65685424949238
   h0.3/macro/com-averaged:
     macro-micro.l1_max: 44.96724155311706
     macro-micro.w2_max: 0.9431458407296449
@@ -475,6 +495,7 @@ cases:
     kinetic-energy.final: 7861.615290005688
     symmetry.density: 1.1586287484988134e-12
     symmetry.momentum: 2.1512569503556733e-11
+    dust.max_speed: 1.1227258955385255
   h0.3/macro/com-subcell:
     macro-micro.l1_max: 40.0513254961611
     macro-micro.w2_max: 0.6403694776745754
@@ -496,6 +517,7 @@ cases:
     kinetic-energy.final: 6968.3386569648665
     symmetry.density: 1.549316230864406e-12
     symmetry.momentum: 6.744826919202751e-12
+    dust.max_speed: 1.0000000000000018
   h0.3/macro/com-averaged+ld:
     macro-micro.l1_max: 29.42919219891874
     macro-micro.w2_max: 0.8483920775008965
@@ -517,6 +539,7 @@ cases:
     kinetic-energy.final: 7671.682408287208
     symmetry.density: 3.809730309001225e-12
     symmetry.momentum: 4.131623376757432e-10
+    dust.max_speed: 1.130296172240622
   h0.3/macro/com-subcell+ld:
     macro-micro.l1_max: 26.80969834195773
     macro-micro.w2_max: 0.566912398142551
@@ -538,6 +561,7 @@ cases:
     kinetic-energy.final: 6746.177929977488
     symmetry.density: 3.079758670310184e-13
     symmetry.momentum: 2.4584778657299466e-12
+    dust.max_speed: 1.0000000000000004
   h0.3/macro/neighbour-lp:
     macro-micro.l1_max: 165.7361436106952
     macro-micro.w2_max: 2.322283339223727
@@ -559,6 +583,7 @@ cases:
     kinetic-energy.final: 23061.82832713083
     symmetry.density: 1.0
     symmetry.momentum: 48.22960793337914
+    dust.max_speed: 5.08292620478682
   h0.3/macro/lp-averaged:
     macro-micro.l1_max: 84.82485484326659
     macro-micro.w2_max: 1.206727496184625
@@ -580,6 +605,7 @@ cases:
     kinetic-energy.final: 4119.977371709116
     symmetry.density: 0.9999999951230923
     symmetry.momentum: 17.40888205672294
+    dust.max_speed: 1.275267555846103
   h0.3/macro/exact-ot:
     macro-micro.l1_max: 224.51688653498783
     macro-micro.w2_max: 2.364701811844119
@@ -601,6 +627,7 @@ cases:
     kinetic-energy.final: 24021.535643564635
     symmetry.density: 0.9999999999832652
     symmetry.momentum: 49.916226834607855
+    dust.max_speed: 4.420666751411328
   h0.3/macro/exact-ot-averaged:
     macro-micro.l1_max: 144.86122560972947
     macro-micro.w2_max: 2.259714090955801
@@ -622,6 +649,7 @@ cases:
     kinetic-energy.final: 4996.724306999558
     symmetry.density: 1.0000000000000002
     symmetry.momentum: 17.12454664233044
+    dust.max_speed: 1.245002349323073
   h0.3/micro/paper:
     conservation.mass_drift: 1.421162279124775e-15
     conservation.momentum_drift: 1.8020748555526855e-12
@@ -633,3 +661,4 @@ cases:
     kinetic-energy.final: 5613.4191859513585
     symmetry.density: 1.0472671670395037
     symmetry.momentum: 11.518219464374535
+    dust.max_speed: 1.0484911767593401

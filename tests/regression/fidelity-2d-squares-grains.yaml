@@ -16,6 +16,7 @@ columns:
 - dust.walls
 - kinetic-energy.initial
 - kinetic-energy.final
+- dust.max_speed
 tolerance:
   default:
     abs: 1.0e-09
@@ -52,6 +53,7 @@ cases:
     dust.walls: 0.03744453093492417
     kinetic-energy.initial: 1.0000000000000002
     kinetic-energy.final: 0.4075642015909829
+    dust.max_speed: 4.4361444242133485
   macro/averaged:
     macro-micro.l1_max: 1.2653378005343403
     macro-micro.w2_max: 0.4543672343196897
@@ -67,6 +69,7 @@ cases:
     dust.walls: 0.0007788542568781809
     kinetic-energy.initial: 1.0000000000000002
     kinetic-energy.final: 0.5041801036362226
+    dust.max_speed: 1.5006207454906324
   macro/subcell:
     macro-micro.l1_max: 1.108668174129933
     macro-micro.w2_max: 0.3272611642219215
@@ -82,6 +85,7 @@ cases:
     dust.walls: 4.2354863283300404e-08
     kinetic-energy.initial: 1.0000000000000002
     kinetic-energy.final: 0.2617123690423732
+    dust.max_speed: 1.0
   macro/4-neighbours:
     macro-micro.l1_max: 1.0929376149420609
     macro-micro.w2_max: 0.39541649303907467
@@ -97,6 +101,7 @@ cases:
     dust.walls: 0.03587513660789321
     kinetic-energy.initial: 1.0000000000000002
     kinetic-energy.final: 0.4216161974137085
+    dust.max_speed: 4.0198109392205446
   macro/com-averaged:
     macro-micro.l1_max: 1.2653378005343368
     macro-micro.w2_max: 0.4543672343196888
@@ -112,6 +117,7 @@ cases:
     dust.walls: 0.0007788542568779588
     kinetic-energy.initial: 1.0000000000000002
     kinetic-energy.final: 0.5041801036362268
+    dust.max_speed: 1.5006207454906317
   macro/com-subcell:
     macro-micro.l1_max: 1.1086681741298867
     macro-micro.w2_max: 0.32726116422190826
@@ -127,6 +133,7 @@ cases:
     dust.walls: 4.23548631722781e-08
     kinetic-energy.initial: 1.0000000000000002
     kinetic-energy.final: 0.26171236904232603
+    dust.max_speed: 1.0
   macro/paper+ld:
     macro-micro.l1_max: 1.1891939246622518
     macro-micro.w2_max: 0.4075095079286385
@@ -142,6 +149,7 @@ cases:
     dust.walls: 0.03675896602323059
     kinetic-energy.initial: 1.0000000000000002
     kinetic-energy.final: 0.43556547610332735
+    dust.max_speed: 4.442159079489063
   macro/com-averaged+ld:
     macro-micro.l1_max: 1.3123640252710596
     macro-micro.w2_max: 0.47699790002171
@@ -157,6 +165,7 @@ cases:
     dust.walls: 3.3306690738754696e-16
     kinetic-energy.initial: 1.0000000000000002
     kinetic-energy.final: 0.5668535795216162
+    dust.max_speed: 1.6260839900456827
   macro/com-subcell+ld:
     macro-micro.l1_max: 1.1845897224585684
     macro-micro.w2_max: 0.342346681071604
@@ -172,8 +181,10 @@ cases:
     dust.walls: 2.220446049250313e-16
     kinetic-energy.initial: 1.0000000000000002
     kinetic-energy.final: 0.2488005335937449
+    dust.max_speed: 1.0
   micro/paper:
     dust.max: 0.0
     dust.walls: 0.0
     kinetic-energy.initial: 0.9997065037147392
     kinetic-energy.final: 0.061405559519786206
+    dust.max_speed: 1.0

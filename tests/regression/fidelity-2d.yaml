@@ -13,6 +13,8 @@ columns:
 - striping.max
 - symmetry.density
 - symmetry.momentum
+- dust.walls
+- dust.max_speed
 tolerance:
   default:
     abs: 1.0e-09
@@ -844,6 +846,8 @@ cases:
     striping.max: 0.0606597306185723
     symmetry.density: 1.6614487563515468e-13
     symmetry.momentum: 3.3228975127030935e-13
+    dust.walls: 0.03744453093492417
+    dust.max_speed: 4.4361444242133485
   2d-squares/neighbour-qp/momentum/limited-downwind:
     conservation.momentum_drift: 1.4210854715202006e-16
     kinetic-energy.final: 0.43556547610332735
@@ -852,6 +856,8 @@ cases:
     striping.max: 0.0517476025393211
     symmetry.density: 1.1879386363489175e-14
     symmetry.momentum: 1.1546319456101628e-14
+    dust.walls: 0.03675896602323059
+    dust.max_speed: 4.442159079489063
   2d-squares/neighbour-qp/averaged/lagrangian:
     conservation.momentum_drift: 1.42130318000428e-15
     kinetic-energy.final: 0.5041801036362226
@@ -860,6 +866,8 @@ cases:
     striping.max: 0.00010751164974626266
     symmetry.density: 7.810418978237976e-14
     symmetry.momentum: 1.0469403122215226e-13
+    dust.walls: 0.0007788542568781809
+    dust.max_speed: 1.5059528258662616
   2d-squares/neighbour-qp/averaged/limited-downwind:
     conservation.momentum_drift: 1.4368604704124725e-16
     kinetic-energy.final: 0.5668535795215769
@@ -868,6 +876,8 @@ cases:
     striping.max: 0.0018767473863863396
     symmetry.density: 7.549516567451064e-15
     symmetry.momentum: 1.0186296250935811e-14
+    dust.walls: 2.220446049250313e-16
+    dust.max_speed: 1.62685968396272
   2d-squares/neighbour-qp/subcell/lagrangian:
     conservation.momentum_drift: 2.486900133113051e-15
     kinetic-energy.final: 0.2617123690423732
@@ -876,6 +886,8 @@ cases:
     striping.max: 1.011389788853844e-15
     symmetry.density: 5.473399511402022e-14
     symmetry.momentum: 3.064215547965432e-14
+    dust.walls: 4.2354863283300404e-08
+    dust.max_speed: 1.0
   2d-squares/neighbour-qp/subcell/limited-downwind:
     conservation.momentum_drift: 2.9843626120080712e-15
     kinetic-energy.final: 0.24880053359377005
@@ -884,6 +896,8 @@ cases:
     striping.max: 2.6781354911520337e-15
     symmetry.density: 2.708944180085382e-14
     symmetry.momentum: 1.5126788710517758e-14
+    dust.walls: 2.220446049250313e-16
+    dust.max_speed: 1.0
   2d-squares/neighbour-qp-4/momentum/lagrangian:
     conservation.momentum_drift: 1.4210854715202006e-16
     kinetic-energy.final: 0.4216161974137085
@@ -892,6 +906,8 @@ cases:
     striping.max: 0.06200298973370605
     symmetry.density: 2.1094237467877974e-15
     symmetry.momentum: 1.3877787807814457e-15
+    dust.walls: 0.03587513660789321
+    dust.max_speed: 4.0198109392205446
   2d-squares/neighbour-qp-4/momentum/limited-downwind:
     conservation.momentum_drift: 3.0178734876121465e-14
     kinetic-energy.final: 0.45384653450969914
@@ -900,6 +916,8 @@ cases:
     striping.max: 0.059277541308046515
     symmetry.density: 1.012264144034658e-11
     symmetry.momentum: 1.7107083111200794e-11
+    dust.walls: 0.03631506282091668
+    dust.max_speed: 4.023372897910761
   2d-squares/neighbour-qp-4/averaged/lagrangian:
     conservation.momentum_drift: 1.4326340277758927e-16
     kinetic-energy.final: 0.5014362847468616
@@ -908,6 +926,8 @@ cases:
     striping.max: 0.0002936007801033032
     symmetry.density: 1.2212453270876722e-15
     symmetry.momentum: 1.7763568394002505e-15
+    dust.walls: 0.0003092136410304258
+    dust.max_speed: 1.3821904012781718
   2d-squares/neighbour-qp-4/averaged/limited-downwind:
     conservation.momentum_drift: 8.258474994333678e-15
     kinetic-energy.final: 0.5537130004897765
@@ -916,6 +936,8 @@ cases:
     striping.max: 0.0016441856968768336
     symmetry.density: 4.439781875476001e-13
     symmetry.momentum: 5.830891325331322e-13
+    dust.walls: 0.0
+    dust.max_speed: 1.4406507899409553
   2d-squares/neighbour-qp-4/subcell/lagrangian:
     conservation.momentum_drift: 7.464775631013966e-16
     kinetic-energy.final: 0.29850913216093644
@@ -924,6 +946,8 @@ cases:
     striping.max: 4.4061716081289506e-15
     symmetry.density: 2.7755575615628914e-15
     symmetry.momentum: 1.887379141862766e-15
+    dust.walls: 0.0006950728661351269
+    dust.max_speed: 1.5263810026661064
   2d-squares/neighbour-qp-4/subcell/limited-downwind:
     conservation.momentum_drift: 7.51316690473746e-15
     kinetic-energy.final: 0.30738307728311565
@@ -932,6 +956,8 @@ cases:
     striping.max: 3.649858193455202e-15
     symmetry.density: 1.003530591958679e-12
     symmetry.momentum: 1.2172485241990216e-12
+    dust.walls: 0.0
+    dust.max_speed: 1.5350185900555318
   2d-squares/neighbour-qp-com/momentum/lagrangian:
     conservation.momentum_drift: 1.4210854715202006e-16
     kinetic-energy.final: 0.4075642015909754
@@ -940,6 +966,8 @@ cases:
     striping.max: 0.0606597306185777
     symmetry.density: 1.5543122344752192e-15
     symmetry.momentum: 1.3322676295501878e-15
+    dust.walls: 0.037444530934925835
+    dust.max_speed: 4.436144424213335
   2d-squares/neighbour-qp-com/momentum/limited-downwind:
     conservation.momentum_drift: 2.8511999961288563e-16
     kinetic-energy.final: 0.4355654761033514
@@ -948,6 +976,8 @@ cases:
     striping.max: 0.05174760253932705
     symmetry.density: 8.104572568612411e-12
     symmetry.momentum: 2.946282107174625e-12
+    dust.walls: 0.03675896602323214
+    dust.max_speed: 4.442159079489063
   2d-squares/neighbour-qp-com/averaged/lagrangian:
     conservation.momentum_drift: 3.0018380440187603e-16
     kinetic-energy.final: 0.5041801036362268
@@ -956,6 +986,8 @@ cases:
     striping.max: 0.00010751164974377504
     symmetry.density: 3.2951419370874646e-13
     symmetry.momentum: 2.5868196473766147e-13
+    dust.walls: 0.0007788542568779588
+    dust.max_speed: 1.5059528258662702
   2d-squares/neighbour-qp-com/averaged/limited-downwind:
     conservation.momentum_drift: 2.842455947803902e-16
     kinetic-energy.final: 0.5668535795216162
@@ -964,6 +996,8 @@ cases:
     striping.max: 0.0018767473863787309
     symmetry.density: 6.602496327445806e-13
     symmetry.momentum: 2.1593837828959295e-12
+    dust.walls: 3.3306690738754696e-16
+    dust.max_speed: 1.626859683962599
   2d-squares/neighbour-qp-com/subcell/lagrangian:
     conservation.momentum_drift: 1.3821155233422542e-15
     kinetic-energy.final: 0.26171236904232603
@@ -972,6 +1006,8 @@ cases:
     striping.max: 1.711892553728163e-14
     symmetry.density: 5.316858064929875e-13
     symmetry.momentum: 3.4006131244268545e-13
+    dust.walls: 4.23548631722781e-08
+    dust.max_speed: 1.0
   2d-squares/neighbour-qp-com/subcell/limited-downwind:
     conservation.momentum_drift: 1.350066901694023e-15
     kinetic-energy.final: 0.2488005335937449
@@ -980,6 +1016,8 @@ cases:
     striping.max: 1.70086249507483e-14
     symmetry.density: 7.815970093361102e-14
     symmetry.momentum: 5.562217353372034e-14
+    dust.walls: 2.220446049250313e-16
+    dust.max_speed: 1.0
   2d-squares/neighbour-lp/momentum/lagrangian:
     conservation.momentum_drift: 0.07293686126187188
     kinetic-energy.final: 1.5052573324196212
@@ -988,6 +1026,8 @@ cases:
     striping.max: 0.13962577807050353
     symmetry.density: 0.9745003155709087
     symmetry.momentum: 2.50135
+    dust.walls: 0.1425560656073933
+    dust.max_speed: 4.031392754559255
   2d-squares/neighbour-lp/momentum/limited-downwind:
     conservation.momentum_drift: 0.3551093577703638
     kinetic-energy.final: 1.6627543975798917
@@ -996,6 +1036,8 @@ cases:
     striping.max: 0.15278325200038534
     symmetry.density: 1.0
     symmetry.momentum: 2.2357286364075106
+    dust.walls: 0.15201588807953004
+    dust.max_speed: 4.053833942249983
   2d-squares/neighbour-lp/averaged/lagrangian:
     conservation.momentum_drift: 0.33915728295739644
     kinetic-energy.final: 0.8949428046562249
@@ -1004,6 +1046,8 @@ cases:
     striping.max: 0.0808762425947881
     symmetry.density: 0.9999999925494194
     symmetry.momentum: 2.0213230780578177
+    dust.walls: 0.08333052231100924
+    dust.max_speed: 2.4191572364470098
   2d-squares/neighbour-lp/averaged/limited-downwind:
     conservation.momentum_drift: 0.41906023986381064
     kinetic-energy.final: 1.2094679220870321
@@ -1012,6 +1056,8 @@ cases:
     striping.max: 0.09331320781446484
     symmetry.density: 1.0
     symmetry.momentum: 2.2241639182144812
+    dust.walls: 0.09125977366313764
+    dust.max_speed: 2.30017045874846
   2d-squares/neighbour-lp/subcell/lagrangian:
     conservation.momentum_drift: 0.48932450827936286
     kinetic-energy.final: 0.6732085486289796
@@ -1020,6 +1066,8 @@ cases:
     striping.max: 0.032426385437982874
     symmetry.density: 0.9999930319898888
     symmetry.momentum: 2.1680166666666665
+    dust.walls: 0.021743025371931846
+    dust.max_speed: 2.2864364328899924
   2d-squares/neighbour-lp/subcell/limited-downwind:
     conservation.momentum_drift: 0.5253048433474544
     kinetic-energy.final: 0.6923749141167124
@@ -1028,6 +1076,8 @@ cases:
     striping.max: 0.0286492071958053
     symmetry.density: 1.0
     symmetry.momentum: 1.780558094109101
+    dust.walls: 0.013073522110244706
+    dust.max_speed: 2.210180565167657
   2d-squares/exact-ot/momentum/lagrangian:
     conservation.momentum_drift: 0.1257283259889018
     kinetic-energy.final: 1.371747780809249
@@ -1036,6 +1086,8 @@ cases:
     striping.max: 0.13721942056095945
     symmetry.density: 0.9970399759910628
     symmetry.momentum: 2.5013500000000017
+    dust.walls: 0.1009952737872778
+    dust.max_speed: 4.0483880847876
   2d-squares/exact-ot/momentum/limited-downwind:
     conservation.momentum_drift: 0.23501601401235447
     kinetic-energy.final: 1.476810495423516
@@ -1044,6 +1096,8 @@ cases:
     striping.max: 0.15109762386996478
     symmetry.density: 1.0
     symmetry.momentum: 2.501349999999993
+    dust.walls: 0.10636073933231416
+    dust.max_speed: 4.031128723447252
   2d-squares/exact-ot/averaged/lagrangian:
     conservation.momentum_drift: 0.26160103649802247
     kinetic-energy.final: 0.9483243437715646
@@ -1052,6 +1106,8 @@ cases:
     striping.max: 0.055575914296799915
     symmetry.density: 0.999969482421875
     symmetry.momentum: 2.501349999999993
+    dust.walls: 0.08094473657559864
+    dust.max_speed: 2.3505187522180386
   2d-squares/exact-ot/averaged/limited-downwind:
     conservation.momentum_drift: 0.1447346020172607
     kinetic-energy.final: 1.2262831511127525
@@ -1060,6 +1116,8 @@ cases:
     striping.max: 0.09152703410015786
     symmetry.density: 1.0
     symmetry.momentum: 1.9999999999999973
+    dust.walls: 0.09047473819707008
+    dust.max_speed: 2.6308867830081626
   2d-squares/exact-ot/subcell/lagrangian:
     conservation.momentum_drift: 0.4875234096163584
     kinetic-energy.final: 0.6088481154314973
@@ -1068,6 +1126,8 @@ cases:
     striping.max: 0.02807772336962301
     symmetry.density: 0.9999994420307178
     symmetry.momentum: 2.184042307692301
+    dust.walls: 0.032977862333216645
+    dust.max_speed: 2.7424537232844557
   2d-squares/exact-ot/subcell/limited-downwind:
     conservation.momentum_drift: 0.06462755058286754
     kinetic-energy.final: 0.5799688982115205
@@ -1076,6 +1136,8 @@ cases:
     striping.max: 0.04467231319334499
     symmetry.density: 1.0000000000000002
     symmetry.momentum: 2.16801666666666
+    dust.walls: 0.012357267576015296
+    dust.max_speed: 2.4862448494678557
   2d-box-disc/neighbour-qp/momentum/lagrangian:
     conservation.momentum_drift: 0.000190109657113741
     kinetic-energy.final: 0.17246740652398404
@@ -1084,6 +1146,8 @@ cases:
     striping.max: 0.12949139204856283
     symmetry.density: 0.9981441588774121
     symmetry.momentum: 1.3441180344189767
+    dust.walls: 2.812955113284943e-08
+    dust.max_speed: 1.4860760718133093
   2d-box-disc/neighbour-qp/momentum/limited-downwind:
     conservation.momentum_drift: 0.004100429633988069
     kinetic-energy.final: 0.2226725350598125
@@ -1092,6 +1156,8 @@ cases:
     striping.max: 0.09656589012726319
     symmetry.density: 1.0
     symmetry.momentum: 1.7309068878059557
+    dust.walls: 0.0007938120695057949
+    dust.max_speed: 14.209267826272551
   2d-box-disc/neighbour-qp/averaged/lagrangian:
     conservation.momentum_drift: 0.0004972007112304595
     kinetic-energy.final: 0.16176937387162393
@@ -1100,6 +1166,8 @@ cases:
     striping.max: 0.04469145143701456
     symmetry.density: 0.9999999016630411
     symmetry.momentum: 1.3860644761029195
+    dust.walls: 2.808567722833999e-08
+    dust.max_speed: 1.0
   2d-box-disc/neighbour-qp/averaged/limited-downwind:
     conservation.momentum_drift: 0.0026429499421889943
     kinetic-energy.final: 0.15722391076587577
@@ -1108,6 +1176,8 @@ cases:
     striping.max: 0.02758911145106321
     symmetry.density: 1.0000000000000007
     symmetry.momentum: 1.6848125444723114
+    dust.walls: 5.551115123125783e-16
+    dust.max_speed: 1.149851587820887
   2d-box-disc/neighbour-qp/subcell/lagrangian:
     conservation.momentum_drift: 0.002035754160047185
     kinetic-energy.final: 0.1539353053756257
@@ -1116,6 +1186,8 @@ cases:
     striping.max: 0.04469145143701456
     symmetry.density: 0.9999975008774616
     symmetry.momentum: 1.4456729014245742
+    dust.walls: 2.808561150313693e-08
+    dust.max_speed: 1.0
   2d-box-disc/neighbour-qp/subcell/limited-downwind:
     conservation.momentum_drift: 0.019511819503656623
     kinetic-energy.final: 0.12977399678293042
@@ -1124,6 +1196,8 @@ cases:
     striping.max: 0.02758911145106321
     symmetry.density: 1.0000000000000013
     symmetry.momentum: 1.7465745687194514
+    dust.walls: 5.551115123125783e-16
+    dust.max_speed: 1.0
   2d-box-disc/neighbour-qp-4/momentum/lagrangian:
     conservation.momentum_drift: 0.00030640561456892797
     kinetic-energy.final: 0.16547649538562578
@@ -1132,6 +1206,8 @@ cases:
     striping.max: 0.09282075565100818
     symmetry.density: 0.9904797168920889
     symmetry.momentum: 1.2703047276233488
+    dust.walls: 2.8090445303163847e-08
+    dust.max_speed: 2.2140981534214443
   2d-box-disc/neighbour-qp-4/momentum/limited-downwind:
     conservation.momentum_drift: 0.0014352961555001394
     kinetic-energy.final: 0.2563617395603131
@@ -1140,6 +1216,8 @@ cases:
     striping.max: 0.13405583484855343
     symmetry.density: 1.0
     symmetry.momentum: 1.7435559685432516
+    dust.walls: 3.253965343141818e-05
+    dust.max_speed: 9.27043220525305
   2d-box-disc/neighbour-qp-4/averaged/lagrangian:
     conservation.momentum_drift: 0.0004104324573209297
     kinetic-energy.final: 0.16774127543878928
@@ -1148,6 +1226,8 @@ cases:
     striping.max: 0.04485765137525991
     symmetry.density: 0.9999999995190197
     symmetry.momentum: 1.258616656142001
+    dust.walls: 2.8089100378991816e-08
+    dust.max_speed: 1.0
   2d-box-disc/neighbour-qp-4/averaged/limited-downwind:
     conservation.momentum_drift: 0.0036054397969383077
     kinetic-energy.final: 0.19219531700297093
@@ -1156,6 +1236,8 @@ cases:
     striping.max: 0.02758911145106321
     symmetry.density: 1.0000000000000047
     symmetry.momentum: 1.642793223440413
+    dust.walls: 5.551115123125783e-16
+    dust.max_speed: 1.1638168935972282
   2d-box-disc/neighbour-qp-4/subcell/lagrangian:
     conservation.momentum_drift: 0.0016732620999237542
     kinetic-energy.final: 0.14932197857536605
@@ -1164,6 +1246,8 @@ cases:
     striping.max: 0.04485765137525991
     symmetry.density: 0.9999999970166248
     symmetry.momentum: 1.5239556578651283
+    dust.walls: 2.8089956805033012e-08
+    dust.max_speed: 1.0
   2d-box-disc/neighbour-qp-4/subcell/limited-downwind:
     conservation.momentum_drift: 0.016923456434964738
     kinetic-energy.final: 0.12032705675282915
@@ -1172,6 +1256,8 @@ cases:
     striping.max: 0.02758911145106321
     symmetry.density: 1.0000000000000007
     symmetry.momentum: 1.720684482466662
+    dust.walls: 5.551115123125783e-16
+    dust.max_speed: 1.0
   2d-box-disc/neighbour-qp-com/momentum/lagrangian:
     conservation.momentum_drift: 8.989235489989309e-09
     kinetic-energy.final: 0.17225747048106801
@@ -1180,6 +1266,8 @@ cases:
     striping.max: 0.12894969158674474
     symmetry.density: 0.9981338675299073
     symmetry.momentum: 1.3442093089176521
+    dust.walls: 2.812956378939191e-08
+    dust.max_speed: 1.4863348555252252
   2d-box-disc/neighbour-qp-com/momentum/limited-downwind:
     conservation.momentum_drift: 0.0036116873479113986
     kinetic-energy.final: 0.22683243086126098
@@ -1188,6 +1276,8 @@ cases:
     striping.max: 0.09277755442587013
     symmetry.density: 1.0
     symmetry.momentum: 1.7286899812761893
+    dust.walls: 0.0007810222822877133
+    dust.max_speed: 16.303798917054433
   2d-box-disc/neighbour-qp-com/averaged/lagrangian:
     conservation.momentum_drift: 8.961578838428383e-09
     kinetic-energy.final: 0.16180358597867533
@@ -1196,6 +1286,8 @@ cases:
     striping.max: 0.04469145143701509
     symmetry.density: 0.999999810344704
     symmetry.momentum: 1.386419787734014
+    dust.walls: 2.808567045597954e-08
+    dust.max_speed: 1.0
   2d-box-disc/neighbour-qp-com/averaged/limited-downwind:
     conservation.momentum_drift: 8.97008514947953e-16
     kinetic-energy.final: 0.15709419545504671
@@ -1204,6 +1296,8 @@ cases:
     striping.max: 0.02758911145106321
     symmetry.density: 1.0000000000000007
     symmetry.momentum: 1.6867812092892205
+    dust.walls: 1.5543122344752192e-15
+    dust.max_speed: 1.1514010160621289
   2d-box-disc/neighbour-qp-com/subcell/lagrangian:
     conservation.momentum_drift: 8.961537449622e-09
     kinetic-energy.final: 0.15384165424453047
@@ -1212,6 +1306,8 @@ cases:
     striping.max: 0.04469145143701509
     symmetry.density: 0.9999971868751587
     symmetry.momentum: 1.4411569551272618
+    dust.walls: 2.8085613612560678e-08
+    dust.max_speed: 1.0
   2d-box-disc/neighbour-qp-com/subcell/limited-downwind:
     conservation.momentum_drift: 4.575691855180953e-15
     kinetic-energy.final: 0.128492164231693
@@ -1220,6 +1316,8 @@ cases:
     striping.max: 0.02758911145106321
     symmetry.density: 1.0
     symmetry.momentum: 1.7224497121428142
+    dust.walls: 5.551115123125783e-16
+    dust.max_speed: 1.0
   2d-box-disc/neighbour-lp/momentum/lagrangian:
     conservation.momentum_drift: 0.16534030508999925
     kinetic-energy.final: 0.3978920905764246
@@ -1228,6 +1326,8 @@ cases:
     striping.max: 0.2178606180739486
     symmetry.density: 0.9888987986184808
     symmetry.momentum: 2.174981632904373
+    dust.walls: 6.007532937779558e-08
+    dust.max_speed: 6.320870914570938
   2d-box-disc/neighbour-lp/momentum/limited-downwind:
     conservation.momentum_drift: 0.22749608676762248
     kinetic-energy.final: 0.5547346924406846
@@ -1236,6 +1336,8 @@ cases:
     striping.max: 0.2510909803607227
     symmetry.density: 1.0
     symmetry.momentum: 3.8595298014789874
+    dust.walls: 2.1094237467877974e-15
+    dust.max_speed: 9.164533902122294
   2d-box-disc/neighbour-lp/averaged/lagrangian:
     conservation.momentum_drift: 0.12808473685142177
     kinetic-energy.final: 0.15781178705024893
@@ -1244,6 +1346,8 @@ cases:
     striping.max: 0.06291374495191365
     symmetry.density: 0.9999990110338468
     symmetry.momentum: 1.707558137552907
+    dust.walls: 2.809105681400581e-08
+    dust.max_speed: 1.1885368838605956
   2d-box-disc/neighbour-lp/averaged/limited-downwind:
     conservation.momentum_drift: 0.1152052183145204
     kinetic-energy.final: 0.19806053759496656
@@ -1252,6 +1356,8 @@ cases:
     striping.max: 0.17019820795360252
     symmetry.density: 1.0
     symmetry.momentum: 2.823212362315145
+    dust.walls: 3.3306690738754696e-16
+    dust.max_speed: 1.824493208039552
   2d-box-disc/neighbour-lp/subcell/lagrangian:
     conservation.momentum_drift: 0.3634880981889112
     kinetic-energy.final: 0.2097056431539027
@@ -1260,6 +1366,8 @@ cases:
     striping.max: 0.04960549665367701
     symmetry.density: 0.9999999923694911
     symmetry.momentum: 1.4928263291078934
+    dust.walls: 2.8091356463200157e-08
+    dust.max_speed: 1.2154001763013114
   2d-box-disc/neighbour-lp/subcell/limited-downwind:
     conservation.momentum_drift: 0.590755712018173
     kinetic-energy.final: 0.36517001736038684
@@ -1268,6 +1376,8 @@ cases:
     striping.max: 0.1139134887580102
     symmetry.density: 1.0
     symmetry.momentum: 2.5726981241686353
+    dust.walls: 7.771561172376096e-16
+    dust.max_speed: 1.942318469197422
   2d-box-disc/exact-ot/momentum/lagrangian:
     conservation.momentum_drift: 0.26452505142428046
     kinetic-energy.final: 0.5979299220145757
@@ -1276,6 +1386,8 @@ cases:
     striping.max: 0.23975960285272527
     symmetry.density: 0.9870170088650436
     symmetry.momentum: 2.614605222652763
+    dust.walls: 2.8606104707229463e-08
+    dust.max_speed: 5.572419861528443
   2d-box-disc/exact-ot/momentum/limited-downwind:
     conservation.momentum_drift: 0.2623015540205533
     kinetic-energy.final: 1.2503076576183647
@@ -1284,6 +1396,8 @@ cases:
     striping.max: 0.37222736199170475
     symmetry.density: 1.0
     symmetry.momentum: 5.574480005419431
+    dust.walls: 7.210801540247225e-05
+    dust.max_speed: 9.91753789931563
   2d-box-disc/exact-ot/averaged/lagrangian:
     conservation.momentum_drift: 0.09247856378836324
     kinetic-energy.final: 0.17552354321578867
@@ -1292,6 +1406,8 @@ cases:
     striping.max: 0.046519650757705026
     symmetry.density: 0.9999911513824105
     symmetry.momentum: 2.1549513778465723
+    dust.walls: 2.8088403825066166e-08
+    dust.max_speed: 1.3825798439153831
   2d-box-disc/exact-ot/averaged/limited-downwind:
     conservation.momentum_drift: 0.23667435744637633
     kinetic-energy.final: 0.19829665990260928
@@ -1300,6 +1416,8 @@ cases:
     striping.max: 0.08988301340359348
     symmetry.density: 1.0000000000000002
     symmetry.momentum: 2.70106415967624
+    dust.walls: 3.552713678800501e-15
+    dust.max_speed: 1.8318085074545547
   2d-box-disc/exact-ot/subcell/lagrangian:
     conservation.momentum_drift: 0.29701332151951
     kinetic-energy.final: 0.2097035918551853
@@ -1308,6 +1426,8 @@ cases:
     striping.max: 0.06832066862201164
     symmetry.density: 0.9999946780406118
     symmetry.momentum: 2.050401725253716
+    dust.walls: 2.8089423009802772e-08
+    dust.max_speed: 1.3444231094989596
   2d-box-disc/exact-ot/subcell/limited-downwind:
     conservation.momentum_drift: 0.44389811789801276
     kinetic-energy.final: 0.2843764323398908
@@ -1316,3 +1436,5 @@ cases:
     striping.max: 0.11833484276843384
     symmetry.density: 1.0000000000000002
     symmetry.momentum: 2.3977544640296147
+    dust.walls: 1.5543122344752192e-15
+    dust.max_speed: 1.548091906492679
