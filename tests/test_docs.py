@@ -33,25 +33,19 @@ def test_the_findings_numbers_are_the_baselines():
     """Every number the findings page quotes with a ``<!-- baseline: study/case/column -->`` mark is the
     stored regression value (tests/regression/<study>.yaml), to the digits quoted; so the page cannot
     drift from what the studies compute (the baselines themselves are checked by test_regression.py)."""
-    import math
-
     import yaml
 
     from schemelab.study.baseline import QUOTE, quoted_as
 
     text = (ROOT / "docs" / "findings.md").read_text()
     quoted = QUOTE.findall(text)
-    assert len(quoted) >= 30
+    assert len(quoted) >= 600
     baselines = {}
     for value, study, case, column in quoted:
         if study not in baselines:
             baselines[study] = yaml.safe_load((ROOT / "tests" / "regression" / f"{study}.yaml").read_text())
         stored = baselines[study]["cases"][case][column]
-        if "e" in value:  # scientific notation: the mantissa's digits
-            assert quoted_as(stored, value) == value, (study, case, column, stored)
-        else:
-            digits = len(value.split(".")[1]) if "." in value else 0
-            assert math.isclose(round(stored, digits), float(value), abs_tol=1e-12), (study, case, column, stored)
+        assert quoted_as(stored, value) == value, (study, case, column, stored)  # what --quotes would write
 
 
 def test_quotes_are_rewritten_from_the_baselines_at_their_precision():
