@@ -54,15 +54,26 @@ def test_rods_filling_blocks_follow_the_sticky_block_solution(tmp_path):
     assert values["l1_density@0.6"] <= 2 * tau * changes
 
 
+@pytest.fixture(scope="module")
+def example2_coarse(tmp_path_factory):
+    """The coarse Example 2 macro-micro study, run once with one job for the tests of this module."""
+    output = tmp_path_factory.mktemp("macro-micro") / "paper-example2-micro-coarse"
+    return run_study(STUDIES / "paper-example2-micro-coarse.yaml", output, jobs=1, progress=False,
+                     log=lambda *a: None), output
+
+
 @pytest.mark.parametrize("name", ["paper-example2-micro-coarse",
                                   pytest.param("paper-example1-micro-coarse", marks=pytest.mark.slow)])
-def test_coarse_macro_micro_study(name, tmp_path):
+def test_coarse_macro_micro_study(name, tmp_path, request):
     """Both models run, the comparison is written, and its curves obey the exact laws: at t = 0 the
     left cloud moves at (10, 0) in both; the grains' kinetic energy starts at ½ M |u|² (M: the grains'
     mass, area / max_fraction) and never increases (e = 0); total momentum is conserved by both.
     Example 1's (19 s, disc groups) runs with -m slow; Example 2's exercises the same path by default."""
-    output = tmp_path / name
-    result = run_study(STUDIES / f"{name}.yaml", output, jobs=1, progress=False, log=lambda *a: None)
+    if name == "paper-example2-micro-coarse":
+        result, output = request.getfixturevalue("example2_coarse")
+    else:
+        output = tmp_path / name
+        result = run_study(STUDIES / f"{name}.yaml", output, jobs=1, progress=False, log=lambda *a: None)
     assert result.ok
     rows = {row["name"]: row for row in read_results(output)}
     macro, micro = rows["macro"], rows["micro"]
@@ -99,13 +110,15 @@ def test_coarse_macro_micro_study(name, tmp_path):
     assert macro["macro-micro.w2_floor_max"] == rows["recommended"]["macro-micro.w2_floor_max"]
 
 
-def test_the_same_study_twice_gives_identical_scores(tmp_path):
-    """The scores and their floor are deterministic: a second run of the study (in another directory)
-    gives every macro-micro column bit for bit."""
-    first, second = (run_study(STUDIES / "paper-example2-micro-coarse.yaml", tmp_path / name, jobs=2,
-                               progress=False, log=lambda *a: None) for name in ("a", "b"))
+def test_the_same_study_twice_gives_identical_scores(tmp_path, example2_coarse):
+    """The scores and their floor are deterministic: a second run of the study (in another directory,
+    with two jobs, so one BLAS thread per worker where the first had the machine's) gives every
+    macro-micro column bit for bit."""
+    first, first_output = example2_coarse
+    second = run_study(STUDIES / "paper-example2-micro-coarse.yaml", tmp_path / "b", jobs=2, progress=False,
+                       log=lambda *a: None)
     assert first.ok and second.ok
-    a, b = ({row["name"]: row for row in read_results(tmp_path / name)} for name in ("a", "b"))
+    a, b = ({row["name"]: row for row in read_results(output)} for output in (first_output, tmp_path / "b"))
     columns = [k for k in a["macro"] if k.startswith("macro-micro.")]
     assert len(columns) >= 20
     for name in ("macro", "recommended"):
