@@ -122,7 +122,10 @@ def _alive(pid: int) -> bool:
         return False
     except PermissionError:  # a process of another user
         return True
-    return True
+    try:  # a zombie (killed, not yet reaped: in a container whose init does not reap) holds nothing
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except (OSError, IndexError):  # no /proc (macOS): alive, as os.kill says
+        return True
 
 
 class DirectoryLock:

@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -133,6 +134,24 @@ def test_a_live_lock_stops_a_second_run_and_a_stale_one_is_taken_over(tmp_path, 
         sleeper.wait()
     assert cli("run", config, "-o", out, "--set", "time.t_end=0.05", "--no-plot").returncode == 0  # stale now
     assert not (out / LOCK).exists()
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="zombies are read from /proc")
+def test_a_lock_held_by_a_zombie_is_stale():
+    """A killed process that no one has reaped yet (an orphan, in a container whose init does not reap)
+    still answers kill(pid, 0); it holds no file, so its lock is stale: a SIGKILLed study case resumes."""
+    from schemelab.rundir import _alive
+
+    child = subprocess.Popen([sys.executable, "-c", "pass"])
+    try:
+        stat = Path(f"/proc/{child.pid}/stat")
+        deadline = time.time() + 30
+        while stat.read_text().rsplit(")", 1)[1].split()[0] != "Z" and time.time() < deadline:
+            time.sleep(0.01)  # exited but not waited for: a zombie
+        assert not _alive(child.pid)
+        assert _alive(os.getpid())
+    finally:
+        child.wait()
 
 
 # --- resume verifies what it continues from ---------------------------------------------------------------

@@ -128,3 +128,41 @@ def test_an_interrupted_study_case_continues_from_its_checkpoint(tmp_path):
         assert summary["status"] == "completed" and summary["resumed_from_step"] == resumed
         with xr.open_dataset(directory / "fields.nc") as fields:
             assert np.array_equal(fields["density"].values, straight.density)
+
+
+def test_a_study_case_whose_worker_was_killed_continues_from_its_checkpoint(tmp_path):
+    """A worker killed outright (SIGKILL, as the OOM killer does) records nothing at its end; the case's
+    record written when it started (status ``started``, this code's version and commit) lets the next
+    run of the study continue the case from its checkpoint instead of starting it over."""
+    import json
+
+    import psutil
+
+    from schemelab.study import run_study
+
+    config = {**CONFIG_1D, "time": {"tau": 0.00025, "t_end": 0.35, "output_every": 0.05}}  # 1400 steps
+    study = tmp_path / "study.yaml"
+    study.write_text(yaml.safe_dump({"title": "killed", "base": config, "cases": [{"name": "blocks"}],
+                                     "metrics": ["conservation"]}))
+    out = tmp_path / "out"
+    process = subprocess.Popen([sys.executable, "-m", "schemelab", "study", str(study), "-o", str(out), "--jobs", "2",
+                                "-q"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 90
+
+    def steps_done():
+        rows = list((out / "cases").glob("*/diagnostics.csv"))
+        return len(rows[0].read_text().splitlines()) - 1 if rows else 0
+
+    while steps_done() < 700 and time.time() < deadline and process.poll() is None:  # checkpoints at 200, 400, 600
+        time.sleep(0.05)
+    (directory,) = (out / "cases").iterdir()
+    worker = psutil.Process(int((directory / ".schemelab.lock").read_text().split()[0]))  # the case's run
+    assert worker.ppid() == process.pid
+    worker.kill()  # the study sees its pool broken and stops; the killed worker wrote no outcome
+    assert process.wait(timeout=60) != 0
+    record = json.loads((directory / "case.json").read_text())
+    assert record["status"] == "started"
+    assert run_study(study, out, jobs=1, progress=False, log=lambda *a: None).ran == 1
+    summary = json.loads((directory / "summary.json").read_text())
+    assert summary["status"] == "completed" and summary["resumed_from_step"] >= 600
+    assert json.loads((directory / "case.json").read_text())["status"] == "completed"

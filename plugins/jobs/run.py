@@ -1,9 +1,10 @@
 """Job ``run`` (the default): a schemelab run of the case's configuration.
 
-A case whose last attempt was interrupted (Ctrl-C, SIGTERM) by the same code continues from its last
-checkpoint, which gives bit for bit what an uninterrupted run gives (tests/test_resume.py), so that
-an interrupted study of hours loses at most the steps since a case's last checkpoint; a case
-interrupted under other code, or failed, starts over.
+A case whose last attempt the same code started and did not finish (interrupted by Ctrl-C or SIGTERM,
+or its worker killed outright, which leaves the record ``started``) continues from its last checkpoint,
+which gives bit for bit what an uninterrupted run gives (tests/test_resume.py), so that an interrupted
+study of hours loses at most the steps since a case's last checkpoint; a case started by other code,
+or failed, starts over.
 """
 
 import json
@@ -51,8 +52,8 @@ class RunJob(Job):
 
     @classmethod
     def continues(cls, directory):
-        """Whether the case in ``directory`` was interrupted by this code (its version and commit) after a
-        checkpoint was written."""
+        """Whether the case in ``directory`` was started and left unfinished by this code (its version and
+        commit) after a checkpoint was written."""
         from schemelab.provenance import code_identity
         from schemelab.study.jobs import CASE_FILE, identity_of
 
@@ -60,7 +61,7 @@ class RunJob(Job):
             outcome = json.loads((Path(directory) / CASE_FILE).read_text())
         except (OSError, ValueError):
             return False
-        return (outcome.get("status") == "interrupted" and (Path(directory) / "checkpoint.npz").is_file()
+        return (outcome.get("status") in ("interrupted", "started") and (Path(directory) / "checkpoint.npz").is_file()
                 and identity_of(outcome) == identity_of(code_identity()))
 
 

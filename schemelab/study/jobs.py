@@ -25,7 +25,7 @@ from ..provenance import code_identity
 
 __all__ = ["CASE_FILE", "Job", "describe_identity", "execute_case", "identity_of", "job_class", "worker_case"]
 
-CASE_FILE = "case.json"  # the outcome of a case; its presence with status completed means done
+CASE_FILE = "case.json"  # the outcome of a case ("started" until it has one); status completed means done
 
 
 def job_class(name: str) -> type[Job]:
@@ -38,6 +38,8 @@ def execute_case(job: str, config: dict, directory: str) -> dict:
     """Run one case into ``directory`` (a worker's entry point: picklable arguments, never raises)."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
+    # a worker killed outright (SIGKILL, the OOM killer) leaves this record: which code started the case
+    _record(directory, {"status": "started", "error": None, "wall_time": 0.0, **code_identity()})
     start = time.perf_counter()
     status, error, interrupted = "completed", None, None
     try:
@@ -53,10 +55,17 @@ def execute_case(job: str, config: dict, directory: str) -> dict:
     except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM: the case's record says so, and the study stops
         status, error, interrupted = "interrupted", f"interrupted ({exc or type(exc).__name__})", exc
     outcome = {"status": status, "error": error, "wall_time": time.perf_counter() - start, **code_identity()}
-    write_atomic(directory / CASE_FILE, json.dumps(outcome, indent=2))
+    _record(directory, outcome)
     if interrupted is not None:
         raise interrupted
     return outcome
+
+
+def _record(directory: Path, outcome: dict) -> None:
+    """Write the case's record. The record is the study's, not the run's: a run's manifest does not list
+    it, so the one already there (this attempt's start, or the last attempt's) is removed first."""
+    (directory / CASE_FILE).unlink(missing_ok=True)
+    write_atomic(directory / CASE_FILE, json.dumps(outcome, indent=2))
 
 
 def identity_of(outcome: dict) -> tuple[str, str]:
