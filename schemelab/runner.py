@@ -104,6 +104,22 @@ class TerminationRequest:
             raise KeyboardInterrupt
 
 
+def one_blas_thread():
+    """The block's BLAS calls on one thread (numpy's and scipy's OpenBLAS, loaded first).
+
+    OpenBLAS splits a long dot product between its threads, and the partial sums' order changes the
+    round-off: the granular model of paper-example2-micro (2 × 5220 discs; the interior-point
+    method's dot products over 20 000 unknowns) gave velocities 9e-8 apart at t = 0.5 on one and two
+    threads, and its grains' kinetic energy at t = 1.02 5617.3 against 5613.4, so a study's numbers
+    depended on ``--jobs`` (its workers get the cores divided by the jobs) and on the machine. The
+    steps call BLAS on vectors only, where a second thread gains nothing (Example 2 at h = 0.3 and
+    0.15: the same times within this machine's spread): one thread, the same run everywhere."""
+    import scipy.linalg  # noqa: F401 (loads scipy's OpenBLAS, which a limit set before it would miss)
+    from threadpoolctl import threadpool_limits
+
+    return threadpool_limits(limits=1, user_api="blas")
+
+
 _active: TerminationRequest | None = None  # the request of the outermost block in this process
 signalled: int | None = None  # the first signal any block of this process received
 
@@ -311,7 +327,7 @@ class _Controller:
         status, error, n = "completed", None, 0
         termination = None
         try:
-            with sigterm_as_interrupt() as termination:
+            with sigterm_as_interrupt() as termination, one_blas_thread():
                 first_step = self._start(resume)
                 n = first_step - 1
                 bar = _progress_bar(cfg, first_step, progress)

@@ -370,3 +370,25 @@ def test_a_killed_study_takes_its_workers_with_it(tmp_path):
     assert not alive
     for summary in (tmp_path / "s" / "cases").glob("*/summary.json"):
         assert json.loads(summary.read_text())["status"] == "interrupted", summary.read_text()[:300]
+
+
+def test_a_run_calls_blas_on_one_thread():
+    """A run's steps call BLAS on one thread, whatever the machine's cores (so its round-off is the same
+    everywhere: two threads moved paper-example2-micro's grains by 9e-8 at t = 0.5, then 0.07 % in
+    kinetic energy); the thread count is restored after the run."""
+    from threadpoolctl import threadpool_info
+
+    from schemelab.steps import Observer as StepObserver
+
+    seen = []
+
+    class Observer(StepObserver):
+        def congestion_input(self, density, ctx):
+            seen.append({lib["filepath"]: lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"})
+
+    before = {lib["filepath"]: lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"}
+    schemelab.run(CONFIG, None, observer=Observer())
+    assert seen and all(threads == 1 for step in seen for threads in step.values())
+    assert len(seen[0]) >= 2  # numpy's OpenBLAS and scipy's
+    after = {lib["filepath"]: lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"}
+    assert {k: after[k] for k in before} == before

@@ -58,26 +58,26 @@ tolerance:
       1e-6 relative as the default
 cases:
   macro:
-    macro-micro.l1_max: 46.16276651493574
-    macro-micro.w2_max: 0.9896085091390661
-    macro-micro.l1@1.02: 46.16276651493574
-    macro-micro.w2@1.02: 0.9896085091390661
+    macro-micro.l1_max: 46.18752342577921
+    macro-micro.w2_max: 0.9897168044649962
+    macro-micro.l1@1.02: 46.18752342577921
+    macro-micro.w2@1.02: 0.9897168044649962
     macro-micro.kinetic_energy_macro@1.02: 8052.3977440826175
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.4487466193048655
+    macro-micro.com_velocity_gap_max: 0.44865631673249906
     macro-micro.outputs: 35.0
     macro-micro.l1_floor_max: 28.33008473289739
-    macro-micro.w2_floor_max: 0.42912452088265385
-    macro-micro.l1_mean_max: 43.78243323910604
-    macro-micro.w2_mean_max: 0.9729691210285077
-    macro-micro.l1_mean@1.02: 43.78243323910604
-    macro-micro.w2_mean@1.02: 0.9729691210285077
-    macro-micro.l1_seeds_min: 44.08729479172384
-    macro-micro.l1_seeds_max: 47.813959484539424
-    macro-micro.w2_seeds_min: 0.9499681772954529
-    macro-micro.w2_seeds_max: 0.9939906789381462
+    macro-micro.w2_floor_max: 0.428110593897803
+    macro-micro.l1_mean_max: 43.78195112225241
+    macro-micro.w2_mean_max: 0.9729565098225107
+    macro-micro.l1_mean@1.02: 43.78195112225241
+    macro-micro.w2_mean@1.02: 0.9729565098225107
+    macro-micro.l1_seeds_min: 44.08931794505943
+    macro-micro.l1_seeds_max: 47.62237720349283
+    macro-micro.w2_seeds_min: 0.9499726967782561
+    macro-micro.w2_seeds_max: 0.9936879659516613
     macro-micro.seeds: 3.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.3936412418655028e-12
@@ -85,26 +85,26 @@ cases:
     kinetic-energy.final: 8052.3977440826175
     kinetic-energy.ratio: 0.4026198872041308
   recommended:
-    macro-micro.l1_max: 29.42919219891874
-    macro-micro.w2_max: 0.8483920775008965
-    macro-micro.l1@1.02: 29.42919219891874
-    macro-micro.w2@1.02: 0.8483920775008965
+    macro-micro.l1_max: 29.430927917833564
+    macro-micro.w2_max: 0.8483929903721923
+    macro-micro.l1@1.02: 29.430927917833564
+    macro-micro.w2@1.02: 0.8483929903721923
     macro-micro.kinetic_energy_macro@1.02: 7671.682408287208
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 283.5
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.2933037680127364
+    macro-micro.com_velocity_gap_max: 0.29232739383866546
     macro-micro.outputs: 35.0
     macro-micro.l1_floor_max: 28.33008473289739
-    macro-micro.w2_floor_max: 0.42912452088265385
-    macro-micro.l1_mean_max: 26.677066108711966
-    macro-micro.w2_mean_max: 0.8282858115742692
-    macro-micro.l1_mean@1.02: 26.677066108711966
-    macro-micro.w2_mean@1.02: 0.8282858115742692
-    macro-micro.l1_seeds_min: 27.576348699344678
-    macro-micro.l1_seeds_max: 32.08865496948711
-    macro-micro.w2_seeds_min: 0.8047016432806623
-    macro-micro.w2_seeds_max: 0.8554770371609559
+    macro-micro.w2_floor_max: 0.428110593897803
+    macro-micro.l1_mean_max: 26.66142173586259
+    macro-micro.w2_mean_max: 0.8281644038624507
+    macro-micro.l1_mean@1.02: 26.66142173586259
+    macro-micro.w2_mean@1.02: 0.8281644038624507
+    macro-micro.l1_seeds_min: 27.574368856917058
+    macro-micro.l1_seeds_max: 31.95545555984677
+    macro-micro.w2_seeds_min: 0.804697692637334
+    macro-micro.w2_seeds_max: 0.8549621166073088
     macro-micro.seeds: 3.0
     conservation.mass_drift: 9.947598300641398e-16
     conservation.momentum_drift: 1.6373782077114302e-12
@@ -113,19 +113,19 @@ cases:
     kinetic-energy.ratio: 0.38358412041436035
   micro:
     conservation.mass_drift: 1.421162279124775e-15
-    conservation.momentum_drift: 1.8020748555526855e-12
+    conservation.momentum_drift: 1.638147276445808e-12
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5613.4191859513585
-    kinetic-energy.ratio: 0.28068612915503915
+    kinetic-energy.final: 5617.322697017254
+    kinetic-energy.ratio: 0.28088131525728893
   micro-seed2:
     conservation.mass_drift: 1.1369298232998203e-15
     conservation.momentum_drift: 1.6371224373021358e-12
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5816.0699975919415
-    kinetic-energy.ratio: 0.29081921738616184
+    kinetic-energy.final: 5815.748548693118
+    kinetic-energy.ratio: 0.2908031440725284
   micro-seed3:
     conservation.mass_drift: 1.421162279124775e-15
     conservation.momentum_drift: 1.3098528387495193e-12
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5567.3951394306
-    kinetic-energy.ratio: 0.27838480245235964
+    kinetic-energy.final: 5567.816872797605
+    kinetic-energy.ratio: 0.27840589026041374
