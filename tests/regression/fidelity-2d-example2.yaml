@@ -67,15 +67,15 @@ tolerance:
     why: as symmetry.density
 cases:
   h0.6/macro/paper:
-    macro-micro.l1_max: 55.905691555281095
-    macro-micro.w2_max: 1.3579437214257088
-    macro-micro.l1@1.02: 55.905691555281095
-    macro-micro.w2@1.02: 1.3579437214257088
+    macro-micro.l1_max: 55.9134673134241
+    macro-micro.w2_max: 1.3579519071703348
+    macro-micro.l1@1.02: 55.9134673134241
+    macro-micro.w2@1.02: 1.3579519071703348
     macro-micro.kinetic_energy_macro@1.02: 7764.122311529444
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.4432729993922768
+    macro-micro.com_velocity_gap_max: 0.442438208608539
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.4735327171592196e-12
@@ -89,15 +89,15 @@ cases:
     symmetry.momentum: 6.199485369506874e-12
     dust.max_speed: 1.0388118915405364
   h0.6/macro/averaged:
-    macro-micro.l1_max: 56.47983970242073
-    macro-micro.w2_max: 1.3655454064639194
-    macro-micro.l1@1.02: 56.47983970242073
-    macro-micro.w2@1.02: 1.3655454064639194
+    macro-micro.l1_max: 56.4821163971552
+    macro-micro.w2_max: 1.3655532207665353
+    macro-micro.l1@1.02: 56.4821163971552
+    macro-micro.w2@1.02: 1.3655532207665353
     macro-micro.kinetic_energy_macro@1.02: 7834.977320201509
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.3711005874787001
+    macro-micro.com_velocity_gap_max: 0.3704274638467968
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.3097176975181509e-12
@@ -111,15 +111,15 @@ cases:
     symmetry.momentum: 7.441269822550112e-13
     dust.max_speed: 1.0016463390929697
   h0.6/macro/subcell:
-    macro-micro.l1_max: 49.53193662400847
-    macro-micro.w2_max: 1.0333948934699493
-    macro-micro.l1@1.02: 49.53193662400847
-    macro-micro.w2@1.02: 1.0333948934699493
+    macro-micro.l1_max: 49.519902104548336
+    macro-micro.w2_max: 1.0333041443467972
+    macro-micro.l1@1.02: 49.519902104548336
+    macro-micro.w2@1.02: 1.0333041443467972
     macro-micro.kinetic_energy_macro@1.02: 7584.893293635958
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.1855706102394725
+    macro-micro.com_velocity_gap_max: 2.1867009883241995
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.8421709430404005e-15
     conservation.momentum_drift: 1.0313670574434392e-11
@@ -133,15 +133,15 @@ cases:
     symmetry.momentum: 4.802824804528427e-13
     dust.max_speed: 1.0000000000000013
   h0.6/macro/4-neighbours:
-    macro-micro.l1_max: 56.66142349147369
-    macro-micro.w2_max: 1.3431050094371488
-    macro-micro.l1@1.02: 56.66142349147369
-    macro-micro.w2@1.02: 1.3431050094371488
+    macro-micro.l1_max: 56.66274121774772
+    macro-micro.w2_max: 1.3431840583107346
+    macro-micro.l1@1.02: 56.66274121774772
+    macro-micro.w2@1.02: 1.3431840583107346
     macro-micro.kinetic_energy_macro@1.02: 8168.999298663344
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.4286297915033681
+    macro-micro.com_velocity_gap_max: 0.42976016958809504
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.9895196601282803e-15
     conservation.momentum_drift: 1.1433343671829712e-11
@@ -155,15 +155,15 @@ cases:
     symmetry.momentum: 1.7824941522803783e-10
     dust.max_speed: 1.3525886625616446
   h0.6/macro/com:
-    macro-micro.l1_max: 55.905691555282615
-    macro-micro.w2_max: 1.3579437214256949
-    macro-micro.l1@1.02: 55.905691555282615
-    macro-micro.w2@1.02: 1.3579437214256949
+    macro-micro.l1_max: 55.91346731342562
+    macro-micro.w2_max: 1.357951907170323
+    macro-micro.l1@1.02: 55.91346731342562
+    macro-micro.w2@1.02: 1.357951907170323
     macro-micro.kinetic_energy_macro@1.02: 7764.122311528694
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.4432729993915627
+    macro-micro.com_velocity_gap_max: 0.4424382086078249
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 3.314865420027731e-13
@@ -177,15 +177,15 @@ cases:
     symmetry.momentum: 1.4609757847949822e-11
     dust.max_speed: 5.353950222817529
   h0.6/macro/com-averaged:
-    macro-micro.l1_max: 56.47983970242031
-    macro-micro.w2_max: 1.3655454064639017
-    macro-micro.l1@1.02: 56.47983970242031
-    macro-micro.w2@1.02: 1.3655454064639017
+    macro-micro.l1_max: 56.482116397154776
+    macro-micro.w2_max: 1.3655532207665175
+    macro-micro.l1@1.02: 56.482116397154776
+    macro-micro.w2@1.02: 1.3655532207665175
     macro-micro.kinetic_energy_macro@1.02: 7834.977320201443
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.37110058747866903
+    macro-micro.com_velocity_gap_max: 0.3704274638467919
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.165497557580994e-11
@@ -199,15 +199,15 @@ cases:
     symmetry.momentum: 5.255407220516872e-11
     dust.max_speed: 1.0016463390929604
   h0.6/macro/com-subcell:
-    macro-micro.l1_max: 49.53193662400985
-    macro-micro.w2_max: 1.0333948934699826
-    macro-micro.l1@1.02: 49.53193662400985
-    macro-micro.w2@1.02: 1.0333948934699826
+    macro-micro.l1_max: 49.519902104549715
+    macro-micro.w2_max: 1.0333041443468245
+    macro-micro.l1@1.02: 49.519902104549715
+    macro-micro.w2@1.02: 1.0333041443468245
     macro-micro.kinetic_energy_macro@1.02: 7584.8932936357405
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.1855706102393766
+    macro-micro.com_velocity_gap_max: 2.1867009883241035
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.7000623958883803e-15
     conservation.momentum_drift: 2.2921287976648747e-12
@@ -221,12 +221,12 @@ cases:
     symmetry.momentum: 3.575806317712704e-12
     dust.max_speed: 1.0000000000000013
   h0.6/macro/com-averaged+ld:
-    macro-micro.l1_max: 28.382254068470907
-    macro-micro.w2_max: 1.1680001062544787
-    macro-micro.l1@1.02: 28.382254068470907
-    macro-micro.w2@1.02: 1.1680001062544787
+    macro-micro.l1_max: 28.376806325468607
+    macro-micro.w2_max: 1.1680096231788997
+    macro-micro.l1@1.02: 28.376806325468607
+    macro-micro.w2@1.02: 1.1680096231788997
     macro-micro.kinetic_energy_macro@1.02: 7610.195139978718
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
     macro-micro.com_velocity_gap_max: 0.2876748460302778
@@ -243,15 +243,15 @@ cases:
     symmetry.momentum: 3.047384566912115e-11
     dust.max_speed: 1.056886108486135
   h0.6/macro/com-subcell+ld:
-    macro-micro.l1_max: 24.848322786527934
-    macro-micro.w2_max: 0.8313965186713967
-    macro-micro.l1@1.02: 24.848322786527934
-    macro-micro.w2@1.02: 0.8313965186713967
+    macro-micro.l1_max: 24.829831352833857
+    macro-micro.w2_max: 0.831058495153121
+    macro-micro.l1@1.02: 24.829831352833857
+    macro-micro.w2@1.02: 0.831058495153121
     macro-micro.kinetic_energy_macro@1.02: 7231.232078891208
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.01998818283384
+    macro-micro.com_velocity_gap_max: 2.019533678746992
     macro-micro.outputs: 35.0
     conservation.mass_drift: 4.2632564145606005e-16
     conservation.momentum_drift: 3.1107905558633844e-12
@@ -265,15 +265,15 @@ cases:
     symmetry.momentum: 6.607159264149232e-12
     dust.max_speed: 1.0000000000000004
   h0.6/macro/neighbour-lp:
-    macro-micro.l1_max: 67.25728942416978
-    macro-micro.w2_max: 1.4380057829867052
-    macro-micro.l1@1.02: 67.25728942416978
-    macro-micro.w2@1.02: 1.4380057829867052
+    macro-micro.l1_max: 67.23823326629352
+    macro-micro.w2_max: 1.4377488081506196
+    macro-micro.l1@1.02: 67.23823326629352
+    macro-micro.w2@1.02: 1.4377488081506196
     macro-micro.kinetic_energy_macro@1.02: 10125.22687405385
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 225.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.393365965616268
+    macro-micro.com_velocity_gap_max: 0.393370762107752
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.242295734817162e-15
     conservation.momentum_drift: 93.35892076687799
@@ -287,15 +287,15 @@ cases:
     symmetry.momentum: 16.14147262850623
     dust.max_speed: 4.105983970030597
   h0.6/macro/lp-averaged:
-    macro-micro.l1_max: 75.78837129225863
-    macro-micro.w2_max: 1.7560178093698358
-    macro-micro.l1@1.02: 75.78837129225863
-    macro-micro.w2@1.02: 1.7560178093698358
+    macro-micro.l1_max: 75.80730000558519
+    macro-micro.w2_max: 1.755980425751956
+    macro-micro.l1@1.02: 75.80730000558519
+    macro-micro.w2@1.02: 1.755980425751956
     macro-micro.kinetic_energy_macro@1.02: 5162.596489945211
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.8505120534745898
+    macro-micro.com_velocity_gap_max: 1.8505168499660738
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.5265128291212e-15
     conservation.momentum_drift: 327.69677413714277
@@ -309,15 +309,15 @@ cases:
     symmetry.momentum: 15.791994914992761
     dust.max_speed: 1.1146380787062928
   h0.6/macro/exact-ot:
-    macro-micro.l1_max: 79.46602906396257
-    macro-micro.w2_max: 1.7385521113976738
-    macro-micro.l1@1.02: 79.46602906396257
-    macro-micro.w2@1.02: 1.7385521113976738
+    macro-micro.l1_max: 79.44239053509568
+    macro-micro.w2_max: 1.7385371379452745
+    macro-micro.l1@1.02: 79.44239053509568
+    macro-micro.w2@1.02: 1.7385371379452745
     macro-micro.kinetic_energy_macro@1.02: 9519.215041194375
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 225.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.3314696299352675
+    macro-micro.com_velocity_gap_max: 1.339661600759433
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.3073986337985841e-14
     conservation.momentum_drift: 344.56555717367144
@@ -331,15 +331,15 @@ cases:
     symmetry.momentum: 19.763573248472593
     dust.max_speed: 4.116306936254982
   h0.6/macro/exact-ot-averaged:
-    macro-micro.l1_max: 82.12804587629735
-    macro-micro.w2_max: 1.8260721314189328
-    macro-micro.l1@1.02: 82.12804587629735
-    macro-micro.w2@1.02: 1.8260721314189328
+    macro-micro.l1_max: 82.11599833010386
+    macro-micro.w2_max: 1.8260838816054086
+    macro-micro.l1@1.02: 82.11599833010386
+    macro-micro.w2@1.02: 1.8260838816054086
     macro-micro.kinetic_energy_macro@1.02: 4846.562988762163
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 270.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.904888671265998
+    macro-micro.com_velocity_gap_max: 1.9049537150181783
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.5265128291212e-15
     conservation.momentum_drift: 268.1895983732784
@@ -353,27 +353,27 @@ cases:
     symmetry.momentum: 15.310905088664711
     dust.max_speed: 1.122825293832903
   h0.6/micro/paper:
-    conservation.mass_drift: 9.948135953873443e-16
-    conservation.momentum_drift: 1.3146097318971194e-12
+    conservation.mass_drift: 1.136929823299822e-15
+    conservation.momentum_drift: 1.3148336886119552e-12
     dust.max: 0.0
     dust.walls: 4.440892098500626e-16
     dust.first_t: -1.0
     striping.max: 0.12572281925443368
     kinetic-energy.initial: 19998.919087486276
-    kinetic-energy.final: 5558.708553159355
-    symmetry.density: 0.7806293628594346
-    symmetry.momentum: 6.369545446808877
-    dust.max_speed: 1.0001497578433347
+    kinetic-energy.final: 5562.956313706868
+    symmetry.density: 0.7806468488382242
+    symmetry.momentum: 6.369685504469729
+    dust.max_speed: 1.0001498981058266
   h0.3/macro/paper:
-    macro-micro.l1_max: 46.16276651493574
-    macro-micro.w2_max: 0.9896085091390661
-    macro-micro.l1@1.02: 46.16276651493574
-    macro-micro.w2@1.02: 0.9896085091390661
+    macro-micro.l1_max: 46.18752342577921
+    macro-micro.w2_max: 0.9897168044649962
+    macro-micro.l1@1.02: 46.18752342577921
+    macro-micro.w2@1.02: 0.9897168044649962
     macro-micro.kinetic_energy_macro@1.02: 8052.3977440826175
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.4487466193048655
+    macro-micro.com_velocity_gap_max: 0.44865631673249906
     macro-micro.outputs: 35.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.3936412418655028e-12
@@ -387,15 +387,15 @@ cases:
     symmetry.momentum: 1.674660410344586e-11
     dust.max_speed: 5.656854249492381
   h0.3/macro/averaged:
-    macro-micro.l1_max: 44.967241553109886
-    macro-micro.w2_max: 0.943145840729623
-    macro-micro.l1@1.02: 44.967241553109886
-    macro-micro.w2@1.02: 0.943145840729623
+    macro-micro.l1_max: 44.98166759372666
+    macro-micro.w2_max: 0.9432559536212755
+    macro-micro.l1@1.02: 44.98166759372666
+    macro-micro.w2@1.02: 0.9432559536212755
     macro-micro.kinetic_energy_macro@1.02: 7861.615290005304
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.41186270503566735
+    macro-micro.com_velocity_gap_max: 0.4108863308615964
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.552713678800499e-15
     conservation.momentum_drift: 1.310032033427597e-12
@@ -409,15 +409,15 @@ cases:
     symmetry.momentum: 2.787103881018993e-12
     dust.max_speed: 1.122725895538525
   h0.3/macro/subcell:
-    macro-micro.l1_max: 40.05132549616112
-    macro-micro.w2_max: 0.6403694776745631
-    macro-micro.l1@1.02: 39.380549755640224
-    macro-micro.w2@1.02: 0.6403694776745631
+    macro-micro.l1_max: 40.05014470536672
+    macro-micro.w2_max: 0.6403411126042542
+    macro-micro.l1@1.02: 39.37081952815654
+    macro-micro.w2@1.02: 0.6403411126042542
     macro-micro.kinetic_energy_macro@1.02: 6968.338656965171
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 299.25
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.61291281896936
+    macro-micro.com_velocity_gap_max: 1.611936444795289
     macro-micro.outputs: 35.0
     conservation.mass_drift: 5.400124791776758e-15
     conservation.momentum_drift: 3.929052291693644e-12
@@ -431,15 +431,15 @@ cases:
     symmetry.momentum: 1.199040866595169e-13
     dust.max_speed: 1.0000000000000018
   h0.3/macro/4-neighbours:
-    macro-micro.l1_max: 47.086248088385716
-    macro-micro.w2_max: 1.0067195262028172
-    macro-micro.l1@1.02: 47.086248088385716
-    macro-micro.w2@1.02: 1.0067195262028172
+    macro-micro.l1_max: 47.08134471517755
+    macro-micro.w2_max: 1.006723580632247
+    macro-micro.l1@1.02: 47.08134471517755
+    macro-micro.w2@1.02: 1.006723580632247
     macro-micro.kinetic_energy_macro@1.02: 8268.355904942397
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.4643106933464263
+    macro-micro.com_velocity_gap_max: 0.46333431917235535
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.67292409029596e-06
     conservation.momentum_drift: 1.0363616863148659e-11
@@ -453,15 +453,15 @@ cases:
     symmetry.momentum: 4.2450043480357635e-10
     dust.max_speed: 4.0
   h0.3/macro/com:
-    macro-micro.l1_max: 46.162766514920875
-    macro-micro.w2_max: 0.9896085091392322
-    macro-micro.l1@1.02: 46.162766514920875
-    macro-micro.w2@1.02: 0.9896085091392322
+    macro-micro.l1_max: 46.18752342576434
+    macro-micro.w2_max: 0.989716804465155
+    macro-micro.l1@1.02: 46.18752342576434
+    macro-micro.w2@1.02: 0.989716804465155
     macro-micro.kinetic_energy_macro@1.02: 8052.397744083339
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.44874661930597437
+    macro-micro.com_velocity_gap_max: 0.44865631673343387
     macro-micro.outputs: 35.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.309832232911934e-12
@@ -475,15 +475,15 @@ cases:
     symmetry.momentum: 2.474003224506305e-10
     dust.max_speed: 5.65685424949238
   h0.3/macro/com-averaged:
-    macro-micro.l1_max: 44.96724155311706
-    macro-micro.w2_max: 0.9431458407296449
-    macro-micro.l1@1.02: 44.96724155311706
-    macro-micro.w2@1.02: 0.9431458407296449
+    macro-micro.l1_max: 44.98166759373393
+    macro-micro.w2_max: 0.9432559536212954
+    macro-micro.l1@1.02: 44.98166759373393
+    macro-micro.w2@1.02: 0.9432559536212954
     macro-micro.kinetic_energy_macro@1.02: 7861.615290005688
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.4118627050354715
+    macro-micro.com_velocity_gap_max: 0.4108863308614006
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.694822225952519e-15
     conservation.momentum_drift: 1.4737011264162933e-12
@@ -497,15 +497,15 @@ cases:
     symmetry.momentum: 2.1512569503556733e-11
     dust.max_speed: 1.1227258955385255
   h0.3/macro/com-subcell:
-    macro-micro.l1_max: 40.0513254961611
-    macro-micro.w2_max: 0.6403694776745754
-    macro-micro.l1@1.02: 39.38054975564289
-    macro-micro.w2@1.02: 0.6403694776745754
+    macro-micro.l1_max: 40.05014470536669
+    macro-micro.w2_max: 0.640341112604268
+    macro-micro.l1@1.02: 39.370819528159195
+    macro-micro.w2@1.02: 0.640341112604268
     macro-micro.kinetic_energy_macro@1.02: 6968.3386569648665
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 299.25
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.6129128189693644
+    macro-micro.com_velocity_gap_max: 1.6119364447952935
     macro-micro.outputs: 35.0
     conservation.mass_drift: 5.400124791776758e-15
     conservation.momentum_drift: 6.876139767200726e-12
@@ -519,15 +519,15 @@ cases:
     symmetry.momentum: 6.744826919202751e-12
     dust.max_speed: 1.0000000000000018
   h0.3/macro/com-averaged+ld:
-    macro-micro.l1_max: 29.42919219891874
-    macro-micro.w2_max: 0.8483920775008965
-    macro-micro.l1@1.02: 29.42919219891874
-    macro-micro.w2@1.02: 0.8483920775008965
+    macro-micro.l1_max: 29.430927917833564
+    macro-micro.w2_max: 0.8483929903721923
+    macro-micro.l1@1.02: 29.430927917833564
+    macro-micro.w2@1.02: 0.8483929903721923
     macro-micro.kinetic_energy_macro@1.02: 7671.682408287208
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 283.5
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.2933037680127364
+    macro-micro.com_velocity_gap_max: 0.29232739383866546
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.947598300641398e-16
     conservation.momentum_drift: 1.6373782077114302e-12
@@ -541,15 +541,15 @@ cases:
     symmetry.momentum: 4.131623376757432e-10
     dust.max_speed: 1.130296172240622
   h0.3/macro/com-subcell+ld:
-    macro-micro.l1_max: 26.80969834195773
-    macro-micro.w2_max: 0.566912398142551
-    macro-micro.l1@1.02: 26.80969834195773
-    macro-micro.w2@1.02: 0.566912398142551
+    macro-micro.l1_max: 26.79357255920597
+    macro-micro.w2_max: 0.566881313959438
+    macro-micro.l1@1.02: 26.79357255920597
+    macro-micro.w2@1.02: 0.566881313959438
     macro-micro.kinetic_energy_macro@1.02: 6746.177929977488
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 301.5
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.506629284081583
+    macro-micro.com_velocity_gap_max: 1.505652909907512
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.7053025658242394e-15
     conservation.momentum_drift: 1.22791862264264e-11
@@ -563,15 +563,15 @@ cases:
     symmetry.momentum: 2.4584778657299466e-12
     dust.max_speed: 1.0000000000000004
   h0.3/macro/neighbour-lp:
-    macro-micro.l1_max: 165.7361436106952
-    macro-micro.w2_max: 2.322283339223727
-    macro-micro.l1@1.02: 165.7361436106952
-    macro-micro.w2@1.02: 2.322283339223727
+    macro-micro.l1_max: 165.73643542775653
+    macro-micro.w2_max: 2.322261838891257
+    macro-micro.l1@1.02: 165.73643542775653
+    macro-micro.w2@1.02: 2.322261838891257
     macro-micro.kinetic_energy_macro@1.02: 23061.82832713083
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 191.25
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.7302419708712975
+    macro-micro.com_velocity_gap_max: 1.7385134200028074
     macro-micro.outputs: 35.0
     conservation.mass_drift: 0.00021076993953542442
     conservation.momentum_drift: 264.8487095714374
@@ -585,15 +585,15 @@ cases:
     symmetry.momentum: 48.22960793337914
     dust.max_speed: 5.08292620478682
   h0.3/macro/lp-averaged:
-    macro-micro.l1_max: 84.82485484326659
-    macro-micro.w2_max: 1.206727496184625
-    macro-micro.l1@1.02: 84.54758241846716
-    macro-micro.w2@1.02: 1.206727496184625
+    macro-micro.l1_max: 84.82419560581755
+    macro-micro.w2_max: 1.2067132420594147
+    macro-micro.l1@1.02: 84.51442488867836
+    macro-micro.w2@1.02: 1.2067132420594147
     macro-micro.kinetic_energy_macro@1.02: 4119.977371709116
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 294.75
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.8235887186658017
+    macro-micro.com_velocity_gap_max: 1.8236656043438086
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.379164112033317e-15
     conservation.momentum_drift: 220.9503291573619
@@ -607,15 +607,15 @@ cases:
     symmetry.momentum: 17.40888205672294
     dust.max_speed: 1.275267555846103
   h0.3/macro/exact-ot:
-    macro-micro.l1_max: 224.51688653498783
-    macro-micro.w2_max: 2.364701811844119
-    macro-micro.l1@1.02: 224.51688653498783
-    macro-micro.w2@1.02: 2.364701811844119
+    macro-micro.l1_max: 224.51103712663226
+    macro-micro.w2_max: 2.364677377888551
+    macro-micro.l1@1.02: 224.51103712663226
+    macro-micro.w2@1.02: 2.364677377888551
     macro-micro.kinetic_energy_macro@1.02: 24021.535643564635
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 148.5
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 2.719558561383898
+    macro-micro.com_velocity_gap_max: 2.727870077460374
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.395424326555483e-06
     conservation.momentum_drift: 538.0148383253529
@@ -629,15 +629,15 @@ cases:
     symmetry.momentum: 49.916226834607855
     dust.max_speed: 4.420666751411328
   h0.3/macro/exact-ot-averaged:
-    macro-micro.l1_max: 144.86122560972947
-    macro-micro.w2_max: 2.259714090955801
-    macro-micro.l1@1.02: 144.86122560972947
-    macro-micro.w2@1.02: 2.259714090955801
+    macro-micro.l1_max: 144.84700158604457
+    macro-micro.w2_max: 2.259671576512488
+    macro-micro.l1@1.02: 144.84700158604457
+    macro-micro.w2@1.02: 2.259671576512488
     macro-micro.kinetic_energy_macro@1.02: 4996.724306999558
-    macro-micro.kinetic_energy_micro@1.02: 5680.714491345618
+    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
     macro-micro.saturated_area_macro@1.02: 231.75
     macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 4.847915446193061
+    macro-micro.com_velocity_gap_max: 4.847919579835058
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.1937117960769676e-14
     conservation.momentum_drift: 1151.1644578487371
@@ -652,13 +652,13 @@ cases:
     dust.max_speed: 1.245002349323073
   h0.3/micro/paper:
     conservation.mass_drift: 1.421162279124775e-15
-    conservation.momentum_drift: 1.8020748555526855e-12
+    conservation.momentum_drift: 1.638147276445808e-12
     dust.max: 0.0
     dust.walls: 1.4432899320127035e-15
     dust.first_t: -1.0
     striping.max: 0.25895196962259115
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5613.4191859513585
-    symmetry.density: 1.0472671670395037
+    kinetic-energy.final: 5617.322697017254
+    symmetry.density: 1.0472744769871078
     symmetry.momentum: 11.518219464374535
     dust.max_speed: 1.0484911767593401
