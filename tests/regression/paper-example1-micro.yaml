@@ -58,26 +58,26 @@ tolerance:
       1e-6 relative as the default
 cases:
   macro:
-    macro-micro.l1_max: 130.00931460071274
-    macro-micro.w2_max: 1.0300289342155156
-    macro-micro.l1@12: 130.00931460071274
-    macro-micro.w2@12: 1.0300289342155156
+    macro-micro.l1_max: 129.6933066322567
+    macro-micro.w2_max: 1.0210146954527957
+    macro-micro.l1@12: 129.6933066322567
+    macro-micro.w2@12: 1.0210146954527957
     macro-micro.kinetic_energy_macro@12: 100.83665101824441
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 92.25
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.013051085242908766
     macro-micro.outputs: 101.0
-    macro-micro.l1_floor_max: 120.74546736040996
-    macro-micro.w2_floor_max: 0.9441877646761546
-    macro-micro.l1_mean_max: 109.11770283314276
-    macro-micro.w2_mean_max: 0.9600889580960417
-    macro-micro.l1_mean@12: 109.11770283314276
-    macro-micro.w2_mean@12: 0.9600889580960417
-    macro-micro.l1_seeds_min: 122.23486811796032
-    macro-micro.l1_seeds_max: 130.00931460071274
-    macro-micro.w2_seeds_min: 0.9850140573271722
-    macro-micro.w2_seeds_max: 1.0695629046391504
+    macro-micro.l1_floor_max: 122.1219084985903
+    macro-micro.w2_floor_max: 0.9454790954037259
+    macro-micro.l1_mean_max: 109.81037508063231
+    macro-micro.w2_mean_max: 0.9606413077235091
+    macro-micro.l1_mean@12: 109.81037508063231
+    macro-micro.w2_mean@12: 0.9606413077235091
+    macro-micro.l1_seeds_min: 123.42567685389535
+    macro-micro.l1_seeds_max: 129.6933066322567
+    macro-micro.w2_seeds_min: 0.986002330396352
+    macro-micro.w2_seeds_max: 1.0780018133769933
     macro-micro.seeds: 3.0
     conservation.mass_drift: 6.9591623799543625e-15
     conservation.momentum_drift: 0.7247132632480158
@@ -85,26 +85,26 @@ cases:
     kinetic-energy.final: 100.83665101824441
     kinetic-energy.ratio: 0.12838921163508807
   recommended:
-    macro-micro.l1_max: 133.7901830427723
-    macro-micro.w2_max: 1.0101066749772636
-    macro-micro.l1@12: 133.7901830427723
-    macro-micro.w2@12: 1.0101066749772636
+    macro-micro.l1_max: 133.7905437745559
+    macro-micro.w2_max: 1.0049735679423792
+    macro-micro.l1@12: 133.7905437745559
+    macro-micro.w2@12: 1.0049735679423792
     macro-micro.kinetic_energy_macro@12: 94.13000690275364
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 112.5
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.010828022269602083
     macro-micro.outputs: 101.0
-    macro-micro.l1_floor_max: 120.74546736040996
-    macro-micro.w2_floor_max: 0.9441877646761546
-    macro-micro.l1_mean_max: 120.63407856100642
-    macro-micro.w2_mean_max: 0.9710291835673437
-    macro-micro.l1_mean@12: 120.63407856100642
-    macro-micro.w2_mean@12: 0.9710291835673437
-    macro-micro.l1_seeds_min: 133.70268618331676
-    macro-micro.l1_seeds_max: 137.35331315152825
-    macro-micro.w2_seeds_min: 1.0101066749772636
-    macro-micro.w2_seeds_max: 1.0904958158163913
+    macro-micro.l1_floor_max: 122.1219084985903
+    macro-micro.w2_floor_max: 0.9454790954037259
+    macro-micro.l1_mean_max: 119.61665313222
+    macro-micro.w2_mean_max: 0.9666388605948427
+    macro-micro.l1_mean@12: 119.61665313222
+    macro-micro.w2_mean@12: 0.9666388605948427
+    macro-micro.l1_seeds_min: 130.1850751849713
+    macro-micro.l1_seeds_max: 137.7669053960678
+    macro-micro.w2_seeds_min: 1.0049735679423792
+    macro-micro.w2_seeds_max: 1.0854244494837961
     macro-micro.seeds: 3.0
     conservation.mass_drift: 9.60364408433702e-15
     conservation.momentum_drift: 7.145264793567194e-12
@@ -113,19 +113,19 @@ cases:
     kinetic-energy.ratio: 0.11985004713477983
   micro:
     conservation.mass_drift: 1.531015723589955e-15
-    conservation.momentum_drift: 2.245330140629044e-12
+    conservation.momentum_drift: 2.2453338629398253e-12
     kinetic-energy.initial: 785.3981633974423
-    kinetic-energy.final: 97.36996095034753
-    kinetic-energy.ratio: 0.12397528475130201
+    kinetic-energy.final: 97.3676202156806
+    kinetic-energy.ratio: 0.12397230443536034
   micro-seed2:
     conservation.mass_drift: 2.087748713986303e-15
-    conservation.momentum_drift: 2.330713720889901e-12
+    conservation.momentum_drift: 2.302314056829259e-12
     kinetic-energy.initial: 785.3981633974419
-    kinetic-energy.final: 96.83603847795455
-    kinetic-energy.ratio: 0.12329547354562856
+    kinetic-energy.final: 96.77409933678423
+    kinetic-energy.ratio: 0.12321661018172357
   micro-seed3:
     conservation.mass_drift: 1.8093822187881292e-15
-    conservation.momentum_drift: 2.1600989092015626e-12
+    conservation.momentum_drift: 2.1600504648022235e-12
     kinetic-energy.initial: 785.3981633974428
-    kinetic-energy.final: 97.74605560922984
-    kinetic-energy.ratio: 0.12445414334355458
+    kinetic-energy.final: 97.67444496105801
+    kinetic-energy.ratio: 0.12436296583447809
