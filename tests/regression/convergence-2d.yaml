@@ -73,9 +73,9 @@ cases:
     refinement.w2@0.48: 0.5281150118513339
     refinement.l1@0.96: 32.261391150257104
     refinement.w2@0.96: 0.8284225280211643
-    grains.l1@0.96: 61.10662979063996
-    grains.w2@0.96: 1.3050760674753483
-    grains.w2_max: 1.3050760674753483
+    grains.l1@0.96: 61.105721984290625
+    grains.w2@0.96: 1.3051074257635777
+    grains.w2_max: 1.3051074257635777
     saturated-area.area@0.96: 234.72
     saturated-area.max: 266.4
     cloud-velocities.ux_left@0.96: 3.6277457436108524
@@ -90,9 +90,9 @@ cases:
     refinement.w2@0.48: 0.29193257823962565
     refinement.l1@0.96: 20.672267310955988
     refinement.w2@0.96: 0.5033835056766374
-    grains.l1@0.96: 34.23585698762444
-    grains.w2@0.96: 1.0580775207096158
-    grains.w2_max: 1.0580775207096158
+    grains.l1@0.96: 34.234389830691384
+    grains.w2@0.96: 1.0581189533168789
+    grains.w2_max: 1.0581189533168789
     saturated-area.area@0.96: 275.03999999999996
     saturated-area.max: 332.64
     cloud-velocities.ux_left@0.96: 3.5295777610882864
@@ -107,9 +107,9 @@ cases:
     refinement.w2@0.48: 0.29392725205004555
     refinement.l1@0.96: 13.926836776679062
     refinement.w2@0.96: 0.4729930921568265
-    grains.l1@0.96: 41.016886600426
-    grains.w2@0.96: 1.100240238798538
-    grains.w2_max: 1.100240238798538
+    grains.l1@0.96: 41.02333526279395
+    grains.w2@0.96: 1.1002891512080697
+    grains.w2_max: 1.1002891512080697
     saturated-area.area@0.96: 269.28
     saturated-area.max: 321.12
     cloud-velocities.ux_left@0.96: 3.581908366141637
@@ -124,9 +124,9 @@ cases:
     refinement.w2@0.48: 0.1860173397970678
     refinement.l1@0.96: 10.667757043782817
     refinement.w2@0.96: 0.3933089378904993
-    grains.l1@0.96: 26.724303748467705
-    grains.w2@0.96: 0.9575835023129539
-    grains.w2_max: 0.9575835023129539
+    grains.l1@0.96: 26.729433477206094
+    grains.w2@0.96: 0.9576348498521446
+    grains.w2_max: 0.9576348498521446
     saturated-area.area@0.96: 286.56
     saturated-area.max: 351.36
     cloud-velocities.ux_left@0.96: 3.300096883522466
@@ -141,9 +141,9 @@ cases:
     refinement.w2@0.48: 0.20194710632909643
     refinement.l1@0.96: 6.686407060589836
     refinement.w2@0.96: 0.3268454085334783
-    grains.l1@0.96: 33.00529645941737
-    grains.w2@0.96: 1.0573019563697004
-    grains.w2_max: 1.0573019563697004
+    grains.l1@0.96: 33.0111565667121
+    grains.w2@0.96: 1.057350496737596
+    grains.w2_max: 1.057350496737596
     saturated-area.area@0.96: 282.87
     saturated-area.max: 353.96999999999997
     cloud-velocities.ux_left@0.96: 3.665503172206096
@@ -154,30 +154,30 @@ cases:
     symmetry.density: 2.8222979508996104e-12
     symmetry.momentum: 2.9742430740498094e-11
   example2/0.3/paper/grains-example2:
-    refinement.l1@0.48: 16.802502445275294
-    refinement.w2@0.48: 0.5410180071651851
-    refinement.l1@0.96: 29.57515413884093
-    refinement.w2@0.96: 1.034725685360301
+    refinement.l1@0.48: 16.80250244531483
+    refinement.w2@0.48: 0.5410180071656199
+    refinement.l1@0.96: 29.580061994691363
+    refinement.w2@0.96: 1.0347752847610878
     grains.l1@0.96: 0.0
-    grains.w2@0.96: 3.439877252876564e-08
-    grains.w2_max: 3.439877252876564e-08
-    saturated-area.area@0.96: 190.70999999999998
-    saturated-area.max: 235.62
-    cloud-velocities.ux_left@0.96: 3.249365765028282
-    cloud-velocities.ux_right@0.96: -3.2167565529013227
-    kinetic-energy.final: 3093.25835401745
+    grains.w2@0.96: 3.439914017434917e-08
+    grains.w2_max: 3.439914017434917e-08
+    saturated-area.area@0.96: 191.43
+    saturated-area.max: 237.87
+    cloud-velocities.ux_left@0.96: 3.250180532838104
+    cloud-velocities.ux_right@0.96: -3.2177329270753936
+    kinetic-energy.final: 3084.0542320352997
     conservation.mass_drift: 2.1317434186871627e-15
-    conservation.momentum_drift: 1.8020748555526855e-12
-    symmetry.density: 1.0697648100161739
-    symmetry.momentum: 8.723190947957383
+    conservation.momentum_drift: 1.638147276445808e-12
+    symmetry.density: 1.0698574921422155
+    symmetry.momentum: 8.723947546260632
   example2/0.3/recommended/macro:
     refinement.l1@0.48: 0.7521479161068141
     refinement.w2@0.48: 0.11407724683878398
     refinement.l1@0.96: 2.5711978954735892
     refinement.w2@0.96: 0.2526299235542346
-    grains.l1@0.96: 24.45950576501181
-    grains.w2@0.96: 0.9364438646934888
-    grains.w2_max: 0.9364438646934888
+    grains.l1@0.96: 24.46296152742903
+    grains.w2@0.96: 0.9364808803777324
+    grains.w2_max: 0.9364808803777324
     saturated-area.area@0.96: 300.51
     saturated-area.max: 373.05
     cloud-velocities.ux_left@0.96: 3.510060320914047
@@ -192,9 +192,9 @@ cases:
     refinement.w2@0.48: 0.10237645787818696
     refinement.l1@0.96: 3.2630579323595557
     refinement.w2@0.96: 0.22211458013548005
-    grains.l1@0.96: 29.57515413884093
-    grains.w2@0.96: 1.0347256853603009
-    grains.w2_max: 1.0347256853603009
+    grains.l1@0.96: 29.580061994691363
+    grains.w2@0.96: 1.0347752847610874
+    grains.w2_max: 1.0347752847610874
     saturated-area.area@0.96: 294.84
     saturated-area.max: 366.84
     cloud-velocities.ux_left@0.96: 3.561277977739487
@@ -209,9 +209,9 @@ cases:
     refinement.w2@0.48: 0.08714699596306924
     refinement.l1@0.96: 1.470283080185484
     refinement.w2@0.96: 0.20318277477561197
-    grains.l1@0.96: 23.660789404997317
-    grains.w2@0.96: 0.9107261071983754
-    grains.w2_max: 0.9107261071983754
+    grains.l1@0.96: 23.663582916697283
+    grains.w2@0.96: 0.9107641307857632
+    grains.w2_max: 0.9107641307857632
     saturated-area.area@0.96: 306.0
     saturated-area.max: 385.74
     cloud-velocities.ux_left@0.96: 3.4446906145818743
@@ -222,9 +222,9 @@ cases:
     symmetry.density: 5.382283095101137e-06
     symmetry.momentum: 0.1055979229933369
   example2/0.075/paper/macro:
-    grains.l1@0.96: 27.47174538297302
-    grains.w2@0.96: 1.0272439663280213
-    grains.w2_max: 1.0272439663280213
+    grains.l1@0.96: 27.476718860175822
+    grains.w2@0.96: 1.0272939343030125
+    grains.w2_max: 1.0272939343030125
     saturated-area.area@0.96: 300.369375
     saturated-area.max: 376.89187499999997
     cloud-velocities.ux_left@0.96: 3.5975769289840667
@@ -235,9 +235,9 @@ cases:
     symmetry.density: 0.007669202617858195
     symmetry.momentum: 0.100738444746309
   example2/0.075/recommended/macro:
-    grains.l1@0.96: 23.328117598461198
-    grains.w2@0.96: 0.8980811751869242
-    grains.w2_max: 0.8980811751869242
+    grains.l1@0.96: 23.332435354941815
+    grains.w2@0.96: 0.8981197341214409
+    grains.w2_max: 0.8981197341214409
     saturated-area.area@0.96: 309.943125
     saturated-area.max: 392.92875
     cloud-velocities.ux_left@0.96: 3.491615490073764

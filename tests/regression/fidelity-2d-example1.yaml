@@ -61,12 +61,12 @@ tolerance:
     why: 'an output time (or -1: none), exact'
 cases:
   h1.2/macro/paper:
-    macro-micro.l1_max: 107.26898229994015
-    macro-micro.w2_max: 2.7710600670857826
-    macro-micro.l1@12: 102.94242861770634
-    macro-micro.w2@12: 2.7710600670857826
+    macro-micro.l1_max: 106.99300528644005
+    macro-micro.w2_max: 2.7614442331945255
+    macro-micro.l1@12: 101.5590369322262
+    macro-micro.w2@12: 2.7614442331945255
     macro-micro.kinetic_energy_macro@12: 119.99411456968643
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.031805898778951125
@@ -82,12 +82,12 @@ cases:
     kinetic-energy.final: 119.99411456968643
     dust.max_speed: 1.0000000000000022
   h1.2/macro/averaged:
-    macro-micro.l1_max: 120.1053385637195
-    macro-micro.w2_max: 3.01642583874697
-    macro-micro.l1@12: 119.79620527521293
-    macro-micro.w2@12: 3.01642583874697
+    macro-micro.l1_max: 119.97087769613572
+    macro-micro.w2_max: 3.015145733115146
+    macro-micro.l1@12: 119.42035243495533
+    macro-micro.w2@12: 3.015145733115146
     macro-micro.kinetic_energy_macro@12: 114.61956843860476
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.031805898778951125
@@ -103,12 +103,12 @@ cases:
     kinetic-energy.final: 114.61956843860476
     dust.max_speed: 1.0000000000000022
   h1.2/macro/subcell:
-    macro-micro.l1_max: 153.4372474131202
-    macro-micro.w2_max: 3.6889889767944264
-    macro-micro.l1@12: 149.135386263913
-    macro-micro.w2@12: 3.6889889767944264
+    macro-micro.l1_max: 153.63868937307765
+    macro-micro.w2_max: 3.695075114393449
+    macro-micro.l1@12: 149.7956119654076
+    macro-micro.w2@12: 3.695075114393449
     macro-micro.kinetic_energy_macro@12: 143.65922111760045
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.031805898778951125
@@ -124,12 +124,12 @@ cases:
     kinetic-energy.final: 143.65922111760045
     dust.max_speed: 1.0000000000000022
   h1.2/macro/4-neighbours:
-    macro-micro.l1_max: 128.90908187797228
-    macro-micro.w2_max: 3.1276425005913007
-    macro-micro.l1@12: 128.90908187797228
-    macro-micro.w2@12: 3.1276425005913007
+    macro-micro.l1_max: 128.67381579599734
+    macro-micro.w2_max: 3.1306534188418658
+    macro-micro.l1@12: 128.67381579599734
+    macro-micro.w2@12: 3.1306534188418658
     macro-micro.kinetic_energy_macro@12: 120.02720492754642
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.031805898778951125
@@ -145,12 +145,12 @@ cases:
     kinetic-energy.final: 120.02720492754642
     dust.max_speed: 1.0000000000000022
   h1.2/macro/com:
-    macro-micro.l1_max: 107.23548813642255
-    macro-micro.w2_max: 2.770444228445567
-    macro-micro.l1@12: 102.88291927760392
-    macro-micro.w2@12: 2.770444228445567
+    macro-micro.l1_max: 106.95951112292245
+    macro-micro.w2_max: 2.7608262496168043
+    macro-micro.l1@12: 101.49952759212377
+    macro-micro.w2@12: 2.7608262496168043
     macro-micro.kinetic_energy_macro@12: 119.94919559515832
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.031805898778951125
@@ -166,12 +166,12 @@ cases:
     kinetic-energy.final: 119.94919559515832
     dust.max_speed: 1.0000000000000022
   h1.2/macro/com-averaged:
-    macro-micro.l1_max: 119.94204632460355
-    macro-micro.w2_max: 3.0126338057704487
-    macro-micro.l1@12: 119.7500262980104
-    macro-micro.w2@12: 3.0126338057704487
+    macro-micro.l1_max: 119.80557766492151
+    macro-micro.w2_max: 3.012070402827372
+    macro-micro.l1@12: 119.37417345775279
+    macro-micro.w2@12: 3.012070402827372
     macro-micro.kinetic_energy_macro@12: 114.32274293863016
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.031805898778951125
@@ -187,12 +187,12 @@ cases:
     kinetic-energy.final: 114.32274293863016
     dust.max_speed: 1.0000000000000022
   h1.2/macro/com-subcell:
-    macro-micro.l1_max: 148.26833910755377
-    macro-micro.w2_max: 3.621212178083414
-    macro-micro.l1@12: 148.204497132129
-    macro-micro.w2@12: 3.621212178083414
+    macro-micro.l1_max: 148.86472283362355
+    macro-micro.w2_max: 3.627412034605197
+    macro-micro.l1@12: 148.86472283362355
+    macro-micro.w2@12: 3.627412034605197
     macro-micro.kinetic_energy_macro@12: 132.45508125998686
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.031805898778951125
@@ -208,12 +208,12 @@ cases:
     kinetic-energy.final: 132.45508125998686
     dust.max_speed: 1.0000000000000022
   h1.2/macro/com-averaged+ld:
-    macro-micro.l1_max: 75.67882336071202
-    macro-micro.w2_max: 2.2446901802065495
-    macro-micro.l1@12: 75.67882336071202
-    macro-micro.w2@12: 2.2446901802065495
+    macro-micro.l1_max: 75.93166109546367
+    macro-micro.w2_max: 2.238488650379082
+    macro-micro.l1@12: 75.83495516025175
+    macro-micro.w2@12: 2.238488650379082
     macro-micro.kinetic_energy_macro@12: 88.58970772173475
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.008506453473644537
@@ -229,12 +229,12 @@ cases:
     kinetic-energy.final: 88.58970772173475
     dust.max_speed: 1.0000000000000004
   h1.2/macro/com-subcell+ld:
-    macro-micro.l1_max: 139.49069671311844
-    macro-micro.w2_max: 3.3696228037426272
-    macro-micro.l1@12: 137.6683437104311
-    macro-micro.w2@12: 3.3696228037426272
+    macro-micro.l1_max: 139.3542280534364
+    macro-micro.w2_max: 3.3658264918222454
+    macro-micro.l1@12: 137.51663527810092
+    macro-micro.w2@12: 3.3658264918222454
     macro-micro.kinetic_energy_macro@12: 110.2781032854398
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.008506453473644537
@@ -250,15 +250,15 @@ cases:
     kinetic-energy.final: 110.2781032854398
     dust.max_speed: 1.0000000000000004
   h1.2/macro/neighbour-lp:
-    macro-micro.l1_max: 153.0332095919337
-    macro-micro.w2_max: 3.514326394569151
-    macro-micro.l1@12: 153.0332095919337
-    macro-micro.w2@12: 3.514326394569151
+    macro-micro.l1_max: 152.74621962805992
+    macro-micro.w2_max: 3.513076203978025
+    macro-micro.l1@12: 152.74621962805992
+    macro-micro.w2@12: 3.513076203978025
     macro-micro.kinetic_energy_macro@12: 172.29650741131448
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.06224212837696669
+    macro-micro.com_velocity_gap_max: 0.06224212837696652
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.288963408765314e-15
     conservation.momentum_drift: 26.076793548322964
@@ -271,15 +271,15 @@ cases:
     kinetic-energy.final: 172.29650741131448
     dust.max_speed: 1.8565948426346932
   h1.2/macro/lp-averaged:
-    macro-micro.l1_max: 182.40945344778044
-    macro-micro.w2_max: 3.9998257727302264
-    macro-micro.l1@12: 182.40945344778044
-    macro-micro.w2@12: 3.9998257727302264
+    macro-micro.l1_max: 182.93439761773143
+    macro-micro.w2_max: 4.0088870590609
+    macro-micro.l1@12: 182.93439761773143
+    macro-micro.w2@12: 4.0088870590609
     macro-micro.kinetic_energy_macro@12: 204.55105489259574
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.14256970245715794
+    macro-micro.com_velocity_gap_max: 0.1425697024571581
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.706513151562576e-15
     conservation.momentum_drift: 59.40524594941693
@@ -292,12 +292,12 @@ cases:
     kinetic-energy.final: 204.55105489259574
     dust.max_speed: 1.0000000000000022
   h1.2/macro/exact-ot:
-    macro-micro.l1_max: 189.04014256685193
-    macro-micro.w2_max: 3.752401693440423
-    macro-micro.l1@12: 189.04014256685193
-    macro-micro.w2@12: 3.752401693440423
+    macro-micro.l1_max: 188.8206623431879
+    macro-micro.w2_max: 3.762220566116619
+    macro-micro.l1@12: 188.8206623431879
+    macro-micro.w2@12: 3.762220566116619
     macro-micro.kinetic_energy_macro@12: 197.21588790517362
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.13448200607108388
@@ -313,15 +313,15 @@ cases:
     kinetic-energy.final: 197.21588790517362
     dust.max_speed: 1.0447474257622953
   h1.2/macro/exact-ot-averaged:
-    macro-micro.l1_max: 160.91060706439328
-    macro-micro.w2_max: 3.421142010724646
-    macro-micro.l1@12: 160.91060706439328
-    macro-micro.w2@12: 3.421142010724646
+    macro-micro.l1_max: 161.2489101719829
+    macro-micro.w2_max: 3.4264352511964282
+    macro-micro.l1@12: 161.2489101719829
+    macro-micro.w2@12: 3.4264352511964282
     macro-micro.kinetic_energy_macro@12: 105.2001732736617
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.06839635307114367
+    macro-micro.com_velocity_gap_max: 0.06839635307114328
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.541612637157099e-15
     conservation.momentum_drift: 29.200822981513596
@@ -335,22 +335,22 @@ cases:
     dust.max_speed: 1.0000000000000022
   h1.2/micro/paper:
     conservation.mass_drift: 1.3918324759908727e-15
-    conservation.momentum_drift: 1.4495381314135697e-12
+    conservation.momentum_drift: 1.4779311039932582e-12
     dust.max: 0.0
     dust.walls: 0.0
     dust.first_t: -1.0
     striping.max: 0.15542674858253736
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974441
-    kinetic-energy.final: 95.41398343387507
+    kinetic-energy.final: 95.38211023744037
     dust.max_speed: 1.0000000000000002
   h0.6/macro/paper:
-    macro-micro.l1_max: 122.76616537642045
-    macro-micro.w2_max: 1.6726507488236375
-    macro-micro.l1@12: 122.76616537642045
-    macro-micro.w2@12: 1.6726507488236375
+    macro-micro.l1_max: 122.2399723551147
+    macro-micro.w2_max: 1.6672634082356084
+    macro-micro.l1@12: 122.2399723551147
+    macro-micro.w2@12: 1.6672634082356084
     macro-micro.kinetic_energy_macro@12: 102.47644656585238
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.019168673115868062
@@ -366,12 +366,12 @@ cases:
     kinetic-energy.final: 102.47644656585238
     dust.max_speed: 1.0000000000000018
   h0.6/macro/averaged:
-    macro-micro.l1_max: 108.79911533954044
-    macro-micro.w2_max: 1.5550541821777213
-    macro-micro.l1@12: 108.79911533954044
-    macro-micro.w2@12: 1.5550541821777213
+    macro-micro.l1_max: 107.7710584777756
+    macro-micro.w2_max: 1.5460496818877003
+    macro-micro.l1@12: 107.7016224471524
+    macro-micro.w2@12: 1.5460496818877003
     macro-micro.kinetic_energy_macro@12: 101.6404419017383
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 45.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.0191670968812776
@@ -387,15 +387,15 @@ cases:
     kinetic-energy.final: 101.6404419017383
     dust.max_speed: 1.0000000000000018
   h0.6/macro/subcell:
-    macro-micro.l1_max: 222.8797757087068
-    macro-micro.w2_max: 2.8149982300840697
-    macro-micro.l1@12: 221.63514741441293
-    macro-micro.w2@12: 2.8149982300840697
+    macro-micro.l1_max: 223.219626190489
+    macro-micro.w2_max: 2.8188663678780164
+    macro-micro.l1@12: 222.15329093568965
+    macro-micro.w2@12: 2.8188663678780164
     macro-micro.kinetic_energy_macro@12: 161.91201769219947
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.07577780304144621
+    macro-micro.com_velocity_gap_max: 0.07577780304145226
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.819979132389917e-15
     conservation.momentum_drift: 31.04721108168468
@@ -408,12 +408,12 @@ cases:
     kinetic-energy.final: 161.91201769219947
     dust.max_speed: 1.0000000000000018
   h0.6/macro/4-neighbours:
-    macro-micro.l1_max: 136.88273004623463
-    macro-micro.w2_max: 1.8418784952598735
-    macro-micro.l1@12: 136.88273004623463
-    macro-micro.w2@12: 1.8418784952598735
+    macro-micro.l1_max: 136.8414619129541
+    macro-micro.w2_max: 1.8397178692884457
+    macro-micro.l1@12: 136.8414619129541
+    macro-micro.w2@12: 1.8397178692884457
     macro-micro.kinetic_energy_macro@12: 112.88653722626397
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.019168673115868284
@@ -429,12 +429,12 @@ cases:
     kinetic-energy.final: 112.88653722626397
     dust.max_speed: 2.009159712460595
   h0.6/macro/com:
-    macro-micro.l1_max: 122.0263213444459
-    macro-micro.w2_max: 1.667960940050416
-    macro-micro.l1@12: 122.0263213444459
-    macro-micro.w2@12: 1.667960940050416
+    macro-micro.l1_max: 121.97815491967579
+    macro-micro.w2_max: 1.6630972111576139
+    macro-micro.l1@12: 121.97815491967579
+    macro-micro.w2@12: 1.6630972111576139
     macro-micro.kinetic_energy_macro@12: 101.93084952177752
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.019168673115868062
@@ -450,12 +450,12 @@ cases:
     kinetic-energy.final: 101.93084952177752
     dust.max_speed: 1.0000000000000018
   h0.6/macro/com-averaged:
-    macro-micro.l1_max: 107.9460599687174
-    macro-micro.w2_max: 1.545082441693335
-    macro-micro.l1@12: 107.9460599687174
-    macro-micro.w2@12: 1.545082441693335
+    macro-micro.l1_max: 106.81119858076782
+    macro-micro.w2_max: 1.536755304898796
+    macro-micro.l1@12: 106.81119858076782
+    macro-micro.w2@12: 1.536755304898796
     macro-micro.kinetic_energy_macro@12: 100.5839535684463
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.01916867311586823
@@ -471,12 +471,12 @@ cases:
     kinetic-energy.final: 100.5839535684463
     dust.max_speed: 1.0000000000000018
   h0.6/macro/com-subcell:
-    macro-micro.l1_max: 200.09208502680934
-    macro-micro.w2_max: 2.4966093374978247
-    macro-micro.l1@12: 200.09208502680934
-    macro-micro.w2@12: 2.4966093374978247
+    macro-micro.l1_max: 200.17805918811337
+    macro-micro.w2_max: 2.5024122524120913
+    macro-micro.l1@12: 200.17805918811337
+    macro-micro.w2@12: 2.5024122524120913
     macro-micro.kinetic_energy_macro@12: 120.8041582481703
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.019168673115868118
@@ -492,12 +492,12 @@ cases:
     kinetic-energy.final: 120.8041582481703
     dust.max_speed: 1.0000000000000018
   h0.6/macro/com-averaged+ld:
-    macro-micro.l1_max: 103.31506306259716
-    macro-micro.w2_max: 1.3842256900951362
-    macro-micro.l1@12: 103.31506306259716
-    macro-micro.w2@12: 1.3842256900951362
+    macro-micro.l1_max: 103.41168542875633
+    macro-micro.w2_max: 1.378385828081918
+    macro-micro.l1@12: 103.41168542875633
+    macro-micro.w2@12: 1.378385828081918
     macro-micro.kinetic_energy_macro@12: 91.84301680935263
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 72.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.010904679003408413
@@ -513,12 +513,12 @@ cases:
     kinetic-energy.final: 91.84301680935263
     dust.max_speed: 1.0000000000000002
   h0.6/macro/com-subcell+ld:
-    macro-micro.l1_max: 197.44497143024552
-    macro-micro.w2_max: 2.2416684276486705
-    macro-micro.l1@12: 197.44497143024552
-    macro-micro.w2@12: 2.2416684276486705
+    macro-micro.l1_max: 197.15621582149163
+    macro-micro.w2_max: 2.247507371748041
+    macro-micro.l1@12: 197.15621582149163
+    macro-micro.w2@12: 2.247507371748041
     macro-micro.kinetic_energy_macro@12: 108.43121044367128
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 45.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.010904679003408413
@@ -534,15 +534,15 @@ cases:
     kinetic-energy.final: 108.43121044367128
     dust.max_speed: 1.0000000000000002
   h0.6/macro/neighbour-lp:
-    macro-micro.l1_max: 290.3449675041053
-    macro-micro.w2_max: 4.652166586972826
-    macro-micro.l1@12: 290.3449675041053
-    macro-micro.w2@12: 4.652166586972826
+    macro-micro.l1_max: 290.94034164602533
+    macro-micro.w2_max: 4.650564439606896
+    macro-micro.l1@12: 290.94034164602533
+    macro-micro.w2@12: 4.650564439606896
     macro-micro.kinetic_energy_macro@12: 299.92362497102033
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.3449838222953118
+    macro-micro.com_velocity_gap_max: 0.3449838222953179
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.936967205637398e-10
     conservation.momentum_drift: 141.14786449404042
@@ -555,15 +555,15 @@ cases:
     kinetic-energy.final: 299.92362497102033
     dust.max_speed: 1.058028666840631
   h0.6/macro/lp-averaged:
-    macro-micro.l1_max: 376.8555554041467
-    macro-micro.w2_max: 7.274368034861189
-    macro-micro.l1@12: 376.8555554041467
-    macro-micro.w2@12: 7.274368034861189
+    macro-micro.l1_max: 376.6720145044349
+    macro-micro.w2_max: 7.27468188175795
+    macro-micro.l1@12: 376.6720145044349
+    macro-micro.w2@12: 7.27468188175795
     macro-micro.kinetic_energy_macro@12: 550.4246459043179
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.6346685535855927
+    macro-micro.com_velocity_gap_max: 0.6346685535855988
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.2412913186610143e-08
     conservation.momentum_drift: 268.3599212220548
@@ -576,15 +576,15 @@ cases:
     kinetic-energy.final: 550.4246459043179
     dust.max_speed: 1.0000000000000018
   h0.6/macro/exact-ot:
-    macro-micro.l1_max: 379.7585661126377
-    macro-micro.w2_max: 6.103744019616714
-    macro-micro.l1@12: 379.7585661126377
-    macro-micro.w2@12: 6.103744019616714
+    macro-micro.l1_max: 380.1892428491991
+    macro-micro.w2_max: 6.100755234261019
+    macro-micro.l1@12: 380.1892428491991
+    macro-micro.w2@12: 6.100755234261019
     macro-micro.kinetic_energy_macro@12: 439.87266663777484
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.5680274652442777
+    macro-micro.com_velocity_gap_max: 0.5680274652440445
     macro-micro.outputs: 101.0
     conservation.mass_drift: 0.0046591001031288225
     conservation.momentum_drift: 242.7482921020903
@@ -597,15 +597,15 @@ cases:
     kinetic-energy.final: 439.87266663777484
     dust.max_speed: 2.046536738473678
   h0.6/macro/exact-ot-averaged:
-    macro-micro.l1_max: 230.9193565363822
-    macro-micro.w2_max: 3.1615393221008885
-    macro-micro.l1@12: 230.9193565363822
-    macro-micro.w2@12: 3.1615393221008885
+    macro-micro.l1_max: 230.96925026702434
+    macro-micro.w2_max: 3.167701308214871
+    macro-micro.l1@12: 230.96925026702434
+    macro-micro.w2@12: 3.167701308214871
     macro-micro.kinetic_energy_macro@12: 194.17835578911837
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 18.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.1253469723403376
+    macro-micro.com_velocity_gap_max: 0.12534697234034364
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.1240628943909456e-15
     conservation.momentum_drift: 51.452470839072156
@@ -619,22 +619,22 @@ cases:
     dust.max_speed: 1.0000000000000018
   h0.6/micro/paper:
     conservation.mass_drift: 1.252649228391784e-15
-    conservation.momentum_drift: 1.165395407391453e-12
+    conservation.momentum_drift: 1.1654098410969786e-12
     dust.max: 0.0
     dust.walls: 0.0
     dust.first_t: -1.0
     striping.max: 0.3127399407358867
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974456
-    kinetic-energy.final: 96.6974215489423
+    kinetic-energy.final: 96.70284245392828
     dust.max_speed: 1.0
   h0.3/macro/paper:
-    macro-micro.l1_max: 130.00931460071274
-    macro-micro.w2_max: 1.0300289342155156
-    macro-micro.l1@12: 130.00931460071274
-    macro-micro.w2@12: 1.0300289342155156
+    macro-micro.l1_max: 129.6933066322567
+    macro-micro.w2_max: 1.0210146954527957
+    macro-micro.l1@12: 129.6933066322567
+    macro-micro.w2@12: 1.0210146954527957
     macro-micro.kinetic_energy_macro@12: 100.83665101824441
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 92.25
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.013051085242908766
@@ -650,12 +650,12 @@ cases:
     kinetic-energy.final: 100.83665101824441
     dust.max_speed: 2.1535152270022095
   h0.3/macro/averaged:
-    macro-micro.l1_max: 120.12001319340769
-    macro-micro.w2_max: 0.9842637893179601
-    macro-micro.l1@12: 120.03172192871564
-    macro-micro.w2@12: 0.9842637893179601
+    macro-micro.l1_max: 119.64929371299542
+    macro-micro.w2_max: 0.9768353567673569
+    macro-micro.l1@12: 119.58100158145302
+    macro-micro.w2@12: 0.9768353567673569
     macro-micro.kinetic_energy_macro@12: 99.90542508665433
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 92.25
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.013425567793770354
@@ -671,15 +671,15 @@ cases:
     kinetic-energy.final: 99.90542508665433
     dust.max_speed: 1.0000000000000018
   h0.3/macro/subcell:
-    macro-micro.l1_max: 282.4891413093294
-    macro-micro.w2_max: 2.758870720450887
-    macro-micro.l1@12: 282.4891413093294
-    macro-micro.w2@12: 2.758870720450887
+    macro-micro.l1_max: 282.15248780409905
+    macro-micro.w2_max: 2.7579029659265206
+    macro-micro.l1@12: 282.15248780409905
+    macro-micro.w2@12: 2.7579029659265206
     macro-micro.kinetic_energy_macro@12: 192.21362704525342
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 76.5
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.14938855365943432
+    macro-micro.com_velocity_gap_max: 0.1493885536591787
     macro-micro.outputs: 101.0
     conservation.mass_drift: 8.350994855945236e-15
     conservation.momentum_drift: 61.09842335836214
@@ -692,12 +692,12 @@ cases:
     kinetic-energy.final: 192.21362704525342
     dust.max_speed: 1.0000000000000018
   h0.3/macro/4-neighbours:
-    macro-micro.l1_max: 130.48908689194366
-    macro-micro.w2_max: 1.0685619644923396
-    macro-micro.l1@12: 130.1984544145031
-    macro-micro.w2@12: 1.0685619644923396
+    macro-micro.l1_max: 129.5370870563643
+    macro-micro.w2_max: 1.0593980695297185
+    macro-micro.l1@12: 129.2060892411114
+    macro-micro.w2@12: 1.0593980695297185
     macro-micro.kinetic_energy_macro@12: 102.53911384429716
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 87.75
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.013032443193251197
@@ -713,12 +713,12 @@ cases:
     kinetic-energy.final: 102.53911384429716
     dust.max_speed: 2.0058381451527167
   h0.3/macro/com:
-    macro-micro.l1_max: 127.74049115937325
-    macro-micro.w2_max: 1.020834072024367
-    macro-micro.l1@12: 127.74049115937325
-    macro-micro.w2@12: 1.020834072024367
+    macro-micro.l1_max: 127.31563070332722
+    macro-micro.w2_max: 1.0122115143812973
+    macro-micro.l1@12: 127.31563070332722
+    macro-micro.w2@12: 1.0122115143812973
     macro-micro.kinetic_energy_macro@12: 100.10499313189314
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 90.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.013170625614027431
@@ -734,12 +734,12 @@ cases:
     kinetic-energy.final: 100.10499313189314
     dust.max_speed: 2.1515706307423224
   h0.3/macro/com-averaged:
-    macro-micro.l1_max: 118.02889520759803
-    macro-micro.w2_max: 0.9747714067468768
-    macro-micro.l1@12: 117.82930476342935
-    macro-micro.w2@12: 0.9747714067468768
+    macro-micro.l1_max: 117.30190473422232
+    macro-micro.w2_max: 0.9671055778011249
+    macro-micro.l1@12: 117.20842305904719
+    macro-micro.w2@12: 0.9671055778011249
     macro-micro.kinetic_energy_macro@12: 98.21469781475008
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 92.25
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.013170625614026266
@@ -755,12 +755,12 @@ cases:
     kinetic-energy.final: 98.21469781475008
     dust.max_speed: 1.0000000000000018
   h0.3/macro/com-subcell:
-    macro-micro.l1_max: 223.2109085716727
-    macro-micro.w2_max: 1.911461856463647
-    macro-micro.l1@12: 223.2109085716727
-    macro-micro.w2@12: 1.911461856463647
+    macro-micro.l1_max: 223.36666516041217
+    macro-micro.w2_max: 1.9107761671570687
+    macro-micro.l1@12: 223.36666516041217
+    macro-micro.w2@12: 1.9107761671570687
     macro-micro.kinetic_energy_macro@12: 115.60897096660037
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 72.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.013170625614026987
@@ -776,12 +776,12 @@ cases:
     kinetic-energy.final: 115.60897096660037
     dust.max_speed: 1.0000000000000018
   h0.3/macro/com-averaged+ld:
-    macro-micro.l1_max: 133.7901830427723
-    macro-micro.w2_max: 1.0101066749772636
-    macro-micro.l1@12: 133.7901830427723
-    macro-micro.w2@12: 1.0101066749772636
+    macro-micro.l1_max: 133.7905437745559
+    macro-micro.w2_max: 1.0049735679423792
+    macro-micro.l1@12: 133.7905437745559
+    macro-micro.w2@12: 1.0049735679423792
     macro-micro.kinetic_energy_macro@12: 94.13000690275364
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 112.5
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.010828022269602083
@@ -797,12 +797,12 @@ cases:
     kinetic-energy.final: 94.13000690275364
     dust.max_speed: 1.0000000000000002
   h0.3/macro/com-subcell+ld:
-    macro-micro.l1_max: 224.30833229075154
-    macro-micro.w2_max: 1.8735173788495019
-    macro-micro.l1@12: 224.30833229075154
-    macro-micro.w2@12: 1.8735173788495019
+    macro-micro.l1_max: 225.00317062706745
+    macro-micro.w2_max: 1.872275638110576
+    macro-micro.l1@12: 225.00317062706745
+    macro-micro.w2@12: 1.872275638110576
     macro-micro.kinetic_energy_macro@12: 110.89020776767694
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 92.25
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.010828022269601889
@@ -818,15 +818,15 @@ cases:
     kinetic-energy.final: 110.89020776767694
     dust.max_speed: 1.0000000000000002
   h0.3/macro/neighbour-lp:
-    macro-micro.l1_max: 600.8504359461414
-    macro-micro.w2_max: 14.059330651653
-    macro-micro.l1@12: 600.8504359461414
-    macro-micro.w2@12: 14.059330651653
+    macro-micro.l1_max: 600.7692071478712
+    macro-micro.w2_max: 14.056656137797043
+    macro-micro.l1@12: 600.7692071478712
+    macro-micro.w2@12: 14.056656137797043
     macro-micro.kinetic_energy_macro@12: 1498.901875856986
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 2.25
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 1.5181895360004019
+    macro-micro.com_velocity_gap_max: 1.5181895360008686
     macro-micro.outputs: 101.0
     conservation.mass_drift: 0.00024411195326214845
     conservation.momentum_drift: 620.1869917427827
@@ -839,15 +839,15 @@ cases:
     kinetic-energy.final: 1498.901875856986
     dust.max_speed: 1.0577860429823507
   h0.3/macro/lp-averaged:
-    macro-micro.l1_max: 449.01404547714833
-    macro-micro.w2_max: 7.8879070361760295
-    macro-micro.l1@12: 449.01404547714833
-    macro-micro.w2@12: 7.8879070361760295
+    macro-micro.l1_max: 449.9074930028453
+    macro-micro.w2_max: 7.886420650079802
+    macro-micro.l1@12: 449.9074930028453
+    macro-micro.w2@12: 7.886420650079802
     macro-micro.kinetic_energy_macro@12: 845.9892097630329
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 49.5
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.9294541700868111
+    macro-micro.com_velocity_gap_max: 0.9294541700865555
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.6841172959489557e-14
     conservation.momentum_drift: 385.10293352605936
@@ -860,15 +860,15 @@ cases:
     kinetic-energy.final: 845.9892097630329
     dust.max_speed: 1.0000000000000018
   h0.3/macro/exact-ot:
-    macro-micro.l1_max: 586.1920712667145
-    macro-micro.w2_max: 15.655196115960846
-    macro-micro.l1@12: 586.1920712667145
-    macro-micro.w2@12: 15.655196115960846
+    macro-micro.l1_max: 586.3557479683811
+    macro-micro.w2_max: 15.65442848145961
+    macro-micro.l1@12: 586.3557479683811
+    macro-micro.w2@12: 15.65442848145961
     macro-micro.kinetic_energy_macro@12: 1557.2295870838527
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 2.25
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 1.4923995689315084
+    macro-micro.com_velocity_gap_max: 1.492399568931261
     macro-micro.outputs: 101.0
     conservation.mass_drift: 0.007815027748542371
     conservation.momentum_drift: 616.1333411215722
@@ -881,15 +881,15 @@ cases:
     kinetic-energy.final: 1557.2295870838527
     dust.max_speed: 1.388690297968118
   h0.3/macro/exact-ot-averaged:
-    macro-micro.l1_max: 325.45425254085234
-    macro-micro.w2_max: 6.055496760425529
-    macro-micro.l1@12: 325.45425254085234
-    macro-micro.w2@12: 6.055496760425529
+    macro-micro.l1_max: 325.3960339451553
+    macro-micro.w2_max: 6.057070890368014
+    macro-micro.l1@12: 325.3960339451553
+    macro-micro.w2@12: 6.057070890368014
     macro-micro.kinetic_energy_macro@12: 562.0841453793108
-    macro-micro.kinetic_energy_micro@12: 97.87440732890573
+    macro-micro.kinetic_energy_micro@12: 97.93931913621923
     macro-micro.saturated_area_macro@12: 24.75
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.5180963958165465
+    macro-micro.com_velocity_gap_max: 0.518096395816291
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.4193072490669324e-10
     conservation.momentum_drift: 211.72643662662827
@@ -903,12 +903,12 @@ cases:
     dust.max_speed: 1.0000000000000018
   h0.3/micro/paper:
     conservation.mass_drift: 1.531015723589955e-15
-    conservation.momentum_drift: 2.245330140629044e-12
+    conservation.momentum_drift: 2.2453338629398253e-12
     dust.max: 0.0
     dust.walls: 0.0
     dust.first_t: -1.0
     striping.max: 0.6481943922008461
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974423
-    kinetic-energy.final: 97.36996095034753
+    kinetic-energy.final: 97.3676202156806
     dust.max_speed: 1.0
