@@ -39,7 +39,9 @@ class RunJob(Job):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             result = None
-            if cls.continues(Path(directory)):
+            # a checkpoint is left only by an attempt that continues() accepted: the study empties the
+            # directory of any other (the record there is already this attempt's "started")
+            if (Path(directory) / "checkpoint.npz").is_file():
                 try:
                     result = run(config, directory, progress=False, resume=True)
                 except (ConfigError, DamagedOutput):  # refused before any step: start over
