@@ -380,15 +380,18 @@ def test_a_run_calls_blas_on_one_thread():
 
     from schemelab.steps import Observer as StepObserver
 
+    def blas_threads():
+        return {lib["filepath"]: lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"}
+
     seen = []
 
     class Observer(StepObserver):
         def congestion_input(self, density, ctx):
-            seen.append({lib["filepath"]: lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"})
+            seen.append(blas_threads())
 
-    before = {lib["filepath"]: lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"}
+    before = blas_threads()
     schemelab.run(CONFIG, None, observer=Observer())
     assert seen and all(threads == 1 for step in seen for threads in step.values())
     assert len(seen[0]) >= 2  # numpy's OpenBLAS and scipy's
-    after = {lib["filepath"]: lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"}
+    after = blas_threads()
     assert {k: after[k] for k in before} == before
