@@ -24,6 +24,7 @@ R = 0.1
 
 def config(points, velocities, restitution=0.0, tau=2e-4, t_end=0.6, dim=2, tolerance=1e-9, backend="pgs",
            half=2.0, **more):
+    more.setdefault("max_sweeps", 5000)  # a solver alone (no fallback) is given the sweeps its hardest step needs
     return {"model": "granular",
             "domain": {"lower": [-half] * dim, "upper": [half] * dim, "h": 0.5},
             "time": {"tau": tau, "t_end": t_end, "output_every": t_end / 6}, "restitution": restitution,
@@ -46,14 +47,15 @@ def impact(q, u):
     return n / np.linalg.norm(n), t
 
 
-# the lab's two solvers: projected Gauss-Seidel everywhere, the interior point on a subset (it costs more
-# per step on two discs, and the physics checked is the same)
-SOLVERS = pytest.mark.parametrize("solver", ["pgs", "ipm"])
+# the lab's three solvers: projected Gauss-Seidel and the accelerated gradient everywhere, the interior
+# point on a subset (it costs more per step on two discs, and the physics checked is the same)
+SOLVERS = pytest.mark.parametrize("solver", ["pgs", "apgd", "ipm"])
 
 
 @pytest.mark.parametrize("e, kind, solver",
                          [(e, kind, "pgs") for e in (0.0, 0.5, 1.0) for kind in ("head-on", "oblique")]
-                         + [(0.0, "head-on", "ipm"), (0.5, "oblique", "ipm")])
+                         + [(0.0, "head-on", "ipm"), (0.5, "oblique", "ipm"), (0.0, "head-on", "apgd"),
+                            (0.5, "oblique", "apgd")])
 def test_two_discs_follow_newtons_law(e, kind, solver):
     q = np.array([[-0.2, 0.0], [0.2, 0.0]]) if kind == "head-on" else np.array([[-0.2, -0.06], [0.2, 0.06]])
     u = np.array([[1.0, 0.0], [-1.0, 0.0]]) if kind == "head-on" else np.array([[1.0, 0.3], [-1.0, 0.1]])
@@ -70,7 +72,7 @@ def test_two_discs_follow_newtons_law(e, kind, solver):
         assert np.linalg.norm(positions[1] - positions[0]) - 2 * R >= -1e-9 * R
 
 
-@pytest.mark.parametrize("e, solver", [(0.0, "pgs"), (0.5, "pgs"), (1.0, "pgs"), (0.5, "ipm")])
+@pytest.mark.parametrize("e, solver", [(0.0, "pgs"), (0.5, "pgs"), (1.0, "pgs"), (0.5, "ipm"), (0.5, "apgd")])
 def test_a_disc_against_a_wall(e, solver):
     result = run(config([[-1.0, 0.3]], [[-2.0, 0.5]], restitution=e, tau=1e-3, backend=solver))
     v = result.velocities[-1][0]
@@ -182,7 +184,7 @@ def random_packing(seed: int, count: int):
 @example(seed=3553, count=38)  # 210 contacts, the largest velocity gap seen (0.41 m/τ)
 def test_projection_of_random_dense_packings_agrees_with_a_qp_backend(seed, count):
     """One step of a converging packing: no overlap after the move, the KKT conditions within the
-    tolerance, pgs, ipm and clarabel agree on the velocities, and the kinetic energy does not increase."""
+    tolerance, pgs, apgd, ipm and clarabel agree on the velocities, and the kinetic energy does not increase."""
     q, u = random_packing(seed, count)
     tau, m = 0.01, 1e-6 * R
     lower, upper = np.array([-1.0, -1.0]), np.array([1.0, 1.0])
@@ -195,8 +197,8 @@ def test_projection_of_random_dense_packings_agrees_with_a_qp_backend(seed, coun
                                   -c, backends="clarabel")
     v2, lam2 = theirs.x.reshape(count, 2), np.maximum(theirs.z, 0.0)
     w2 = contacts.apply(v2) - c
-    for solver in ("pgs", "ipm"):
-        ours = project(contacts, c, u, np.zeros(contacts.size), [solver], tolerance, 10**6)
+    for solver in ("pgs", "apgd", "ipm"):
+        ours = project(contacts, c, u, np.zeros(contacts.size), [solver], tolerance, 10**6, max_gradient_steps=10**6)
         assert ours.backend == solver
         assert kkt_residual(contacts, c, u, ours.lam, ours.v, tolerance) <= 1
         moved = q + tau * ours.v
@@ -243,12 +245,12 @@ def jammed_packing(n=300):
 
 
 @pytest.mark.parametrize("retry_every", [4, 1000])
-def test_a_jam_that_gauss_seidel_cannot_cross_falls_back_to_the_interior_point(retry_every):
-    """pgs alone stops at its sweep limit; the default chain hands those steps to ipm, starts the next
+def test_a_jam_that_gauss_seidel_cannot_cross_falls_back_to_the_accelerated_gradient(retry_every):
+    """pgs alone stops at its sweep limit; the default chain hands those steps to apgd, starts the next
     ones from it and tries pgs first again every retry_every steps."""
     q, u, wall = jammed_packing()
     grains = [{"shape": "points", "positions": q.tolist(), "velocities": u.tolist()}]
-    settings = {"radius": R, "max_sweeps": 200, "retry_every": retry_every, "groups": grains}
+    settings = {"radius": R, "retry_every": retry_every, "groups": grains}
     base = {"model": "granular", "domain": {"lower": [-wall, -wall], "upper": [wall, wall], "h": wall / 4},
             "time": {"tau": 0.003, "t_end": 0.036, "output_every": 0.036}}
     with pytest.raises(StepError, match="pgs: not converged"):
@@ -258,8 +260,23 @@ def test_a_jam_that_gauss_seidel_cannot_cross_falls_back_to_the_interior_point(r
     solver = np.asarray(result.diagnostics["granular_solver"][1:], dtype=int)
     assert set(solver) <= {0, 1} and 1 in solver
     first = int(np.argmax(solver == 1))
-    if retry_every >= solver.size:  # never retried: every later step starts from ipm
+    if retry_every >= solver.size:  # never retried: every later step starts from apgd
         assert (solver[first:] == 1).all()
+    else:
+        assert (solver[first:] == 0).any()
+    assert result.diagnostics["granular_min_gap"].min() >= -1e-9 * R
+
+
+def test_apgd_past_its_iteration_limit_gives_way_to_the_interior_point():
+    """With max_gradient_steps = 20 the jam's steps go on to ipm (index 2 of the default chain), and every
+    step still passes the model's verification."""
+    q, u, wall = jammed_packing()
+    grains = [{"shape": "points", "positions": q.tolist(), "velocities": u.tolist()}]
+    result = run({"model": "granular", "domain": {"lower": [-wall, -wall], "upper": [wall, wall], "h": wall / 4},
+                  "time": {"tau": 0.003, "t_end": 0.018, "output_every": 0.018},
+                  "granular": {"radius": R, "max_gradient_steps": 20, "groups": grains}})
+    solver = np.asarray(result.diagnostics["granular_solver"][1:], dtype=int)
+    assert 2 in solver
     assert result.diagnostics["granular_min_gap"].min() >= -1e-9 * R
 
 
@@ -277,7 +294,7 @@ def jammed_lattice(side: int):
 
 def test_the_kkt_certificate_has_four_residuals_and_the_solvers_pass_it_on_a_jammed_lattice():
     """Issue 28's certificate of a contact step, measured on what a method returns: primal (gaps),
-    dual (λ ≥ 0), complementarity and stationarity (|v - u - Gᵀλ| ≤ m/τ per grain). ipm and a qpsolvers
+    dual (λ ≥ 0), complementarity and stationarity (|v - u - Gᵀλ| ≤ m/τ per grain). apgd, ipm and a qpsolvers
     back-end pass it on a jammed lattice compressed from all sides; the primal and complementarity
     parts are the kernel's that the solvers stop on; breaking stationarity or the sign of one impulse
     by more than the tolerance fails it."""
@@ -291,8 +308,8 @@ def test_the_kkt_certificate_has_four_residuals_and_the_solvers_pass_it_on_a_jam
     assert contacts.size > 2 * len(q)  # hyperstatic: more contacts than degrees of freedom
     active = contacts.apply(u) - c < 0
     assert active.mean() > 0.9  # u violates nearly every contact
-    for chain in (["ipm"], ["clarabel"]):
-        solution = project(contacts, c, u, np.zeros(contacts.size), chain, tolerance, 10)
+    for chain in (["apgd"], ["ipm"], ["clarabel"]):
+        solution = project(contacts, c, u, np.zeros(contacts.size), chain, tolerance, 10, max_gradient_steps=10**5)
         residuals = kkt_residuals(contacts, c, u, solution.lam, solution.v, tolerance)
         assert set(residuals) == {"primal", "dual", "complementarity", "stationarity"}
         assert max(residuals.values()) <= 1, (chain, residuals)

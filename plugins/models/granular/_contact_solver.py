@@ -39,11 +39,12 @@ import scipy.sparse as sp
 from schemelab import backends as qp_backends
 from schemelab.errors import SolverError
 
+from ._contact_apgd import APGD, solve_apgd
 from ._contact_ipm import IPM, solve_ipm
 from ._contacts import Contacts
 
 PGS = "pgs"
-OWN = (PGS, IPM)  # the lab's own solvers; any other name is a qpsolvers back-end
+OWN = (PGS, APGD, IPM)  # the lab's own solvers; any other name is a qpsolvers back-end
 
 
 @dataclass
@@ -119,6 +120,14 @@ def solve_interior_point(contacts: Contacts, c, u, lam0, tolerance: Tolerance) -
     return Projection(v, lam, IPM, iterations, kkt_residual(contacts, c, u, lam, v, tolerance)), status
 
 
+def solve_accelerated_gradient(contacts: Contacts, c, u, lam0, tolerance: Tolerance,
+                               max_iterations) -> tuple[Projection | None, str]:
+    v, lam, iterations, status = solve_apgd(contacts, c, u, lam0, tolerance, max_iterations)
+    if v is None:
+        return None, status
+    return Projection(v, lam, APGD, iterations, kkt_residual(contacts, c, u, lam, v, tolerance)), status
+
+
 def solve_qp(contacts: Contacts, c, u, name, tolerance: Tolerance, ctx) -> tuple[Projection | None, str]:
     n, d = u.shape
     G = contacts.matrix(n).tocsc()
@@ -132,20 +141,26 @@ def solve_qp(contacts: Contacts, c, u, name, tolerance: Tolerance, ctx) -> tuple
     return None, f"{solution.status} but scaled residual {residual:.3g} > 1"
 
 
-def project(contacts: Contacts, c, u, lam0, chain, tolerance: Tolerance, max_sweeps, ctx=None) -> Projection:
+def project(contacts: Contacts, c, u, lam0, chain, tolerance: Tolerance, max_sweeps, ctx=None,
+            max_gradient_steps: int = 4000) -> Projection:
     """The step's projection by the first solver of ``chain`` within ``tolerance``; raises
-    :class:`~schemelab.errors.SolverError` with every attempt's status otherwise."""
+    :class:`~schemelab.errors.SolverError` with every attempt's status otherwise. ``max_sweeps`` and
+    ``max_gradient_steps`` bound pgs's sweeps and apgd's iterations."""
     attempts = []
     for name in chain:
         try:
             if name == PGS:
                 result, status = solve_pgs(contacts, c, u, lam0, tolerance, max_sweeps)
+            elif name == APGD:
+                result, status = solve_accelerated_gradient(contacts, c, u, lam0, tolerance, max_gradient_steps)
             elif name == IPM:
                 result, status = solve_interior_point(contacts, c, u, lam0, tolerance)
             else:
                 result, status = solve_qp(contacts, c, u, name, tolerance, ctx)
         except SolverError as exc:
             result, status = None, str(exc)
+        if result is not None and not result.residual <= 1:  # what a solver returns is checked here too (NaN fails)
+            result, status = None, f"{status} but scaled residual {result.residual:.3g} > 1"
         attempts.append(f"{name}: {status}")
         if result is not None:
             return result

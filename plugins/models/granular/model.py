@@ -10,9 +10,10 @@ r + reach to a wall, reach = τ times the largest relative speed (2 max|u|, enla
 redone when the projected velocities are faster: then no other pair can meet within the step).
 The projection is solved through its dual on the contact impulses λ (:mod:`._contact_solver`:
 projected Gauss–Seidel ``pgs``, warm-started from the previous step's impulses; after ``max_sweeps``
-the interior point ``ipm`` of :mod:`._contact_ipm`; qpsolvers back-ends as the last fallbacks; the
-steps after a fall-back start from the solver that took over, from the first again every
-``retry_every`` steps). m = ``tolerance``·r is the largest gap the solver aims at: a contact's target is t_k = min(m, D_k),
+the accelerated projected gradient ``apgd`` of :mod:`._contact_apgd` (a jam, which Gauss–Seidel
+crosses one contact per sweep); after ``max_gradient_steps`` the interior point ``ipm`` of
+:mod:`._contact_ipm`; qpsolvers back-ends as the last fallbacks; the steps after a fall-back start
+from the solver that took over, from the first again every ``retry_every`` steps). m = ``tolerance``·r is the largest gap the solver aims at: a contact's target is t_k = min(m, D_k),
 and a solution is accepted when no gap ends more than t_k/2 + 1e-12 r below its target (so no overlap
 beyond round-off) and complementarity holds to ½m/τ (a pushing contact ends below t_k + m/2, velocities
 are right to about m/τ). Restitution e (``restitution``) is Newton's impact law on the contacts the free flight would
@@ -45,7 +46,7 @@ from schemelab.options import given, in_open_interval, option, positive, require
 from schemelab.shapes import BoxKeys, DiscKeys, PointsKeys, parse_shape
 
 from ._coarse_grain import coarse_grain, footprint
-from ._contact_solver import IPM, OWN, PGS, Tolerance, kkt_residual, project
+from ._contact_solver import APGD, IPM, OWN, PGS, Tolerance, kkt_residual, project
 from ._contacts import find_contacts, wall_gaps
 from .grain_groups import PlacementError, place_group
 
@@ -95,15 +96,19 @@ class PointsGroup(PointsKeys):
 class GranularOptions:
     radius: float = option(0.1, "radius r of every grain (rods: half their length)", positive)
     backend: str | list[str] = backends.chain_option(
-        [PGS, IPM, "piqp", "clarabel"], "the projection's solver or fallback chain: pgs (projected Gauss-Seidel on "
-        "the impulses), ipm (interior point on the normal equations) or qpsolvers back-ends",
-        own={PGS: "projected Gauss-Seidel", IPM: "the interior point on the normal equations"})
+        [PGS, APGD, IPM, "piqp", "clarabel"], "the projection's solver or fallback chain: pgs (projected Gauss-Seidel on "
+        "the impulses), apgd (accelerated projected gradient on the impulses), ipm (interior point on the normal "
+        "equations) or qpsolvers back-ends",
+        own={PGS: "projected Gauss-Seidel", APGD: "the accelerated projected gradient",
+             IPM: "the interior point on the normal equations"})
     max_fraction: float = option(1.0, "area fraction that the coarse-grained density 1 stands for",
                                  in_open_interval(0.0, 1.0 + 1e-12))
     tolerance: float = option(1e-4, "the gap m kept at the end of a step, in units of r (the solver's KKT "
                                     "residual is held below m/(2 tau): gaps end within [m/2, 1.5m])",
                               in_open_interval(0.0, 0.1))
-    max_sweeps: int = option(2000, "Gauss-Seidel sweeps before pgs gives way to the next solver", positive)
+    max_sweeps: int = option(100, "Gauss-Seidel sweeps before pgs gives way to the next solver", positive)
+    max_gradient_steps: int = option(4000, "accelerated gradient iterations before apgd gives way to the next solver",
+                                     positive)
     retry_every: int = option(20, "steps after which a chain that fell back starts from its first solver again "
                                   "(until then each step starts from the solver that solved the previous one)",
                               positive)
@@ -326,7 +331,7 @@ class Granular(Model):
         return {"positions": self.q, "velocities": self.u, "group": self.group}
 
     def versions(self):
-        packages = {"numba"} if PGS in self.chain else set()  # what the lab's own solvers compute with
+        packages = {"numba"} if {PGS, APGD} & set(self.chain) else set()  # what the lab's own solvers compute with
         packages |= {"qdldl"} if IPM in self.chain else set()
         return backends.backend_versions(sorted(packages) + [name for name in self.chain if name not in OWN])
 
@@ -353,7 +358,7 @@ class Granular(Model):
             try:
                 first = self._first_solver()
                 solution = project(contacts, c, self.u, self._warm_start(contacts.key), self.chain[first:], tol,
-                                   opts.max_sweeps, ctx)
+                                   opts.max_sweeps, ctx, opts.max_gradient_steps)
             except SolverError as exc:
                 raise StepError(f"{ctx.where('granular projection')}: {exc}") from None
             solve_time += time.perf_counter() - begin
