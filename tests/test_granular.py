@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from schemelab import backends as qp_backends
 from schemelab import run
 from schemelab.config import load_config
-from schemelab.errors import ConfigError, StepError
+from schemelab.errors import ConfigError, SolverError, StepError
 from schemelab.grid import Grid
 from schemelab_plugins.models.granular._coarse_grain import coarse_grain
 from schemelab_plugins.models.granular._contact_solver import Tolerance, kkt_residual, kkt_residuals, project
@@ -212,6 +212,24 @@ def test_projection_of_random_dense_packings_agrees_with_a_qp_backend(seed, coun
         # and they agree to the accuracy the tolerance promises: every velocity to m/τ
         assert np.linalg.norm(ours.v - v2, axis=1).max() <= m / tau
         assert np.sum(ours.v**2) <= np.sum(u**2) * (1 + 1e-12)
+
+
+def test_an_answer_outside_the_tolerance_is_refused_and_the_chain_goes_on(monkeypatch):
+    """A solver that says it converged but returns NaN velocities (as apgd's first version did from a
+    zero step length) is refused by project() on the KKT residual, and the next solver is tried."""
+    from schemelab_plugins.models.granular import _contact_solver
+
+    q, u = random_packing(3553, 38)
+    tau, m = 0.01, 1e-6 * R
+    contacts = find_contacts(q, R, np.array([-1.0, -1.0]), np.array([1.0, 1.0]),
+                             2 * tau * np.linalg.norm(u, axis=1).max() + m)
+    c = contacts.rhs(u, tau, 0.0, m)
+    tolerance = Tolerance((0.5 * contacts.targets(m) + MISS * R) / tau, 0.5 * m / tau)
+    monkeypatch.setattr(_contact_solver, "solve_apgd",
+                        lambda *args: (np.full_like(u, np.nan), np.zeros(contacts.size), 1, "converged"))
+    assert project(contacts, c, u, np.zeros(contacts.size), ["apgd", "ipm"], tolerance, 10).backend == "ipm"
+    with pytest.raises(SolverError, match="apgd: converged but scaled residual inf > 1"):
+        project(contacts, c, u, np.zeros(contacts.size), ["apgd"], tolerance, 10)
 
 
 def test_grains_plot_colours_the_discs_by_group(tmp_path):

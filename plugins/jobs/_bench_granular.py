@@ -41,7 +41,7 @@ def time_steps(q, u, half, backend, steps: int, warmup: int, tau: float = 0.003)
     wall = half + 2 * RADIUS
     config = {"model": "granular", "domain": {"lower": [-wall, -wall], "upper": [wall, wall], "h": 2 * wall / 8},
               "time": {"tau": tau, "t_end": steps * tau, "output_every": steps * tau},
-              "granular": {"radius": RADIUS, "backend": backend,
+              "granular": {"radius": RADIUS, "backend": backend, "max_sweeps": 5000,  # pgs alone: no fallback
                            "groups": [{"shape": "points", "positions": q.tolist(), "velocities": u.tolist()}]}}
     result = run(config, progress=False)
     d = result.diagnostics

@@ -70,7 +70,7 @@ def _scaled_residual(a, b, nx, ny, c, lam, vx, vy, allowed, slack):
 
 
 @numba.njit(cache=True)
-def accelerated_gradient(a, b, nx, ny, c, lam, ux, uy, allowed, slack, step, max_iterations):
+def accelerated_gradient(a, b, nx, ny, c, lam, ux, uy, allowed, slack, step, max_iterations, goal):
     """Nesterov's projected gradient on the dual min_{λ ≥ 0} ½|u + Gᵀλ|² - cᵀλ, restarted when the
     generalised gradient and the last move disagree; ``lam`` is the start and is updated in place.
     After the first iteration (a warm start that was already a solution ends there) and every
@@ -106,6 +106,6 @@ def accelerated_gradient(a, b, nx, ny, c, lam, ux, uy, allowed, slack, step, max
         if iteration == 0 or (iteration + 1) % CHECK_EVERY == 0 or iteration == max_iterations - 1:
             _push(a, b, nx, ny, lam, ux, uy, vx, vy)
             residual = _scaled_residual(a, b, nx, ny, c, lam, vx, vy, allowed, slack)
-            if residual <= 1.0:
+            if residual <= goal:
                 return iteration + 1, residual
     return max_iterations, residual

@@ -34,6 +34,15 @@ allowed, 16.6-20.2, 18.0-20.6, 25.1-27.2 and 41.6-104.8 s (at 0.5 apgd reached m
 CHECK_EVERY iterations by the criterion Gauss-Seidel stops on (:class:`~._contact_solver.Tolerance`).
 
 
+Stopped as soon as the worst contact is within the tolerance, the iterate's errors have one sign along
+a chain of touching grains and add up: three blocks of 50 touching rods (collisions-1d-projectors)
+ended 2.1e-3 from the sticky-block solution in L1 at t = 0.3, against 5.0e-5 with Gauss-Seidel,
+which converges far below the tolerance there. So a solution goes on towards POLISH of the
+tolerance, for at most POLISH_WORK contact-iterations, and is kept if still within it: 2.3e-5 on
+the rods; two identical blocks at e = 0 stop to 1.5e-5 (4.6e-5 with Gauss-Seidel, 1.8e-3
+unpolished); Example 2 takes 18.9-20.6 s instead of 16.0-17.8 s (a jam of 15 000 contacts gets
+about 130 more iterations: reaching 0.01 there takes 1.1 to 12 times the iterations of reaching 1).
+
 Measured on eight states of the paper's Example 2 (2 × 5220 discs, steps 70-330, 15 800-27 600
 candidate contacts, captured from a run with the interior point): 240-3040 iterations, 0.013-0.36 s,
 against 9-21 interior-point iterations, 0.05-0.65 s. The two solutions, both within the tolerance,
@@ -51,6 +60,8 @@ from ._contacts import Contacts
 APGD = "apgd"
 POWER_ITERATIONS = 30
 SAFETY = 1.05  # the step is 1/(SAFETY·L) for the power method's L
+POLISH = 0.01  # once within the tolerance, the iteration goes on towards this fraction of it ...
+POLISH_WORK = 2_000_000  # ... for at most this many contact-iterations (10-15 ms)
 
 
 def _components(contacts: Contacts, u: np.ndarray):
@@ -66,7 +77,9 @@ def solve_apgd(contacts: Contacts, c, u, lam0, tolerance, max_iterations: int):
     """The projection on every candidate contact: (v, λ, iterations, status), v and λ None on failure.
 
     ``tolerance`` (:class:`~._contact_solver.Tolerance`) is what (λ, v = u + Gᵀλ) must satisfy;
-    ``max_iterations`` bounds the iterations of all rounds together; λ = 0 outside the working set."""
+    ``max_iterations`` bounds the iterations of all rounds together; λ = 0 outside the working set.
+    Once within the tolerance, the iteration goes on towards POLISH of it for at most POLISH_WORK
+    contact-iterations (see the module docstring), and keeps the result only if it is still within it."""
     from . import _apgd_kernels as kernels
     from ._pgs_kernels import scaled_residual, velocities
 
@@ -76,6 +89,12 @@ def solve_apgd(contacts: Contacts, c, u, lam0, tolerance, max_iterations: int):
     work = working_set(contacts, c, u, lam0)
     lam = np.where(work, np.maximum(lam0, 0.0), 0.0)
     done = 0
+
+    def within(impulses):  # (velocities, whether every candidate contact is within the tolerance)
+        v = velocities(contacts.a, contacts.b, normal, impulses, u)
+        return v, scaled_residual(contacts.a, contacts.b, normal, c, impulses, v, tolerance.allowed,
+                                  tolerance.slack) <= 1
+
     for _ in range(MAX_ROUNDS):
         index = np.flatnonzero(work)
         if index.size:
@@ -83,18 +102,26 @@ def solve_apgd(contacts: Contacts, c, u, lam0, tolerance, max_iterations: int):
             nx, ny, ux, uy = _components(sub, u)
             start = np.random.default_rng(0).uniform(0.5, 1.5, index.size)  # fixed: the runs stay deterministic
             estimate = kernels.largest_eigenvalue(sub.a, sub.b, nx, ny, u.shape[0], start, POWER_ITERATIONS)
-            largest = max(estimate, 1.0)  # never below the largest diagonal entry |G_k|² ≥ 1
+            step = 1.0 / (SAFETY * max(estimate, 1.0))  # L is never below the largest diagonal entry |G_k|² ≥ 1
+            arguments = (sub.a, sub.b, nx, ny, c[index])
             impulses = lam[index].copy()
-            iterations, residual = kernels.accelerated_gradient(
-                sub.a, sub.b, nx, ny, c[index], impulses, ux, uy, tolerance.allowed[index],
-                tolerance.slack, 1.0 / (SAFETY * largest), max_iterations - done)
+            rest = (ux, uy, tolerance.allowed[index], tolerance.slack, step)
+            iterations, residual = kernels.accelerated_gradient(*arguments, impulses, *rest, max_iterations - done, 1.0)
             done += iterations
             lam[index] = impulses
             if residual > 1:
                 return None, None, done, (f"not converged (scaled residual {residual:.3g} > 1 after {done} "
                                           f"iterations on {index.size} contacts, granular.max_gradient_steps)")
-        v = velocities(contacts.a, contacts.b, normal, lam, u)
-        if scaled_residual(contacts.a, contacts.b, normal, c, lam, v, tolerance.allowed, tolerance.slack) <= 1:
+        v, ok = within(lam)
+        if ok:
+            if index.size:
+                polished = lam.copy()
+                extra, residual = kernels.accelerated_gradient(*arguments, impulses, *rest,
+                                                               max(POLISH_WORK // index.size, 1), POLISH)
+                polished[index] = impulses
+                v_polished, polished_ok = within(polished)
+                if residual <= 1 and polished_ok:
+                    v, lam, done = v_polished, polished, done + extra
             return v, lam, done, "converged"
         work |= contacts.apply(v) - c < 0.5 * tolerance.allowed  # the violated ones, and those near it
         if done >= max_iterations:
