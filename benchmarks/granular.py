@@ -1,5 +1,5 @@
 """Benchmark: the granular model's time per step against the number of discs, and its projection
-solvers (pgs, ipm) against qpsolvers back-ends on the same steps.
+solvers (pgs, apgd, ipm) against qpsolvers back-ends on the same steps.
 
 Each case is a square packing of N discs of radius 0.1 at area fraction 0.5 (random sequential
 addition) between walls, compressed uniformly: u = -5 (q - centre) / L (L the half side, so the
@@ -8,9 +8,10 @@ everywhere (1.4 to 3 % of the discs in an active contact at each step), so the w
 grows with N. It is not a jam: a jammed packing compressed from all sides is the hard case of
 Gauss-Seidel (at fraction 0.8 on a jittered lattice with u = -2 q, N = 1000, pgs did not reach
 the tolerance in 200 000 sweeps at step 10; ipm solves it in 5 to 16 iterations a step); Example 2
-(``--example2``, minutes) is the paper's jam, run with pgs alone, ipm alone and the default chain.
+(``--example2``, minutes) is the paper's jam, run with pgs alone, apgd alone, ipm alone and the default
+chain.
 The first ``--warmup`` steps are not timed; the median wall time of the others is reported, with
-the fitted exponent of the time per step against N. ipm and the qpsolvers back-ends solve the same
+the fitted exponent of the time per step against N. apgd, ipm and the qpsolvers back-ends solve the same
 initial state for the same steps (the back-ends for the sizes up to ``--qp-max``); ``max |dv|`` is
 the largest difference of the final velocities (the runs drift apart within the tolerance).
 
@@ -34,8 +35,8 @@ def main():
     parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 10000, 100000])
     parser.add_argument("--steps", type=int, default=12)
     parser.add_argument("--warmup", type=int, default=4)
-    parser.add_argument("--qp", nargs="+", default=["ipm", "piqp", "clarabel"],
-                        help="solvers to compare with pgs: ipm and qpsolvers back-ends")
+    parser.add_argument("--qp", nargs="+", default=["apgd", "ipm", "piqp", "clarabel"],
+                        help="solvers to compare with pgs: apgd, ipm and qpsolvers back-ends")
     parser.add_argument("--qp-max", type=int, default=1000, help="largest N solved by the back-ends too")
     parser.add_argument("--example2", action="store_true", help="also run Example 2 with 2 x 5220 discs to t = 1")
     parser.add_argument("-o", "--output", type=Path, default=Path("bench-granular"))
@@ -49,7 +50,7 @@ def main():
                      **{k: v for k, v in ours.items() if k != "final_velocities"}})
         print(f"{n:>8} {'pgs':>9} {ours['median_active']:>8.0f} {ours['median_iterations']:>10.0f} "
               f"{ours['median_step_s']:>9.4f} {1.0:>7.2f}")
-        for name in [name for name in args.qp if name == "ipm" or n <= args.qp_max]:
+        for name in [name for name in args.qp if name in ("apgd", "ipm") or n <= args.qp_max]:
             try:
                 theirs = time_steps(q, u, half, name, args.steps, args.warmup)
             except SchemelabError as exc:  # a back-end that misses the tolerance: reported, not timed
@@ -66,7 +67,8 @@ def main():
     exponent = float(np.polyfit(np.log([r["n_particles"] for r in ours]), np.log([r["median_step_s"] for r in ours]),
                                 1)[0]) if len(ours) > 1 else float("nan")
     print(f"time per step ~ N^{exponent:.2f} (pgs, N = {', '.join(str(r['n_particles']) for r in ours)})")
-    for backend, options in ((["pgs"], {"max_sweeps": 200_000}), (["ipm"], {}), (None, {})) if args.example2 else ():
+    chains = ((["pgs"], {"max_sweeps": 200_000}), (["apgd"], {"max_gradient_steps": 200_000}), (["ipm"], {}), (None, {}))
+    for backend, options in chains if args.example2 else ():
         row = example2(backend, **options)
         rows.append(row)
         print(f"Example 2, 2 x 5220 discs to t = 1, {row['backend']}: {row['steps']} steps in {row['wall_s']:.1f} s "

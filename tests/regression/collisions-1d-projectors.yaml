@@ -267,10 +267,10 @@ cases:
     kinetic-energy.ratio: 0.11111111141817079
     kinetic-energy.largest_increase: 2.112099384277144e-11
   granular/three:
-    exact.l1_density@0.3: 4.990140888296746e-05
-    exact.l1_momentum@0.3: 7.046037307682632e-05
-    exact.l1_density@0.6: 0.00020436681344158713
-    exact.l1_momentum@0.6: 0.00015392513141461618
+    exact.l1_density@0.3: 2.30119057722733e-05
+    exact.l1_momentum@0.3: 2.4075667656492917e-05
+    exact.l1_density@0.6: 6.876691583618866e-05
+    exact.l1_momentum@0.6: 5.0131226867859844e-05
     exact.inexact_outputs: 11.0
     exact.first_inexact_t: 0.1
     exact.last_inexact_t: 0.6
@@ -279,6 +279,6 @@ cases:
     conservation.mass_drift: 2.2204460492503135e-15
     conservation.momentum_drift: 6.106226635438361e-16
     kinetic-energy.initial: 0.6000000000000002
-    kinetic-energy.final: 0.13333333599716704
-    kinetic-energy.ratio: 0.222222226661945
-    kinetic-energy.largest_increase: 4.871554770691233e-09
+    kinetic-energy.final: 0.1333333335443023
+    kinetic-energy.ratio: 0.22222222257383709
+    kinetic-energy.largest_increase: 1.433461127575697e-10

@@ -64,9 +64,9 @@ cases:
     refinement.w2@0.48: 0.5281150118513339
     refinement.l1@0.96: 32.261391150257104
     refinement.w2@0.96: 0.8284225280211643
-    grains.l1@0.96: 86.60783178755723
-    grains.w2@0.96: 1.5014666019214158
-    grains.w2_max: 1.5014666019214158
+    grains.l1@0.96: 86.5686103499166
+    grains.w2@0.96: 1.5016330574859775
+    grains.w2_max: 1.5016330574859775
     saturated-area.area@0.96: 234.72
     saturated-area.max: 266.4
     cloud-velocities.ux_left@0.96: 3.6277457436108524
@@ -81,9 +81,9 @@ cases:
     refinement.w2@0.48: 0.29193257823962565
     refinement.l1@0.96: 20.672267310955988
     refinement.w2@0.96: 0.5033835056766374
-    grains.l1@0.96: 62.945763074579475
-    grains.w2@0.96: 1.3276863700321369
-    grains.w2_max: 1.3276863700321369
+    grains.l1@0.96: 62.913375092443886
+    grains.w2@0.96: 1.3278733545676662
+    grains.w2_max: 1.3278733545676662
     saturated-area.area@0.96: 275.03999999999996
     saturated-area.max: 332.64
     cloud-velocities.ux_left@0.96: 3.5295777610882864
@@ -98,9 +98,9 @@ cases:
     refinement.w2@0.48: 0.2939272520500446
     refinement.l1@0.96: 13.92683677667906
     refinement.w2@0.96: 0.4729930921568265
-    grains.l1@0.96: 76.19282959060868
-    grains.w2@0.96: 1.3757658188126132
-    grains.w2_max: 1.3757658188126132
+    grains.l1@0.96: 76.15815848443349
+    grains.w2@0.96: 1.3759462695958764
+    grains.w2_max: 1.3759462695958764
     saturated-area.area@0.96: 269.28
     saturated-area.max: 321.12
     cloud-velocities.ux_left@0.96: 3.581908366141637
@@ -111,30 +111,30 @@ cases:
     symmetry.density: 5.979661210631093e-13
     symmetry.momentum: 4.983569112937403e-12
   example2/0.6/paper/grains-example2:
-    refinement.l1@0.48: 66.31352468108031
-    refinement.w2@0.48: 1.0929987952663356
-    refinement.l1@0.96: 68.1318461876325
-    refinement.w2@0.96: 1.3563571440388729
+    refinement.l1@0.48: 66.31326745423249
+    refinement.w2@0.48: 1.0929981758366039
+    refinement.l1@0.96: 68.11245228851992
+    refinement.w2@0.96: 1.3565401766210103
     grains.l1@0.96: 0.0
-    grains.w2@0.96: 3.296220357993916e-08
-    grains.w2_max: 3.296220357993916e-08
+    grains.w2@0.96: 3.296242685230003e-08
+    grains.w2_max: 3.296242685230003e-08
     saturated-area.area@0.96: 185.4
-    saturated-area.max: 195.12
-    cloud-velocities.ux_left@0.96: 2.948702634178142
-    cloud-velocities.ux_right@0.96: -3.0577179715644855
-    kinetic-energy.final: 2912.389047113842
+    saturated-area.max: 194.76
+    cloud-velocities.ux_left@0.96: 2.9534404181411062
+    cloud-velocities.ux_right@0.96: -3.062511514481381
+    kinetic-energy.final: 2922.662446700834
     conservation.mass_drift: 5.679209260885244e-16
-    conservation.momentum_drift: 1.8174653614602962e-12
-    symmetry.density: 1.2953044272555208
+    conservation.momentum_drift: 1.6646836628752353e-12
+    symmetry.density: 1.2475910641166084
     symmetry.momentum: 16.992971667698363
   example2/0.6/recommended/macro:
     refinement.l1@0.48: 3.911707943743771
     refinement.w2@0.48: 0.18601733979707077
     refinement.l1@0.96: 10.667757043782817
     refinement.w2@0.96: 0.3933089378904992
-    grains.l1@0.96: 62.21012215109894
-    grains.w2@0.96: 1.2549018324235166
-    grains.w2_max: 1.2549018324235166
+    grains.l1@0.96: 62.17621002151553
+    grains.w2@0.96: 1.2550981662455536
+    grains.w2_max: 1.2550981662455536
     saturated-area.area@0.96: 286.56
     saturated-area.max: 351.36
     cloud-velocities.ux_left@0.96: 3.300096883522466
@@ -145,9 +145,9 @@ cases:
     symmetry.density: 4.330813485609042e-12
     symmetry.momentum: 1.6671330982376276e-10
   example2/0.3/paper/macro:
-    grains.l1@0.96: 68.1318461876325
-    grains.w2@0.96: 1.3563571440388713
-    grains.w2_max: 1.3563571440388713
+    grains.l1@0.96: 68.11245228851992
+    grains.w2@0.96: 1.35654017662101
+    grains.w2_max: 1.35654017662101
     saturated-area.area@0.96: 282.87
     saturated-area.max: 353.96999999999997
     cloud-velocities.ux_left@0.96: 3.665503172206096
@@ -158,9 +158,9 @@ cases:
     symmetry.density: 2.8222979508996104e-12
     symmetry.momentum: 2.9742430740498094e-11
   example2/0.3/recommended/macro:
-    grains.l1@0.96: 60.160913484259744
-    grains.w2@0.96: 1.2487491356407543
-    grains.w2_max: 1.2487491356407543
+    grains.l1@0.96: 60.13824066669417
+    grains.w2@0.96: 1.2489479382124808
+    grains.w2_max: 1.2489479382124808
     saturated-area.area@0.96: 300.51
     saturated-area.max: 373.05
     cloud-velocities.ux_left@0.96: 3.510060320914047
@@ -175,9 +175,9 @@ cases:
     refinement.w2@0.48: 1.1182025856474822
     refinement.l1@0.96: 31.78868418568701
     refinement.w2@0.96: 1.0814643324524862
-    grains.l1@0.96: 206.19378532969074
-    grains.w2@0.96: 5.241247628344552
-    grains.w2_max: 5.241247628344552
+    grains.l1@0.96: 206.23152193080693
+    grains.w2@0.96: 5.241152294943606
+    grains.w2_max: 5.241152294943606
     saturated-area.area@0.96: 161.28
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 2.2393230380781013
@@ -192,9 +192,9 @@ cases:
     refinement.w2@0.48: 0.34090106633713285
     refinement.l1@0.96: 18.545119000992887
     refinement.w2@0.96: 0.6162220973206942
-    grains.l1@0.96: 242.35568993484378
-    grains.w2@0.96: 5.872160283743094
-    grains.w2_max: 5.872160283743094
+    grains.l1@0.96: 242.39163949028438
+    grains.w2@0.96: 5.872037593900226
+    grains.w2_max: 5.872037593900226
     saturated-area.area@0.96: 218.88
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 1.565817695495568
@@ -209,9 +209,9 @@ cases:
     refinement.w2@0.48: 0.7198064497099714
     refinement.l1@0.96: 12.82296540581683
     refinement.w2@0.96: 0.6791948243430621
-    grains.l1@0.96: 224.57893599733345
-    grains.w2@0.96: 5.679320417591136
-    grains.w2_max: 5.679320417591136
+    grains.l1@0.96: 224.614885552774
+    grains.w2@0.96: 5.679210772924017
+    grains.w2_max: 5.679210772924017
     saturated-area.area@0.96: 207.35999999999999
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 2.155840033336402
@@ -222,30 +222,30 @@ cases:
     symmetry.density: 5.1736392947532295e-14
     symmetry.momentum: 4.405364961712621e-13
   squares/0.6/paper/grains-squares:
-    refinement.l1@0.48: 126.40596898611912
-    refinement.w2@0.48: 2.913405088623961
-    refinement.l1@0.96: 233.21386325454208
-    refinement.w2@0.96: 5.880044371047319
+    refinement.l1@0.48: 126.42315986802377
+    refinement.w2@0.48: 2.9134226801732663
+    refinement.l1@0.96: 233.24981280998261
+    refinement.w2@0.96: 5.879938469330601
     grains.l1@0.96: 0.0
     grains.w2@0.96: 0.0
     grains.w2_max: 0.0
-    saturated-area.area@0.96: 156.96
+    saturated-area.area@0.96: 155.88
     saturated-area.max: 237.95999999999998
-    cloud-velocities.ux_left@0.96: 0.2386534099517618
-    cloud-velocities.ux_right@0.96: -0.2346382227213856
-    kinetic-energy.final: 192.61343617878984
+    cloud-velocities.ux_left@0.96: 0.23919795654217313
+    cloud-velocities.ux_right@0.96: -0.2351150393302398
+    kinetic-energy.final: 192.6484361934881
     conservation.mass_drift: 3.943895320059197e-16
     conservation.momentum_drift: 3.2741809263825415e-13
-    symmetry.density: 1.0749816134565666
-    symmetry.momentum: 8.680225268921543
+    symmetry.density: 1.0744140272576337
+    symmetry.momentum: 8.717348824852449
   squares/0.6/recommended/macro:
     refinement.l1@0.48: 2.896743088145427
     refinement.w2@0.48: 0.2409649654228766
     refinement.l1@0.96: 6.897335222345376
     refinement.w2@0.96: 0.556815564668218
-    grains.l1@0.96: 242.4437529490471
-    grains.w2@0.96: 6.076826151626629
-    grains.w2_max: 6.076826151626629
+    grains.l1@0.96: 242.47970250448765
+    grains.w2@0.96: 6.076712672624464
+    grains.w2_max: 6.076712672624464
     saturated-area.area@0.96: 246.23999999999998
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 1.804678482332371
@@ -256,9 +256,9 @@ cases:
     symmetry.density: 4.9570347826488614e-12
     symmetry.momentum: 1.137555050156891e-10
   squares/0.3/paper/macro:
-    grains.l1@0.96: 233.21386325454208
-    grains.w2@0.96: 5.880044371047316
-    grains.w2_max: 5.880044371047316
+    grains.l1@0.96: 233.24981280998261
+    grains.w2@0.96: 5.879938469330604
+    grains.w2_max: 5.879938469330604
     saturated-area.area@0.96: 240.48
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 2.056259653682562
@@ -269,9 +269,9 @@ cases:
     symmetry.density: 2.344241467611141e-11
     symmetry.momentum: 1.0780060732962227e-09
   squares/0.3/recommended/macro:
-    grains.l1@0.96: 239.36547094866
-    grains.w2@0.96: 5.981598788817411
-    grains.w2_max: 5.981598788817411
+    grains.l1@0.96: 239.40142050410057
+    grains.w2@0.96: 5.981460551623556
+    grains.w2_max: 5.981460551623556
     saturated-area.area@0.96: 264.96
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 1.9196987913247614

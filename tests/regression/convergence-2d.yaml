@@ -73,9 +73,9 @@ cases:
     refinement.w2@0.48: 0.5281150118513339
     refinement.l1@0.96: 32.261391150257104
     refinement.w2@0.96: 0.8284225280211643
-    grains.l1@0.96: 61.105721984290625
-    grains.w2@0.96: 1.3051074257635777
-    grains.w2_max: 1.3051074257635777
+    grains.l1@0.96: 60.66432451509693
+    grains.w2@0.96: 1.315625826563127
+    grains.w2_max: 1.315625826563127
     saturated-area.area@0.96: 234.72
     saturated-area.max: 266.4
     cloud-velocities.ux_left@0.96: 3.6277457436108524
@@ -90,9 +90,9 @@ cases:
     refinement.w2@0.48: 0.29193257823962565
     refinement.l1@0.96: 20.672267310955988
     refinement.w2@0.96: 0.5033835056766374
-    grains.l1@0.96: 34.234389830691384
-    grains.w2@0.96: 1.0581189533168789
-    grains.w2_max: 1.0581189533168789
+    grains.l1@0.96: 35.07019237896552
+    grains.w2@0.96: 1.0712119959522677
+    grains.w2_max: 1.0712119959522677
     saturated-area.area@0.96: 275.03999999999996
     saturated-area.max: 332.64
     cloud-velocities.ux_left@0.96: 3.5295777610882864
@@ -107,9 +107,9 @@ cases:
     refinement.w2@0.48: 0.29392725205004555
     refinement.l1@0.96: 13.926836776679062
     refinement.w2@0.96: 0.4729930921568265
-    grains.l1@0.96: 41.02333526279395
-    grains.w2@0.96: 1.1002891512080697
-    grains.w2_max: 1.1002891512080697
+    grains.l1@0.96: 41.90724676670993
+    grains.w2@0.96: 1.1153845596227958
+    grains.w2_max: 1.1153845596227958
     saturated-area.area@0.96: 269.28
     saturated-area.max: 321.12
     cloud-velocities.ux_left@0.96: 3.581908366141637
@@ -124,9 +124,9 @@ cases:
     refinement.w2@0.48: 0.1860173397970678
     refinement.l1@0.96: 10.667757043782817
     refinement.w2@0.96: 0.3933089378904993
-    grains.l1@0.96: 26.729433477206094
-    grains.w2@0.96: 0.9576348498521446
-    grains.w2_max: 0.9576348498521446
+    grains.l1@0.96: 27.92876651064423
+    grains.w2@0.96: 0.9750530611434856
+    grains.w2_max: 0.9750530611434856
     saturated-area.area@0.96: 286.56
     saturated-area.max: 351.36
     cloud-velocities.ux_left@0.96: 3.300096883522466
@@ -141,9 +141,9 @@ cases:
     refinement.w2@0.48: 0.20194710632909643
     refinement.l1@0.96: 6.686407060589836
     refinement.w2@0.96: 0.3268454085334783
-    grains.l1@0.96: 33.0111565667121
-    grains.w2@0.96: 1.057350496737596
-    grains.w2_max: 1.057350496737596
+    grains.l1@0.96: 33.57100304434803
+    grains.w2@0.96: 1.073382600996002
+    grains.w2_max: 1.073382600996002
     saturated-area.area@0.96: 282.87
     saturated-area.max: 353.96999999999997
     cloud-velocities.ux_left@0.96: 3.665503172206096
@@ -154,30 +154,30 @@ cases:
     symmetry.density: 2.8222979508996104e-12
     symmetry.momentum: 2.9742430740498094e-11
   example2/0.3/paper/grains-example2:
-    refinement.l1@0.48: 16.80250244531483
-    refinement.w2@0.48: 0.5410180071656199
-    refinement.l1@0.96: 29.580061994691363
-    refinement.w2@0.96: 1.0347752847610878
+    refinement.l1@0.48: 16.58503963200647
+    refinement.w2@0.48: 0.5404486272983354
+    refinement.l1@0.96: 30.570530462403923
+    refinement.w2@0.96: 1.0506921485234446
     grains.l1@0.96: 0.0
-    grains.w2@0.96: 3.439914017434917e-08
-    grains.w2_max: 3.439914017434917e-08
-    saturated-area.area@0.96: 191.43
-    saturated-area.max: 237.87
-    cloud-velocities.ux_left@0.96: 3.250180532838104
-    cloud-velocities.ux_right@0.96: -3.2177329270753936
-    kinetic-energy.final: 3084.0542320352997
+    grains.w2@0.96: 3.4384329747650056e-08
+    grains.w2_max: 3.4384329747650056e-08
+    saturated-area.area@0.96: 192.69
+    saturated-area.max: 232.38
+    cloud-velocities.ux_left@0.96: 3.344952230186893
+    cloud-velocities.ux_right@0.96: -3.3158004301927595
+    kinetic-energy.final: 3028.044908773788
     conservation.mass_drift: 2.1317434186871627e-15
-    conservation.momentum_drift: 1.638147276445808e-12
-    symmetry.density: 1.0698574921422155
-    symmetry.momentum: 8.723947546260632
+    conservation.momentum_drift: 1.6389484218222335e-12
+    symmetry.density: 1.0659006953983299
+    symmetry.momentum: 8.367895255079013
   example2/0.3/recommended/macro:
     refinement.l1@0.48: 0.7521479161068141
     refinement.w2@0.48: 0.11407724683878398
     refinement.l1@0.96: 2.5711978954735892
     refinement.w2@0.96: 0.2526299235542346
-    grains.l1@0.96: 24.46296152742903
-    grains.w2@0.96: 0.9364808803777324
-    grains.w2_max: 0.9364808803777324
+    grains.l1@0.96: 25.633822546947407
+    grains.w2@0.96: 0.9550720386219982
+    grains.w2_max: 0.9550720386219982
     saturated-area.area@0.96: 300.51
     saturated-area.max: 373.05
     cloud-velocities.ux_left@0.96: 3.510060320914047
@@ -192,9 +192,9 @@ cases:
     refinement.w2@0.48: 0.10237645787818696
     refinement.l1@0.96: 3.2630579323595557
     refinement.w2@0.96: 0.22211458013548005
-    grains.l1@0.96: 29.580061994691363
-    grains.w2@0.96: 1.0347752847610874
-    grains.w2_max: 1.0347752847610874
+    grains.l1@0.96: 30.570530462403923
+    grains.w2@0.96: 1.050692148523445
+    grains.w2_max: 1.050692148523445
     saturated-area.area@0.96: 294.84
     saturated-area.max: 366.84
     cloud-velocities.ux_left@0.96: 3.561277977739487
@@ -209,9 +209,9 @@ cases:
     refinement.w2@0.48: 0.08714699596306924
     refinement.l1@0.96: 1.470283080185484
     refinement.w2@0.96: 0.20318277477561197
-    grains.l1@0.96: 23.663582916697283
-    grains.w2@0.96: 0.9107641307857632
-    grains.w2_max: 0.9107641307857632
+    grains.l1@0.96: 24.863888550584228
+    grains.w2@0.96: 0.928910475531013
+    grains.w2_max: 0.928910475531013
     saturated-area.area@0.96: 306.0
     saturated-area.max: 385.74
     cloud-velocities.ux_left@0.96: 3.4446906145818743
@@ -222,9 +222,9 @@ cases:
     symmetry.density: 5.382283095101137e-06
     symmetry.momentum: 0.1055979229933369
   example2/0.075/paper/macro:
-    grains.l1@0.96: 27.476718860175822
-    grains.w2@0.96: 1.0272939343030125
-    grains.w2_max: 1.0272939343030125
+    grains.l1@0.96: 28.363048349026663
+    grains.w2@0.96: 1.042431025652641
+    grains.w2_max: 1.042431025652641
     saturated-area.area@0.96: 300.369375
     saturated-area.max: 376.89187499999997
     cloud-velocities.ux_left@0.96: 3.5975769289840667
@@ -235,9 +235,9 @@ cases:
     symmetry.density: 0.007669202617858195
     symmetry.momentum: 0.100738444746309
   example2/0.075/recommended/macro:
-    grains.l1@0.96: 23.332435354941815
-    grains.w2@0.96: 0.8981197341214409
-    grains.w2_max: 0.8981197341214409
+    grains.l1@0.96: 24.445135100042563
+    grains.w2@0.96: 0.9169902595452346
+    grains.w2_max: 0.9169902595452346
     saturated-area.area@0.96: 309.943125
     saturated-area.max: 392.92875
     cloud-velocities.ux_left@0.96: 3.491615490073764
@@ -252,9 +252,9 @@ cases:
     refinement.w2@0.48: 1.1182025856474822
     refinement.l1@0.96: 31.78868418568701
     refinement.w2@0.96: 1.0814643324524862
-    grains.l1@0.96: 139.9772785791584
-    grains.w2@0.96: 4.007851148219062
-    grains.w2_max: 4.007851148219062
+    grains.l1@0.96: 139.8911126352532
+    grains.w2@0.96: 4.007644652252366
+    grains.w2_max: 4.007644652252366
     saturated-area.area@0.96: 161.28
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 2.2393230380781013
@@ -269,9 +269,9 @@ cases:
     refinement.w2@0.48: 0.34090106633713285
     refinement.l1@0.96: 18.545119000992887
     refinement.w2@0.96: 0.6162220973206942
-    grains.l1@0.96: 167.2425592099537
-    grains.w2@0.96: 4.630834355309605
-    grains.w2_max: 4.630834355309605
+    grains.l1@0.96: 167.35873649300527
+    grains.w2@0.96: 4.630512779490822
+    grains.w2_max: 4.630512779490822
     saturated-area.area@0.96: 218.88
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 1.565817695495568
@@ -286,9 +286,9 @@ cases:
     refinement.w2@0.48: 0.7198064497099714
     refinement.l1@0.96: 12.82296540581683
     refinement.w2@0.96: 0.6791948243430621
-    grains.l1@0.96: 154.2661854677148
-    grains.w2@0.96: 4.4395451448779015
-    grains.w2_max: 4.4395451448779015
+    grains.l1@0.96: 154.24156403587278
+    grains.w2@0.96: 4.439196598195887
+    grains.w2_max: 4.439196598195887
     saturated-area.area@0.96: 207.35999999999999
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 2.155840033336402
@@ -303,9 +303,9 @@ cases:
     refinement.w2@0.48: 0.2409649654228766
     refinement.l1@0.96: 6.897335222345376
     refinement.w2@0.96: 0.556815564668218
-    grains.l1@0.96: 167.34169259460953
-    grains.w2@0.96: 4.836383354818442
-    grains.w2_max: 4.836383354818442
+    grains.l1@0.96: 167.45786987766104
+    grains.w2@0.96: 4.835927511193227
+    grains.w2_max: 4.835927511193227
     saturated-area.area@0.96: 246.23999999999998
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 1.804678482332371
@@ -320,9 +320,9 @@ cases:
     refinement.w2@0.48: 0.4218967671908166
     refinement.l1@0.96: 7.927025711576916
     refinement.w2@0.96: 0.428011206832927
-    grains.l1@0.96: 158.45822488801008
-    grains.w2@0.96: 4.645904428666446
-    grains.w2_max: 4.645904428666446
+    grains.l1@0.96: 158.54149793526074
+    grains.w2@0.96: 4.645631008926231
+    grains.w2_max: 4.645631008926231
     saturated-area.area@0.96: 240.48
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 2.056259653682562
@@ -333,30 +333,30 @@ cases:
     symmetry.density: 2.344241467611141e-11
     symmetry.momentum: 1.0780060732962227e-09
   squares/0.3/paper/grains-squares:
-    refinement.l1@0.48: 92.80070185437498
-    refinement.w2@0.48: 2.458287503048393
-    refinement.l1@0.96: 162.04751577619822
-    refinement.w2@0.96: 4.710179594778593
+    refinement.l1@0.48: 92.83804307006281
+    refinement.w2@0.48: 2.458410175422003
+    refinement.l1@0.96: 162.16369305924974
+    refinement.w2@0.96: 4.709928670107741
     grains.l1@0.96: 0.0
     grains.w2@0.96: 0.0
     grains.w2_max: 0.0
-    saturated-area.area@0.96: 109.25999999999999
+    saturated-area.area@0.96: 110.16
     saturated-area.max: 222.12
-    cloud-velocities.ux_left@0.96: 1.1988467731434154
-    cloud-velocities.ux_right@0.96: -1.186511240323184
-    kinetic-energy.final: 1086.3199555236424
+    cloud-velocities.ux_left@0.96: 1.1898640425348868
+    cloud-velocities.ux_right@0.96: -1.1774965916834486
+    kinetic-energy.final: 1085.5209778520452
     conservation.mass_drift: 9.87154636996851e-16
     conservation.momentum_drift: 1.6370904631912709e-12
-    symmetry.density: 1.1033808814928836
+    symmetry.density: 1.0816005046103345
     symmetry.momentum: 8.816780834636871
   squares/0.3/recommended/macro:
     refinement.l1@0.48: 1.9813337767126593
     refinement.w2@0.48: 0.1678938265230947
     refinement.l1@0.96: 1.817357402796205
     refinement.w2@0.96: 0.2651592838634316
-    grains.l1@0.96: 164.2634105942224
-    grains.w2@0.96: 4.744098554246326
-    grains.w2_max: 4.744098554246326
+    grains.l1@0.96: 164.37958787727393
+    grains.w2@0.96: 4.743836007560546
+    grains.w2_max: 4.743836007560546
     saturated-area.area@0.96: 264.96
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 1.9196987913247614
@@ -371,9 +371,9 @@ cases:
     refinement.w2@0.48: 0.29865359208120806
     refinement.l1@0.96: 3.795566188206701
     refinement.w2@0.96: 0.31208125415396104
-    grains.l1@0.96: 162.04751577619822
-    grains.w2@0.96: 4.710179594778594
-    grains.w2_max: 4.710179594778594
+    grains.l1@0.96: 162.16369305924974
+    grains.w2@0.96: 4.7099286701077405
+    grains.w2_max: 4.7099286701077405
     saturated-area.area@0.96: 254.88
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 2.0479330787195154
@@ -388,9 +388,9 @@ cases:
     refinement.w2@0.48: 0.10873434479199681
     refinement.l1@0.96: 0.8741655377019282
     refinement.w2@0.96: 0.200671742663929
-    grains.l1@0.96: 163.3405878871988
-    grains.w2@0.96: 4.724610448344228
-    grains.w2_max: 4.724610448344228
+    grains.l1@0.96: 163.45676517025035
+    grains.w2@0.96: 4.724204963163172
+    grains.w2_max: 4.724204963163172
     saturated-area.area@0.96: 275.94
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 1.9551352993696267
@@ -401,9 +401,9 @@ cases:
     symmetry.density: 9.392293952592556e-05
     symmetry.momentum: 0.6288921158047599
   squares/0.075/paper/macro:
-    grains.l1@0.96: 163.7772586644029
-    grains.w2@0.96: 4.7171428237064905
-    grains.w2_max: 4.7171428237064905
+    grains.l1@0.96: 163.89343594745444
+    grains.w2@0.96: 4.716882568747555
+    grains.w2_max: 4.716882568747555
     saturated-area.area@0.96: 268.25624999999997
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 2.0020982491569437
@@ -414,9 +414,9 @@ cases:
     symmetry.density: 0.0037172183965273886
     symmetry.momentum: 0.03302001906176244
   squares/0.075/recommended/macro:
-    grains.l1@0.96: 162.83659500845295
-    grains.w2@0.96: 4.710392370953191
-    grains.w2_max: 4.710392370953191
+    grains.l1@0.96: 162.95277229150452
+    grains.w2@0.96: 4.71009275139409
+    grains.w2_max: 4.71009275139409
     saturated-area.area@0.96: 280.051875
     saturated-area.max: 288.0
     cloud-velocities.ux_left@0.96: 1.9755819983216847

@@ -187,11 +187,11 @@ cases:
   granular/single:
     law.e: 1.0
     law.kinetic_energy_0: 0.5
-    law.kinetic_energy@1: 0.500000127279565
-    law.v1@1: 5.003928842047282e-08
-    law.error1@1: 5.003928842047282e-08
-    law.v2@1: 0.9999999499607104
-    law.error2@1: -5.0039289600789516e-08
+    law.kinetic_energy@1: 0.5000001175332752
+    law.v1@1: -1.1637570295214086e-07
+    law.error1@1: -1.1637570295214086e-07
+    law.v2@1: 1.0000001163757017
+    law.error2@1: 1.1637570174194423e-07
     law.exact1: 0.0
     law.exact2: 1.0
     law.collision_steps: 1.0
@@ -200,64 +200,64 @@ cases:
   granular/0.01:
     law.e: 1.0
     law.kinetic_energy_0: 0.5
-    law.kinetic_energy@1: 0.4987183894158949
-    law.v1@1: 0.11473267190696484
-    law.error1@1: 0.00362156079585374
-    law.v2@1: 0.43743293821888035
-    law.error2@1: -0.007011506225564013
+    law.kinetic_energy@1: 0.5000071642664121
+    law.v1@1: 0.11109034014689771
+    law.error1@1: -2.0770964213392973e-05
+    law.v2@1: 0.44448562555977256
+    law.error2@1: 4.1181115328192686e-05
     law.exact1: 0.1111111111111111
     law.exact2: 0.44444444444444436
     law.collision_steps: 1.0
     conservation.mass_drift: 5.329070518200765e-15
-    conservation.momentum_drift: 2.2426505097428162e-14
-    law.v3@1: 1.3331017179671876
-    law.error3@1: -0.00023161536614568767
+    conservation.momentum_drift: 2.1871393585115584e-14
+    law.v3@1: 1.333333694146429
+    law.error3@1: 3.6081309584545807e-07
     law.exact3: 1.3333333333333333
   granular/0.02:
     law.e: 1.0
     law.kinetic_energy_0: 0.5
-    law.kinetic_energy@1: 0.4912865426745961
-    law.v1@1: 0.13782299507309545
-    law.error1@1: 0.026711883961984345
-    law.v2@1: 0.3929671418486321
-    law.error2@1: -0.05147730259581229
+    law.kinetic_energy@1: 0.5000102570315202
+    law.v1@1: 0.11108082822530495
+    law.error1@1: -3.0282885806157123e-05
+    law.v2@1: 0.4445046494029555
+    law.error2@1: 6.020495851111196e-05
     law.exact1: 0.1111111111111111
     law.exact2: 0.44444444444444436
     law.collision_steps: 2.0
-    conservation.mass_drift: 5.21804821573825e-15
-    conservation.momentum_drift: 2.2315482794965646e-14
-    law.v3@1: 1.331386868005173
-    law.error3@1: -0.0019464653281602295
+    conservation.mass_drift: 5.1070259132757335e-15
+    conservation.momentum_drift: 2.1760371282653068e-14
+    law.v3@1: 1.333333694146433
+    law.error3@1: 3.6081309984226095e-07
     law.exact3: 1.3333333333333333
   granular/0.05:
     law.e: 1.0
     law.kinetic_energy_0: 0.5
-    law.kinetic_energy@1: 0.4790044255295935
-    law.v1@1: 0.18291520328457422
-    law.error1@1: 0.07180409217346312
-    law.v2@1: 0.3126777446537137
-    law.error2@1: -0.1317666997907307
+    law.kinetic_energy@1: 0.5000100987593759
+    law.v1@1: 0.1110813029484104
+    law.error1@1: -2.9808162700706298e-05
+    law.v2@1: 0.4445036999567442
+    law.error2@1: 5.925551229984949e-05
     law.exact1: 0.1111111111111111
     law.exact2: 0.44444444444444436
-    law.collision_steps: 8.0
-    conservation.mass_drift: 5.440092820663282e-15
-    conservation.momentum_drift: 2.1760371282653068e-14
-    law.v3@1: 1.3214918487771317
-    law.error3@1: -0.011841484556201598
+    law.collision_steps: 2.0
+    conservation.mass_drift: 5.107025913275734e-15
+    conservation.momentum_drift: 2.1871393585115584e-14
+    law.v3@1: 1.3333336941464313
+    law.error3@1: 3.608130980659041e-07
     law.exact3: 1.3333333333333333
   granular/0.1:
     law.e: 1.0
     law.kinetic_energy_0: 0.5
-    law.kinetic_energy@1: 0.4693703160144299
-    law.v1@1: 0.17823293387649572
-    law.error1@1: 0.06712182276538461
-    law.v2@1: 0.3425038913809117
-    law.error2@1: -0.10194055306353267
+    law.kinetic_energy@1: 0.499949341780961
+    law.v1@1: 0.11126417207615011
+    law.error1@1: 0.00015306096503900357
+    law.v2@1: 0.4441379617013169
+    law.error2@1: -0.0003064827431274453
     law.exact1: 0.1111111111111111
     law.exact2: 0.44444444444444436
-    law.collision_steps: 13.0
+    law.collision_steps: 2.0
     conservation.mass_drift: 4.440892098500641e-15
-    conservation.momentum_drift: 2.1760371282653068e-14
-    law.v3@1: 1.3010302408660963
-    law.error3@1: -0.03230309246723695
+    conservation.momentum_drift: 2.2426505097428162e-14
+    law.v3@1: 1.3333336941463791
+    law.error3@1: 3.6081304588542196e-07
     law.exact3: 1.3333333333333333

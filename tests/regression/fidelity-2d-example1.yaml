@@ -61,15 +61,15 @@ tolerance:
     why: 'an output time (or -1: none), exact'
 cases:
   h1.2/macro/paper:
-    macro-micro.l1_max: 106.99300528644005
-    macro-micro.w2_max: 2.7614442331945255
-    macro-micro.l1@12: 101.5590369322262
-    macro-micro.w2@12: 2.7614442331945255
+    macro-micro.l1_max: 105.38149862518883
+    macro-micro.w2_max: 2.771777361207459
+    macro-micro.l1@12: 105.38149862518883
+    macro-micro.w2@12: 2.771777361207459
     macro-micro.kinetic_energy_macro@12: 119.99411456968643
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.com_velocity_gap_max: 0.03180589877895107
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.01059691356714e-15
     conservation.momentum_drift: 0.04566893214223455
@@ -82,15 +82,15 @@ cases:
     kinetic-energy.final: 119.99411456968643
     dust.max_speed: 1.0000000000000022
   h1.2/macro/averaged:
-    macro-micro.l1_max: 119.97087769613572
-    macro-micro.w2_max: 3.015145733115146
-    macro-micro.l1@12: 119.42035243495533
-    macro-micro.w2@12: 3.015145733115146
+    macro-micro.l1_max: 115.30852726310943
+    macro-micro.w2_max: 2.9980087498179078
+    macro-micro.l1@12: 113.82891205856642
+    macro-micro.w2@12: 2.9980087498179078
     macro-micro.kinetic_energy_macro@12: 114.61956843860476
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.com_velocity_gap_max: 0.03180589877895107
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.288963408765314e-15
     conservation.momentum_drift: 0.2915181650661225
@@ -103,15 +103,15 @@ cases:
     kinetic-energy.final: 114.61956843860476
     dust.max_speed: 1.0000000000000022
   h1.2/macro/subcell:
-    macro-micro.l1_max: 153.63868937307765
-    macro-micro.w2_max: 3.695075114393449
-    macro-micro.l1@12: 149.7956119654076
-    macro-micro.w2@12: 3.695075114393449
+    macro-micro.l1_max: 151.35308764276417
+    macro-micro.w2_max: 3.678258440783347
+    macro-micro.l1@12: 147.14323194377755
+    macro-micro.w2@12: 3.678258440783347
     macro-micro.kinetic_energy_macro@12: 143.65922111760045
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.com_velocity_gap_max: 0.03180589877895107
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.01059691356714e-15
     conservation.momentum_drift: 7.477126654924291
@@ -124,15 +124,15 @@ cases:
     kinetic-energy.final: 143.65922111760045
     dust.max_speed: 1.0000000000000022
   h1.2/macro/4-neighbours:
-    macro-micro.l1_max: 128.67381579599734
-    macro-micro.w2_max: 3.1306534188418658
-    macro-micro.l1@12: 128.67381579599734
-    macro-micro.w2@12: 3.1306534188418658
+    macro-micro.l1_max: 129.4362995247532
+    macro-micro.w2_max: 3.111833546182184
+    macro-micro.l1@12: 129.4362995247532
+    macro-micro.w2@12: 3.111833546182184
     macro-micro.kinetic_energy_macro@12: 120.02720492754642
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.com_velocity_gap_max: 0.03180589877895107
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.01059691356714e-15
     conservation.momentum_drift: 0.06339116752337759
@@ -145,15 +145,15 @@ cases:
     kinetic-energy.final: 120.02720492754642
     dust.max_speed: 1.0000000000000022
   h1.2/macro/com:
-    macro-micro.l1_max: 106.95951112292245
-    macro-micro.w2_max: 2.7608262496168043
-    macro-micro.l1@12: 101.49952759212377
-    macro-micro.w2@12: 2.7608262496168043
+    macro-micro.l1_max: 105.3219892850864
+    macro-micro.w2_max: 2.7711616819723957
+    macro-micro.l1@12: 105.3219892850864
+    macro-micro.w2@12: 2.7711616819723957
     macro-micro.kinetic_energy_macro@12: 119.94919559515832
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.com_velocity_gap_max: 0.03180589877895107
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.01059691356714e-15
     conservation.momentum_drift: 1.719513440773257e-11
@@ -166,15 +166,15 @@ cases:
     kinetic-energy.final: 119.94919559515832
     dust.max_speed: 1.0000000000000022
   h1.2/macro/com-averaged:
-    macro-micro.l1_max: 119.80557766492151
-    macro-micro.w2_max: 3.012070402827372
-    macro-micro.l1@12: 119.37417345775279
-    macro-micro.w2@12: 3.012070402827372
+    macro-micro.l1_max: 115.05829222614008
+    macro-micro.w2_max: 2.994607000610264
+    macro-micro.l1@12: 113.7827330813639
+    macro-micro.w2@12: 2.994607000610264
     macro-micro.kinetic_energy_macro@12: 114.32274293863016
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.com_velocity_gap_max: 0.03180589877895107
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.288963408765314e-15
     conservation.momentum_drift: 1.733724275918048e-11
@@ -187,15 +187,15 @@ cases:
     kinetic-energy.final: 114.32274293863016
     dust.max_speed: 1.0000000000000022
   h1.2/macro/com-subcell:
-    macro-micro.l1_max: 148.86472283362355
-    macro-micro.w2_max: 3.627412034605197
-    macro-micro.l1@12: 148.86472283362355
-    macro-micro.w2@12: 3.627412034605197
+    macro-micro.l1_max: 146.9740851433899
+    macro-micro.w2_max: 3.610280200342182
+    macro-micro.l1@12: 145.16652200914893
+    macro-micro.w2@12: 3.610280200342182
     macro-micro.kinetic_energy_macro@12: 132.45508125998686
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.031805898778951125
+    macro-micro.com_velocity_gap_max: 0.03180589877895107
     macro-micro.outputs: 101.0
     conservation.mass_drift: 4.871413665968052e-15
     conservation.momentum_drift: 2.249843606044277e-11
@@ -208,12 +208,12 @@ cases:
     kinetic-energy.final: 132.45508125998686
     dust.max_speed: 1.0000000000000022
   h1.2/macro/com-averaged+ld:
-    macro-micro.l1_max: 75.93166109546367
-    macro-micro.w2_max: 2.238488650379082
-    macro-micro.l1@12: 75.83495516025175
-    macro-micro.w2@12: 2.238488650379082
+    macro-micro.l1_max: 78.22830245540266
+    macro-micro.w2_max: 2.2793311961275395
+    macro-micro.l1@12: 77.9974875511853
+    macro-micro.w2@12: 2.2793311961275395
     macro-micro.kinetic_energy_macro@12: 88.58970772173475
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.008506453473644537
@@ -229,12 +229,12 @@ cases:
     kinetic-energy.final: 88.58970772173475
     dust.max_speed: 1.0000000000000004
   h1.2/macro/com-subcell+ld:
-    macro-micro.l1_max: 139.3542280534364
-    macro-micro.w2_max: 3.3658264918222454
-    macro-micro.l1@12: 137.51663527810092
-    macro-micro.w2@12: 3.3658264918222454
+    macro-micro.l1_max: 135.98555714225904
+    macro-micro.w2_max: 3.340523961924206
+    macro-micro.l1@12: 134.4423335443447
+    macro-micro.w2@12: 3.340523961924206
     macro-micro.kinetic_energy_macro@12: 110.2781032854398
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.008506453473644537
@@ -250,15 +250,15 @@ cases:
     kinetic-energy.final: 110.2781032854398
     dust.max_speed: 1.0000000000000004
   h1.2/macro/neighbour-lp:
-    macro-micro.l1_max: 152.74621962805992
-    macro-micro.w2_max: 3.513076203978025
-    macro-micro.l1@12: 152.74621962805992
-    macro-micro.w2@12: 3.513076203978025
+    macro-micro.l1_max: 156.65079874557324
+    macro-micro.w2_max: 3.4893826250155424
+    macro-micro.l1@12: 156.65079874557324
+    macro-micro.w2@12: 3.4893826250155424
     macro-micro.kinetic_energy_macro@12: 172.29650741131448
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.06224212837696652
+    macro-micro.com_velocity_gap_max: 0.06224213014259855
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.288963408765314e-15
     conservation.momentum_drift: 26.076793548322964
@@ -271,15 +271,15 @@ cases:
     kinetic-energy.final: 172.29650741131448
     dust.max_speed: 1.8565948426346932
   h1.2/macro/lp-averaged:
-    macro-micro.l1_max: 182.93439761773143
-    macro-micro.w2_max: 4.0088870590609
-    macro-micro.l1@12: 182.93439761773143
-    macro-micro.w2@12: 4.0088870590609
+    macro-micro.l1_max: 187.42161879178457
+    macro-micro.w2_max: 3.999451338611952
+    macro-micro.l1@12: 187.42161879178457
+    macro-micro.w2@12: 3.999451338611952
     macro-micro.kinetic_energy_macro@12: 204.55105489259574
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.1425697024571581
+    macro-micro.com_velocity_gap_max: 0.14256970422279042
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.706513151562576e-15
     conservation.momentum_drift: 59.40524594941693
@@ -292,15 +292,15 @@ cases:
     kinetic-energy.final: 204.55105489259574
     dust.max_speed: 1.0000000000000022
   h1.2/macro/exact-ot:
-    macro-micro.l1_max: 188.8206623431879
-    macro-micro.w2_max: 3.762220566116619
-    macro-micro.l1@12: 188.8206623431879
-    macro-micro.w2@12: 3.762220566116619
+    macro-micro.l1_max: 190.76909614022208
+    macro-micro.w2_max: 3.7749841169102525
+    macro-micro.l1@12: 190.76909614022208
+    macro-micro.w2@12: 3.7749841169102525
     macro-micro.kinetic_energy_macro@12: 197.21588790517362
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.13448200607108388
+    macro-micro.com_velocity_gap_max: 0.1344820046590186
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.680795884756187e-15
     conservation.momentum_drift: 60.43985560858226
@@ -313,15 +313,15 @@ cases:
     kinetic-energy.final: 197.21588790517362
     dust.max_speed: 1.0447474257622953
   h1.2/macro/exact-ot-averaged:
-    macro-micro.l1_max: 161.2489101719829
-    macro-micro.w2_max: 3.4264352511964282
-    macro-micro.l1@12: 161.2489101719829
-    macro-micro.w2@12: 3.4264352511964282
+    macro-micro.l1_max: 159.75687701226468
+    macro-micro.w2_max: 3.4333442638293525
+    macro-micro.l1@12: 159.75687701226468
+    macro-micro.w2@12: 3.4333442638293525
     macro-micro.kinetic_energy_macro@12: 105.2001732736617
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.06839635307114328
+    macro-micro.com_velocity_gap_max: 0.06839635135867017
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.541612637157099e-15
     conservation.momentum_drift: 29.200822981513596
@@ -335,22 +335,22 @@ cases:
     dust.max_speed: 1.0000000000000022
   h1.2/micro/paper:
     conservation.mass_drift: 1.3918324759908727e-15
-    conservation.momentum_drift: 1.4779311039932582e-12
+    conservation.momentum_drift: 1.4211583113860878e-12
     dust.max: 0.0
     dust.walls: 0.0
     dust.first_t: -1.0
     striping.max: 0.15542674858253736
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974441
-    kinetic-energy.final: 95.38211023744037
+    kinetic-energy.final: 96.5019989345652
     dust.max_speed: 1.0000000000000002
   h0.6/macro/paper:
-    macro-micro.l1_max: 122.2399723551147
-    macro-micro.w2_max: 1.6672634082356084
-    macro-micro.l1@12: 122.2399723551147
-    macro-micro.w2@12: 1.6672634082356084
+    macro-micro.l1_max: 115.95019984038976
+    macro-micro.w2_max: 1.6234739708901604
+    macro-micro.l1@12: 115.95019984038976
+    macro-micro.w2@12: 1.6234739708901604
     macro-micro.kinetic_energy_macro@12: 102.47644656585238
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.019168673115868062
@@ -366,12 +366,12 @@ cases:
     kinetic-energy.final: 102.47644656585238
     dust.max_speed: 1.0000000000000018
   h0.6/macro/averaged:
-    macro-micro.l1_max: 107.7710584777756
-    macro-micro.w2_max: 1.5460496818877003
-    macro-micro.l1@12: 107.7016224471524
-    macro-micro.w2@12: 1.5460496818877003
+    macro-micro.l1_max: 108.19894207821443
+    macro-micro.w2_max: 1.5318980375211724
+    macro-micro.l1@12: 108.19894207821443
+    macro-micro.w2@12: 1.5318980375211724
     macro-micro.kinetic_energy_macro@12: 101.6404419017383
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 45.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.0191670968812776
@@ -387,15 +387,15 @@ cases:
     kinetic-energy.final: 101.6404419017383
     dust.max_speed: 1.0000000000000018
   h0.6/macro/subcell:
-    macro-micro.l1_max: 223.219626190489
-    macro-micro.w2_max: 2.8188663678780164
-    macro-micro.l1@12: 222.15329093568965
-    macro-micro.w2@12: 2.8188663678780164
+    macro-micro.l1_max: 216.3454840266079
+    macro-micro.w2_max: 2.760263642808729
+    macro-micro.l1@12: 216.3454840266079
+    macro-micro.w2@12: 2.760263642808729
     macro-micro.kinetic_energy_macro@12: 161.91201769219947
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.07577780304145226
+    macro-micro.com_velocity_gap_max: 0.0757778038189228
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.819979132389917e-15
     conservation.momentum_drift: 31.04721108168468
@@ -408,12 +408,12 @@ cases:
     kinetic-energy.final: 161.91201769219947
     dust.max_speed: 1.0000000000000018
   h0.6/macro/4-neighbours:
-    macro-micro.l1_max: 136.8414619129541
-    macro-micro.w2_max: 1.8397178692884457
-    macro-micro.l1@12: 136.8414619129541
-    macro-micro.w2@12: 1.8397178692884457
+    macro-micro.l1_max: 135.91551732249332
+    macro-micro.w2_max: 1.8083021614882968
+    macro-micro.l1@12: 135.91551732249332
+    macro-micro.w2@12: 1.8083021614882968
     macro-micro.kinetic_energy_macro@12: 112.88653722626397
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.019168673115868284
@@ -429,12 +429,12 @@ cases:
     kinetic-energy.final: 112.88653722626397
     dust.max_speed: 2.009159712460595
   h0.6/macro/com:
-    macro-micro.l1_max: 121.97815491967579
-    macro-micro.w2_max: 1.6630972111576139
-    macro-micro.l1@12: 121.97815491967579
-    macro-micro.w2@12: 1.6630972111576139
+    macro-micro.l1_max: 115.09832044267867
+    macro-micro.w2_max: 1.6162108318062922
+    macro-micro.l1@12: 115.09832044267867
+    macro-micro.w2@12: 1.6162108318062922
     macro-micro.kinetic_energy_macro@12: 101.93084952177752
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.019168673115868062
@@ -450,12 +450,12 @@ cases:
     kinetic-energy.final: 101.93084952177752
     dust.max_speed: 1.0000000000000018
   h0.6/macro/com-averaged:
-    macro-micro.l1_max: 106.81119858076782
-    macro-micro.w2_max: 1.536755304898796
-    macro-micro.l1@12: 106.81119858076782
-    macro-micro.w2@12: 1.536755304898796
+    macro-micro.l1_max: 107.31585468877472
+    macro-micro.w2_max: 1.5162690071665503
+    macro-micro.l1@12: 107.31585468877472
+    macro-micro.w2@12: 1.5162690071665503
     macro-micro.kinetic_energy_macro@12: 100.5839535684463
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.01916867311586823
@@ -471,12 +471,12 @@ cases:
     kinetic-energy.final: 100.5839535684463
     dust.max_speed: 1.0000000000000018
   h0.6/macro/com-subcell:
-    macro-micro.l1_max: 200.17805918811337
-    macro-micro.w2_max: 2.5024122524120913
-    macro-micro.l1@12: 200.17805918811337
-    macro-micro.w2@12: 2.5024122524120913
+    macro-micro.l1_max: 192.1879226303863
+    macro-micro.w2_max: 2.443946564596487
+    macro-micro.l1@12: 192.1879226303863
+    macro-micro.w2@12: 2.443946564596487
     macro-micro.kinetic_energy_macro@12: 120.8041582481703
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.019168673115868118
@@ -492,12 +492,12 @@ cases:
     kinetic-energy.final: 120.8041582481703
     dust.max_speed: 1.0000000000000018
   h0.6/macro/com-averaged+ld:
-    macro-micro.l1_max: 103.41168542875633
-    macro-micro.w2_max: 1.378385828081918
-    macro-micro.l1@12: 103.41168542875633
-    macro-micro.w2@12: 1.378385828081918
+    macro-micro.l1_max: 110.68962195334026
+    macro-micro.w2_max: 1.4442903257919861
+    macro-micro.l1@12: 110.68962195334026
+    macro-micro.w2@12: 1.4442903257919861
     macro-micro.kinetic_energy_macro@12: 91.84301680935263
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 72.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.010904679003408413
@@ -513,12 +513,12 @@ cases:
     kinetic-energy.final: 91.84301680935263
     dust.max_speed: 1.0000000000000002
   h0.6/macro/com-subcell+ld:
-    macro-micro.l1_max: 197.15621582149163
-    macro-micro.w2_max: 2.247507371748041
-    macro-micro.l1@12: 197.15621582149163
-    macro-micro.w2@12: 2.247507371748041
+    macro-micro.l1_max: 186.0590220151194
+    macro-micro.w2_max: 2.196550993818182
+    macro-micro.l1@12: 186.0590220151194
+    macro-micro.w2@12: 2.196550993818182
     macro-micro.kinetic_energy_macro@12: 108.43121044367128
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 45.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.010904679003408413
@@ -534,15 +534,15 @@ cases:
     kinetic-energy.final: 108.43121044367128
     dust.max_speed: 1.0000000000000002
   h0.6/macro/neighbour-lp:
-    macro-micro.l1_max: 290.94034164602533
-    macro-micro.w2_max: 4.650564439606896
-    macro-micro.l1@12: 290.94034164602533
-    macro-micro.w2@12: 4.650564439606896
+    macro-micro.l1_max: 291.4216095740782
+    macro-micro.w2_max: 4.611597909238208
+    macro-micro.l1@12: 291.4216095740782
+    macro-micro.w2@12: 4.611597909238208
     macro-micro.kinetic_energy_macro@12: 299.92362497102033
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.3449838222953179
+    macro-micro.com_velocity_gap_max: 0.3449838230727884
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.936967205637398e-10
     conservation.momentum_drift: 141.14786449404042
@@ -555,15 +555,15 @@ cases:
     kinetic-energy.final: 299.92362497102033
     dust.max_speed: 1.058028666840631
   h0.6/macro/lp-averaged:
-    macro-micro.l1_max: 376.6720145044349
-    macro-micro.w2_max: 7.27468188175795
-    macro-micro.l1@12: 376.6720145044349
-    macro-micro.w2@12: 7.27468188175795
+    macro-micro.l1_max: 375.69904389929934
+    macro-micro.w2_max: 7.253362436561674
+    macro-micro.l1@12: 375.69904389929934
+    macro-micro.w2@12: 7.253362436561674
     macro-micro.kinetic_energy_macro@12: 550.4246459043179
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.6346685535855988
+    macro-micro.com_velocity_gap_max: 0.6346685543630693
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.2412913186610143e-08
     conservation.momentum_drift: 268.3599212220548
@@ -576,15 +576,15 @@ cases:
     kinetic-energy.final: 550.4246459043179
     dust.max_speed: 1.0000000000000018
   h0.6/macro/exact-ot:
-    macro-micro.l1_max: 380.1892428491991
-    macro-micro.w2_max: 6.100755234261019
-    macro-micro.l1@12: 380.1892428491991
-    macro-micro.w2@12: 6.100755234261019
+    macro-micro.l1_max: 376.7136785668562
+    macro-micro.w2_max: 6.069806579091915
+    macro-micro.l1@12: 376.7136785668562
+    macro-micro.w2@12: 6.069806579091915
     macro-micro.kinetic_energy_macro@12: 439.87266663777484
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.5680274652440445
+    macro-micro.com_velocity_gap_max: 0.5680274130979313
     macro-micro.outputs: 101.0
     conservation.mass_drift: 0.0046591001031288225
     conservation.momentum_drift: 242.7482921020903
@@ -597,15 +597,15 @@ cases:
     kinetic-energy.final: 439.87266663777484
     dust.max_speed: 2.046536738473678
   h0.6/macro/exact-ot-averaged:
-    macro-micro.l1_max: 230.96925026702434
-    macro-micro.w2_max: 3.167701308214871
-    macro-micro.l1@12: 230.96925026702434
-    macro-micro.w2@12: 3.167701308214871
+    macro-micro.l1_max: 221.0297916405757
+    macro-micro.w2_max: 3.107119201674156
+    macro-micro.l1@12: 221.0297916405757
+    macro-micro.w2@12: 3.107119201674156
     macro-micro.kinetic_energy_macro@12: 194.17835578911837
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 18.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.12534697234034364
+    macro-micro.com_velocity_gap_max: 0.12534697311781418
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.1240628943909456e-15
     conservation.momentum_drift: 51.452470839072156
@@ -619,25 +619,25 @@ cases:
     dust.max_speed: 1.0000000000000018
   h0.6/micro/paper:
     conservation.mass_drift: 1.252649228391784e-15
-    conservation.momentum_drift: 1.1654098410969786e-12
+    conservation.momentum_drift: 1.136925041725961e-12
     dust.max: 0.0
     dust.walls: 0.0
     dust.first_t: -1.0
     striping.max: 0.3127399407358867
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974456
-    kinetic-energy.final: 96.70284245392828
+    kinetic-energy.final: 97.68964772589148
     dust.max_speed: 1.0
   h0.3/macro/paper:
-    macro-micro.l1_max: 129.6933066322567
-    macro-micro.w2_max: 1.0210146954527957
-    macro-micro.l1@12: 129.6933066322567
-    macro-micro.w2@12: 1.0210146954527957
+    macro-micro.l1_max: 130.740291928416
+    macro-micro.w2_max: 1.0333586601420808
+    macro-micro.l1@12: 130.740291928416
+    macro-micro.w2@12: 1.0333586601420808
     macro-micro.kinetic_energy_macro@12: 100.83665101824441
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 92.25
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013051085242908766
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 0.013051085242908878
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.9591623799543625e-15
     conservation.momentum_drift: 0.7247132632480158
@@ -650,15 +650,15 @@ cases:
     kinetic-energy.final: 100.83665101824441
     dust.max_speed: 2.1535152270022095
   h0.3/macro/averaged:
-    macro-micro.l1_max: 119.64929371299542
-    macro-micro.w2_max: 0.9768353567673569
-    macro-micro.l1@12: 119.58100158145302
-    macro-micro.w2@12: 0.9768353567673569
+    macro-micro.l1_max: 124.14549181083457
+    macro-micro.w2_max: 0.9888215512629719
+    macro-micro.l1@12: 123.63902991410299
+    macro-micro.w2@12: 0.9888215512629719
     macro-micro.kinetic_energy_macro@12: 99.90542508665433
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 92.25
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013425567793770354
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 0.013425567793770465
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.9591623799543625e-15
     conservation.momentum_drift: 1.9305928376253938
@@ -671,15 +671,15 @@ cases:
     kinetic-energy.final: 99.90542508665433
     dust.max_speed: 1.0000000000000018
   h0.3/macro/subcell:
-    macro-micro.l1_max: 282.15248780409905
-    macro-micro.w2_max: 2.7579029659265206
-    macro-micro.l1@12: 282.15248780409905
-    macro-micro.w2@12: 2.7579029659265206
+    macro-micro.l1_max: 284.81819205903855
+    macro-micro.w2_max: 2.7116086395211143
+    macro-micro.l1@12: 284.81819205903855
+    macro-micro.w2@12: 2.7116086395211143
     macro-micro.kinetic_energy_macro@12: 192.21362704525342
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 76.5
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.1493885536591787
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 0.1493884968793544
     macro-micro.outputs: 101.0
     conservation.mass_drift: 8.350994855945236e-15
     conservation.momentum_drift: 61.09842335836214
@@ -692,15 +692,15 @@ cases:
     kinetic-energy.final: 192.21362704525342
     dust.max_speed: 1.0000000000000018
   h0.3/macro/4-neighbours:
-    macro-micro.l1_max: 129.5370870563643
-    macro-micro.w2_max: 1.0593980695297185
-    macro-micro.l1@12: 129.2060892411114
-    macro-micro.w2@12: 1.0593980695297185
+    macro-micro.l1_max: 128.8956782216951
+    macro-micro.w2_max: 1.0544925597734482
+    macro-micro.l1@12: 128.6409502076298
+    macro-micro.w2@12: 1.0544925597734482
     macro-micro.kinetic_energy_macro@12: 102.53911384429716
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 87.75
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013032443193251197
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 0.013032443193251309
     macro-micro.outputs: 101.0
     conservation.mass_drift: 7.237528875152537e-15
     conservation.momentum_drift: 1.1469973706438727
@@ -713,15 +713,15 @@ cases:
     kinetic-energy.final: 102.53911384429716
     dust.max_speed: 2.0058381451527167
   h0.3/macro/com:
-    macro-micro.l1_max: 127.31563070332722
-    macro-micro.w2_max: 1.0122115143812973
-    macro-micro.l1@12: 127.31563070332722
-    macro-micro.w2@12: 1.0122115143812973
+    macro-micro.l1_max: 128.17010183831624
+    macro-micro.w2_max: 1.022006733400238
+    macro-micro.l1@12: 128.17010183831624
+    macro-micro.w2@12: 1.022006733400238
     macro-micro.kinetic_energy_macro@12: 100.10499313189314
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 90.0
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013170625614027431
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 0.013170625614027542
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.9591623799543625e-15
     conservation.momentum_drift: 2.0946275375506986e-11
@@ -734,15 +734,15 @@ cases:
     kinetic-energy.final: 100.10499313189314
     dust.max_speed: 2.1515706307423224
   h0.3/macro/com-averaged:
-    macro-micro.l1_max: 117.30190473422232
-    macro-micro.w2_max: 0.9671055778011249
-    macro-micro.l1@12: 117.20842305904719
-    macro-micro.w2@12: 0.9671055778011249
+    macro-micro.l1_max: 121.65204106772865
+    macro-micro.w2_max: 0.9787364933379151
+    macro-micro.l1@12: 121.2265645257406
+    macro-micro.w2@12: 0.9787364933379151
     macro-micro.kinetic_energy_macro@12: 98.21469781475008
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 92.25
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013170625614026266
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 0.013170625614026377
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.9591623799543625e-15
     conservation.momentum_drift: 2.080469158699868e-11
@@ -755,15 +755,15 @@ cases:
     kinetic-energy.final: 98.21469781475008
     dust.max_speed: 1.0000000000000018
   h0.3/macro/com-subcell:
-    macro-micro.l1_max: 223.36666516041217
-    macro-micro.w2_max: 1.9107761671570687
-    macro-micro.l1@12: 223.36666516041217
-    macro-micro.w2@12: 1.9107761671570687
+    macro-micro.l1_max: 214.23881957961243
+    macro-micro.w2_max: 1.8503396895571205
+    macro-micro.l1@12: 214.23881957961243
+    macro-micro.w2@12: 1.8503396895571205
     macro-micro.kinetic_energy_macro@12: 115.60897096660037
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 72.0
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013170625614026987
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 0.013170625614027098
     macro-micro.outputs: 101.0
     conservation.mass_drift: 7.794261865548886e-15
     conservation.momentum_drift: 2.285863930615843e-11
@@ -776,14 +776,14 @@ cases:
     kinetic-energy.final: 115.60897096660037
     dust.max_speed: 1.0000000000000018
   h0.3/macro/com-averaged+ld:
-    macro-micro.l1_max: 133.7905437745559
-    macro-micro.w2_max: 1.0049735679423792
-    macro-micro.l1@12: 133.7905437745559
-    macro-micro.w2@12: 1.0049735679423792
+    macro-micro.l1_max: 139.10833292712988
+    macro-micro.w2_max: 1.0314809997583263
+    macro-micro.l1@12: 139.10833292712988
+    macro-micro.w2@12: 1.0314809997583263
     macro-micro.kinetic_energy_macro@12: 94.13000690275364
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 112.5
-    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.saturated_area_micro@12: 2.25
     macro-micro.com_velocity_gap_max: 0.010828022269602083
     macro-micro.outputs: 101.0
     conservation.mass_drift: 9.60364408433702e-15
@@ -797,14 +797,14 @@ cases:
     kinetic-energy.final: 94.13000690275364
     dust.max_speed: 1.0000000000000002
   h0.3/macro/com-subcell+ld:
-    macro-micro.l1_max: 225.00317062706745
-    macro-micro.w2_max: 1.872275638110576
-    macro-micro.l1@12: 225.00317062706745
-    macro-micro.w2@12: 1.872275638110576
+    macro-micro.l1_max: 220.40036826507935
+    macro-micro.w2_max: 1.8109527132063727
+    macro-micro.l1@12: 220.40036826507935
+    macro-micro.w2@12: 1.8109527132063727
     macro-micro.kinetic_energy_macro@12: 110.89020776767694
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 92.25
-    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.saturated_area_micro@12: 2.25
     macro-micro.com_velocity_gap_max: 0.010828022269601889
     macro-micro.outputs: 101.0
     conservation.mass_drift: 2.783664951981745e-15
@@ -818,15 +818,15 @@ cases:
     kinetic-energy.final: 110.89020776767694
     dust.max_speed: 1.0000000000000002
   h0.3/macro/neighbour-lp:
-    macro-micro.l1_max: 600.7692071478712
-    macro-micro.w2_max: 14.056656137797043
-    macro-micro.l1@12: 600.7692071478712
-    macro-micro.w2@12: 14.056656137797043
+    macro-micro.l1_max: 599.472969535175
+    macro-micro.w2_max: 14.053950127608081
+    macro-micro.l1@12: 599.472969535175
+    macro-micro.w2@12: 14.053950127608081
     macro-micro.kinetic_energy_macro@12: 1498.901875856986
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 2.25
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 1.5181895360008686
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 1.5181895634999953
     macro-micro.outputs: 101.0
     conservation.mass_drift: 0.00024411195326214845
     conservation.momentum_drift: 620.1869917427827
@@ -839,15 +839,15 @@ cases:
     kinetic-energy.final: 1498.901875856986
     dust.max_speed: 1.0577860429823507
   h0.3/macro/lp-averaged:
-    macro-micro.l1_max: 449.9074930028453
-    macro-micro.w2_max: 7.886420650079802
-    macro-micro.l1@12: 449.9074930028453
-    macro-micro.w2@12: 7.886420650079802
+    macro-micro.l1_max: 446.61677039930163
+    macro-micro.w2_max: 7.866055732760379
+    macro-micro.l1@12: 446.61677039930163
+    macro-micro.w2@12: 7.866055732760379
     macro-micro.kinetic_energy_macro@12: 845.9892097630329
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 49.5
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.9294541700865555
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 0.9294541133067312
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.6841172959489557e-14
     conservation.momentum_drift: 385.10293352605936
@@ -860,15 +860,15 @@ cases:
     kinetic-energy.final: 845.9892097630329
     dust.max_speed: 1.0000000000000018
   h0.3/macro/exact-ot:
-    macro-micro.l1_max: 586.3557479683811
-    macro-micro.w2_max: 15.65442848145961
-    macro-micro.l1@12: 586.3557479683811
-    macro-micro.w2@12: 15.65442848145961
+    macro-micro.l1_max: 584.6009420667456
+    macro-micro.w2_max: 15.673717113099002
+    macro-micro.l1@12: 584.6009420667456
+    macro-micro.w2@12: 15.673717113099002
     macro-micro.kinetic_energy_macro@12: 1557.2295870838527
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 2.25
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 1.492399568931261
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 1.492399513935215
     macro-micro.outputs: 101.0
     conservation.mass_drift: 0.007815027748542371
     conservation.momentum_drift: 616.1333411215722
@@ -881,15 +881,15 @@ cases:
     kinetic-energy.final: 1557.2295870838527
     dust.max_speed: 1.388690297968118
   h0.3/macro/exact-ot-averaged:
-    macro-micro.l1_max: 325.3960339451553
-    macro-micro.w2_max: 6.057070890368014
-    macro-micro.l1@12: 325.3960339451553
-    macro-micro.w2@12: 6.057070890368014
+    macro-micro.l1_max: 321.26877297509157
+    macro-micro.w2_max: 6.016418665164407
+    macro-micro.l1@12: 321.26877297509157
+    macro-micro.w2@12: 6.016418665164407
     macro-micro.kinetic_energy_macro@12: 562.0841453793108
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 24.75
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.518096395816291
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 0.5180963390364667
     macro-micro.outputs: 101.0
     conservation.mass_drift: 1.4193072490669324e-10
     conservation.momentum_drift: 211.72643662662827
@@ -903,12 +903,12 @@ cases:
     dust.max_speed: 1.0000000000000018
   h0.3/micro/paper:
     conservation.mass_drift: 1.531015723589955e-15
-    conservation.momentum_drift: 2.2453338629398253e-12
+    conservation.momentum_drift: 2.188501687967046e-12
     dust.max: 0.0
     dust.walls: 0.0
     dust.first_t: -1.0
     striping.max: 0.6481943922008461
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974423
-    kinetic-energy.final: 97.3676202156806
+    kinetic-energy.final: 98.31677424732305
     dust.max_speed: 1.0

@@ -67,15 +67,15 @@ tolerance:
     why: as symmetry.density
 cases:
   h0.6/macro/paper:
-    macro-micro.l1_max: 55.9134673134241
-    macro-micro.w2_max: 1.3579519071703348
-    macro-micro.l1@1.02: 55.9134673134241
-    macro-micro.w2@1.02: 1.3579519071703348
+    macro-micro.l1_max: 57.346382448838675
+    macro-micro.w2_max: 1.3765025073079815
+    macro-micro.l1@1.02: 57.346382448838675
+    macro-micro.w2@1.02: 1.3765025073079815
     macro-micro.kinetic_energy_macro@1.02: 7764.122311529444
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.442438208608539
+    macro-micro.com_velocity_gap_max: 0.46076862328063495
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.4735327171592196e-12
@@ -89,15 +89,15 @@ cases:
     symmetry.momentum: 6.199485369506874e-12
     dust.max_speed: 1.0388118915405364
   h0.6/macro/averaged:
-    macro-micro.l1_max: 56.4821163971552
-    macro-micro.w2_max: 1.3655532207665353
-    macro-micro.l1@1.02: 56.4821163971552
-    macro-micro.w2@1.02: 1.3655532207665353
+    macro-micro.l1_max: 57.287196272501824
+    macro-micro.w2_max: 1.3848082964553274
+    macro-micro.l1@1.02: 57.287196272501824
+    macro-micro.w2@1.02: 1.3848082964553274
     macro-micro.kinetic_energy_macro@1.02: 7834.977320201509
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.3704274638467968
+    macro-micro.com_velocity_gap_max: 0.408262476203626
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.3097176975181509e-12
@@ -111,15 +111,15 @@ cases:
     symmetry.momentum: 7.441269822550112e-13
     dust.max_speed: 1.0016463390929697
   h0.6/macro/subcell:
-    macro-micro.l1_max: 49.519902104548336
-    macro-micro.w2_max: 1.0333041443467972
-    macro-micro.l1@1.02: 49.519902104548336
-    macro-micro.w2@1.02: 1.0333041443467972
+    macro-micro.l1_max: 49.442329918558045
+    macro-micro.w2_max: 1.0505066258440094
+    macro-micro.l1@1.02: 49.442329918558045
+    macro-micro.w2@1.02: 1.0505066258440094
     macro-micro.kinetic_energy_macro@1.02: 7584.893293635958
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.1867009883241995
+    macro-micro.com_velocity_gap_max: 2.2245360006810286
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.8421709430404005e-15
     conservation.momentum_drift: 1.0313670574434392e-11
@@ -133,15 +133,15 @@ cases:
     symmetry.momentum: 4.802824804528427e-13
     dust.max_speed: 1.0000000000000013
   h0.6/macro/4-neighbours:
-    macro-micro.l1_max: 56.66274121774772
-    macro-micro.w2_max: 1.3431840583107346
-    macro-micro.l1@1.02: 56.66274121774772
-    macro-micro.w2@1.02: 1.3431840583107346
+    macro-micro.l1_max: 58.10593229766326
+    macro-micro.w2_max: 1.3612975032984815
+    macro-micro.l1@1.02: 58.10593229766326
+    macro-micro.w2@1.02: 1.3612975032984815
     macro-micro.kinetic_energy_macro@1.02: 8168.999298663344
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.42976016958809504
+    macro-micro.com_velocity_gap_max: 0.4675951819449242
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.9895196601282803e-15
     conservation.momentum_drift: 1.1433343671829712e-11
@@ -155,15 +155,15 @@ cases:
     symmetry.momentum: 1.7824941522803783e-10
     dust.max_speed: 1.3525886625616446
   h0.6/macro/com:
-    macro-micro.l1_max: 55.91346731342562
-    macro-micro.w2_max: 1.357951907170323
-    macro-micro.l1@1.02: 55.91346731342562
-    macro-micro.w2@1.02: 1.357951907170323
+    macro-micro.l1_max: 57.34638244883814
+    macro-micro.w2_max: 1.3765025073079489
+    macro-micro.l1@1.02: 57.34638244883814
+    macro-micro.w2@1.02: 1.3765025073079489
     macro-micro.kinetic_energy_macro@1.02: 7764.122311528694
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.4424382086078249
+    macro-micro.com_velocity_gap_max: 0.46076862328064694
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 3.314865420027731e-13
@@ -177,15 +177,15 @@ cases:
     symmetry.momentum: 1.4609757847949822e-11
     dust.max_speed: 5.353950222817529
   h0.6/macro/com-averaged:
-    macro-micro.l1_max: 56.482116397154776
-    macro-micro.w2_max: 1.3655532207665175
-    macro-micro.l1@1.02: 56.482116397154776
-    macro-micro.w2@1.02: 1.3655532207665175
+    macro-micro.l1_max: 57.287196272501134
+    macro-micro.w2_max: 1.38480829645531
+    macro-micro.l1@1.02: 57.287196272501134
+    macro-micro.w2@1.02: 1.38480829645531
     macro-micro.kinetic_energy_macro@1.02: 7834.977320201443
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.3704274638467919
+    macro-micro.com_velocity_gap_max: 0.4082624762036211
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.165497557580994e-11
@@ -199,15 +199,15 @@ cases:
     symmetry.momentum: 5.255407220516872e-11
     dust.max_speed: 1.0016463390929604
   h0.6/macro/com-subcell:
-    macro-micro.l1_max: 49.519902104549715
-    macro-micro.w2_max: 1.0333041443468245
-    macro-micro.l1@1.02: 49.519902104549715
-    macro-micro.w2@1.02: 1.0333041443468245
+    macro-micro.l1_max: 49.442329918558436
+    macro-micro.w2_max: 1.0505066258440263
+    macro-micro.l1@1.02: 49.442329918558436
+    macro-micro.w2@1.02: 1.0505066258440263
     macro-micro.kinetic_energy_macro@1.02: 7584.8932936357405
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.1867009883241035
+    macro-micro.com_velocity_gap_max: 2.2245360006809327
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.7000623958883803e-15
     conservation.momentum_drift: 2.2921287976648747e-12
@@ -221,15 +221,15 @@ cases:
     symmetry.momentum: 3.575806317712704e-12
     dust.max_speed: 1.0000000000000013
   h0.6/macro/com-averaged+ld:
-    macro-micro.l1_max: 28.376806325468607
-    macro-micro.w2_max: 1.1680096231788997
-    macro-micro.l1@1.02: 28.376806325468607
-    macro-micro.w2@1.02: 1.1680096231788997
+    macro-micro.l1_max: 29.7700887303603
+    macro-micro.w2_max: 1.189480847815571
+    macro-micro.l1@1.02: 29.7700887303603
+    macro-micro.w2@1.02: 1.189480847815571
     macro-micro.kinetic_energy_macro@1.02: 7610.195139978718
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.2876748460302778
+    macro-micro.com_velocity_gap_max: 0.2836925149427447
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.526512829121201e-16
     conservation.momentum_drift: 8.215787173369548e-13
@@ -243,15 +243,15 @@ cases:
     symmetry.momentum: 3.047384566912115e-11
     dust.max_speed: 1.056886108486135
   h0.6/macro/com-subcell+ld:
-    macro-micro.l1_max: 24.829831352833857
-    macro-micro.w2_max: 0.831058495153121
-    macro-micro.l1@1.02: 24.829831352833857
-    macro-micro.w2@1.02: 0.831058495153121
+    macro-micro.l1_max: 24.918629719302295
+    macro-micro.w2_max: 0.8551850787024956
+    macro-micro.l1@1.02: 24.918629719302295
+    macro-micro.w2@1.02: 0.8551850787024956
     macro-micro.kinetic_energy_macro@1.02: 7231.232078891208
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.019533678746992
+    macro-micro.com_velocity_gap_max: 2.057368691103821
     macro-micro.outputs: 35.0
     conservation.mass_drift: 4.2632564145606005e-16
     conservation.momentum_drift: 3.1107905558633844e-12
@@ -265,15 +265,15 @@ cases:
     symmetry.momentum: 6.607159264149232e-12
     dust.max_speed: 1.0000000000000004
   h0.6/macro/neighbour-lp:
-    macro-micro.l1_max: 67.23823326629352
-    macro-micro.w2_max: 1.4377488081506196
-    macro-micro.l1@1.02: 67.23823326629352
-    macro-micro.w2@1.02: 1.4377488081506196
+    macro-micro.l1_max: 68.39339211203489
+    macro-micro.w2_max: 1.4439581045338332
+    macro-micro.l1@1.02: 68.39339211203489
+    macro-micro.w2@1.02: 1.4439581045338332
     macro-micro.kinetic_energy_macro@1.02: 10125.22687405385
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 225.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.393370762107752
+    macro-micro.com_velocity_gap_max: 0.41730827933615355
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.242295734817162e-15
     conservation.momentum_drift: 93.35892076687799
@@ -287,15 +287,15 @@ cases:
     symmetry.momentum: 16.14147262850623
     dust.max_speed: 4.105983970030597
   h0.6/macro/lp-averaged:
-    macro-micro.l1_max: 75.80730000558519
-    macro-micro.w2_max: 1.755980425751956
-    macro-micro.l1@1.02: 75.80730000558519
-    macro-micro.w2@1.02: 1.755980425751956
+    macro-micro.l1_max: 76.31317027988484
+    macro-micro.w2_max: 1.7422284002439214
+    macro-micro.l1@1.02: 76.31317027988484
+    macro-micro.w2@1.02: 1.7422284002439214
     macro-micro.kinetic_energy_macro@1.02: 5162.596489945211
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.8505168499660738
+    macro-micro.com_velocity_gap_max: 1.8165201154211965
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.5265128291212e-15
     conservation.momentum_drift: 327.69677413714277
@@ -309,15 +309,15 @@ cases:
     symmetry.momentum: 15.791994914992761
     dust.max_speed: 1.1146380787062928
   h0.6/macro/exact-ot:
-    macro-micro.l1_max: 79.44239053509568
-    macro-micro.w2_max: 1.7385371379452745
-    macro-micro.l1@1.02: 79.44239053509568
-    macro-micro.w2@1.02: 1.7385371379452745
+    macro-micro.l1_max: 78.29529936895818
+    macro-micro.w2_max: 1.73266965739488
+    macro-micro.l1@1.02: 78.29529936895818
+    macro-micro.w2@1.02: 1.73266965739488
     macro-micro.kinetic_energy_macro@1.02: 9519.215041194375
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 225.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.339661600759433
+    macro-micro.com_velocity_gap_max: 1.332324833740226
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.3073986337985841e-14
     conservation.momentum_drift: 344.56555717367144
@@ -331,15 +331,15 @@ cases:
     symmetry.momentum: 19.763573248472593
     dust.max_speed: 4.116306936254982
   h0.6/macro/exact-ot-averaged:
-    macro-micro.l1_max: 82.11599833010386
-    macro-micro.w2_max: 1.8260838816054086
-    macro-micro.l1@1.02: 82.11599833010386
-    macro-micro.w2@1.02: 1.8260838816054086
+    macro-micro.l1_max: 82.13384285200411
+    macro-micro.w2_max: 1.811711649413067
+    macro-micro.l1@1.02: 82.13384285200411
+    macro-micro.w2@1.02: 1.811711649413067
     macro-micro.kinetic_energy_macro@1.02: 4846.562988762163
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 270.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.9049537150181783
+    macro-micro.com_velocity_gap_max: 1.9173380878246182
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.5265128291212e-15
     conservation.momentum_drift: 268.1895983732784
@@ -353,27 +353,27 @@ cases:
     symmetry.momentum: 15.310905088664711
     dust.max_speed: 1.122825293832903
   h0.6/micro/paper:
-    conservation.mass_drift: 1.136929823299822e-15
-    conservation.momentum_drift: 1.3148336886119552e-12
+    conservation.mass_drift: 9.948135953873443e-16
+    conservation.momentum_drift: 1.3114089307940481e-12
     dust.max: 0.0
     dust.walls: 4.440892098500626e-16
     dust.first_t: -1.0
     striping.max: 0.12572281925443368
     kinetic-energy.initial: 19998.919087486276
-    kinetic-energy.final: 5562.956313706868
-    symmetry.density: 0.7806468488382242
-    symmetry.momentum: 6.369685504469729
-    dust.max_speed: 1.0001498981058266
+    kinetic-energy.final: 5514.840186079
+    symmetry.density: 0.8240887997462545
+    symmetry.momentum: 5.781249744007404
+    dust.max_speed: 1.00496760038004
   h0.3/macro/paper:
-    macro-micro.l1_max: 46.18752342577921
-    macro-micro.w2_max: 0.9897168044649962
-    macro-micro.l1@1.02: 46.18752342577921
-    macro-micro.w2@1.02: 0.9897168044649962
+    macro-micro.l1_max: 46.81332801939394
+    macro-micro.w2_max: 1.0057864609244953
+    macro-micro.l1@1.02: 46.81332801939394
+    macro-micro.w2@1.02: 1.0057864609244953
     macro-micro.kinetic_energy_macro@1.02: 8052.3977440826175
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.44865631673249906
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 0.48644202307288253
     macro-micro.outputs: 35.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.3936412418655028e-12
@@ -387,15 +387,15 @@ cases:
     symmetry.momentum: 1.674660410344586e-11
     dust.max_speed: 5.656854249492381
   h0.3/macro/averaged:
-    macro-micro.l1_max: 44.98166759372666
-    macro-micro.w2_max: 0.9432559536212755
-    macro-micro.l1@1.02: 44.98166759372666
-    macro-micro.w2@1.02: 0.9432559536212755
+    macro-micro.l1_max: 45.80303666620104
+    macro-micro.w2_max: 0.960823150063765
+    macro-micro.l1@1.02: 45.80303666620104
+    macro-micro.w2@1.02: 0.960823150063765
     macro-micro.kinetic_energy_macro@1.02: 7861.615290005304
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.4108863308615964
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 0.43995845130233
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.552713678800499e-15
     conservation.momentum_drift: 1.310032033427597e-12
@@ -409,15 +409,15 @@ cases:
     symmetry.momentum: 2.787103881018993e-12
     dust.max_speed: 1.122725895538525
   h0.3/macro/subcell:
-    macro-micro.l1_max: 40.05014470536672
-    macro-micro.w2_max: 0.6403411126042542
-    macro-micro.l1@1.02: 39.37081952815654
-    macro-micro.w2@1.02: 0.6403411126042542
+    macro-micro.l1_max: 41.05973366331952
+    macro-micro.w2_max: 0.6629924968688722
+    macro-micro.l1@1.02: 40.06661605351701
+    macro-micro.w2@1.02: 0.6629924968688722
     macro-micro.kinetic_energy_macro@1.02: 6968.338656965171
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 299.25
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.611936444795289
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 1.6451471323708078
     macro-micro.outputs: 35.0
     conservation.mass_drift: 5.400124791776758e-15
     conservation.momentum_drift: 3.929052291693644e-12
@@ -431,15 +431,15 @@ cases:
     symmetry.momentum: 1.199040866595169e-13
     dust.max_speed: 1.0000000000000018
   h0.3/macro/4-neighbours:
-    macro-micro.l1_max: 47.08134471517755
-    macro-micro.w2_max: 1.006723580632247
-    macro-micro.l1@1.02: 47.08134471517755
-    macro-micro.w2@1.02: 1.006723580632247
+    macro-micro.l1_max: 48.197316519864344
+    macro-micro.w2_max: 1.02237744666306
+    macro-micro.l1@1.02: 48.197316519864344
+    macro-micro.w2@1.02: 1.02237744666306
     macro-micro.kinetic_energy_macro@1.02: 8268.355904942397
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.46333431917235535
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 0.48551001199228105
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.67292409029596e-06
     conservation.momentum_drift: 1.0363616863148659e-11
@@ -453,15 +453,15 @@ cases:
     symmetry.momentum: 4.2450043480357635e-10
     dust.max_speed: 4.0
   h0.3/macro/com:
-    macro-micro.l1_max: 46.18752342576434
-    macro-micro.w2_max: 0.989716804465155
-    macro-micro.l1@1.02: 46.18752342576434
-    macro-micro.w2@1.02: 0.989716804465155
+    macro-micro.l1_max: 46.81332801939246
+    macro-micro.w2_max: 1.0057864609246503
+    macro-micro.l1@1.02: 46.81332801939246
+    macro-micro.w2@1.02: 1.0057864609246503
     macro-micro.kinetic_energy_macro@1.02: 8052.397744083339
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.44865631673343387
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 0.48644202307381734
     macro-micro.outputs: 35.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.309832232911934e-12
@@ -475,15 +475,15 @@ cases:
     symmetry.momentum: 2.474003224506305e-10
     dust.max_speed: 5.65685424949238
   h0.3/macro/com-averaged:
-    macro-micro.l1_max: 44.98166759373393
-    macro-micro.w2_max: 0.9432559536212954
-    macro-micro.l1@1.02: 44.98166759373393
-    macro-micro.w2@1.02: 0.9432559536212954
+    macro-micro.l1_max: 45.8030366662044
+    macro-micro.w2_max: 0.9608231500637806
+    macro-micro.l1@1.02: 45.8030366662044
+    macro-micro.w2@1.02: 0.9608231500637806
     macro-micro.kinetic_energy_macro@1.02: 7861.615290005688
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.4108863308614006
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 0.43995845130219724
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.694822225952519e-15
     conservation.momentum_drift: 1.4737011264162933e-12
@@ -497,15 +497,15 @@ cases:
     symmetry.momentum: 2.1512569503556733e-11
     dust.max_speed: 1.1227258955385255
   h0.3/macro/com-subcell:
-    macro-micro.l1_max: 40.05014470536669
-    macro-micro.w2_max: 0.640341112604268
-    macro-micro.l1@1.02: 39.370819528159195
-    macro-micro.w2@1.02: 0.640341112604268
+    macro-micro.l1_max: 41.05973366331958
+    macro-micro.w2_max: 0.6629924968688873
+    macro-micro.l1@1.02: 40.066616053519965
+    macro-micro.w2@1.02: 0.6629924968688873
     macro-micro.kinetic_energy_macro@1.02: 6968.3386569648665
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 299.25
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.6119364447952935
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 1.6451471323708007
     macro-micro.outputs: 35.0
     conservation.mass_drift: 5.400124791776758e-15
     conservation.momentum_drift: 6.876139767200726e-12
@@ -519,15 +519,15 @@ cases:
     symmetry.momentum: 6.744826919202751e-12
     dust.max_speed: 1.0000000000000018
   h0.3/macro/com-averaged+ld:
-    macro-micro.l1_max: 29.430927917833564
-    macro-micro.w2_max: 0.8483929903721923
-    macro-micro.l1@1.02: 29.430927917833564
-    macro-micro.w2@1.02: 0.8483929903721923
+    macro-micro.l1_max: 30.447007889798897
+    macro-micro.w2_max: 0.8689476296356844
+    macro-micro.l1@1.02: 30.447007889798897
+    macro-micro.w2@1.02: 0.8689476296356844
     macro-micro.kinetic_energy_macro@1.02: 7671.682408287208
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 283.5
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.29232739383866546
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 0.31588039700450476
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.947598300641398e-16
     conservation.momentum_drift: 1.6373782077114302e-12
@@ -541,15 +541,15 @@ cases:
     symmetry.momentum: 4.131623376757432e-10
     dust.max_speed: 1.130296172240622
   h0.3/macro/com-subcell+ld:
-    macro-micro.l1_max: 26.79357255920597
-    macro-micro.w2_max: 0.566881313959438
-    macro-micro.l1@1.02: 26.79357255920597
-    macro-micro.w2@1.02: 0.566881313959438
+    macro-micro.l1_max: 27.628707186219756
+    macro-micro.w2_max: 0.5913006378838559
+    macro-micro.l1@1.02: 27.628707186219756
+    macro-micro.w2@1.02: 0.5913006378838559
     macro-micro.kinetic_energy_macro@1.02: 6746.177929977488
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 301.5
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.505652909907512
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 1.5375917990648946
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.7053025658242394e-15
     conservation.momentum_drift: 1.22791862264264e-11
@@ -563,15 +563,15 @@ cases:
     symmetry.momentum: 2.4584778657299466e-12
     dust.max_speed: 1.0000000000000004
   h0.3/macro/neighbour-lp:
-    macro-micro.l1_max: 165.73643542775653
-    macro-micro.w2_max: 2.322261838891257
-    macro-micro.l1@1.02: 165.73643542775653
-    macro-micro.w2@1.02: 2.322261838891257
+    macro-micro.l1_max: 165.8386695689025
+    macro-micro.w2_max: 2.3315888867565637
+    macro-micro.l1@1.02: 165.8386695689025
+    macro-micro.w2@1.02: 2.3315888867565637
     macro-micro.kinetic_energy_macro@1.02: 23061.82832713083
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 191.25
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.7385134200028074
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 1.6870659098950864
     macro-micro.outputs: 35.0
     conservation.mass_drift: 0.00021076993953542442
     conservation.momentum_drift: 264.8487095714374
@@ -585,15 +585,15 @@ cases:
     symmetry.momentum: 48.22960793337914
     dust.max_speed: 5.08292620478682
   h0.3/macro/lp-averaged:
-    macro-micro.l1_max: 84.82419560581755
-    macro-micro.w2_max: 1.2067132420594147
-    macro-micro.l1@1.02: 84.51442488867836
-    macro-micro.w2@1.02: 1.2067132420594147
+    macro-micro.l1_max: 84.26079471996903
+    macro-micro.w2_max: 1.197645612630667
+    macro-micro.l1@1.02: 84.26079471996903
+    macro-micro.w2@1.02: 1.197645612630667
     macro-micro.kinetic_energy_macro@1.02: 4119.977371709116
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 294.75
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 1.8236656043438086
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 1.8252447512721728
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.379164112033317e-15
     conservation.momentum_drift: 220.9503291573619
@@ -607,15 +607,15 @@ cases:
     symmetry.momentum: 17.40888205672294
     dust.max_speed: 1.275267555846103
   h0.3/macro/exact-ot:
-    macro-micro.l1_max: 224.51103712663226
-    macro-micro.w2_max: 2.364677377888551
-    macro-micro.l1@1.02: 224.51103712663226
-    macro-micro.w2@1.02: 2.364677377888551
+    macro-micro.l1_max: 225.59973429676464
+    macro-micro.w2_max: 2.3759074150212567
+    macro-micro.l1@1.02: 225.59973429676464
+    macro-micro.w2@1.02: 2.3759074150212567
     macro-micro.kinetic_energy_macro@1.02: 24021.535643564635
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 148.5
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 2.727870077460374
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 2.6984345626217108
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.395424326555483e-06
     conservation.momentum_drift: 538.0148383253529
@@ -629,15 +629,15 @@ cases:
     symmetry.momentum: 49.916226834607855
     dust.max_speed: 4.420666751411328
   h0.3/macro/exact-ot-averaged:
-    macro-micro.l1_max: 144.84700158604457
-    macro-micro.w2_max: 2.259671576512488
-    macro-micro.l1@1.02: 144.84700158604457
-    macro-micro.w2@1.02: 2.259671576512488
+    macro-micro.l1_max: 144.47494201802405
+    macro-micro.w2_max: 2.25490878705021
+    macro-micro.l1@1.02: 144.47494201802405
+    macro-micro.w2@1.02: 2.25490878705021
     macro-micro.kinetic_energy_macro@1.02: 4996.724306999558
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 231.75
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 4.847919579835058
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 4.718314160999276
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.1937117960769676e-14
     conservation.momentum_drift: 1151.1644578487371
@@ -652,13 +652,13 @@ cases:
     dust.max_speed: 1.245002349323073
   h0.3/micro/paper:
     conservation.mass_drift: 1.421162279124775e-15
-    conservation.momentum_drift: 1.638147276445808e-12
+    conservation.momentum_drift: 1.6389484218222335e-12
     dust.max: 0.0
     dust.walls: 1.4432899320127035e-15
     dust.first_t: -1.0
     striping.max: 0.25895196962259115
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5617.322697017254
-    symmetry.density: 1.0472744769871078
+    kinetic-energy.final: 5570.403270879836
+    symmetry.density: 1.0465896097200473
     symmetry.momentum: 11.518219464374535
-    dust.max_speed: 1.0484911767593401
+    dust.max_speed: 1.0839860239752523

@@ -39,15 +39,15 @@ tolerance:
     why: as saturated_area_macro
 cases:
   macro/paper:
-    macro-micro.l1_max: 1.1360825354900785
-    macro-micro.w2_max: 0.39669812265768795
-    macro-micro.l1@1: 1.1360825354900785
-    macro-micro.w2@1: 0.39669812265768795
+    macro-micro.l1_max: 1.1386994613240646
+    macro-micro.w2_max: 0.39689110004376504
+    macro-micro.l1@1: 1.1386994613240646
+    macro-micro.w2@1: 0.39689110004376504
     macro-micro.kinetic_energy_macro@1: 0.4075642015909829
-    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.kinetic_energy_micro@1: 0.06506345600334759
     macro-micro.saturated_area_macro@1: 1.2800000000000002
-    macro-micro.saturated_area_micro@1: 1.2400000000000002
-    macro-micro.com_velocity_gap_max: 0.42259526510676276
+    macro-micro.saturated_area_micro@1: 1.3200000000000003
+    macro-micro.com_velocity_gap_max: 0.4226839312578332
     macro-micro.outputs: 6.0
     dust.max: 0.042980814277691196
     dust.walls: 0.03744453093492417
@@ -55,15 +55,15 @@ cases:
     kinetic-energy.final: 0.4075642015909829
     dust.max_speed: 4.4361444242133485
   macro/averaged:
-    macro-micro.l1_max: 1.2653378005343403
-    macro-micro.w2_max: 0.4543672343196897
-    macro-micro.l1@1: 1.2653378005343403
-    macro-micro.w2@1: 0.4543672343196897
+    macro-micro.l1_max: 1.266430522643081
+    macro-micro.w2_max: 0.45458551054581153
+    macro-micro.l1@1: 1.266430522643081
+    macro-micro.w2@1: 0.45458551054581153
     macro-micro.kinetic_energy_macro@1: 0.5041801036362226
-    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.kinetic_energy_micro@1: 0.06506345600334759
     macro-micro.saturated_area_macro@1: 1.2800000000000002
-    macro-micro.saturated_area_micro@1: 1.2400000000000002
-    macro-micro.com_velocity_gap_max: 0.47125347388689204
+    macro-micro.saturated_area_micro@1: 1.3200000000000003
+    macro-micro.com_velocity_gap_max: 0.4713421400379625
     macro-micro.outputs: 6.0
     dust.max: 0.02
     dust.walls: 0.0007788542568781809
@@ -71,15 +71,15 @@ cases:
     kinetic-energy.final: 0.5041801036362226
     dust.max_speed: 1.5006207454906324
   macro/subcell:
-    macro-micro.l1_max: 1.108668174129933
-    macro-micro.w2_max: 0.3272611642219215
-    macro-micro.l1@1: 1.108668174129933
-    macro-micro.w2@1: 0.3272611642219215
+    macro-micro.l1_max: 1.109735268300988
+    macro-micro.w2_max: 0.3273920691253529
+    macro-micro.l1@1: 1.109735268300988
+    macro-micro.w2@1: 0.3273920691253529
     macro-micro.kinetic_energy_macro@1: 0.2617123690423732
-    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.kinetic_energy_micro@1: 0.06506345600334759
     macro-micro.saturated_area_macro@1: 1.4400000000000004
-    macro-micro.saturated_area_micro@1: 1.2400000000000002
-    macro-micro.com_velocity_gap_max: 0.6728889347937965
+    macro-micro.saturated_area_micro@1: 1.3200000000000003
+    macro-micro.com_velocity_gap_max: 0.672977600944867
     macro-micro.outputs: 6.0
     dust.max: 0.0
     dust.walls: 4.2354863283300404e-08
@@ -87,15 +87,15 @@ cases:
     kinetic-energy.final: 0.2617123690423732
     dust.max_speed: 1.0
   macro/4-neighbours:
-    macro-micro.l1_max: 1.0929376149420609
-    macro-micro.w2_max: 0.39541649303907467
-    macro-micro.l1@1: 1.0929376149420609
-    macro-micro.w2@1: 0.39541649303907467
+    macro-micro.l1_max: 1.0948688405124272
+    macro-micro.w2_max: 0.3956635656681926
+    macro-micro.l1@1: 1.0948688405124272
+    macro-micro.w2@1: 0.3956635656681926
     macro-micro.kinetic_energy_macro@1: 0.4216161974137085
-    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.kinetic_energy_micro@1: 0.06506345600334759
     macro-micro.saturated_area_macro@1: 1.2800000000000002
-    macro-micro.saturated_area_micro@1: 1.2400000000000002
-    macro-micro.com_velocity_gap_max: 0.4491881312514288
+    macro-micro.saturated_area_micro@1: 1.3200000000000003
+    macro-micro.com_velocity_gap_max: 0.44927679740249926
     macro-micro.outputs: 6.0
     dust.max: 0.042212219266916304
     dust.walls: 0.03587513660789321
@@ -103,15 +103,15 @@ cases:
     kinetic-energy.final: 0.4216161974137085
     dust.max_speed: 4.0198109392205446
   macro/com-averaged:
-    macro-micro.l1_max: 1.2653378005343368
-    macro-micro.w2_max: 0.4543672343196888
-    macro-micro.l1@1: 1.2653378005343368
-    macro-micro.w2@1: 0.4543672343196888
+    macro-micro.l1_max: 1.2664305226430774
+    macro-micro.w2_max: 0.45458551054581076
+    macro-micro.l1@1: 1.2664305226430774
+    macro-micro.w2@1: 0.45458551054581076
     macro-micro.kinetic_energy_macro@1: 0.5041801036362268
-    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.kinetic_energy_micro@1: 0.06506345600334759
     macro-micro.saturated_area_macro@1: 1.2800000000000002
-    macro-micro.saturated_area_micro@1: 1.2400000000000002
-    macro-micro.com_velocity_gap_max: 0.4712534738868998
+    macro-micro.saturated_area_micro@1: 1.3200000000000003
+    macro-micro.com_velocity_gap_max: 0.47134214003797026
     macro-micro.outputs: 6.0
     dust.max: 0.02
     dust.walls: 0.0007788542568779588
@@ -119,15 +119,15 @@ cases:
     kinetic-energy.final: 0.5041801036362268
     dust.max_speed: 1.5006207454906317
   macro/com-subcell:
-    macro-micro.l1_max: 1.1086681741298867
-    macro-micro.w2_max: 0.32726116422190826
-    macro-micro.l1@1: 1.1086681741298867
-    macro-micro.w2@1: 0.32726116422190826
+    macro-micro.l1_max: 1.1097352683009418
+    macro-micro.w2_max: 0.3273920691253397
+    macro-micro.l1@1: 1.1097352683009418
+    macro-micro.w2@1: 0.3273920691253397
     macro-micro.kinetic_energy_macro@1: 0.26171236904232603
-    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.kinetic_energy_micro@1: 0.06506345600334759
     macro-micro.saturated_area_macro@1: 1.4400000000000004
-    macro-micro.saturated_area_micro@1: 1.2400000000000002
-    macro-micro.com_velocity_gap_max: 0.6728889347938012
+    macro-micro.saturated_area_micro@1: 1.3200000000000003
+    macro-micro.com_velocity_gap_max: 0.6729776009448717
     macro-micro.outputs: 6.0
     dust.max: 0.0
     dust.walls: 4.23548631722781e-08
@@ -135,15 +135,15 @@ cases:
     kinetic-energy.final: 0.26171236904232603
     dust.max_speed: 1.0
   macro/paper+ld:
-    macro-micro.l1_max: 1.1891939246622518
-    macro-micro.w2_max: 0.4075095079286385
-    macro-micro.l1@1: 1.1891939246622518
-    macro-micro.w2@1: 0.4075095079286385
+    macro-micro.l1_max: 1.1902866467709923
+    macro-micro.w2_max: 0.4076778687373264
+    macro-micro.l1@1: 1.1902866467709923
+    macro-micro.w2@1: 0.4076778687373264
     macro-micro.kinetic_energy_macro@1: 0.43556547610332735
-    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.kinetic_energy_micro@1: 0.06506345600334759
     macro-micro.saturated_area_macro@1: 1.12
-    macro-micro.saturated_area_micro@1: 1.2400000000000002
-    macro-micro.com_velocity_gap_max: 0.4194828011154404
+    macro-micro.saturated_area_micro@1: 1.3200000000000003
+    macro-micro.com_velocity_gap_max: 0.41957146726651084
     macro-micro.outputs: 6.0
     dust.max: 0.0447189805240987
     dust.walls: 0.03675896602323059
@@ -151,15 +151,15 @@ cases:
     kinetic-energy.final: 0.43556547610332735
     dust.max_speed: 4.442159079489063
   macro/com-averaged+ld:
-    macro-micro.l1_max: 1.3123640252710596
-    macro-micro.w2_max: 0.47699790002171
-    macro-micro.l1@1: 1.3123640252710596
-    macro-micro.w2@1: 0.47699790002171
+    macro-micro.l1_max: 1.3134567473797998
+    macro-micro.w2_max: 0.4772350606697908
+    macro-micro.l1@1: 1.3134567473797998
+    macro-micro.w2@1: 0.4772350606697908
     macro-micro.kinetic_energy_macro@1: 0.5668535795216162
-    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.kinetic_energy_micro@1: 0.06506345600334759
     macro-micro.saturated_area_macro@1: 1.2800000000000002
-    macro-micro.saturated_area_micro@1: 1.2400000000000002
-    macro-micro.com_velocity_gap_max: 0.45920648959337335
+    macro-micro.saturated_area_micro@1: 1.3200000000000003
+    macro-micro.com_velocity_gap_max: 0.4592951557444438
     macro-micro.outputs: 6.0
     dust.max: 0.038495905282274825
     dust.walls: 3.3306690738754696e-16
@@ -167,15 +167,15 @@ cases:
     kinetic-energy.final: 0.5668535795216162
     dust.max_speed: 1.6260839900456827
   macro/com-subcell+ld:
-    macro-micro.l1_max: 1.1845897224585684
-    macro-micro.w2_max: 0.342346681071604
-    macro-micro.l1@1: 1.1845897224585684
-    macro-micro.w2@1: 0.342346681071604
+    macro-micro.l1_max: 1.185682444567309
+    macro-micro.w2_max: 0.3424499126233918
+    macro-micro.l1@1: 1.185682444567309
+    macro-micro.w2@1: 0.3424499126233918
     macro-micro.kinetic_energy_macro@1: 0.2488005335937449
-    macro-micro.kinetic_energy_micro@1: 0.06428200280755796
+    macro-micro.kinetic_energy_micro@1: 0.06506345600334759
     macro-micro.saturated_area_macro@1: 1.4400000000000004
-    macro-micro.saturated_area_micro@1: 1.2400000000000002
-    macro-micro.com_velocity_gap_max: 0.6728909534313721
+    macro-micro.saturated_area_micro@1: 1.3200000000000003
+    macro-micro.com_velocity_gap_max: 0.6729796195824426
     macro-micro.outputs: 6.0
     dust.max: 0.0
     dust.walls: 2.220446049250313e-16
@@ -186,5 +186,5 @@ cases:
     dust.max: 0.0
     dust.walls: 0.0
     kinetic-energy.initial: 0.9997065037147392
-    kinetic-energy.final: 0.061405559519786206
+    kinetic-energy.final: 0.06236451910356996
     dust.max_speed: 1.0

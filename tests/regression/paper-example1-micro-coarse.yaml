@@ -57,24 +57,24 @@ tolerance:
       1e-6 relative as the default
 cases:
   macro:
-    macro-micro.l1_max: 179.81048613666226
-    macro-micro.w2_max: 3.2409967891748686
-    macro-micro.l1@12: 179.81048613666226
-    macro-micro.w2@12: 3.2409967891748686
+    macro-micro.l1_max: 179.73738265532677
+    macro-micro.w2_max: 3.238700820512754
+    macro-micro.l1@12: 179.73738265532677
+    macro-micro.w2@12: 3.238700820512754
     macro-micro.kinetic_energy_macro@12: 119.99411456968643
-    macro-micro.kinetic_energy_micro@12: 88.8787736310065
+    macro-micro.kinetic_energy_micro@12: 89.28439060105264
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.03551041726269227
     macro-micro.outputs: 41.0
-    macro-micro.l1_floor_max: 126.50220541777571
+    macro-micro.l1_floor_max: 125.63286518726291
     macro-micro.w2_floor_max: 2.7792400925664538
-    macro-micro.l1_mean_max: 155.89236804852376
-    macro-micro.w2_mean_max: 3.022776672552489
-    macro-micro.l1_mean@12: 155.89236804852376
-    macro-micro.w2_mean@12: 3.022776672552489
+    macro-micro.l1_mean_max: 155.66198651815927
+    macro-micro.w2_mean_max: 3.0219492251823823
+    macro-micro.l1_mean@12: 155.66198651815927
+    macro-micro.w2_mean@12: 3.0219492251823823
     macro-micro.l1_seeds_min: 172.2599453682467
-    macro-micro.l1_seeds_max: 179.81048613666226
+    macro-micro.l1_seeds_max: 179.73738265532677
     macro-micro.w2_seeds_min: 3.019504040693637
     macro-micro.w2_seeds_max: 3.285605121665476
     macro-micro.seeds: 3.0
@@ -84,24 +84,24 @@ cases:
     kinetic-energy.final: 119.99411456968643
     kinetic-energy.ratio: 0.15278125180560637
   recommended:
-    macro-micro.l1_max: 166.37180780119348
-    macro-micro.w2_max: 2.7268533312806422
-    macro-micro.l1@12: 159.05181854386612
-    macro-micro.w2@12: 2.7268533312806422
+    macro-micro.l1_max: 166.89324234567448
+    macro-micro.w2_max: 2.7202798568805178
+    macro-micro.l1@12: 158.8946560719537
+    macro-micro.w2@12: 2.7202798568805178
     macro-micro.kinetic_energy_macro@12: 88.58970772173475
-    macro-micro.kinetic_energy_micro@12: 88.8787736310065
+    macro-micro.kinetic_energy_micro@12: 89.28439060105264
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.03624928232510377
     macro-micro.outputs: 41.0
-    macro-micro.l1_floor_max: 126.50220541777571
+    macro-micro.l1_floor_max: 125.63286518726291
     macro-micro.w2_floor_max: 2.7792400925664538
-    macro-micro.l1_mean_max: 134.52696937436664
-    macro-micro.w2_mean_max: 2.4749498845402287
-    macro-micro.l1_mean@12: 127.93836015992312
-    macro-micro.w2_mean@12: 2.4749498845402287
+    macro-micro.l1_mean_max: 134.5470336710596
+    macro-micro.w2_mean_max: 2.470491540867468
+    macro-micro.l1_mean@12: 127.92310459225644
+    macro-micro.w2_mean@12: 2.470491540867468
     macro-micro.l1_seeds_min: 141.58687477022457
-    macro-micro.l1_seeds_max: 166.37180780119348
+    macro-micro.l1_seeds_max: 166.89324234567448
     macro-micro.w2_seeds_min: 2.653261027103681
     macro-micro.w2_seeds_max: 2.7668897736857865
     macro-micro.seeds: 3.0
@@ -114,8 +114,8 @@ cases:
     conservation.mass_drift: 4.175497427972618e-16
     conservation.momentum_drift: 5.115973659907648e-13
     kinetic-energy.initial: 785.3981633974486
-    kinetic-energy.final: 86.72334659376577
-    kinetic-energy.ratio: 0.11041959433495602
+    kinetic-energy.final: 86.9442779737488
+    kinetic-energy.ratio: 0.11070089290462332
   micro-seed2:
     conservation.mass_drift: 4.17549742797262e-16
     conservation.momentum_drift: 3.6967802582429363e-13

@@ -58,26 +58,26 @@ tolerance:
       1e-6 relative as the default
 cases:
   macro:
-    macro-micro.l1_max: 129.6933066322567
-    macro-micro.w2_max: 1.0210146954527957
-    macro-micro.l1@12: 129.6933066322567
-    macro-micro.w2@12: 1.0210146954527957
+    macro-micro.l1_max: 130.740291928416
+    macro-micro.w2_max: 1.0333586601420808
+    macro-micro.l1@12: 130.740291928416
+    macro-micro.w2@12: 1.0333586601420808
     macro-micro.kinetic_energy_macro@12: 100.83665101824441
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 92.25
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.013051085242908766
+    macro-micro.saturated_area_micro@12: 2.25
+    macro-micro.com_velocity_gap_max: 0.013051085242908878
     macro-micro.outputs: 101.0
-    macro-micro.l1_floor_max: 122.1219084985903
-    macro-micro.w2_floor_max: 0.9454790954037259
-    macro-micro.l1_mean_max: 109.81037508063231
-    macro-micro.w2_mean_max: 0.9606413077235091
-    macro-micro.l1_mean@12: 109.81037508063231
-    macro-micro.w2_mean@12: 0.9606413077235091
-    macro-micro.l1_seeds_min: 123.42567685389535
-    macro-micro.l1_seeds_max: 129.6933066322567
-    macro-micro.w2_seeds_min: 0.986002330396352
-    macro-micro.w2_seeds_max: 1.0780018133769933
+    macro-micro.l1_floor_max: 116.43693411617019
+    macro-micro.w2_floor_max: 0.9216401810028708
+    macro-micro.l1_mean_max: 108.6651704355493
+    macro-micro.w2_mean_max: 0.9546847870571481
+    macro-micro.l1_mean@12: 108.6651704355493
+    macro-micro.w2_mean@12: 0.9546847870571481
+    macro-micro.l1_seeds_min: 121.04037211607175
+    macro-micro.l1_seeds_max: 130.740291928416
+    macro-micro.w2_seeds_min: 0.9816425893863079
+    macro-micro.w2_seeds_max: 1.060745301955672
     macro-micro.seeds: 3.0
     conservation.mass_drift: 6.9591623799543625e-15
     conservation.momentum_drift: 0.7247132632480158
@@ -85,26 +85,26 @@ cases:
     kinetic-energy.final: 100.83665101824441
     kinetic-energy.ratio: 0.12838921163508807
   recommended:
-    macro-micro.l1_max: 133.7905437745559
-    macro-micro.w2_max: 1.0049735679423792
-    macro-micro.l1@12: 133.7905437745559
-    macro-micro.w2@12: 1.0049735679423792
+    macro-micro.l1_max: 139.10833292712988
+    macro-micro.w2_max: 1.0314809997583263
+    macro-micro.l1@12: 139.10833292712988
+    macro-micro.w2@12: 1.0314809997583263
     macro-micro.kinetic_energy_macro@12: 94.13000690275364
-    macro-micro.kinetic_energy_micro@12: 97.93931913621923
+    macro-micro.kinetic_energy_micro@12: 98.80776772077022
     macro-micro.saturated_area_macro@12: 112.5
-    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.saturated_area_micro@12: 2.25
     macro-micro.com_velocity_gap_max: 0.010828022269602083
     macro-micro.outputs: 101.0
-    macro-micro.l1_floor_max: 122.1219084985903
-    macro-micro.w2_floor_max: 0.9454790954037259
-    macro-micro.l1_mean_max: 119.61665313222
-    macro-micro.w2_mean_max: 0.9666388605948427
-    macro-micro.l1_mean@12: 119.61665313222
-    macro-micro.w2_mean@12: 0.9666388605948427
-    macro-micro.l1_seeds_min: 130.1850751849713
-    macro-micro.l1_seeds_max: 137.7669053960678
-    macro-micro.w2_seeds_min: 1.0049735679423792
-    macro-micro.w2_seeds_max: 1.0854244494837961
+    macro-micro.l1_floor_max: 116.43693411617019
+    macro-micro.w2_floor_max: 0.9216401810028708
+    macro-micro.l1_mean_max: 121.65317019025625
+    macro-micro.w2_mean_max: 0.9764649668569051
+    macro-micro.l1_mean@12: 121.65317019025625
+    macro-micro.w2_mean@12: 0.9764649668569051
+    macro-micro.l1_seeds_min: 129.5576142550432
+    macro-micro.l1_seeds_max: 139.10833292712988
+    macro-micro.w2_seeds_min: 1.030956362108154
+    macro-micro.w2_seeds_max: 1.0713852787894156
     macro-micro.seeds: 3.0
     conservation.mass_drift: 9.60364408433702e-15
     conservation.momentum_drift: 7.145264793567194e-12
@@ -113,19 +113,19 @@ cases:
     kinetic-energy.ratio: 0.11985004713477983
   micro:
     conservation.mass_drift: 1.531015723589955e-15
-    conservation.momentum_drift: 2.2453338629398253e-12
+    conservation.momentum_drift: 2.188501687967046e-12
     kinetic-energy.initial: 785.3981633974423
-    kinetic-energy.final: 97.3676202156806
-    kinetic-energy.ratio: 0.12397230443536034
+    kinetic-energy.final: 98.31677424732305
+    kinetic-energy.ratio: 0.12518080488249234
   micro-seed2:
     conservation.mass_drift: 2.087748713986303e-15
-    conservation.momentum_drift: 2.302314056829259e-12
+    conservation.momentum_drift: 2.3022127667078186e-12
     kinetic-energy.initial: 785.3981633974419
-    kinetic-energy.final: 96.77409933678423
-    kinetic-energy.ratio: 0.12321661018172357
+    kinetic-energy.final: 96.33445472814036
+    kinetic-energy.ratio: 0.12265683728036858
   micro-seed3:
     conservation.mass_drift: 1.8093822187881292e-15
-    conservation.momentum_drift: 2.1600504648022235e-12
+    conservation.momentum_drift: 2.1316762298248693e-12
     kinetic-energy.initial: 785.3981633974428
-    kinetic-energy.final: 97.67444496105801
-    kinetic-energy.ratio: 0.12436296583447809
+    kinetic-energy.final: 98.37187109238462
+    kinetic-energy.ratio: 0.1252509563644148

@@ -57,26 +57,26 @@ tolerance:
       1e-6 relative as the default
 cases:
   macro:
-    macro-micro.l1_max: 80.77473205241404
-    macro-micro.w2_max: 2.466758578799206
-    macro-micro.l1@1.5: 80.77473205241404
-    macro-micro.w2@1.5: 2.466758578799206
+    macro-micro.l1_max: 80.05064144409448
+    macro-micro.w2_max: 2.4594943228003725
+    macro-micro.l1@1.5: 80.05064144409448
+    macro-micro.w2@1.5: 2.4594943228003725
     macro-micro.kinetic_energy_macro@1.5: 6455.103680342665
-    macro-micro.kinetic_energy_micro@1.5: 2878.464378421334
+    macro-micro.kinetic_energy_micro@1.5: 2902.7390800354824
     macro-micro.saturated_area_macro@1.5: 161.28
     macro-micro.saturated_area_micro@1.5: 230.39999999999998
-    macro-micro.com_velocity_gap_max: 0.9721715225396175
+    macro-micro.com_velocity_gap_max: 0.985957672304498
     macro-micro.outputs: 11.0
     macro-micro.l1_floor_max: 47.895637009823275
-    macro-micro.w2_floor_max: 1.719392897022376
-    macro-micro.l1_mean_max: 75.65798859893002
-    macro-micro.w2_mean_max: 2.3010229541431975
-    macro-micro.l1_mean@1.5: 75.65798859893002
-    macro-micro.w2_mean@1.5: 2.3010229541431975
-    macro-micro.l1_seeds_min: 75.62544296759827
-    macro-micro.l1_seeds_max: 82.71478943296432
-    macro-micro.w2_seeds_min: 2.2798023424400315
-    macro-micro.w2_seeds_max: 2.466758578799206
+    macro-micro.w2_floor_max: 1.719965224156464
+    macro-micro.l1_mean_max: 75.8737186294257
+    macro-micro.w2_mean_max: 2.300564630092751
+    macro-micro.l1_mean@1.5: 75.8737186294257
+    macro-micro.w2_mean@1.5: 2.300564630092751
+    macro-micro.l1_seeds_min: 76.29145244902614
+    macro-micro.l1_seeds_max: 83.33053949048218
+    macro-micro.w2_seeds_min: 2.287829502609315
+    macro-micro.w2_seeds_max: 2.4594943228003725
     macro-micro.seeds: 3.0
     conservation.mass_drift: 0.00015411709016490248
     conservation.momentum_drift: 4.937844851525501e-13
@@ -84,26 +84,26 @@ cases:
     kinetic-energy.final: 6455.103680342665
     kinetic-energy.ratio: 0.3243770693639529
   recommended:
-    macro-micro.l1_max: 82.64530006949542
-    macro-micro.w2_max: 2.8494179487809164
-    macro-micro.l1@1.5: 82.64530006949542
-    macro-micro.w2@1.5: 2.8494179487809164
+    macro-micro.l1_max: 82.01229963741511
+    macro-micro.w2_max: 2.8431315630203677
+    macro-micro.l1@1.5: 82.01229963741511
+    macro-micro.w2@1.5: 2.8431315630203677
     macro-micro.kinetic_energy_macro@1.5: 5810.341603712126
-    macro-micro.kinetic_energy_micro@1.5: 2878.464378421334
+    macro-micro.kinetic_energy_micro@1.5: 2902.7390800354824
     macro-micro.saturated_area_macro@1.5: 253.44
     macro-micro.saturated_area_micro@1.5: 230.39999999999998
-    macro-micro.com_velocity_gap_max: 0.7577332224449305
+    macro-micro.com_velocity_gap_max: 0.7593625038696779
     macro-micro.outputs: 11.0
     macro-micro.l1_floor_max: 47.895637009823275
-    macro-micro.w2_floor_max: 1.719392897022376
-    macro-micro.l1_mean_max: 80.39045916061849
-    macro-micro.w2_mean_max: 2.698031133596235
-    macro-micro.l1_mean@1.5: 80.39045916061849
-    macro-micro.w2_mean@1.5: 2.698031133596235
-    macro-micro.l1_seeds_min: 81.43016613241488
-    macro-micro.l1_seeds_max: 84.96181920315004
-    macro-micro.w2_seeds_min: 2.510392626993725
-    macro-micro.w2_seeds_max: 2.8494179487809164
+    macro-micro.w2_floor_max: 1.719965224156464
+    macro-micro.l1_mean_max: 80.77450006917705
+    macro-micro.w2_mean_max: 2.700422833188476
+    macro-micro.l1_mean@1.5: 80.77450006917705
+    macro-micro.w2_mean@1.5: 2.700422833188476
+    macro-micro.l1_seeds_min: 82.01229963741511
+    macro-micro.l1_seeds_max: 86.29058395624727
+    macro-micro.w2_seeds_min: 2.5213529426178054
+    macro-micro.w2_seeds_max: 2.8431315630203677
     macro-micro.seeds: 3.0
     conservation.mass_drift: 8.526512829121201e-16
     conservation.momentum_drift: 1.9654675544494117e-12
@@ -114,17 +114,17 @@ cases:
     conservation.mass_drift: 5.679209260885245e-16
     conservation.momentum_drift: 1.9659086032887696e-12
     kinetic-energy.initial: 20018.075140252033
-    kinetic-energy.final: 2811.182647688735
-    kinetic-energy.ratio: 0.1404322157846262
+    kinetic-energy.final: 2835.6909596933106
+    kinetic-energy.ratio: 0.14165652490690014
   micro-seed2:
     conservation.mass_drift: 5.679209260885245e-16
     conservation.momentum_drift: 1.6371005800673225e-12
     kinetic-energy.initial: 20018.07514025203
-    kinetic-energy.final: 2757.227150546236
-    kinetic-energy.ratio: 0.1377368768589567
+    kinetic-energy.final: 2768.0029364938105
+    kinetic-energy.ratio: 0.1382751796614028
   micro-seed3:
     conservation.mass_drift: 7.099011576106555e-16
     conservation.momentum_drift: 1.9684826300773974e-12
     kinetic-energy.initial: 20018.075140252033
-    kinetic-energy.final: 3259.9484339493138
-    kinetic-energy.ratio: 0.1628502446468622
+    kinetic-energy.final: 3258.17680742433
+    kinetic-energy.ratio: 0.16276174330432194

@@ -58,26 +58,26 @@ tolerance:
       1e-6 relative as the default
 cases:
   macro:
-    macro-micro.l1_max: 46.18752342577921
-    macro-micro.w2_max: 0.9897168044649962
-    macro-micro.l1@1.02: 46.18752342577921
-    macro-micro.w2@1.02: 0.9897168044649962
+    macro-micro.l1_max: 46.81332801939394
+    macro-micro.w2_max: 1.0057864609244953
+    macro-micro.l1@1.02: 46.81332801939394
+    macro-micro.w2@1.02: 1.0057864609244953
     macro-micro.kinetic_energy_macro@1.02: 8052.3977440826175
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.44865631673249906
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 0.48644202307288253
     macro-micro.outputs: 35.0
     macro-micro.l1_floor_max: 28.33008473289739
-    macro-micro.w2_floor_max: 0.428110593897803
-    macro-micro.l1_mean_max: 43.78195112225241
-    macro-micro.w2_mean_max: 0.9729565098225107
-    macro-micro.l1_mean@1.02: 43.78195112225241
-    macro-micro.w2_mean@1.02: 0.9729565098225107
-    macro-micro.l1_seeds_min: 44.08931794505943
-    macro-micro.l1_seeds_max: 47.62237720349283
-    macro-micro.w2_seeds_min: 0.9499726967782561
-    macro-micro.w2_seeds_max: 0.9936879659516613
+    macro-micro.w2_floor_max: 0.4776896180227866
+    macro-micro.l1_mean_max: 44.31955756657079
+    macro-micro.w2_mean_max: 0.9810380857954907
+    macro-micro.l1_mean@1.02: 44.31955756657079
+    macro-micro.w2_mean@1.02: 0.9810380857954907
+    macro-micro.l1_seeds_min: 44.40833754908578
+    macro-micro.l1_seeds_max: 48.78683636541956
+    macro-micro.w2_seeds_min: 0.9318091091312423
+    macro-micro.w2_seeds_max: 1.0233625666200619
     macro-micro.seeds: 3.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.3936412418655028e-12
@@ -85,26 +85,26 @@ cases:
     kinetic-energy.final: 8052.3977440826175
     kinetic-energy.ratio: 0.4026198872041308
   recommended:
-    macro-micro.l1_max: 29.430927917833564
-    macro-micro.w2_max: 0.8483929903721923
-    macro-micro.l1@1.02: 29.430927917833564
-    macro-micro.w2@1.02: 0.8483929903721923
+    macro-micro.l1_max: 30.447007889798897
+    macro-micro.w2_max: 0.8689476296356844
+    macro-micro.l1@1.02: 30.447007889798897
+    macro-micro.w2@1.02: 0.8689476296356844
     macro-micro.kinetic_energy_macro@1.02: 7671.682408287208
-    macro-micro.kinetic_energy_micro@1.02: 5684.402278992934
+    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
     macro-micro.saturated_area_macro@1.02: 283.5
-    macro-micro.saturated_area_micro@1.02: 283.5
-    macro-micro.com_velocity_gap_max: 0.29232739383866546
+    macro-micro.saturated_area_micro@1.02: 281.25
+    macro-micro.com_velocity_gap_max: 0.31588039700450476
     macro-micro.outputs: 35.0
     macro-micro.l1_floor_max: 28.33008473289739
-    macro-micro.w2_floor_max: 0.428110593897803
-    macro-micro.l1_mean_max: 26.66142173586259
-    macro-micro.w2_mean_max: 0.8281644038624507
-    macro-micro.l1_mean@1.02: 26.66142173586259
-    macro-micro.w2_mean@1.02: 0.8281644038624507
-    macro-micro.l1_seeds_min: 27.574368856917058
-    macro-micro.l1_seeds_max: 31.95545555984677
-    macro-micro.w2_seeds_min: 0.804697692637334
-    macro-micro.w2_seeds_max: 0.8549621166073088
+    macro-micro.w2_floor_max: 0.4776896180227866
+    macro-micro.l1_mean_max: 27.680495549591445
+    macro-micro.w2_mean_max: 0.8394463802966935
+    macro-micro.l1_mean@1.02: 27.680495549591445
+    macro-micro.w2_mean@1.02: 0.8394463802966935
+    macro-micro.l1_seeds_min: 28.620686767620384
+    macro-micro.l1_seeds_max: 32.86401895870273
+    macro-micro.w2_seeds_min: 0.790251134644384
+    macro-micro.w2_seeds_max: 0.8849304725190132
     macro-micro.seeds: 3.0
     conservation.mass_drift: 9.947598300641398e-16
     conservation.momentum_drift: 1.6373782077114302e-12
@@ -113,19 +113,19 @@ cases:
     kinetic-energy.ratio: 0.38358412041436035
   micro:
     conservation.mass_drift: 1.421162279124775e-15
-    conservation.momentum_drift: 1.638147276445808e-12
+    conservation.momentum_drift: 1.6389484218222335e-12
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5617.322697017254
-    kinetic-energy.ratio: 0.28088131525728893
+    kinetic-energy.final: 5570.403270879836
+    kinetic-energy.ratio: 0.27853521715407814
   micro-seed2:
     conservation.mass_drift: 1.1369298232998203e-15
-    conservation.momentum_drift: 1.6371224373021358e-12
+    conservation.momentum_drift: 1.638656460927471e-12
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5815.748548693118
-    kinetic-energy.ratio: 0.2908031440725284
+    kinetic-energy.final: 5904.023379834137
+    kinetic-energy.ratio: 0.2952171241858963
   micro-seed3:
     conservation.mass_drift: 1.421162279124775e-15
-    conservation.momentum_drift: 1.3098528387495193e-12
+    conservation.momentum_drift: 1.3119940788401974e-12
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5567.816872797605
-    kinetic-energy.ratio: 0.27840589026041374
+    kinetic-energy.final: 5504.515977316044
+    kinetic-energy.ratio: 0.2752406744202651

@@ -420,15 +420,15 @@ cases:
   granular/unequal/0:
     law.e: 0.0
     law.kinetic_energy_0: 0.35000000000000003
-    law.kinetic_energy@0.5: 0.06428571508229837
-    law.v1@0.5: 0.42854568001500326
-    law.error1@0.5: -2.574855642539786e-05
-    law.v2@0.5: 0.42863579996249107
-    law.error2@0.5: 6.437139106241219e-05
+    law.kinetic_energy@0.5: 0.06428571503366397
+    law.v1@0.5: 0.4285463326045106
+    law.error1@0.5: -2.509596691807614e-05
+    law.v2@0.5: 0.4286341684887234
+    law.error2@0.5: 6.27399172947185e-05
     law.exact1: 0.42857142857142866
     law.exact2: 0.42857142857142866
     law.collision_steps: 3.0
-    conservation.mass_drift: 4.75809867696497e-15
+    conservation.mass_drift: 4.599495387732804e-15
     conservation.momentum_drift: 8.881784197001252e-16
   granular/unequal/0.25:
     law.e: 0.25
@@ -485,24 +485,24 @@ cases:
   granular/identical/0:
     law.e: 0.0
     law.kinetic_energy_0: 0.4
-    law.kinetic_energy@0.5: 1.152244507033907e-09
-    law.v1@0.5: -4.6104305923370035e-05
-    law.error1@0.5: -4.6104305923370035e-05
-    law.v2@0.5: 4.610430592309348e-05
-    law.error2@0.5: 4.610430592309348e-05
+    law.kinetic_energy@0.5: 1.0873064169770274e-10
+    law.v1@0.5: -1.4935618476060205e-05
+    law.error1@0.5: -1.4935618476060205e-05
+    law.v2@0.5: 1.4935618476546432e-05
+    law.error2@0.5: 1.4935618476546432e-05
     law.exact1: 0.0
     law.exact2: 0.0
-    law.collision_steps: 13.0
+    law.collision_steps: 2.0
     conservation.mass_drift: 5.689893001203949e-15
     conservation.momentum_drift: 1.0658141036401502e-15
   granular/identical/0.25:
     law.e: 0.25
     law.kinetic_energy_0: 0.4
-    law.kinetic_energy@0.5: 0.024998997787525446
-    law.v1@0.5: -0.24999498873464088
-    law.error1@0.5: 5.011265359122774e-06
-    law.v2@0.5: 0.2499949887346399
-    law.error2@0.5: -5.011265360094219e-06
+    law.kinetic_energy@0.5: 0.025000029847177304
+    law.v1@0.5: -0.2500001490818629
+    law.error1@0.5: -1.490818629101831e-07
+    law.v2@0.5: 0.25000014908186213
+    law.error2@0.5: 1.49081862133027e-07
     law.exact1: -0.25
     law.exact2: 0.25
     law.collision_steps: 1.0
@@ -511,39 +511,39 @@ cases:
   granular/identical/0.5:
     law.e: 0.5
     law.kinetic_energy_0: 0.4
-    law.kinetic_energy@0.5: 0.09999799604340069
-    law.v1@0.5: -0.4999949898305429
-    law.error1@0.5: 5.010169457086988e-06
-    law.v2@0.5: 0.4999949898305426
-    law.error2@0.5: -5.010169457420055e-06
+    law.kinetic_energy@0.5: 0.10000007159099819
+    law.v1@0.5: -0.5000001788981513
+    law.error1@0.5: -1.7889815129290554e-07
+    law.v2@0.5: 0.5000001788981508
+    law.error2@0.5: 1.7889815084881633e-07
     law.exact1: -0.5
     law.exact2: 0.5
     law.collision_steps: 1.0
-    conservation.mass_drift: 6.106226635438385e-15
+    conservation.mass_drift: 5.967448757360239e-15
     conservation.momentum_drift: 1.1368683772161603e-15
   granular/identical/0.75:
     law.e: 0.75
     law.kinetic_energy_0: 0.4
-    law.kinetic_energy@0.5: 0.22499699408304658
-    law.v1@0.5: -0.7499949899856324
-    law.error1@0.5: 5.010014367590188e-06
-    law.v2@0.5: 0.7499949899856294
-    law.error2@0.5: -5.01001437058779e-06
+    law.kinetic_energy@0.5: 0.22500012525946547
+    law.v1@0.5: -0.7500002087144959
+    law.error1@0.5: -2.0871449590842417e-07
+    law.v2@0.5: 0.750000208714493
+    law.error2@0.5: 2.087144930218443e-07
     law.exact1: -0.75
     law.exact2: 0.75
     law.collision_steps: 1.0
-    conservation.mass_drift: 6.3837823915946746e-15
+    conservation.mass_drift: 6.106226635438385e-15
     conservation.momentum_drift: 1.2079226507921702e-15
   granular/identical/1:
     law.e: 1.0
     law.kinetic_energy_0: 0.4
-    law.kinetic_energy@0.5: 0.3999960504963727
-    law.v1@0.5: -0.9999950629409012
-    law.error1@0.5: 4.937059098764074e-06
-    law.v2@0.5: 0.9999950629408968
-    law.error2@0.5: -4.937059103204966e-06
+    law.kinetic_energy@0.5: 0.4000001908543825
+    law.v1@0.5: -1.0000002385307576
+    law.error1@0.5: -2.3853075759028286e-07
+    law.v2@0.5: 1.0000002385307538
+    law.error2@0.5: 2.385307538155246e-07
     law.exact1: -1.0
     law.exact2: 1.0
     law.collision_steps: 1.0
-    conservation.mass_drift: 6.3837823915946746e-15
-    conservation.momentum_drift: 1.9184653865522706e-15
+    conservation.mass_drift: 6.106226635438385e-15
+    conservation.momentum_drift: 1.8474111129762605e-15
