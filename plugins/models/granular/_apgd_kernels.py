@@ -74,7 +74,9 @@ def accelerated_gradient(a, b, nx, ny, c, lam, ux, uy, allowed, slack, step, max
     """Nesterov's projected gradient on the dual min_{λ ≥ 0} ½|u + Gᵀλ|² - cᵀλ, restarted when the
     generalised gradient and the last move disagree; ``lam`` is the start and is updated in place.
     After the first iteration (a warm start that was already a solution ends there) and every
-    CHECK_EVERY iterations the residual of (λ, u + Gᵀλ) against (c, allowed, slack) is evaluated; returns (iterations, residual) once it is at most 1 or after ``max_iterations``."""
+    CHECK_EVERY iterations the scaled residual of (λ, u + Gᵀλ) against (c, allowed, slack) is
+    evaluated; returns (iterations, residual) once it is at most ``goal`` (1: within the tolerance) or
+    after ``max_iterations``."""
     k = a.size
     y = lam.copy()
     vx, vy = np.empty(ux.size), np.empty(ux.size)

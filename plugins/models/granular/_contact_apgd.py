@@ -13,11 +13,11 @@ Nesterov's momentum crosses the cluster in about its square root. The iteration 
 
 restarted (β = 0 for one step) whenever the generalised gradient and the move disagree,
 (y - λ⁺)·(λ⁺ - λ) > 0 (O'Donoghue & Candès 2015, the adaptive restart of SCoPI's ``apgd_ar`` and of
-Mazhar et al.'s APGD in Chrono, 2015); L is the power method's estimate (30 iterations from a fixed pseudo-random start, 2.0-2.6 % below
-scipy's eigsh on Example 2's states), the factor 1.05 covering what the estimate misses; it is never
-taken below 1, the smallest diagonal entry |G_k|² (the step only affects the speed: what is returned
-is checked). No system
-is factorised: an iteration is two passes over the contacts (0.14-0.22 ms on 16 000-28 000 contacts).
+Mazhar et al.'s APGD in Chrono, 2015); L is the power method's estimate (30 iterations from a fixed
+pseudo-random start, 2.0-2.6 % below scipy's eigsh on Example 2's states), the factor 1.05 covering
+what the estimate misses; it is never taken below 1, the smallest diagonal entry |G_k|² (the step
+only affects the speed: what is returned is checked). No system is factorised: an iteration is two
+passes over the contacts (0.1-0.2 ms on 16 000-28 000 contacts).
 
 It is warm-started from the previous step's impulses and solved on the IPM's working set
 (:func:`._contact_ipm.working_set`); the contacts its solution violates join the set and it goes on
@@ -27,12 +27,11 @@ keeps its gaps at their targets (relaxed by r·allowed, every pushing contact en
 target, the next step's target t = min(m, D) is that smaller gap, and the tolerance, ½t/τ, shrinks
 step after step). On the hyperstatic packings where the exact set has no interior the dual is flat
 along the self-stresses, so an iterate keeps the self-stress of its start. The paper's Example 2 to
-t = 1 (its three samplings): 16.0-17.8 s unrelaxed; relaxed by 0.05, 0.1, 0.25 and 0.5 times
-allowed, 16.6-20.2, 18.0-20.6, 25.1-27.2 and 41.6-104.8 s (at 0.5 apgd reached max_gradient_steps on
-14-128 steps, which went on to the interior point).
+t = 1 (its three samplings, the warm start extrapolated as tried then): 16.0-17.8 s unrelaxed; relaxed
+by 0.05, 0.1, 0.25 and 0.5 times allowed, 16.6-20.2, 18.0-20.6, 25.1-27.2 and 41.6-104.8 s (at 0.5 apgd
+reached max_gradient_steps on 14-128 steps, which went on to the interior point).
 λ ≥ 0 and v = u + Gᵀλ hold by construction; primal feasibility and complementarity are tested every
 CHECK_EVERY iterations by the criterion Gauss-Seidel stops on (:class:`~._contact_solver.Tolerance`).
-
 
 Stopped as soon as the worst contact is within the tolerance, the iterate's errors have one sign along
 a chain of touching grains and add up: three blocks of 50 touching rods (collisions-1d-projectors)
@@ -40,7 +39,7 @@ ended 2.1e-3 from the sticky-block solution in L1 at t = 0.3, against 5.0e-5 wit
 which converges far below the tolerance there. So a solution goes on towards POLISH of the
 tolerance, for at most POLISH_WORK contact-iterations, and is kept if still within it: 2.3e-5 on
 the rods; two identical blocks at e = 0 stop to 1.5e-5 (4.6e-5 with Gauss-Seidel, 1.8e-3
-unpolished); Example 2 takes 18.9-20.6 s instead of 16.0-17.8 s (a jam of 15 000 contacts gets
+unpolished); Example 2 takes 18.9-20.6 s instead of 15.2-17.3 s (a jam of 15 000 contacts gets
 about 130 more iterations: reaching 0.01 there takes 1.1 to 12 times the iterations of reaching 1).
 
 Measured on eight states of the paper's Example 2 (2 × 5220 discs, steps 70-330, 15 800-27 600

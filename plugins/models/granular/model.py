@@ -13,10 +13,11 @@ projected Gauss–Seidel ``pgs``, warm-started from the previous step's impulses
 the accelerated projected gradient ``apgd`` of :mod:`._contact_apgd` (a jam, which Gauss–Seidel
 crosses one contact per sweep); after ``max_gradient_steps`` the interior point ``ipm`` of
 :mod:`._contact_ipm`; qpsolvers back-ends as the last fallbacks; the steps after a fall-back start
-from the solver that took over, from the first again every ``retry_every`` steps). m = ``tolerance``·r is the largest gap the solver aims at: a contact's target is t_k = min(m, D_k),
-and a solution is accepted when no gap ends more than t_k/2 + 1e-12 r below its target (so no overlap
-beyond round-off) and complementarity holds to ½m/τ (a pushing contact ends below t_k + m/2, velocities
-are right to about m/τ). Restitution e (``restitution``) is Newton's impact law on the contacts the free flight would
+from the solver that took over, from the first again every ``retry_every`` steps). m = ``tolerance``·r
+is the largest gap the solver aims at: a contact's target is t_k = min(m, D_k), and a solution is
+accepted when no gap ends more than t_k/2 + 1e-12 r below its target (so no overlap beyond
+round-off) and complementarity holds to ½m/τ (a pushing contact ends below t_k + m/2, velocities are
+right to about m/τ). Restitution e (``restitution``) is Newton's impact law on the contacts the free flight would
 close within the step, G_k·uⁿ⁺¹ ≥ -e G_k·uⁿ (see :mod:`._contacts`); e = 0 is Maury's scheme.
 
 Every step is verified: the exact gaps after the move (not the linearised ones) are ≥ -1e-9 r, and
@@ -96,9 +97,9 @@ class PointsGroup(PointsKeys):
 class GranularOptions:
     radius: float = option(0.1, "radius r of every grain (rods: half their length)", positive)
     backend: str | list[str] = backends.chain_option(
-        [PGS, APGD, IPM, "piqp", "clarabel"], "the projection's solver or fallback chain: pgs (projected Gauss-Seidel on "
-        "the impulses), apgd (accelerated projected gradient on the impulses), ipm (interior point on the normal "
-        "equations) or qpsolvers back-ends",
+        [PGS, APGD, IPM, "piqp", "clarabel"], "the projection's solver or fallback chain: pgs (projected "
+        "Gauss-Seidel on the impulses), apgd (accelerated projected gradient on the impulses), ipm (interior point "
+        "on the normal equations) or qpsolvers back-ends",
         own={PGS: "projected Gauss-Seidel", APGD: "the accelerated projected gradient",
              IPM: "the interior point on the normal equations"})
     max_fraction: float = option(1.0, "area fraction that the coarse-grained density 1 stands for",
