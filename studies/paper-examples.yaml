@@ -13,6 +13,9 @@ cases:
   projector:
     - {name: neighbour-qp}
     - {name: exact-ot, scheme.congestion_projection.plugin: exact-ot}
+    # the same projection, another optimal plan among equally near cells: how much the results depend on it
+    - {name: exact-ot-seed1, scheme.congestion_projection: {plugin: exact-ot, tie_break_seed: 1}}
+    - {name: exact-ot-seed2, scheme.congestion_projection: {plugin: exact-ot, tie_break_seed: 2}}
 metrics: [conservation, max-density, kinetic-energy, wall-time]
 report:
   tables:

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import scipy.sparse as sp
-from schemelab_plugins.congestion.exact_ot import ExactOTProjection
+from schemelab_plugins.congestion.exact_ot import TIE_BREAK, ExactOTProjection
 from scipy.optimize import linprog
 
 from schemelab.grid import Grid
@@ -43,8 +43,34 @@ def test_exact_ot_equals_the_dense_lp(seed, dim):
     plan = ExactOTProjection(grid=grid).project(density, CTX)
     np.testing.assert_allclose(plan.first_marginal(grid.size), density, atol=1e-12)
     assert plan.second_marginal(grid.size).max() <= 1 + 1e-9
-    assert plan_cost(plan) == pytest.approx(dense_lp_cost(grid, density), abs=1e-9, rel=1e-9)
+    # optimal up to the tie-break's bound (the module docstring) and the LP solvers' round-off
+    bound = TIE_BREAK * grid.h**2 * density.sum() + 1e-9
+    assert plan_cost(plan) == pytest.approx(dense_lp_cost(grid, density), abs=bound, rel=1e-9)
     assert plan.info["target_cells"] < grid.size  # restricted, yet optimal
+
+
+def plan_matrix(plan, n):
+    return sp.coo_matrix((plan.mass, (plan.source, plan.target)), shape=(n, n)).toarray()
+
+
+def test_the_plan_among_equally_near_cells_does_not_depend_on_round_off():
+    """A 5 × 5 block at 1.5 in a square at 0.9: every cell of the block has equally near targets. Without
+    the tie-break, ρ̃ multiplied by 1 + 10⁻¹⁵ noise moved the plan by up to 0.5 in three of five draws;
+    with it, by at most 1.2e-14 (1e-12 allowed: round-off of the marginals, a factor 10¹⁰ below a jump)."""
+    grid = Grid([0.0, 0.0], [1.0, 1.0], 1 / 16)
+    centres = grid.flat_centres
+    density = np.where(np.all(np.abs(centres - 0.5) < 0.25, axis=1), 0.9, 0.0)
+    density[np.all(np.abs(centres - 0.5) < 0.1, axis=1)] = 1.5
+    plan = ExactOTProjection(grid=grid).project(density, CTX)
+    reference = plan_matrix(plan, grid.size)
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        noisy = density * (1 + 1e-15 * rng.standard_normal(grid.size))
+        moved = plan_matrix(ExactOTProjection(grid=grid).project(noisy, CTX), grid.size) - reference
+        assert np.abs(moved).max() <= 1e-12
+    other = ExactOTProjection(ExactOTProjection.Options(tie_break_seed=1), grid).project(density, CTX)
+    assert np.abs(plan_matrix(other, grid.size) - reference).max() > 0.01  # another optimal plan ...
+    assert plan_cost(other) == pytest.approx(plan_cost(plan), abs=2 * TIE_BREAK * grid.h**2 * density.sum())  # as cheap
 
 
 def test_exact_ot_resolves_the_symmetric_collision_exactly():

@@ -12,6 +12,16 @@ w = 0 off T and u_k = w_k for the cells that stay, they are dual feasible for th
 hence certify its optimum, when (1) u_i ≤ |x_i - y|² for every source i and every cell y outside
 T, and (2) w_k - w_j ≤ |x_k - x_j|² for every occupied non-source k in T and every j in T, and
 w_k ≤ |x_k - y|² for y outside T. Violations of (1) grow T, of (2) add k to S; repeat.
+
+Ties. Between cell centres many plans are optimal (equal distances), and which one the network
+simplex returned depended on the last bits of ρ̃: Example 1 at h = 1.2 (paper-examples) ended with a
+momentum drift of 27.7 on one machine and 60.4 on another, and of 48.8 and 72.5 with ρ̃ multiplied by
+1 + 10⁻¹⁵ and 1 + 10⁻¹³ times normal noise. So every cost is lowered by TIE_BREAK · g(i, j) h², g a
+fixed pseudo-random number in [0, 1) of the pair of cells and of ``tie_break_seed``: the optimal plan
+is then unique and moves continuously with ρ̃ (the same runs: 56.589966 within 2e-9 relative at 10⁻¹⁵,
+6e-8 at 10⁻¹³), and another seed picks another optimal plan. The
+potentials are feasible for the lowered costs, hence for the true ones, so the certificate is the
+same, and the plan costs at most TIE_BREAK h² Σ ρ̃_S more than the optimum.
 """
 
 import warnings
@@ -32,6 +42,18 @@ from schemelab.options import option, positive
 from schemelab.steps import CongestionProjection, Plan
 
 DUAL_TOL = 1e-9  # relative to h²: a certificate violation below this is round-off
+TIE_BREAK = 1e-7  # relative to h²: the largest perturbation of a cost
+
+
+def tie_break(a, b, seed: int):
+    """A fixed pseudo-random number in [0, 1) for each pair of cells (a, b) (their indices in the grid)
+    and ``seed``: splitmix64's finaliser of a mix of the three."""
+    x = (np.asarray(a, dtype=np.uint64) * np.uint64(0x9E3779B97F4A7C15)
+         ^ np.asarray(b, dtype=np.uint64) * np.uint64(0xC2B2AE3D27D4EB4F) ^ np.uint64(seed))
+    x ^= x >> np.uint64(31)
+    x *= np.uint64(0xBF58476D1CE4E5B9)
+    x ^= x >> np.uint64(29)
+    return (x >> np.uint64(11)).astype(np.float64) / 2.0**53
 
 
 class ExactOTProjection(CongestionProjection):
@@ -45,14 +67,18 @@ class ExactOTProjection(CongestionProjection):
         max_cells: int = option(50000, "largest target region before giving up", positive)
         arc_radius: int = option(2, "arcs tried first: pairs at most this many cells apart (more join as "
                                     "their reduced cost requires)", positive)
+        tie_break_seed: int = option(0, "which optimal plan among equally near cells (a seed of the costs' tie-break): "
+                                        "runs with other seeds show how much a result depends on that choice",
+                                     lambda n: None if 0 <= n < 2**63 else "expected an integer in [0, 2**63)")
 
-    def _emd_on_arcs(self, source_x, target_x, mass, spare, capacity, where):
+    def _emd_on_arcs(self, sources, targets, mass, spare, capacity, where):
         """emd on a sparse set of arcs, grown by column generation until no pair of S × T prices out.
 
         Arcs start as the pairs within ``arc_radius`` cells (doubled while they cannot carry the excess),
         plus the dummy source to every target.
-        Every arc costs |x_i - x_j|²/h² + 1: the shift (constant over the balanced problem's plans)
-        keeps staying arcs and dummy arcs out of the sparse matrix's zeros. After each solve the
+        Every arc costs |x_i - x_j|²/h² + 1 - TIE_BREAK g(i, j) (see the module docstring): the shift
+        (constant over the balanced problem's plans) keeps staying arcs and dummy arcs out of the sparse
+        matrix's zeros. After each solve the
         reduced costs of all pairs of S × T are checked (in chunks); violated pairs join the arcs.
         Returns the plan's real entries, the potentials u (sources) and w ≥ 0 (targets) in length²,
         and the number of arcs.
@@ -60,8 +86,9 @@ class ExactOTProjection(CongestionProjection):
         import ot  # imported where used: loading POT takes 0.6 s
 
         h = self.grid.h
+        source_x, target_x = self.grid.flat_centres[sources], self.grid.flat_centres[targets]
         n_s, n_t = len(source_x), len(target_x)
-        tree, radius = cKDTree(target_x), self.options.arc_radius
+        tree, radius, seed = cKDTree(target_x), self.options.arc_radius, self.options.tie_break_seed
         extent = float(np.ptp(np.vstack([source_x, target_x]), axis=0).max()) / h + 1
 
         def arcs_within(radius):
@@ -72,7 +99,8 @@ class ExactOTProjection(CongestionProjection):
         i, j = arcs_within(radius)
         chunk = max(1, 2_000_000 // max(n_t, 1))
         while True:
-            cost = np.sum((source_x[i] - target_x[j]) ** 2, axis=1) / h**2 + 1.0
+            cost = (np.sum((source_x[i] - target_x[j]) ** 2, axis=1) / h**2 + 1.0
+                    - TIE_BREAK * tie_break(sources[i], targets[j], seed))
             M = sp.coo_matrix((np.concatenate([cost, np.ones(n_t)]),
                                (np.concatenate([i, np.full(n_t, n_s)]), np.concatenate([j, np.arange(n_t)]))),
                               shape=(n_s + 1, n_t))
@@ -92,7 +120,8 @@ class ExactOTProjection(CongestionProjection):
             for start in range(0, n_s, chunk):
                 block = slice(start, min(start + chunk, n_s))
                 reduced = (alpha[block, None] + beta[None, :]
-                           - ot.dist(source_x[block], target_x) / h**2)
+                           - ot.dist(source_x[block], target_x) / h**2
+                           + TIE_BREAK * tie_break(sources[block, None], targets[None, :], seed))
                 bi, bj = np.nonzero(reduced > DUAL_TOL)
                 new_i.append(bi + start)
                 new_j.append(bj)
@@ -138,8 +167,7 @@ class ExactOTProjection(CongestionProjection):
             if targets.size > self.options.max_cells:
                 raise SolverError(f"{where}: the certified region needs more than {self.options.max_cells} target "
                                   f"cells (congestion.max_cells)")
-            rows, cols, mass, u, w, arcs = self._emd_on_arcs(centres[sources], centres[targets], density[sources],
-                                                             spare, capacity, where)
+            rows, cols, mass, u, w, arcs = self._emd_on_arcs(sources, targets, density[sources], spare, capacity, where)
             info["arcs"] = arcs
             outside = np.setdiff1d(np.arange(grid.size), targets, assume_unique=True)
             occupied_fixed = fixed[density[fixed] > 0]
