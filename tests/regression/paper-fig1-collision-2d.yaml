@@ -55,27 +55,27 @@ cases:
     kinetic-energy.ratio: 0.0010696996817093998
     kinetic-energy.largest_increase: 0.0
   1d/exact-ot/lagrangian:
-    impact-pressure.peak_ratio: 3.9591836734693717
-    impact-pressure.total_ratio: 4.214399999999981
-    impact-pressure.l2_relative: 3.331893246345371
+    impact-pressure.peak_ratio: 3.183673517146984
+    impact-pressure.total_ratio: 3.8544000240586866
+    impact-pressure.l2_relative: 2.6825030183643785
     impact-pressure.outside_fraction: 0.0
     impact-pressure.peak_exact: 0.490000000000002
     impact-pressure.collision_steps: 11.0
-    conservation.mass_drift: 1.1102230246251565e-16
-    conservation.momentum_drift: 1.2009837568882632e-15
+    conservation.mass_drift: 4.440892098500626e-16
+    conservation.momentum_drift: 4.219888327661181e-16
     kinetic-energy.initial: 0.5
-    kinetic-energy.final: 0.0002472815306032612
-    kinetic-energy.ratio: 0.0004945630612065224
+    kinetic-energy.final: 0.0002472815306032615
+    kinetic-energy.ratio: 0.000494563061206523
     kinetic-energy.largest_increase: 0.0
   1d/exact-ot/limited-downwind:
-    impact-pressure.peak_ratio: 2.408163265306113
-    impact-pressure.total_ratio: 2.918399999999987
-    impact-pressure.l2_relative: 1.8956828440902518
+    impact-pressure.peak_ratio: 2.4081632818863867
+    impact-pressure.total_ratio: 3.014400014610921
+    impact-pressure.l2_relative: 1.9593099830367005
     impact-pressure.outside_fraction: 0.0
     impact-pressure.peak_exact: 0.490000000000002
     impact-pressure.collision_steps: 9.0
     conservation.mass_drift: 0.0
-    conservation.momentum_drift: 1.46875785498949e-16
+    conservation.momentum_drift: 1.532631804860637e-16
     kinetic-energy.initial: 0.5
     kinetic-energy.final: 0.00011173639199491755
     kinetic-energy.ratio: 0.0002234727839898351
@@ -122,7 +122,7 @@ cases:
   1d/neighbour-qp-com/limited-downwind:
     impact-pressure.peak_ratio: 0.9668106242478397
     impact-pressure.total_ratio: 0.9679210125105839
-    impact-pressure.l2_relative: 0.02877756453255458
+    impact-pressure.l2_relative: 0.028777564532554582
     impact-pressure.outside_fraction: 0.0
     impact-pressure.peak_exact: 0.490000000000002
     impact-pressure.collision_steps: 10.0
@@ -148,7 +148,7 @@ cases:
   1d/neighbour-qp+averaged/limited-downwind:
     impact-pressure.peak_ratio: 0.9739220006842112
     impact-pressure.total_ratio: 0.9903548481533232
-    impact-pressure.l2_relative: 0.014243830537983788
+    impact-pressure.l2_relative: 0.01424383053798379
     impact-pressure.outside_fraction: 0.0
     impact-pressure.peak_exact: 0.490000000000002
     impact-pressure.collision_steps: 10.0
@@ -185,11 +185,11 @@ cases:
     kinetic-energy.ratio: 0.018539386401764852
     kinetic-energy.largest_increase: 0.0
   2d/neighbour-qp/lagrangian:
-    impact-pressure.peak_ratio: 0.7141754139434029
+    impact-pressure.peak_ratio: 0.7141754139434028
     impact-pressure.total_ratio: 0.905134082778275
-    impact-pressure.l2_relative: 0.2120846549495278
+    impact-pressure.l2_relative: 0.21208465494952788
     impact-pressure.outside_fraction: 0.02542135300741962
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 11.0
     conservation.mass_drift: 3.3306690738754696e-16
     conservation.momentum_drift: 2.287296553450328e-17
@@ -199,11 +199,11 @@ cases:
     kinetic-energy.largest_increase: 0.0
     impact-pressure.jet_exact: 2.2617028647537
   2d/neighbour-qp/limited-downwind:
-    impact-pressure.peak_ratio: 0.6981131389106332
+    impact-pressure.peak_ratio: 0.6981131389106331
     impact-pressure.total_ratio: 0.9642857498206969
-    impact-pressure.l2_relative: 0.20528968583172813
+    impact-pressure.l2_relative: 0.20528968583172816
     impact-pressure.outside_fraction: 0.03227294074272386
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 10.0
     conservation.mass_drift: 0.0
     conservation.momentum_drift: 2.2828949976603425e-17
@@ -213,39 +213,39 @@ cases:
     kinetic-energy.largest_increase: 0.0
     impact-pressure.jet_exact: 2.2617028647537
   2d/exact-ot/lagrangian:
-    impact-pressure.peak_ratio: 19.78968937347821
-    impact-pressure.total_ratio: 22.1285261046313
-    impact-pressure.l2_relative: 19.969587092420067
-    impact-pressure.outside_fraction: 0.04779411764705882
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_ratio: 17.52460414481337
+    impact-pressure.total_ratio: 21.224738660238796
+    impact-pressure.l2_relative: 18.965957998522104
+    impact-pressure.outside_fraction: 0.04753827511711503
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 11.0
     conservation.mass_drift: 3.3306690738754696e-16
-    conservation.momentum_drift: 0.01130182770004191
+    conservation.momentum_drift: 0.004229539637161794
     kinetic-energy.initial: 0.25
-    kinetic-energy.final: 0.5410007607204216
-    kinetic-energy.ratio: 2.1640030428816863
-    kinetic-energy.largest_increase: 0.10812421153123433
+    kinetic-energy.final: 0.5450836812588866
+    kinetic-energy.ratio: 2.1803347250355465
+    kinetic-energy.largest_increase: 0.1022479233229252
     impact-pressure.jet_exact: 2.2617028647537
   2d/exact-ot/limited-downwind:
-    impact-pressure.peak_ratio: 16.570884475382353
-    impact-pressure.total_ratio: 26.911631709144025
-    impact-pressure.l2_relative: 20.663408578003814
-    impact-pressure.outside_fraction: 0.035025539455853225
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_ratio: 16.809313963611388
+    impact-pressure.total_ratio: 24.89459147723845
+    impact-pressure.l2_relative: 19.914457838844204
+    impact-pressure.outside_fraction: 0.041563367773950005
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 10.0
-    conservation.mass_drift: 4.440892098500626e-16
-    conservation.momentum_drift: 0.00737157986428159
+    conservation.mass_drift: 9.992007221626409e-16
+    conservation.momentum_drift: 0.008112559210896606
     kinetic-energy.initial: 0.25
-    kinetic-energy.final: 0.58143688354999
-    kinetic-energy.ratio: 2.32574753419996
-    kinetic-energy.largest_increase: 0.11537374563649977
+    kinetic-energy.final: 0.56050017207028
+    kinetic-energy.ratio: 2.24200068828112
+    kinetic-energy.largest_increase: 0.10763906193866651
     impact-pressure.jet_exact: 2.2617028647537
   2d/neighbour-qp-4/lagrangian:
-    impact-pressure.peak_ratio: 1.427206853911406
+    impact-pressure.peak_ratio: 1.4272068539114058
     impact-pressure.total_ratio: 1.8418807602014302
-    impact-pressure.l2_relative: 0.7174087786421192
+    impact-pressure.l2_relative: 0.7174087786421189
     impact-pressure.outside_fraction: 0.02794370446218662
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 11.0
     conservation.mass_drift: 1.1102230246251565e-16
     conservation.momentum_drift: 2.2914314707516466e-17
@@ -255,11 +255,11 @@ cases:
     kinetic-energy.largest_increase: 0.0
     impact-pressure.jet_exact: 2.2617028647537
   2d/neighbour-qp-4/limited-downwind:
-    impact-pressure.peak_ratio: 1.4084663990071697
+    impact-pressure.peak_ratio: 1.4084663990071695
     impact-pressure.total_ratio: 1.959234167410855
-    impact-pressure.l2_relative: 0.778016541599406
+    impact-pressure.l2_relative: 0.7780165415994058
     impact-pressure.outside_fraction: 0.034211523971757175
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 10.0
     conservation.mass_drift: 0.0
     conservation.momentum_drift: 2.2738061423126007e-17
@@ -269,11 +269,11 @@ cases:
     kinetic-energy.largest_increase: 0.0
     impact-pressure.jet_exact: 2.2617028647537
   2d/neighbour-qp-com/lagrangian:
-    impact-pressure.peak_ratio: 0.7141754139434031
+    impact-pressure.peak_ratio: 0.714175413943403
     impact-pressure.total_ratio: 0.9051340827782733
-    impact-pressure.l2_relative: 0.21208465494952872
+    impact-pressure.l2_relative: 0.21208465494952883
     impact-pressure.outside_fraction: 0.025421353007418608
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 11.0
     conservation.mass_drift: 3.3306690738754696e-16
     conservation.momentum_drift: 1.136885377379119e-16
@@ -283,11 +283,11 @@ cases:
     kinetic-energy.largest_increase: 0.0
     impact-pressure.jet_exact: 2.2617028647537
   2d/neighbour-qp-com/limited-downwind:
-    impact-pressure.peak_ratio: 0.6981131389106254
+    impact-pressure.peak_ratio: 0.6981131389106253
     impact-pressure.total_ratio: 0.9642857498206696
-    impact-pressure.l2_relative: 0.2052896858317342
+    impact-pressure.l2_relative: 0.20528968583173432
     impact-pressure.outside_fraction: 0.03227294074272147
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 10.0
     conservation.mass_drift: 1.1102230246251565e-16
     conservation.momentum_drift: 3.5221209937610763e-16
@@ -297,11 +297,11 @@ cases:
     kinetic-energy.largest_increase: 0.0
     impact-pressure.jet_exact: 2.2617028647537
   2d/neighbour-qp+averaged/lagrangian:
-    impact-pressure.peak_ratio: 0.7215973884485445
+    impact-pressure.peak_ratio: 0.7215973884485444
     impact-pressure.total_ratio: 1.0194606904877606
     impact-pressure.l2_relative: 0.2040207927111919
     impact-pressure.outside_fraction: 0.044224340769377334
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 11.0
     conservation.mass_drift: 1.1102230246251565e-16
     conservation.momentum_drift: 2.2806650926133944e-17
@@ -311,11 +311,11 @@ cases:
     kinetic-energy.largest_increase: 0.0
     impact-pressure.jet_exact: 2.2617028647537
   2d/neighbour-qp+averaged/limited-downwind:
-    impact-pressure.peak_ratio: 0.7281868435459635
+    impact-pressure.peak_ratio: 0.7281868435459634
     impact-pressure.total_ratio: 1.0838329547108128
     impact-pressure.l2_relative: 0.20615696396868524
     impact-pressure.outside_fraction: 0.05015843636755855
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 10.0
     conservation.mass_drift: 0.0
     conservation.momentum_drift: 4.569106098585471e-17
@@ -325,11 +325,11 @@ cases:
     kinetic-energy.largest_increase: 0.0
     impact-pressure.jet_exact: 2.2617028647537
   2d/neighbour-qp+subcell/lagrangian:
-    impact-pressure.peak_ratio: 3.9512637776456314
+    impact-pressure.peak_ratio: 3.9512637776456305
     impact-pressure.total_ratio: 5.296078709002674
-    impact-pressure.l2_relative: 3.7904666686742994
+    impact-pressure.l2_relative: 3.790466668674299
     impact-pressure.outside_fraction: 0.04800084689127898
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 11.0
     conservation.mass_drift: 3.3306690738754696e-16
     conservation.momentum_drift: 9.095413822547624e-17
@@ -339,11 +339,11 @@ cases:
     kinetic-energy.largest_increase: 0.0
     impact-pressure.jet_exact: 2.2617028647537
   2d/neighbour-qp+subcell/limited-downwind:
-    impact-pressure.peak_ratio: 3.990110117483628
+    impact-pressure.peak_ratio: 3.9901101174836273
     impact-pressure.total_ratio: 5.601768383078213
-    impact-pressure.l2_relative: 3.9223697237929405
+    impact-pressure.l2_relative: 3.92236972379294
     impact-pressure.outside_fraction: 0.05139183879636246
-    impact-pressure.peak_exact: 0.16776412895340362
+    impact-pressure.peak_exact: 0.16776412895340365
     impact-pressure.collision_steps: 10.0
     conservation.mass_drift: 0.0
     conservation.momentum_drift: 9.153117091426732e-17
