@@ -8,6 +8,8 @@ A baseline is ``tests/regression/<study>.yaml``::
     tolerance:                       # |now - baseline| <= abs + rel |baseline|, per column or default
       default: {abs: 1.0e-9, rel: 1.0e-6, why: ...}
       exact.inexact_outputs: {abs: 0, rel: 0, why: a count of steps}
+    case_tolerance:                  # optional: the default of the cases whose label matches a pattern
+      "entropic-ot-*": {abs: 1.0e-9, rel: 1.0e-2, why: ...}
     cases:                           # by case name (or the case id without its hash)
       neighbour-qp: {exact.inexact_outputs: 19, exact.l1_density@0.3: 0.0092359...}
 
@@ -22,6 +24,7 @@ FILE from the baselines, at the precision each is quoted to, and prints those th
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import math
 import re
 import sys
@@ -47,8 +50,13 @@ def case_labels(rows: list[dict]) -> dict[str, dict]:
     return {re.sub(r"-[0-9a-f]{10}$", "", str(row["case"])): row for row in rows}
 
 
-def tolerance_of(baseline: dict, column: str) -> tuple[float, float]:
-    spec = (baseline.get("tolerance") or {}).get(column) or (baseline.get("tolerance") or {}).get("default") or {}
+def tolerance_of(baseline: dict, column: str, label: str = "") -> tuple[float, float]:
+    """(abs, rel) of ``column`` in the case ``label``: the column's own, else the default of the first
+    ``case_tolerance`` pattern (fnmatch) that the label matches, else the baseline's default."""
+    tolerances = baseline.get("tolerance") or {}
+    by_case = next((spec for pattern, spec in (baseline.get("case_tolerance") or {}).items()
+                    if fnmatch.fnmatchcase(label, pattern)), None)
+    spec = tolerances.get(column) or by_case or tolerances.get("default") or {}
     return float(spec.get("abs", 0.0)), float(spec.get("rel", 0.0))
 
 
@@ -67,7 +75,7 @@ def compare(rows: list[dict], baseline: dict) -> list[str]:
             continue
         for column, value in expected.items():
             now = row.get(column)
-            absolute, relative = tolerance_of(baseline, column)
+            absolute, relative = tolerance_of(baseline, column, label)
             if not _number(now):
                 moved.append(f"{label} {column}: {now!r}, the baseline {value!r}")
             elif abs(now - value) > absolute + relative * abs(value):

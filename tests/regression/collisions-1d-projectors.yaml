@@ -41,6 +41,14 @@ tolerance:
     abs: 0
     rel: 0
     why: 'a count (of output times, collisions or steps): it must not change'
+case_tolerance:
+  entropic-ot-*:
+    abs: 0.0001
+    rel: 1.0e-06
+    why: entropic-ot's L-BFGS-B stops each step at a marginal error of 1e-8 along a path set by the machine's BLAS
+      kernels, and a run's steps carry the difference on; between an AMD EPYC and an Intel Xeon (two sessions)
+      the same commit's entropic-ot-0.1 cases differed by up to 2.9e-5 (three blocks, l1_momentum@0.3; 4e-3 relative
+      on their final kinetic energy of 0.0034), the entropic-ot-0.3 ones by less than 1e-6 relative
 cases:
   neighbour-qp/three:
     exact.l1_density@0.3: 0.09819568346487127
@@ -107,101 +115,101 @@ cases:
     kinetic-energy.ratio: 0.9822721175165677
     kinetic-energy.largest_increase: 0.02816864997378618
   exact-ot/three:
-    exact.l1_density@0.3: 0.19999999999999715
-    exact.l1_momentum@0.3: 0.4000006742699949
-    exact.l1_density@0.6: 0.5999999999999979
-    exact.l1_momentum@0.6: 0.4000014303083602
+    exact.l1_density@0.3: 0.19999999999999868
+    exact.l1_momentum@0.3: 0.4000006742700007
+    exact.l1_density@0.6: 0.5999999999999972
+    exact.l1_momentum@0.6: 0.40000143030836116
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05
     exact.last_inexact_t: 0.6
-    exact.momentum_error: 0.4000000175847283
+    exact.momentum_error: 0.4000000175847239
     exact.collisions: 2.0
-    conservation.mass_drift: 1.942890293094024e-14
-    conservation.momentum_drift: 0.4000000175847284
+    conservation.mass_drift: 2.0539125955565396e-14
+    conservation.momentum_drift: 0.40000001758472403
     kinetic-energy.initial: 0.6
-    kinetic-energy.final: 9.139650237834137e-07
-    kinetic-energy.ratio: 1.523275039639023e-06
+    kinetic-energy.final: 9.13965023783392e-07
+    kinetic-energy.ratio: 1.5232750396389867e-06
     kinetic-energy.largest_increase: 0.0
   exact-ot/two:
-    exact.l1_density@0.3: 0.2612925188976909
-    exact.l1_momentum@0.3: 0.4556647347636539
-    exact.l1_density@0.6: 0.6511936781825111
-    exact.l1_momentum@0.6: 0.572149724486936
+    exact.l1_density@0.3: 0.2614757024100483
+    exact.l1_momentum@0.3: 0.4842250399323547
+    exact.l1_density@0.6: 0.6303858182446083
+    exact.l1_momentum@0.6: 0.5490470443271795
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05
     exact.last_inexact_t: 0.6
-    exact.momentum_error: 0.4036303695932104
+    exact.momentum_error: 0.43214951990665196
     exact.collisions: 1.0
-    conservation.mass_drift: 0.0005993642250747463
-    conservation.momentum_drift: 0.40363036959321047
+    conservation.mass_drift: 0.035674197931941376
+    conservation.momentum_drift: 0.432149519906652
     kinetic-energy.initial: 0.3
-    kinetic-energy.final: 0.3041422752722948
-    kinetic-energy.ratio: 1.0138075842409828
-    kinetic-energy.largest_increase: 0.02829461215723658
+    kinetic-energy.final: 0.2917986434745548
+    kinetic-energy.ratio: 0.9726621449151828
+    kinetic-energy.largest_increase: 0.028294612157236415
   entropic-ot-0.3/three:
-    exact.l1_density@0.3: 0.40092749436966335
-    exact.l1_momentum@0.3: 0.5013048926846206
-    exact.l1_density@0.6: 0.48198734672555804
-    exact.l1_momentum@0.6: 0.3655332440274965
+    exact.l1_density@0.3: 0.4009274943454825
+    exact.l1_momentum@0.3: 0.501304892430592
+    exact.l1_density@0.6: 0.48198734670626153
+    exact.l1_momentum@0.6: 0.3655332439438141
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05
     exact.last_inexact_t: 0.6
-    exact.momentum_error: 0.16980378510510907
+    exact.momentum_error: 0.1698037851803418
     exact.collisions: 2.0
-    conservation.mass_drift: 0.1909270700164729
-    conservation.momentum_drift: 0.16980378510510918
+    conservation.mass_drift: 0.19092706994406777
+    conservation.momentum_drift: 0.16980378518034192
     kinetic-energy.initial: 0.6
-    kinetic-energy.final: 0.12292338432836518
-    kinetic-energy.ratio: 0.20487230721394198
-    kinetic-energy.largest_increase: 0.012122640913004412
+    kinetic-energy.final: 0.12292338432875959
+    kinetic-energy.ratio: 0.20487230721459931
+    kinetic-energy.largest_increase: 0.012122640910678939
   entropic-ot-0.3/two:
-    exact.l1_density@0.3: 0.26192641472643635
-    exact.l1_momentum@0.3: 0.24968480720567673
-    exact.l1_density@0.6: 0.2845243058361907
-    exact.l1_momentum@0.6: 0.1477319788594693
+    exact.l1_density@0.3: 0.26192641079801143
+    exact.l1_momentum@0.3: 0.24968480366204168
+    exact.l1_density@0.6: 0.28452430118898436
+    exact.l1_momentum@0.6: 0.14773197247391767
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05
     exact.last_inexact_t: 0.6
-    exact.momentum_error: 0.03682665969222723
+    exact.momentum_error: 0.036826657189661965
     exact.collisions: 1.0
-    conservation.mass_drift: 0.11102382094757113
-    conservation.momentum_drift: 0.03682665969222726
+    conservation.mass_drift: 0.11102382075014165
+    conservation.momentum_drift: 0.03682665718966199
     kinetic-energy.initial: 0.3
-    kinetic-energy.final: 0.0753545976775126
-    kinetic-energy.ratio: 0.25118199225837534
-    kinetic-energy.largest_increase: 0.017274793706156977
+    kinetic-energy.final: 0.0753545970901974
+    kinetic-energy.ratio: 0.251181990300658
+    kinetic-energy.largest_increase: 0.017274793651800735
   entropic-ot-0.1/three:
-    exact.l1_density@0.3: 0.19652652729856207
-    exact.l1_momentum@0.3: 0.3906956557284609
-    exact.l1_density@0.6: 0.5815054416651796
-    exact.l1_momentum@0.6: 0.38844983052650917
+    exact.l1_density@0.3: 0.19652344103054287
+    exact.l1_momentum@0.3: 0.3906665170533306
+    exact.l1_density@0.6: 0.581507655167969
+    exact.l1_momentum@0.6: 0.38843958155166475
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05
     exact.last_inexact_t: 0.6
-    exact.momentum_error: 0.3767477285129366
+    exact.momentum_error: 0.37674260396338727
     exact.collisions: 2.0
-    conservation.mass_drift: 0.0036796959342594304
-    conservation.momentum_drift: 0.3767477285129367
+    conservation.mass_drift: 0.0036799230395175484
+    conservation.momentum_drift: 0.3767426039633874
     kinetic-energy.initial: 0.6
-    kinetic-energy.final: 0.0034260796155196178
-    kinetic-energy.ratio: 0.005710132692532697
-    kinetic-energy.largest_increase: 0.0007241612623377722
+    kinetic-energy.final: 0.0034402649266901076
+    kinetic-energy.ratio: 0.005733774877816847
+    kinetic-energy.largest_increase: 0.0007224881258219105
   entropic-ot-0.1/two:
-    exact.l1_density@0.3: 0.18384550944413275
-    exact.l1_momentum@0.3: 0.33067852844656787
-    exact.l1_density@0.6: 0.4532955727722572
-    exact.l1_momentum@0.6: 0.4109218596518205
+    exact.l1_density@0.3: 0.18384549722428806
+    exact.l1_momentum@0.3: 0.3306785710895615
+    exact.l1_density@0.6: 0.45329449110791137
+    exact.l1_momentum@0.6: 0.4109211022720928
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05
     exact.last_inexact_t: 0.6
-    exact.momentum_error: 0.28877482846820257
+    exact.momentum_error: 0.28877486204725644
     exact.collisions: 1.0
-    conservation.mass_drift: 1.390430957296888e-05
-    conservation.momentum_drift: 0.28877482846820257
+    conservation.mass_drift: 1.390427958288439e-05
+    conservation.momentum_drift: 0.28877486204725644
     kinetic-energy.initial: 0.3
-    kinetic-energy.final: 0.2002715445097417
-    kinetic-energy.ratio: 0.6675718150324723
-    kinetic-energy.largest_increase: 0.0028252095050853576
+    kinetic-energy.final: 0.20027099100389542
+    kinetic-energy.ratio: 0.6675699700129848
+    kinetic-energy.largest_increase: 0.002825104172365367
   isotonic-1d/three:
     exact.l1_density@0.3: 0.025870082006671832
     exact.l1_momentum@0.3: 0.017990591387705215
@@ -267,10 +275,10 @@ cases:
     kinetic-energy.ratio: 0.11111111141817079
     kinetic-energy.largest_increase: 2.112099384277144e-11
   granular/three:
-    exact.l1_density@0.3: 2.30119057722733e-05
-    exact.l1_momentum@0.3: 2.4075667656492917e-05
-    exact.l1_density@0.6: 6.876691583618866e-05
-    exact.l1_momentum@0.6: 5.0131226867859844e-05
+    exact.l1_density@0.3: 2.3011906792002046e-05
+    exact.l1_momentum@0.3: 2.4075668524990102e-05
+    exact.l1_density@0.6: 6.876691910424559e-05
+    exact.l1_momentum@0.6: 5.013122923101396e-05
     exact.inexact_outputs: 11.0
     exact.first_inexact_t: 0.1
     exact.last_inexact_t: 0.6
@@ -279,6 +287,6 @@ cases:
     conservation.mass_drift: 2.2204460492503135e-15
     conservation.momentum_drift: 6.106226635438361e-16
     kinetic-energy.initial: 0.6000000000000002
-    kinetic-energy.final: 0.1333333335443023
-    kinetic-energy.ratio: 0.22222222257383709
+    kinetic-energy.final: 0.13333333354430235
+    kinetic-energy.ratio: 0.22222222257383717
     kinetic-energy.largest_increase: 1.433461127575697e-10

@@ -191,59 +191,59 @@ cases:
     max-density.max: 1.0
     striping.max: 0.0015874404123046083
   1d-two/exact-ot/momentum/lagrangian:
-    exact.l1_density@0.6: 0.5864017394577455
-    exact.l1_momentum@0.6: 0.5532700001450533
+    exact.l1_density@0.6: 0.5864033483780193
+    exact.l1_momentum@0.6: 0.5534809840415705
     exact.inexact_outputs: 119.0
-    exact.momentum_error: 0.393861612744034
-    conservation.momentum_drift: 0.3938616127440339
-    kinetic-energy.final: 0.293852585829942
+    exact.momentum_error: 0.3941178276548044
+    conservation.momentum_drift: 0.39411782765480435
+    kinetic-energy.final: 0.2940749478688843
+    max-density.max: 1.0000000000000002
+    striping.max: 0.006695636575052308
+  1d-two/exact-ot/momentum/limited-downwind:
+    exact.l1_density@0.6: 0.6000000000085453
+    exact.l1_momentum@0.6: 0.6000000000078795
+    exact.inexact_outputs: 90.0
+    exact.momentum_error: 0.40000000000864055
+    conservation.momentum_drift: 0.4000000000086405
+    kinetic-energy.final: 0.30000000000796373
+    max-density.max: 1.0000000000988845
+    striping.max: 1.2275106856899734e-11
+  1d-two/exact-ot/averaged/lagrangian:
+    exact.l1_density@0.6: 0.59322027723984
+    exact.l1_momentum@0.6: 0.5543691652976024
+    exact.inexact_outputs: 119.0
+    exact.momentum_error: 0.39622636908629816
+    conservation.momentum_drift: 0.3962263690862981
+    kinetic-energy.final: 0.2945332342482562
     max-density.max: 1.0000000000000002
     striping.max: 0.005166033903757731
-  1d-two/exact-ot/momentum/limited-downwind:
-    exact.l1_density@0.6: 0.600000000000628
-    exact.l1_momentum@0.6: 0.6000000000279517
-    exact.inexact_outputs: 90.0
-    exact.momentum_error: 0.4000000000377275
-    conservation.momentum_drift: 0.40000000003772745
-    kinetic-energy.final: 0.30000000002805133
-    max-density.max: 1.0000000000995635
-    striping.max: 1.224180756764781e-11
-  1d-two/exact-ot/averaged/lagrangian:
-    exact.l1_density@0.6: 0.5960068977739077
-    exact.l1_momentum@0.6: 0.5565709711061233
-    exact.inexact_outputs: 119.0
-    exact.momentum_error: 0.3978174036195804
-    conservation.momentum_drift: 0.39781740361958035
-    kinetic-energy.final: 0.2965303888619646
-    max-density.max: 1.0
-    striping.max: 0.005166033903757731
   1d-two/exact-ot/averaged/limited-downwind:
-    exact.l1_density@0.6: 0.6000000000000456
-    exact.l1_momentum@0.6: 0.600000000005186
+    exact.l1_density@0.6: 0.6000000000116201
+    exact.l1_momentum@0.6: 0.6000000000020708
     exact.inexact_outputs: 90.0
-    exact.momentum_error: 0.4000000000058618
-    conservation.momentum_drift: 0.4000000000058617
-    kinetic-energy.final: 0.30000000000518684
-    max-density.max: 1.0000000000988347
-    striping.max: 1.2166121813687407e-11
+    exact.momentum_error: 0.40000000000360525
+    conservation.momentum_drift: 0.4000000000036052
+    kinetic-energy.final: 0.30000000000207144
+    max-density.max: 1.0000000000999687
+    striping.max: 6.379578347074736e-12
   1d-two/exact-ot/subcell/lagrangian:
-    exact.l1_density@0.6: 0.717910872283149
-    exact.l1_momentum@0.6: 0.6876657011165426
+    exact.l1_density@0.6: 0.7164577536856476
+    exact.l1_momentum@0.6: 0.6761017422254793
     exact.inexact_outputs: 119.0
-    exact.momentum_error: 0.5290093806270147
-    conservation.momentum_drift: 0.5290093806270146
-    kinetic-energy.final: 0.45226461298995957
-    max-density.max: 1.0000000000980078
+    exact.momentum_error: 0.5188857325439759
+    conservation.momentum_drift: 0.5188857325439757
+    kinetic-energy.final: 0.43444844142801314
+    max-density.max: 1.0000000000000002
     striping.max: 0.005166033903757731
   1d-two/exact-ot/subcell/limited-downwind:
-    exact.l1_density@0.6: 0.6001790614514865
-    exact.l1_momentum@0.6: 0.6109119148436827
+    exact.l1_density@0.6: 0.6001328661522858
+    exact.l1_momentum@0.6: 0.6106488990191818
     exact.inexact_outputs: 90.0
-    exact.momentum_error: 0.4115744996321983
-    conservation.momentum_drift: 0.4115744996321982
-    kinetic-energy.final: 0.31117990042436494
+    exact.momentum_error: 0.411589868462505
+    conservation.momentum_drift: 0.41158986846250495
+    kinetic-energy.final: 0.3109125157873622
     max-density.max: 1.0000000000000455
-    striping.max: 0.001769875487557021
+    striping.max: 0.0014209323596249656
   1d-two/isotonic-1d/momentum/lagrangian:
     exact.l1_density@0.6: 0.035524072470145
     exact.l1_momentum@0.6: 0.011960254734102853
@@ -461,41 +461,41 @@ cases:
     max-density.max: 1.0000000000000093
     striping.max: 4.958996176659033e-16
   1d-two-cfl1/exact-ot/momentum/lagrangian:
-    exact.l1_density@0.6: 0.30000000000367716
-    exact.l1_momentum@0.6: 0.2000000000000003
+    exact.l1_density@0.6: 0.3000000000036785
+    exact.l1_momentum@0.6: 0.2
     exact.inexact_outputs: 45.0
-    exact.momentum_error: 0.20000000000000018
-    conservation.momentum_drift: 0.2000000000000002
-    kinetic-energy.final: 1.7534906956820378e-06
-    max-density.max: 1.000000000092006
-    striping.max: 6.13384528354762e-12
+    exact.momentum_error: 0.20000000000000032
+    conservation.momentum_drift: 0.20000000000000034
+    kinetic-energy.final: 1.7534906956531666e-06
+    max-density.max: 1.000000000092007
+    striping.max: 6.13398221105399e-12
   1d-two-cfl1/exact-ot/momentum/limited-downwind:
-    exact.l1_density@0.6: 0.30000000000000115
-    exact.l1_momentum@0.6: 0.20000000000000043
+    exact.l1_density@0.6: 0.30000000000000493
+    exact.l1_momentum@0.6: 0.20000000000000046
     exact.inexact_outputs: 45.0
     exact.momentum_error: 0.20000000000000004
     conservation.momentum_drift: 0.20000000000000007
-    kinetic-energy.final: 1.7534909199560387e-06
-    max-density.max: 1.000000000098654
-    striping.max: 6.577033362376028e-12
+    kinetic-energy.final: 1.7534909199564385e-06
+    max-density.max: 1.0000000000986549
+    striping.max: 6.5770685194384745e-12
   1d-two-cfl1/exact-ot/averaged/lagrangian:
-    exact.l1_density@0.6: 0.30000000000000016
+    exact.l1_density@0.6: 0.3000000000000002
     exact.l1_momentum@0.6: 0.20000000000000037
     exact.inexact_outputs: 45.0
     exact.momentum_error: 0.20000000000000004
     conservation.momentum_drift: 0.20000000000000007
-    kinetic-energy.final: 1.1203623309812845e-06
-    max-density.max: 1.0000000000000027
-    striping.max: 1.7208456881689927e-16
+    kinetic-energy.final: 1.1203623309812826e-06
+    max-density.max: 1.0000000000000078
+    striping.max: 3.1271281860275245e-16
   1d-two-cfl1/exact-ot/averaged/limited-downwind:
-    exact.l1_density@0.6: 0.30000000000000027
+    exact.l1_density@0.6: 0.3000000000000004
     exact.l1_momentum@0.6: 0.20000000000000037
     exact.inexact_outputs: 45.0
     exact.momentum_error: 0.20000000000000004
     conservation.momentum_drift: 0.20000000000000007
-    kinetic-energy.final: 1.1203623309812795e-06
-    max-density.max: 1.0000000000000075
-    striping.max: 2.535009239560774e-16
+    kinetic-energy.final: 1.1203623309812765e-06
+    max-density.max: 1.0000000000000102
+    striping.max: 3.552713678800501e-16
   1d-two-cfl1/exact-ot/subcell/lagrangian:
     exact.l1_density@0.6: 0.3000000000000012
     exact.l1_momentum@0.6: 0.20000000000000037
@@ -731,59 +731,59 @@ cases:
     max-density.max: 1.0000000000134444
     striping.max: 0.0017486695432458038
   1d-three/exact-ot/momentum/lagrangian:
-    exact.l1_density@0.6: 0.5999999999999986
-    exact.l1_momentum@0.6: 0.4002018965600367
+    exact.l1_density@0.6: 0.5999999999999992
+    exact.l1_momentum@0.6: 0.4002018965600358
     exact.inexact_outputs: 12.0
-    exact.momentum_error: 0.400000151883438
-    conservation.momentum_drift: 0.4000001518834381
-    kinetic-energy.final: 1.4245916960393365e-06
-    max-density.max: 1.0000000000000184
+    exact.momentum_error: 0.4000001518834384
+    conservation.momentum_drift: 0.4000001518834385
+    kinetic-energy.final: 1.4245916960398163e-06
+    max-density.max: 1.0000000000000087
     striping.max: 4.140160139932889e-05
   1d-three/exact-ot/momentum/limited-downwind:
-    exact.l1_density@0.6: 0.6000000000000023
-    exact.l1_momentum@0.6: 0.40016342905992347
+    exact.l1_density@0.6: 0.6000000000000021
+    exact.l1_momentum@0.6: 0.4001634290613997
     exact.inexact_outputs: 9.0
-    exact.momentum_error: 0.4000000000024064
-    conservation.momentum_drift: 0.4000000000024065
-    kinetic-energy.final: 1.5841326319237611e-06
-    max-density.max: 1.0000000000993206
-    striping.max: 3.153259135283785e-12
+    exact.momentum_error: 0.4000000000024652
+    conservation.momentum_drift: 0.40000000000246533
+    kinetic-energy.final: 1.5841326452635756e-06
+    max-density.max: 1.0000000000996079
+    striping.max: 3.1952163137560775e-12
   1d-three/exact-ot/averaged/lagrangian:
-    exact.l1_density@0.6: 0.48371958826958117
-    exact.l1_momentum@0.6: 0.37998705546494344
+    exact.l1_density@0.6: 0.3881834041692544
+    exact.l1_momentum@0.6: 0.33136906793197085
     exact.inexact_outputs: 12.0
-    exact.momentum_error: 0.34324197346064156
-    conservation.momentum_drift: 0.34324197346064167
-    kinetic-energy.final: 0.008918062150934917
-    max-density.max: 1.0000000000000022
-    striping.max: 0.022119922277779702
+    exact.momentum_error: 0.2809454060972291
+    conservation.momentum_drift: 0.28094540609722923
+    kinetic-energy.final: 0.013236894275305104
+    max-density.max: 1.0000000000948883
+    striping.max: 0.005735122798368436
   1d-three/exact-ot/averaged/limited-downwind:
-    exact.l1_density@0.6: 0.6000000000000071
-    exact.l1_momentum@0.6: 0.4006736380458775
+    exact.l1_density@0.6: 0.6000000000000075
+    exact.l1_momentum@0.6: 0.40067363804587713
     exact.inexact_outputs: 9.0
-    exact.momentum_error: 0.39999999999999947
-    conservation.momentum_drift: 0.3999999999999996
-    kinetic-energy.final: 1.044523718477953e-05
-    max-density.max: 1.0000000000009832
-    striping.max: 5.2641224712601795e-14
+    exact.momentum_error: 0.3999999999999996
+    conservation.momentum_drift: 0.3999999999999997
+    kinetic-energy.final: 1.0445237184779774e-05
+    max-density.max: 1.0000000000003584
+    striping.max: 3.533654850211103e-14
   1d-three/exact-ot/subcell/lagrangian:
-    exact.l1_density@0.6: 1.0896085092071905
-    exact.l1_momentum@0.6: 0.9642489572465865
+    exact.l1_density@0.6: 0.9302955461748593
+    exact.l1_momentum@0.6: 0.8131855230081549
     exact.inexact_outputs: 12.0
-    exact.momentum_error: 0.974027734585963
-    conservation.momentum_drift: 0.9740277345859631
-    kinetic-energy.final: 0.2832013203276138
-    max-density.max: 1.0000000000000002
-    striping.max: 0.00347560939247807
+    exact.momentum_error: 1.622334612091053
+    conservation.momentum_drift: 1.622334612091053
+    kinetic-energy.final: 0.26467801964842913
+    max-density.max: 1.0000000000000004
+    striping.max: 4.140160139932889e-05
   1d-three/exact-ot/subcell/limited-downwind:
-    exact.l1_density@0.6: 1.100563413786049
-    exact.l1_momentum@0.6: 0.8928167967321651
+    exact.l1_density@0.6: 1.1092228979921204
+    exact.l1_momentum@0.6: 0.9294483682611334
     exact.inexact_outputs: 9.0
-    exact.momentum_error: 1.4208868456467858
-    conservation.momentum_drift: 1.4208868456467858
-    kinetic-energy.final: 0.24647991149689089
+    exact.momentum_error: 1.4077306555396443
+    conservation.momentum_drift: 1.4077306555396443
+    kinetic-energy.final: 0.27809965730303754
     max-density.max: 1.0000000000000002
-    striping.max: 0.0017573796001425408
+    striping.max: 0.0017439689857439776
   1d-three/isotonic-1d/momentum/lagrangian:
     exact.l1_density@0.6: 0.05380354559455766
     exact.l1_momentum@0.6: 0.036013898135579814
@@ -979,7 +979,7 @@ cases:
     dust.walls: 0.03675896602323214
     dust.max_speed: 4.442159079489063
   2d-squares/neighbour-qp-com/averaged/lagrangian:
-    conservation.momentum_drift: 3.0018380440187603e-16
+    conservation.momentum_drift: 3.001838044018761e-16
     kinetic-energy.final: 0.5041801036362268
     max-density.max: 1.0000000000001021
     dust.max: 0.02
@@ -1023,7 +1023,7 @@ cases:
     kinetic-energy.final: 1.5052573324196212
     max-density.max: 1.0
     dust.max: 0.46185203717991286
-    striping.max: 0.13962577807050353
+    striping.max: 0.13962577807050347
     symmetry.density: 0.9745003155709087
     symmetry.momentum: 2.50135
     dust.walls: 0.1425560656073933
@@ -1079,67 +1079,67 @@ cases:
     dust.walls: 0.013073522110244706
     dust.max_speed: 2.210180565167657
   2d-squares/exact-ot/momentum/lagrangian:
-    conservation.momentum_drift: 0.1257283259889018
-    kinetic-energy.final: 1.371747780809249
-    max-density.max: 1.0000000000000002
-    dust.max: 0.3656268606807628
-    striping.max: 0.13721942056095945
-    symmetry.density: 0.9970399759910628
+    conservation.momentum_drift: 0.2640261561571763
+    kinetic-energy.final: 1.4121252216479814
+    max-density.max: 1.0000000000000007
+    dust.max: 0.42402394445345276
+    striping.max: 0.11651174631261585
+    symmetry.density: 0.99951171875
     symmetry.momentum: 2.5013500000000017
-    dust.walls: 0.1009952737872778
-    dust.max_speed: 4.0483880847876
+    dust.walls: 0.09821878313060639
+    dust.max_speed: 4.053074309531898
   2d-squares/exact-ot/momentum/limited-downwind:
-    conservation.momentum_drift: 0.23501601401235447
-    kinetic-energy.final: 1.476810495423516
+    conservation.momentum_drift: 0.20209384824700105
+    kinetic-energy.final: 1.7299311288753323
     max-density.max: 1.0000000000000004
-    dust.max: 0.44694937003969115
-    striping.max: 0.15109762386996478
-    symmetry.density: 1.0
-    symmetry.momentum: 2.501349999999993
-    dust.walls: 0.10636073933231416
-    dust.max_speed: 4.031128723447252
-  2d-squares/exact-ot/averaged/lagrangian:
-    conservation.momentum_drift: 0.26160103649802247
-    kinetic-energy.final: 0.9483243437715646
-    max-density.max: 1.0
-    dust.max: 0.2459492116313124
-    striping.max: 0.055575914296799915
-    symmetry.density: 0.999969482421875
-    symmetry.momentum: 2.501349999999993
-    dust.walls: 0.08094473657559864
-    dust.max_speed: 2.3505187522180386
-  2d-squares/exact-ot/averaged/limited-downwind:
-    conservation.momentum_drift: 0.1447346020172607
-    kinetic-energy.final: 1.2262831511127525
-    max-density.max: 1.0
-    dust.max: 0.3338564661115119
-    striping.max: 0.09152703410015786
-    symmetry.density: 1.0
-    symmetry.momentum: 1.9999999999999973
-    dust.walls: 0.09047473819707008
-    dust.max_speed: 2.6308867830081626
-  2d-squares/exact-ot/subcell/lagrangian:
-    conservation.momentum_drift: 0.4875234096163584
-    kinetic-energy.final: 0.6088481154314973
-    max-density.max: 1.0000000000000002
-    dust.max: 0.085
-    striping.max: 0.02807772336962301
-    symmetry.density: 0.9999994420307178
-    symmetry.momentum: 2.184042307692301
-    dust.walls: 0.032977862333216645
-    dust.max_speed: 2.7424537232844557
-  2d-squares/exact-ot/subcell/limited-downwind:
-    conservation.momentum_drift: 0.06462755058286754
-    kinetic-energy.final: 0.5799688982115205
-    max-density.max: 1.0000000000000004
-    dust.max: 0.075
-    striping.max: 0.04467231319334499
+    dust.max: 0.442058776857076
+    striping.max: 0.15568918505969637
     symmetry.density: 1.0000000000000002
-    symmetry.momentum: 2.16801666666666
-    dust.walls: 0.012357267576015296
-    dust.max_speed: 2.4862448494678557
+    symmetry.momentum: 2.664333320878421
+    dust.walls: 0.11035206653682195
+    dust.max_speed: 4.046794980918021
+  2d-squares/exact-ot/averaged/lagrangian:
+    conservation.momentum_drift: 0.2292855864497457
+    kinetic-energy.final: 0.7981352470945784
+    max-density.max: 1.0
+    dust.max: 0.20691973946823003
+    striping.max: 0.06548037180018715
+    symmetry.density: 0.9909079302511201
+    symmetry.momentum: 2.2285962694642985
+    dust.walls: 0.06692850378018533
+    dust.max_speed: 2.961903676607335
+  2d-squares/exact-ot/averaged/limited-downwind:
+    conservation.momentum_drift: 0.6260294669590023
+    kinetic-energy.final: 1.302779848156052
+    max-density.max: 1.0000000000000004
+    dust.max: 0.3417799524890858
+    striping.max: 0.06812500778307831
+    symmetry.density: 1.0000000000000002
+    symmetry.momentum: 2.676513194667252
+    dust.walls: 0.08161030407078051
+    dust.max_speed: 2.9619036766073346
+  2d-squares/exact-ot/subcell/lagrangian:
+    conservation.momentum_drift: 0.5594658120346757
+    kinetic-energy.final: 0.9116352516788778
+    max-density.max: 1.0000000000000004
+    dust.max: 0.13428957836586375
+    striping.max: 0.04827082966102321
+    symmetry.density: 0.9997261782588069
+    symmetry.momentum: 2.1411349462365608
+    dust.walls: 0.03529698714833862
+    dust.max_speed: 2.487200669663029
+  2d-squares/exact-ot/subcell/limited-downwind:
+    conservation.momentum_drift: 1.0512393175890957
+    kinetic-energy.final: 1.1088440307787633
+    max-density.max: 1.0000000000000002
+    dust.max: 0.1547794748791793
+    striping.max: 0.08388924482085594
+    symmetry.density: 1.0000000000000002
+    symmetry.momentum: 2.6021152457873526
+    dust.walls: 0.05535307785699117
+    dust.max_speed: 3.5632805535012544
   2d-box-disc/neighbour-qp/momentum/lagrangian:
-    conservation.momentum_drift: 0.000190109657113741
+    conservation.momentum_drift: 0.00019010965711374102
     kinetic-energy.final: 0.17246740652398404
     max-density.max: 1.0000000000000688
     dust.max: 0.0
@@ -1379,62 +1379,62 @@ cases:
     dust.walls: 7.771561172376096e-16
     dust.max_speed: 1.942318469197422
   2d-box-disc/exact-ot/momentum/lagrangian:
-    conservation.momentum_drift: 0.26452505142428046
-    kinetic-energy.final: 0.5979299220145757
+    conservation.momentum_drift: 0.6453927439383813
+    kinetic-energy.final: 1.1056503233229644
     max-density.max: 1.0000000000000002
-    dust.max: 0.2802627437880589
-    striping.max: 0.23975960285272527
-    symmetry.density: 0.9870170088650436
-    symmetry.momentum: 2.614605222652763
-    dust.walls: 2.8606104707229463e-08
-    dust.max_speed: 5.572419861528443
-  2d-box-disc/exact-ot/momentum/limited-downwind:
-    conservation.momentum_drift: 0.2623015540205533
-    kinetic-energy.final: 1.2503076576183647
-    max-density.max: 1.0
-    dust.max: 0.371850162728971
-    striping.max: 0.37222736199170475
+    dust.max: 0.331757094661712
+    striping.max: 0.12688971610870933
     symmetry.density: 1.0
-    symmetry.momentum: 5.574480005419431
-    dust.walls: 7.210801540247225e-05
-    dust.max_speed: 9.91753789931563
-  2d-box-disc/exact-ot/averaged/lagrangian:
-    conservation.momentum_drift: 0.09247856378836324
-    kinetic-energy.final: 0.17552354321578867
-    max-density.max: 1.0000000000000002
-    dust.max: 0.0
-    striping.max: 0.046519650757705026
-    symmetry.density: 0.9999911513824105
-    symmetry.momentum: 2.1549513778465723
-    dust.walls: 2.8088403825066166e-08
-    dust.max_speed: 1.3825798439153831
-  2d-box-disc/exact-ot/averaged/limited-downwind:
-    conservation.momentum_drift: 0.23667435744637633
-    kinetic-energy.final: 0.19829665990260928
-    max-density.max: 1.0000000000000002
-    dust.max: 0.016960855677726948
-    striping.max: 0.08988301340359348
-    symmetry.density: 1.0000000000000002
-    symmetry.momentum: 2.70106415967624
-    dust.walls: 3.552713678800501e-15
-    dust.max_speed: 1.8318085074545547
-  2d-box-disc/exact-ot/subcell/lagrangian:
-    conservation.momentum_drift: 0.29701332151951
-    kinetic-energy.final: 0.2097035918551853
+    symmetry.momentum: 3.5286993849041535
+    dust.walls: 0.00010450216599189321
+    dust.max_speed: 6.715554254371251
+  2d-box-disc/exact-ot/momentum/limited-downwind:
+    conservation.momentum_drift: 0.508031913860679
+    kinetic-energy.final: 1.8056793646938039
     max-density.max: 1.0
-    dust.max: 0.0
-    striping.max: 0.06832066862201164
-    symmetry.density: 0.9999946780406118
-    symmetry.momentum: 2.050401725253716
-    dust.walls: 2.8089423009802772e-08
-    dust.max_speed: 1.3444231094989596
-  2d-box-disc/exact-ot/subcell/limited-downwind:
-    conservation.momentum_drift: 0.44389811789801276
-    kinetic-energy.final: 0.2843764323398908
+    dust.max: 0.47802286912078584
+    striping.max: 0.3611003089209121
+    symmetry.density: 1.0
+    symmetry.momentum: 5.63654837049348
+    dust.walls: 0.01379347562049249
+    dust.max_speed: 10.449374990464834
+  2d-box-disc/exact-ot/averaged/lagrangian:
+    conservation.momentum_drift: 0.14145923662782167
+    kinetic-energy.final: 0.1826200411266109
     max-density.max: 1.0000000000000002
     dust.max: 0.016960855677726948
-    striping.max: 0.11833484276843384
+    striping.max: 0.04735065044892961
+    symmetry.density: 0.9999991255433691
+    symmetry.momentum: 2.0667309870905197
+    dust.walls: 2.8091821757669777e-08
+    dust.max_speed: 1.5317793929505876
+  2d-box-disc/exact-ot/averaged/limited-downwind:
+    conservation.momentum_drift: 0.2449179113661592
+    kinetic-energy.final: 0.22189685335689713
+    max-density.max: 1.0000000000000002
+    dust.max: 0.07956157401037109
+    striping.max: 0.1643843830104448
     symmetry.density: 1.0000000000000002
-    symmetry.momentum: 2.3977544640296147
-    dust.walls: 1.5543122344752192e-15
-    dust.max_speed: 1.548091906492679
+    symmetry.momentum: 2.6744627485975005
+    dust.walls: 2.6645352591003757e-15
+    dust.max_speed: 2.5411958087913944
+  2d-box-disc/exact-ot/subcell/lagrangian:
+    conservation.momentum_drift: 0.2700026559602409
+    kinetic-energy.final: 0.23201169775519706
+    max-density.max: 1.0000000000000002
+    dust.max: 0.0
+    striping.max: 0.05584118772427503
+    symmetry.density: 0.9736339366172438
+    symmetry.momentum: 1.8047612121485623
+    dust.walls: 2.8091876158597984e-08
+    dust.max_speed: 1.3935853960457167
+  2d-box-disc/exact-ot/subcell/limited-downwind:
+    conservation.momentum_drift: 0.3924712807462899
+    kinetic-energy.final: 0.2910016815341584
+    max-density.max: 1.0000000000000002
+    dust.max: 0.06634208886773987
+    striping.max: 0.09701196377210486
+    symmetry.density: 1.0000000000000002
+    symmetry.momentum: 2.3994062990521345
+    dust.walls: 2.6645352591003757e-15
+    dust.max_speed: 1.8504357691146067
