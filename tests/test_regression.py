@@ -33,12 +33,14 @@ def test_a_moved_number_is_reported_with_its_tolerance():
     assert compare(rows[1:], baseline)[0] == "a: missing (the baseline has it completed)"
 
 
-def test_a_case_pattern_sets_the_default_of_its_cases_only():
+def test_a_case_pattern_gives_its_cases_their_own_tolerances():
     baseline = {"columns": ["x", "n"], "tolerance": {"default": {"abs": 0, "rel": 1e-6}, "n": {"abs": 0, "rel": 0}},
-                "case_tolerance": {"loose-*": {"abs": 0, "rel": 1e-2}},
-                "cases": {"loose-1": {"x": 1.0, "n": 3.0}, "tight": {"x": 1.0}}}
+                "case_tolerance": {"loose-*": {"default": {"abs": 0, "rel": 1e-2}, "n": {"abs": 0, "rel": 0}},
+                                   "wide-*": {"default": {"abs": 0, "rel": 1e-2}}},
+                "cases": {"loose-1": {"x": 1.0, "n": 3.0}, "wide-1": {"n": 3.0}, "tight": {"x": 1.0}}}
     rows = [{"case": "loose-1-0123456789", "name": "loose-1", "status": "completed", "x": 1.005, "n": 3.0},
+            {"case": "wide-1-0123456789", "name": "wide-1", "status": "completed", "n": 3.01},
             {"case": "tight-0123456789", "name": "tight", "status": "completed", "x": 1.005}]
     assert compare(rows, baseline) == ["tight x: 1.005, the baseline 1.0 (allowed ± 0 + 1e-06·|baseline|)"]
-    rows[0]["n"] = 3.0 + 1e-3  # a column's own tolerance still holds in a loose case
+    rows[0]["n"] = 3.0 + 1e-3  # the pattern's own column entry
     assert compare(rows, baseline)[0].startswith("loose-1 n: 3.001, the baseline 3.0")

@@ -8,8 +8,8 @@ A baseline is ``tests/regression/<study>.yaml``::
     tolerance:                       # |now - baseline| <= abs + rel |baseline|, per column or default
       default: {abs: 1.0e-9, rel: 1.0e-6, why: ...}
       exact.inexact_outputs: {abs: 0, rel: 0, why: a count of steps}
-    case_tolerance:                  # optional: the default of the cases whose label matches a pattern
-      "entropic-ot-*": {abs: 1.0e-9, rel: 1.0e-2, why: ...}
+    case_tolerance:                  # optional: the tolerances of the cases whose label matches a pattern
+      "entropic-ot-*": {default: {abs: 1.0e-4, rel: 1.0e-6, why: ...}}
     cases:                           # by case name (or the case id without its hash)
       neighbour-qp: {exact.inexact_outputs: 19, exact.l1_density@0.3: 0.0092359...}
 
@@ -51,12 +51,17 @@ def case_labels(rows: list[dict]) -> dict[str, dict]:
 
 
 def tolerance_of(baseline: dict, column: str, label: str = "") -> tuple[float, float]:
-    """(abs, rel) of ``column`` in the case ``label``: the column's own, else the default of the first
-    ``case_tolerance`` pattern (fnmatch) that the label matches, else the baseline's default."""
+    """(abs, rel) of ``column`` in the case ``label``. A case whose label matches a ``case_tolerance``
+    pattern (fnmatch, the first that matches) takes that pattern's mapping, shaped as ``tolerance``
+    (per column, ``default``); what it does not give comes from ``tolerance``."""
+    for pattern, spec in (baseline.get("case_tolerance") or {}).items():
+        if fnmatch.fnmatchcase(label, pattern):
+            chosen = spec.get(column) or spec.get("default")
+            if chosen:
+                return float(chosen.get("abs", 0.0)), float(chosen.get("rel", 0.0))
+            break
     tolerances = baseline.get("tolerance") or {}
-    by_case = next((spec for pattern, spec in (baseline.get("case_tolerance") or {}).items()
-                    if fnmatch.fnmatchcase(label, pattern)), None)
-    spec = tolerances.get(column) or by_case or tolerances.get("default") or {}
+    spec = tolerances.get(column) or tolerances.get("default") or {}
     return float(spec.get("abs", 0.0)), float(spec.get("rel", 0.0))
 
 

@@ -43,12 +43,13 @@ tolerance:
     why: 'a count (of output times, collisions or steps): it must not change'
 case_tolerance:
   entropic-ot-*:
-    abs: 0.0001
-    rel: 1.0e-06
-    why: entropic-ot's L-BFGS-B stops each step at a marginal error of 1e-8 along a path set by the machine's BLAS
-      kernels, and a run's steps carry the difference on; between an AMD EPYC and an Intel Xeon (two sessions)
-      the same commit's entropic-ot-0.1 cases differed by up to 2.9e-5 (three blocks, l1_momentum@0.3; 4e-3 relative
-      on their final kinetic energy of 0.0034), the entropic-ot-0.3 ones by less than 1e-6 relative
+    default:
+      abs: 0.0001
+      rel: 1.0e-06
+      why: entropic-ot's L-BFGS-B stops each step at a marginal error of 1e-8 along a path set by the machine's BLAS
+        kernels, and a run's steps carry the difference on; between an AMD EPYC and an Intel Xeon (two sessions)
+        the same commit's entropic-ot-0.1 cases differed by up to 2.9e-5 (three blocks, l1_momentum@0.3; 4e-3 relative
+        on their final kinetic energy of 0.0034), the entropic-ot-0.3 ones by less than 1e-6 relative
 cases:
   neighbour-qp/three:
     exact.l1_density@0.3: 0.09819568346487127

@@ -59,856 +59,1081 @@ tolerance:
     abs: 1.0e-09
     rel: 0
     why: 'an output time (or -1: none), exact'
+  macro-micro.w2@12:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'measured between two machines (an AMD EPYC, an Intel Xeon; the same commit): the grains'' contact solver
+      stops at its tolerance after a number of iterations that round-off decides, and two answers within the tolerance
+      part; W2 to the grains moved by up to 0.70 % (LP cases: their own tolerance)'
+  macro-micro.w2_max:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'across machines (see macro-micro.w2@12): as macro-micro.w2@12'
+  macro-micro.l1@12:
+    abs: 1.0e-09
+    rel: 0.05
+    why: 'across machines (see macro-micro.w2@12): L1 to the grains moved by up to 1.65 % (averaged, h = 0.6)'
+  macro-micro.l1_max:
+    abs: 1.0e-09
+    rel: 0.05
+    why: 'across machines (see macro-micro.w2@12): as macro-micro.l1@12'
+  macro-micro.kinetic_energy_micro@12:
+    abs: 1.0e-09
+    rel: 0.01
+    why: 'across machines (see macro-micro.w2@12): the grains'' energy moved by 0.20 %'
+case_tolerance:
+  '*/macro/neighbour-lp':
+    default:
+      abs: 0.001
+      rel: 0.3
+      why: 'measured between two machines (the same commit): an LP''s optimal vertex among equally cheap plans is
+        set by round-off, and Example 1''s disc does not give two machines the same last bits; at h = 0.3 the mass
+        through the walls moved from 2.4e-4 to 7.3e-5, kinetic energy by 4.3 %, striping by 18 %, W2 to the grains
+        by 4.8 %'
+    macro-micro.outputs:
+      abs: 0
+      rel: 0
+      why: 'a count (of outputs): it must not change'
+    dust.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
+    striping.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
+    macro-micro.saturated_area_macro@12:
+      abs: 36.0
+      rel: 0
+      why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+        small change of one block''s density at the threshold flips it; one block of the coarsest grid for every
+        case, as a tolerance is per column'
+    macro-micro.saturated_area_micro@12:
+      abs: 36.0
+      rel: 0
+      why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+        small change of one block''s density at the threshold flips it; one block of the coarsest grid for every
+        case, as a tolerance is per column'
+  '*/macro/lp-averaged':
+    default:
+      abs: 0.001
+      rel: 0.3
+      why: 'measured between two machines (the same commit): an LP''s optimal vertex among equally cheap plans is
+        set by round-off, and Example 1''s disc does not give two machines the same last bits; at h = 0.3 the mass
+        through the walls moved from 2.4e-4 to 7.3e-5, kinetic energy by 4.3 %, striping by 18 %, W2 to the grains
+        by 4.8 %'
+    macro-micro.outputs:
+      abs: 0
+      rel: 0
+      why: 'a count (of outputs): it must not change'
+    dust.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
+    striping.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
+    macro-micro.saturated_area_macro@12:
+      abs: 36.0
+      rel: 0
+      why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+        small change of one block''s density at the threshold flips it; one block of the coarsest grid for every
+        case, as a tolerance is per column'
+    macro-micro.saturated_area_micro@12:
+      abs: 36.0
+      rel: 0
+      why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+        small change of one block''s density at the threshold flips it; one block of the coarsest grid for every
+        case, as a tolerance is per column'
+  '*/micro/*':
+    default:
+      abs: 1.0e-09
+      rel: 0.01
+      why: 'across machines (see macro-micro.w2@12): the grains'' kinetic energy moved by 0.19 %'
+    macro-micro.outputs:
+      abs: 0
+      rel: 0
+      why: 'a count (of outputs): it must not change'
+    dust.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
+    striping.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
+    macro-micro.saturated_area_macro@12:
+      abs: 36.0
+      rel: 0
+      why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+        small change of one block''s density at the threshold flips it; one block of the coarsest grid for every
+        case, as a tolerance is per column'
+    macro-micro.saturated_area_micro@12:
+      abs: 36.0
+      rel: 0
+      why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+        small change of one block''s density at the threshold flips it; one block of the coarsest grid for every
+        case, as a tolerance is per column'
+  h0.3/macro/*:
+    default:
+      abs: 1.0e-07
+      rel: 0.02
+      why: 'measured between two machines (the same commit): over Example 1''s 1600 steps at h = 0.3 the scheme
+        carries round-off on to 3.6e-3 relative in the momentum drift (4-neighbours), 7.3e-3 in dust.max (3.9e-6),
+        5.5e-4 in the kinetic energy (at h = 0.6 2e-5, at h = 1.2 nothing)'
+    striping.max:
+      abs: 1.0e-09
+      rel: 0.15
+      why: 'as the default: striping moved by up to 4.7 %'
+    macro-micro.l1@12:
+      abs: 1.0e-09
+      rel: 0.05
+      why: 'across machines (see macro-micro.w2@12): L1 to the grains moved by up to 1.65 % (averaged, h = 0.6)'
+    macro-micro.l1_max:
+      abs: 1.0e-09
+      rel: 0.05
+      why: 'across machines (see macro-micro.w2@12): as macro-micro.l1@12'
+    macro-micro.outputs:
+      abs: 0
+      rel: 0
+      why: 'a count (of outputs): it must not change'
+    dust.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
+    striping.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
+    macro-micro.saturated_area_macro@12:
+      abs: 36.0
+      rel: 0
+      why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+        small change of one block''s density at the threshold flips it; one block of the coarsest grid for every
+        case, as a tolerance is per column'
+    macro-micro.saturated_area_micro@12:
+      abs: 36.0
+      rel: 0
+      why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+        small change of one block''s density at the threshold flips it; one block of the coarsest grid for every
+        case, as a tolerance is per column'
+    macro-micro.w2@12:
+      abs: 1.0e-09
+      rel: 0.02
+      why: 'measured between two machines (an AMD EPYC, an Intel Xeon; the same commit): the grains'' contact solver
+        stops at its tolerance after a number of iterations that round-off decides, and two answers within the tolerance
+        part; W2 to the grains moved by up to 0.70 % (LP cases: their own tolerance)'
+    macro-micro.w2_max:
+      abs: 1.0e-09
+      rel: 0.02
+      why: 'across machines (see macro-micro.w2@12): as macro-micro.w2@12'
+    macro-micro.kinetic_energy_micro@12:
+      abs: 1.0e-09
+      rel: 0.01
+      why: 'across machines (see macro-micro.w2@12): the grains'' energy moved by 0.20 %'
+  h0.6/macro/*:
+    default:
+      abs: 1.0e-09
+      rel: 0.0001
+      why: 'measured between two machines (the same commit): round-off carried on to 2.3e-6 relative in the momentum
+        drift and 1.9e-5 in the kinetic energy at h = 0.6'
+    macro-micro.w2@12:
+      abs: 1.0e-09
+      rel: 0.02
+      why: 'measured between two machines (an AMD EPYC, an Intel Xeon; the same commit): the grains'' contact solver
+        stops at its tolerance after a number of iterations that round-off decides, and two answers within the tolerance
+        part; W2 to the grains moved by up to 0.70 % (LP cases: their own tolerance)'
+    macro-micro.w2_max:
+      abs: 1.0e-09
+      rel: 0.02
+      why: 'across machines (see macro-micro.w2@12): as macro-micro.w2@12'
+    macro-micro.l1@12:
+      abs: 1.0e-09
+      rel: 0.05
+      why: 'across machines (see macro-micro.w2@12): L1 to the grains moved by up to 1.65 % (averaged, h = 0.6)'
+    macro-micro.l1_max:
+      abs: 1.0e-09
+      rel: 0.05
+      why: 'across machines (see macro-micro.w2@12): as macro-micro.l1@12'
+    macro-micro.kinetic_energy_micro@12:
+      abs: 1.0e-09
+      rel: 0.01
+      why: 'across machines (see macro-micro.w2@12): the grains'' energy moved by 0.20 %'
+    macro-micro.outputs:
+      abs: 0
+      rel: 0
+      why: 'a count (of outputs): it must not change'
+    dust.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
+    striping.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
+    macro-micro.saturated_area_macro@12:
+      abs: 36.0
+      rel: 0
+      why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+        small change of one block''s density at the threshold flips it; one block of the coarsest grid for every
+        case, as a tolerance is per column'
+    macro-micro.saturated_area_micro@12:
+      abs: 36.0
+      rel: 0
+      why: 'a count of 5 x 5 blocks (36 each at h = 1.2, 2.25 at h = 0.3) with density at least 0.9: an arbitrarily
+        small change of one block''s density at the threshold flips it; one block of the coarsest grid for every
+        case, as a tolerance is per column'
 cases:
   h1.2/macro/paper:
-    macro-micro.l1_max: 105.38149862518883
-    macro-micro.w2_max: 2.771777361207459
-    macro-micro.l1@12: 105.38149862518883
-    macro-micro.w2@12: 2.771777361207459
-    macro-micro.kinetic_energy_macro@12: 119.99411456968643
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 105.56277403172675
+    macro-micro.w2_max: 2.7732539136865366
+    macro-micro.l1@12: 105.56277403172675
+    macro-micro.w2@12: 2.7732539136865366
+    macro-micro.kinetic_energy_macro@12: 119.99411456968647
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.03180589877895107
+    macro-micro.com_velocity_gap_max: 0.03180589877895118
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 5.01059691356714e-15
-    conservation.momentum_drift: 0.04566893214223455
+    conservation.mass_drift: 4.871413665968052e-15
+    conservation.momentum_drift: 0.045668932142262975
     dust.max: 0.0
     dust.walls: 4.884981308350689e-15
     dust.first_t: -1.0
-    striping.max: 0.0789414538313878
+    striping.max: 0.07894145383138748
     striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 119.99411456968643
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 119.99411456968647
     dust.max_speed: 1.0000000000000022
   h1.2/macro/averaged:
-    macro-micro.l1_max: 115.30852726310943
-    macro-micro.w2_max: 2.9980087498179078
-    macro-micro.l1@12: 113.82891205856642
-    macro-micro.w2@12: 2.9980087498179078
-    macro-micro.kinetic_energy_macro@12: 114.61956843860476
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 115.09949930779499
+    macro-micro.w2_max: 2.9907863122632303
+    macro-micro.l1@12: 113.8021771108655
+    macro-micro.w2@12: 2.9907863122632303
+    macro-micro.kinetic_energy_macro@12: 114.61956843860473
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.03180589877895107
+    macro-micro.com_velocity_gap_max: 0.03180589877895118
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.288963408765314e-15
     conservation.momentum_drift: 0.2915181650661225
     dust.max: 0.0
     dust.walls: 4.9960036108132044e-15
     dust.first_t: -1.0
-    striping.max: 0.021780193561361644
+    striping.max: 0.021780193561361672
     striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 114.61956843860476
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 114.61956843860473
     dust.max_speed: 1.0000000000000022
   h1.2/macro/subcell:
-    macro-micro.l1_max: 151.35308764276417
-    macro-micro.w2_max: 3.678258440783347
-    macro-micro.l1@12: 147.14323194377755
-    macro-micro.w2@12: 3.678258440783347
-    macro-micro.kinetic_energy_macro@12: 143.65922111760045
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 151.1428773706249
+    macro-micro.w2_max: 3.671227888619762
+    macro-micro.l1@12: 147.09416080310996
+    macro-micro.w2@12: 3.671227888619762
+    macro-micro.kinetic_energy_macro@12: 143.65922111760057
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.03180589877895107
+    macro-micro.com_velocity_gap_max: 0.03180589877895118
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.01059691356714e-15
-    conservation.momentum_drift: 7.477126654924291
+    conservation.momentum_drift: 7.477126654924348
     dust.max: 0.0
-    dust.walls: 4.9960036108132044e-15
+    dust.walls: 4.884981308350689e-15
     dust.first_t: -1.0
-    striping.max: 0.02216982790091205
+    striping.max: 0.022169827900912056
     striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 143.65922111760045
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 143.65922111760057
     dust.max_speed: 1.0000000000000022
   h1.2/macro/4-neighbours:
-    macro-micro.l1_max: 129.4362995247532
-    macro-micro.w2_max: 3.111833546182184
-    macro-micro.l1@12: 129.4362995247532
-    macro-micro.w2@12: 3.111833546182184
-    macro-micro.kinetic_energy_macro@12: 120.02720492754642
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 129.85430581155038
+    macro-micro.w2_max: 3.1123307305702848
+    macro-micro.l1@12: 129.85430581155038
+    macro-micro.w2@12: 3.1123307305702848
+    macro-micro.kinetic_energy_macro@12: 120.0272049275441
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.03180589877895107
+    macro-micro.com_velocity_gap_max: 0.03180589877895118
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.01059691356714e-15
-    conservation.momentum_drift: 0.06339116752337759
+    conservation.momentum_drift: 0.06339116752343443
     dust.max: 0.0
-    dust.walls: 4.884981308350689e-15
+    dust.walls: 4.9960036108132044e-15
     dust.first_t: -1.0
-    striping.max: 0.08088283685221358
+    striping.max: 0.08088283685221256
     striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 120.02720492754642
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 120.0272049275441
     dust.max_speed: 1.0000000000000022
   h1.2/macro/com:
-    macro-micro.l1_max: 105.3219892850864
-    macro-micro.w2_max: 2.7711616819723957
-    macro-micro.l1@12: 105.3219892850864
-    macro-micro.w2@12: 2.7711616819723957
-    macro-micro.kinetic_energy_macro@12: 119.94919559515832
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 105.50326469162457
+    macro-micro.w2_max: 2.7726385623278715
+    macro-micro.l1@12: 105.50326469162457
+    macro-micro.w2@12: 2.7726385623278715
+    macro-micro.kinetic_energy_macro@12: 119.94919559515836
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.03180589877895107
-    macro-micro.outputs: 101.0
-    conservation.mass_drift: 5.01059691356714e-15
-    conservation.momentum_drift: 1.719513440773257e-11
-    dust.max: 0.0
-    dust.walls: 4.9960036108132044e-15
-    dust.first_t: -1.0
-    striping.max: 0.07892566284871427
-    striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 119.94919559515832
-    dust.max_speed: 1.0000000000000022
-  h1.2/macro/com-averaged:
-    macro-micro.l1_max: 115.05829222614008
-    macro-micro.w2_max: 2.994607000610264
-    macro-micro.l1@12: 113.7827330813639
-    macro-micro.w2@12: 2.994607000610264
-    macro-micro.kinetic_energy_macro@12: 114.32274293863016
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 0.0
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.03180589877895107
-    macro-micro.outputs: 101.0
-    conservation.mass_drift: 5.288963408765314e-15
-    conservation.momentum_drift: 1.733724275918048e-11
-    dust.max: 0.0
-    dust.walls: 4.9960036108132044e-15
-    dust.first_t: -1.0
-    striping.max: 0.02180792055740225
-    striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 114.32274293863016
-    dust.max_speed: 1.0000000000000022
-  h1.2/macro/com-subcell:
-    macro-micro.l1_max: 146.9740851433899
-    macro-micro.w2_max: 3.610280200342182
-    macro-micro.l1@12: 145.16652200914893
-    macro-micro.w2@12: 3.610280200342182
-    macro-micro.kinetic_energy_macro@12: 132.45508125998686
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 0.0
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.03180589877895107
+    macro-micro.com_velocity_gap_max: 0.03180589877895118
     macro-micro.outputs: 101.0
     conservation.mass_drift: 4.871413665968052e-15
-    conservation.momentum_drift: 2.249843606044277e-11
+    conservation.momentum_drift: 1.719513445975707e-11
     dust.max: 0.0
     dust.walls: 4.884981308350689e-15
     dust.first_t: -1.0
-    striping.max: 0.022329544759523322
+    striping.max: 0.07892566284871448
     striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 132.45508125998686
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 119.94919559515836
+    dust.max_speed: 1.0000000000000022
+  h1.2/macro/com-averaged:
+    macro-micro.l1_max: 114.84926427082567
+    macro-micro.w2_max: 2.987376338819792
+    macro-micro.l1@12: 113.75599813366307
+    macro-micro.w2@12: 2.987376338819792
+    macro-micro.kinetic_energy_macro@12: 114.32274293863018
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.03180589877895118
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.288963408765314e-15
+    conservation.momentum_drift: 1.7280402530763015e-11
+    dust.max: 0.0
+    dust.walls: 5.329070518200751e-15
+    dust.first_t: -1.0
+    striping.max: 0.021807920557402393
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 114.32274293863018
+    dust.max_speed: 1.0000000000000022
+  h1.2/macro/com-subcell:
+    macro-micro.l1_max: 146.8794973116531
+    macro-micro.w2_max: 3.603117008642425
+    macro-micro.l1@12: 144.9066052145478
+    macro-micro.w2@12: 3.603117008642425
+    macro-micro.kinetic_energy_macro@12: 132.45508125998697
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.03180589877895118
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 5.01059691356714e-15
+    conservation.momentum_drift: 2.2433095816982335e-11
+    dust.max: 0.0
+    dust.walls: 4.884981308350689e-15
+    dust.first_t: -1.0
+    striping.max: 0.02232954475952332
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 132.45508125998697
     dust.max_speed: 1.0000000000000022
   h1.2/macro/com-averaged+ld:
-    macro-micro.l1_max: 78.22830245540266
-    macro-micro.w2_max: 2.2793311961275395
-    macro-micro.l1@12: 77.9974875511853
-    macro-micro.w2@12: 2.2793311961275395
-    macro-micro.kinetic_energy_macro@12: 88.58970772173475
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 78.09163611655308
+    macro-micro.w2_max: 2.2837446417553235
+    macro-micro.l1@12: 78.09163611655308
+    macro-micro.w2@12: 2.2837446417553235
+    macro-micro.kinetic_energy_macro@12: 88.58970772167383
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.008506453473644537
+    macro-micro.com_velocity_gap_max: 0.008506453473644496
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 3.062031447179919e-15
-    conservation.momentum_drift: 4.462208502131777e-12
+    conservation.mass_drift: 3.3403979423780934e-15
+    conservation.momentum_drift: 4.4622091800933094e-12
     dust.max: 0.0
-    dust.walls: 3.1086244689504383e-15
+    dust.walls: 3.3306690738754696e-15
     dust.first_t: -1.0
-    striping.max: 0.06097375677584014
+    striping.max: 0.06097375677605884
     striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 88.58970772173475
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 88.58970772167383
     dust.max_speed: 1.0000000000000004
   h1.2/macro/com-subcell+ld:
-    macro-micro.l1_max: 135.98555714225904
-    macro-micro.w2_max: 3.340523961924206
-    macro-micro.l1@12: 134.4423335443447
-    macro-micro.w2@12: 3.340523961924206
+    macro-micro.l1_max: 135.68627677325827
+    macro-micro.w2_max: 3.3354091345805483
+    macro-micro.l1@12: 134.80481158566295
+    macro-micro.w2@12: 3.3354091345805483
     macro-micro.kinetic_energy_macro@12: 110.2781032854398
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.008506453473644537
+    macro-micro.com_velocity_gap_max: 0.008506453473644496
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 3.062031447179919e-15
-    conservation.momentum_drift: 2.3190601171761303e-10
+    conservation.mass_drift: 2.9228481995808317e-15
+    conservation.momentum_drift: 2.319076964496448e-10
     dust.max: 0.0
     dust.walls: 2.886579864025407e-15
     dust.first_t: -1.0
-    striping.max: 0.01811036935089024
+    striping.max: 0.018110369350890478
     striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
+    kinetic-energy.initial: 785.3981633974488
     kinetic-energy.final: 110.2781032854398
     dust.max_speed: 1.0000000000000004
   h1.2/macro/neighbour-lp:
-    macro-micro.l1_max: 156.65079874557324
-    macro-micro.w2_max: 3.4893826250155424
-    macro-micro.l1@12: 156.65079874557324
-    macro-micro.w2@12: 3.4893826250155424
-    macro-micro.kinetic_energy_macro@12: 172.29650741131448
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 156.82847034099183
+    macro-micro.w2_max: 3.488619843493573
+    macro-micro.l1@12: 156.82847034099183
+    macro-micro.w2@12: 3.488619843493573
+    macro-micro.kinetic_energy_macro@12: 172.29650741130138
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.06224213014259855
+    macro-micro.com_velocity_gap_max: 0.06224213014257124
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.288963408765314e-15
-    conservation.momentum_drift: 26.076793548322964
+    conservation.momentum_drift: 26.076793548313272
     dust.max: 5.958866855448937e-05
     dust.walls: 5.329070518200751e-15
     dust.first_t: 11.16
-    striping.max: 0.04751376896811186
+    striping.max: 0.047513768968111436
     striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 172.29650741131448
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 172.29650741130138
     dust.max_speed: 1.8565948426346932
   h1.2/macro/lp-averaged:
-    macro-micro.l1_max: 187.42161879178457
-    macro-micro.w2_max: 3.999451338611952
-    macro-micro.l1@12: 187.42161879178457
-    macro-micro.w2@12: 3.999451338611952
-    macro-micro.kinetic_energy_macro@12: 204.55105489259574
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 187.4994141354852
+    macro-micro.w2_max: 3.994040186534734
+    macro-micro.l1@12: 187.4994141354852
+    macro-micro.w2@12: 3.994040186534734
+    macro-micro.kinetic_energy_macro@12: 204.55105335345982
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.14256970422279042
+    macro-micro.com_velocity_gap_max: 0.1425698067126731
     macro-micro.outputs: 101.0
     conservation.mass_drift: 5.706513151562576e-15
-    conservation.momentum_drift: 59.40524594941693
+    conservation.momentum_drift: 59.40528075412125
     dust.max: 0.0
     dust.walls: 5.662137425588298e-15
     dust.first_t: -1.0
-    striping.max: 0.028475806962221246
+    striping.max: 0.028475856183157608
     striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 204.55105489259574
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 204.55105335345982
     dust.max_speed: 1.0000000000000022
   h1.2/macro/exact-ot:
-    macro-micro.l1_max: 190.76909614022208
-    macro-micro.w2_max: 3.7749841169102525
-    macro-micro.l1@12: 190.76909614022208
-    macro-micro.w2@12: 3.7749841169102525
-    macro-micro.kinetic_energy_macro@12: 197.21588790517362
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 196.9797943571907
+    macro-micro.w2_max: 3.9770601495744544
+    macro-micro.l1@12: 196.9797943571907
+    macro-micro.w2@12: 3.9770601495744544
+    macro-micro.kinetic_energy_macro@12: 214.17618454521642
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.1344820046590186
-    macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.680795884756187e-15
-    conservation.momentum_drift: 60.43985560858226
-    dust.max: 0.0
-    dust.walls: 6.661338147750939e-15
-    dust.first_t: -1.0
-    striping.max: 0.05254515048089261
-    striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 197.21588790517362
-    dust.max_speed: 1.0447474257622953
-  h1.2/macro/exact-ot-averaged:
-    macro-micro.l1_max: 159.75687701226468
-    macro-micro.w2_max: 3.4333442638293525
-    macro-micro.l1@12: 159.75687701226468
-    macro-micro.w2@12: 3.4333442638293525
-    macro-micro.kinetic_energy_macro@12: 105.2001732736617
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 0.0
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.06839635135867017
+    macro-micro.com_velocity_gap_max: 0.12021588020200086
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.541612637157099e-15
-    conservation.momentum_drift: 29.200822981513596
+    conservation.momentum_drift: 56.589966165316326
     dust.max: 0.0
-    dust.walls: 6.217248937900877e-15
+    dust.walls: 6.5503158452884236e-15
     dust.first_t: -1.0
-    striping.max: 0.03459047449619596
+    striping.max: 0.056756367574843855
     striping.first_t: 0.0
-    kinetic-energy.initial: 785.398163397449
-    kinetic-energy.final: 105.2001732736617
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 214.17618454521642
+    dust.max_speed: 1.3988811633740197
+  h1.2/macro/exact-ot-averaged:
+    macro-micro.l1_max: 225.8356877480761
+    macro-micro.w2_max: 5.429367969931876
+    macro-micro.l1@12: 225.8356877480761
+    macro-micro.w2@12: 5.429367969931876
+    macro-micro.kinetic_energy_macro@12: 13.940751156422236
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.5363046652312703
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 9.742827331936105e-15
+    conservation.momentum_drift: 121.25204260034958
+    dust.max: 0.0
+    dust.walls: 9.769962616701378e-15
+    dust.first_t: -1.0
+    striping.max: 0.0623405642590482
+    striping.first_t: 0.0
+    kinetic-energy.initial: 785.3981633974488
+    kinetic-energy.final: 13.940751156422236
     dust.max_speed: 1.0000000000000022
   h1.2/micro/paper:
     conservation.mass_drift: 1.3918324759908727e-15
-    conservation.momentum_drift: 1.4211583113860878e-12
+    conservation.momentum_drift: 1.4495447171662765e-12
     dust.max: 0.0
     dust.walls: 0.0
     dust.first_t: -1.0
     striping.max: 0.15542674858253736
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974441
-    kinetic-energy.final: 96.5019989345652
+    kinetic-energy.final: 96.38432564845695
     dust.max_speed: 1.0000000000000002
   h0.6/macro/paper:
-    macro-micro.l1_max: 115.95019984038976
-    macro-micro.w2_max: 1.6234739708901604
-    macro-micro.l1@12: 115.95019984038976
-    macro-micro.w2@12: 1.6234739708901604
-    macro-micro.kinetic_energy_macro@12: 102.47644656585238
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 116.07584299385294
+    macro-micro.w2_max: 1.626717960297997
+    macro-micro.l1@12: 116.07584299385294
+    macro-micro.w2@12: 1.626717960297997
+    macro-micro.kinetic_energy_macro@12: 102.47644136801748
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.019168673115868062
+    macro-micro.com_velocity_gap_max: 0.019168673115868007
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.402429389590534e-15
-    conservation.momentum_drift: 0.3339182079778233
+    conservation.mass_drift: 6.541612637190328e-15
+    conservation.momentum_drift: 0.3339182550562798
     dust.max: 0.0
-    dust.walls: 6.439293542825908e-15
+    dust.walls: 6.5503158452884236e-15
     dust.first_t: -1.0
-    striping.max: 0.006227037504328818
+    striping.max: 0.006227031136022589
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 102.47644656585238
-    dust.max_speed: 1.0000000000000018
+    kinetic-energy.final: 102.47644136801748
+    dust.max_speed: 1.0000000000000029
   h0.6/macro/averaged:
-    macro-micro.l1_max: 108.19894207821443
-    macro-micro.w2_max: 1.5318980375211724
-    macro-micro.l1@12: 108.19894207821443
-    macro-micro.w2@12: 1.5318980375211724
-    macro-micro.kinetic_energy_macro@12: 101.6404419017383
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 109.97935287056508
+    macro-micro.w2_max: 1.5389870852160945
+    macro-micro.l1@12: 109.97935287056508
+    macro-micro.w2@12: 1.5389870852160945
+    macro-micro.kinetic_energy_macro@12: 101.64044190110573
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 45.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.0191670968812776
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.541612637190328e-15
-    conservation.momentum_drift: 1.0983917026132417
+    conservation.momentum_drift: 1.0983917027367909
     dust.max: 0.0
     dust.walls: 6.5503158452884236e-15
     dust.first_t: -1.0
-    striping.max: 0.0066297960102087794
+    striping.max: 0.006629796016939948
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 101.6404419017383
-    dust.max_speed: 1.0000000000000018
+    kinetic-energy.final: 101.64044190110573
+    dust.max_speed: 1.0000000000000029
   h0.6/macro/subcell:
-    macro-micro.l1_max: 216.3454840266079
-    macro-micro.w2_max: 2.760263642808729
-    macro-micro.l1@12: 216.3454840266079
-    macro-micro.w2@12: 2.760263642808729
-    macro-micro.kinetic_energy_macro@12: 161.91201769219947
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 216.96579201794583
+    macro-micro.w2_max: 2.7585786811248516
+    macro-micro.l1@12: 216.96579201794583
+    macro-micro.w2@12: 2.7585786811248516
+    macro-micro.kinetic_energy_macro@12: 161.91201769219987
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.0757778038189228
+    macro-micro.com_velocity_gap_max: 0.07577780381892346
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.819979132389917e-15
-    conservation.momentum_drift: 31.04721108168468
+    conservation.mass_drift: 6.9591623799897105e-15
+    conservation.momentum_drift: 31.047211081684935
     dust.max: 0.0
     dust.walls: 6.772360450213455e-15
     dust.first_t: -1.0
-    striping.max: 0.004099500466740384
+    striping.max: 0.004099500466740405
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 161.91201769219947
-    dust.max_speed: 1.0000000000000018
+    kinetic-energy.final: 161.91201769219987
+    dust.max_speed: 1.0000000000000029
   h0.6/macro/4-neighbours:
-    macro-micro.l1_max: 135.91551732249332
-    macro-micro.w2_max: 1.8083021614882968
-    macro-micro.l1@12: 135.91551732249332
-    macro-micro.w2@12: 1.8083021614882968
-    macro-micro.kinetic_energy_macro@12: 112.88653722626397
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 36.0
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.019168673115868284
-    macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.541612637190328e-15
-    conservation.momentum_drift: 0.6211039480199646
-    dust.max: 1.7614803308408194e-05
-    dust.walls: 6.439293542825908e-15
-    dust.first_t: 8.16
-    striping.max: 0.026187873737199475
-    striping.first_t: 0.24
-    kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 112.88653722626397
-    dust.max_speed: 2.009159712460595
-  h0.6/macro/com:
-    macro-micro.l1_max: 115.09832044267867
-    macro-micro.w2_max: 1.6162108318062922
-    macro-micro.l1@12: 115.09832044267867
-    macro-micro.w2@12: 1.6162108318062922
-    macro-micro.kinetic_energy_macro@12: 101.93084952177752
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 9.0
-    macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.019168673115868062
-    macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.402429389590534e-15
-    conservation.momentum_drift: 2.0293146744064385e-11
-    dust.max: 0.0
-    dust.walls: 6.439293542825908e-15
-    dust.first_t: -1.0
-    striping.max: 0.00505008238645926
-    striping.first_t: 0.24
-    kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 101.93084952177752
-    dust.max_speed: 1.0000000000000018
-  h0.6/macro/com-averaged:
-    macro-micro.l1_max: 107.31585468877472
-    macro-micro.w2_max: 1.5162690071665503
-    macro-micro.l1@12: 107.31585468877472
-    macro-micro.w2@12: 1.5162690071665503
-    macro-micro.kinetic_energy_macro@12: 100.5839535684463
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 136.5490955774559
+    macro-micro.w2_max: 1.8134394405606027
+    macro-micro.l1@12: 136.5490955774559
+    macro-micro.w2@12: 1.8134394405606027
+    macro-micro.kinetic_energy_macro@12: 112.88486829832112
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 36.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.01916867311586823
     macro-micro.outputs: 101.0
     conservation.mass_drift: 6.541612637190328e-15
-    conservation.momentum_drift: 2.1032074992641747e-11
-    dust.max: 0.0
+    conservation.momentum_drift: 0.6211025494488355
+    dust.max: 1.7614958148040673e-05
     dust.walls: 6.5503158452884236e-15
-    dust.first_t: -1.0
-    striping.max: 0.005956005100253154
+    dust.first_t: 8.16
+    striping.max: 0.02618787373724244
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 100.5839535684463
-    dust.max_speed: 1.0000000000000018
-  h0.6/macro/com-subcell:
-    macro-micro.l1_max: 192.1879226303863
-    macro-micro.w2_max: 2.443946564596487
-    macro-micro.l1@12: 192.1879226303863
-    macro-micro.w2@12: 2.443946564596487
-    macro-micro.kinetic_energy_macro@12: 120.8041582481703
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 36.0
+    kinetic-energy.final: 112.88486829832112
+    dust.max_speed: 2.009159712462115
+  h0.6/macro/com:
+    macro-micro.l1_max: 115.1132119307926
+    macro-micro.w2_max: 1.6193918594753376
+    macro-micro.l1@12: 115.1132119307926
+    macro-micro.w2@12: 1.6193918594753376
+    macro-micro.kinetic_energy_macro@12: 101.9289354850682
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.019168673115868118
+    macro-micro.com_velocity_gap_max: 0.019168673115868173
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.819979132389917e-15
-    conservation.momentum_drift: 5.447134088909218e-11
+    conservation.mass_drift: 6.541612637190328e-15
+    conservation.momentum_drift: 2.0349948710496704e-11
     dust.max: 0.0
     dust.walls: 6.439293542825908e-15
     dust.first_t: -1.0
-    striping.max: 0.0033978633789396133
+    striping.max: 0.005050082384728404
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 120.8041582481703
-    dust.max_speed: 1.0000000000000018
+    kinetic-energy.final: 101.9289354850682
+    dust.max_speed: 1.0000000000000029
+  h0.6/macro/com-averaged:
+    macro-micro.l1_max: 109.01453622712862
+    macro-micro.w2_max: 1.5249173274015673
+    macro-micro.l1@12: 109.01453622712862
+    macro-micro.w2@12: 1.5249173274015673
+    macro-micro.kinetic_energy_macro@12: 100.58395356791642
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 36.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.019168673115868173
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.541612637190328e-15
+    conservation.momentum_drift: 2.094680057081021e-11
+    dust.max: 0.0
+    dust.walls: 6.5503158452884236e-15
+    dust.first_t: -1.0
+    striping.max: 0.005956005104338745
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 100.58395356791642
+    dust.max_speed: 1.0000000000000029
+  h0.6/macro/com-subcell:
+    macro-micro.l1_max: 192.61842041878958
+    macro-micro.w2_max: 2.4379837573792242
+    macro-micro.l1@12: 192.61842041878958
+    macro-micro.w2@12: 2.4379837573792242
+    macro-micro.kinetic_energy_macro@12: 120.80415824817025
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 36.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.019168673115868062
+    macro-micro.outputs: 101.0
+    conservation.mass_drift: 6.541612637190328e-15
+    conservation.momentum_drift: 5.4498160267175263e-11
+    dust.max: 0.0
+    dust.walls: 6.5503158452884236e-15
+    dust.first_t: -1.0
+    striping.max: 0.0033978633789395977
+    striping.first_t: 0.24
+    kinetic-energy.initial: 785.3981632937264
+    kinetic-energy.final: 120.80415824817025
+    dust.max_speed: 1.0000000000000029
   h0.6/macro/com-averaged+ld:
-    macro-micro.l1_max: 110.68962195334026
-    macro-micro.w2_max: 1.4442903257919861
-    macro-micro.l1@12: 110.68962195334026
-    macro-micro.w2@12: 1.4442903257919861
-    macro-micro.kinetic_energy_macro@12: 91.84301680935263
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 112.35920578516615
+    macro-micro.w2_max: 1.452430843945737
+    macro-micro.l1@12: 112.35920578516615
+    macro-micro.w2@12: 1.452430843945737
+    macro-micro.kinetic_energy_macro@12: 91.84301681750728
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 72.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.010904679003408413
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 1.3918324759979421e-15
-    conservation.momentum_drift: 1.1368760823706886e-12
+    conservation.mass_drift: 1.5310157235977364e-15
+    conservation.momentum_drift: 1.0231912796184518e-12
     dust.max: 0.0
-    dust.walls: 1.4432899320127035e-15
+    dust.walls: 1.5543122344752192e-15
     dust.first_t: -1.0
-    striping.max: 0.00798638324594184
+    striping.max: 0.007986383214128595
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 91.84301680935263
+    kinetic-energy.final: 91.84301681750728
     dust.max_speed: 1.0000000000000002
   h0.6/macro/com-subcell+ld:
-    macro-micro.l1_max: 186.0590220151194
-    macro-micro.w2_max: 2.196550993818182
-    macro-micro.l1@12: 186.0590220151194
-    macro-micro.w2@12: 2.196550993818182
-    macro-micro.kinetic_energy_macro@12: 108.43121044367128
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 186.92711078083033
+    macro-micro.w2_max: 2.195028498831575
+    macro-micro.l1@12: 186.92711078083033
+    macro-micro.w2@12: 2.195028498831575
+    macro-micro.kinetic_energy_macro@12: 108.43121044367139
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 45.0
     macro-micro.saturated_area_micro@12: 0.0
     macro-micro.com_velocity_gap_max: 0.010904679003408413
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 1.1134659807983537e-15
-    conservation.momentum_drift: 3.581537728769702e-11
+    conservation.mass_drift: 1.3918324759979421e-15
+    conservation.momentum_drift: 3.576538488909598e-11
     dust.max: 0.0
-    dust.walls: 1.1102230246251565e-15
+    dust.walls: 1.4432899320127035e-15
     dust.first_t: -1.0
-    striping.max: 0.005891430331510433
+    striping.max: 0.005891430331510656
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 108.43121044367128
+    kinetic-energy.final: 108.43121044367139
     dust.max_speed: 1.0000000000000002
   h0.6/macro/neighbour-lp:
-    macro-micro.l1_max: 291.4216095740782
-    macro-micro.w2_max: 4.611597909238208
-    macro-micro.l1@12: 291.4216095740782
-    macro-micro.w2@12: 4.611597909238208
-    macro-micro.kinetic_energy_macro@12: 299.92362497102033
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 290.27600574494795
+    macro-micro.w2_max: 4.588309618382894
+    macro-micro.l1@12: 290.27600574494795
+    macro-micro.w2@12: 4.588309618382894
+    macro-micro.kinetic_energy_macro@12: 295.81112117862807
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.3449838230727884
+    macro-micro.com_velocity_gap_max: 0.3449760596508486
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 5.936967205637398e-10
-    conservation.momentum_drift: 141.14786449404042
+    conservation.mass_drift: 1.419385038591225e-08
+    conservation.momentum_drift: 141.09281287757625
     dust.max: 0.0
-    dust.walls: 5.936967584219133e-10
+    dust.walls: 1.4193850428334542e-08
     dust.first_t: -1.0
-    striping.max: 0.029149910060139398
+    striping.max: 0.030003015419917043
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 299.92362497102033
-    dust.max_speed: 1.058028666840631
+    kinetic-energy.final: 295.81112117862807
+    dust.max_speed: 1.0000000000000029
   h0.6/macro/lp-averaged:
-    macro-micro.l1_max: 375.69904389929934
-    macro-micro.w2_max: 7.253362436561674
-    macro-micro.l1@12: 375.69904389929934
-    macro-micro.w2@12: 7.253362436561674
-    macro-micro.kinetic_energy_macro@12: 550.4246459043179
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 376.19751781921445
+    macro-micro.w2_max: 7.089765723959206
+    macro-micro.l1@12: 376.19751781921445
+    macro-micro.w2@12: 7.089765723959206
+    macro-micro.kinetic_energy_macro@12: 528.2039085613578
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 9.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.6346685543630693
+    macro-micro.com_velocity_gap_max: 0.6130228175881134
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 1.2412913186610143e-08
-    conservation.momentum_drift: 268.3599212220548
+    conservation.mass_drift: 2.1920319710359304e-08
+    conservation.momentum_drift: 257.327012477893
     dust.max: 0.0
-    dust.walls: 1.2412913141801596e-08
+    dust.walls: 2.1920319670520882e-08
     dust.first_t: -1.0
-    striping.max: 0.015084977784318663
+    striping.max: 0.01726686739925463
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 550.4246459043179
-    dust.max_speed: 1.0000000000000018
+    kinetic-energy.final: 528.2039085613578
+    dust.max_speed: 1.0000000000000029
   h0.6/macro/exact-ot:
-    macro-micro.l1_max: 376.7136785668562
-    macro-micro.w2_max: 6.069806579091915
-    macro-micro.l1@12: 376.7136785668562
-    macro-micro.w2@12: 6.069806579091915
-    macro-micro.kinetic_energy_macro@12: 439.87266663777484
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 345.78585214983946
+    macro-micro.w2_max: 7.140829898492758
+    macro-micro.l1@12: 345.78585214983946
+    macro-micro.w2@12: 7.140829898492758
+    macro-micro.kinetic_energy_macro@12: 575.6229063589318
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.5680274130979313
+    macro-micro.com_velocity_gap_max: 0.5433591143825969
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 0.0046591001031288225
-    conservation.momentum_drift: 242.7482921020903
-    dust.max: 2.0887228234947853e-05
-    dust.walls: 0.004659100103128866
-    dust.first_t: 5.04
-    striping.max: 0.035673442923985846
+    conservation.mass_drift: 7.482177197309973e-07
+    conservation.momentum_drift: 243.43039449782785
+    dust.max: 5.997111025948328e-05
+    dust.walls: 7.482177197815076e-07
+    dust.first_t: 5.88
+    striping.max: 0.035433965210151956
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 439.87266663777484
-    dust.max_speed: 2.046536738473678
+    kinetic-energy.final: 575.6229063589318
+    dust.max_speed: 1.6711992834611027
   h0.6/macro/exact-ot-averaged:
-    macro-micro.l1_max: 221.0297916405757
-    macro-micro.w2_max: 3.107119201674156
-    macro-micro.l1@12: 221.0297916405757
-    macro-micro.w2@12: 3.107119201674156
-    macro-micro.kinetic_energy_macro@12: 194.17835578911837
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 18.0
+    macro-micro.l1_max: 269.05482760807416
+    macro-micro.w2_max: 6.192334007695126
+    macro-micro.l1@12: 269.05482760807416
+    macro-micro.w2@12: 6.192334007695126
+    macro-micro.kinetic_energy_macro@12: 4.259136028456593
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 0.0
     macro-micro.saturated_area_micro@12: 0.0
-    macro-micro.com_velocity_gap_max: 0.12534697311781418
+    macro-micro.com_velocity_gap_max: 0.3801398198870266
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.1240628943909456e-15
-    conservation.momentum_drift: 51.452470839072156
+    conservation.mass_drift: 1.7676272445173866e-14
+    conservation.momentum_drift: 139.26469193986517
     dust.max: 0.0
-    dust.walls: 6.106226635438361e-15
+    dust.walls: 1.765254609153999e-14
     dust.first_t: -1.0
-    striping.max: 0.03197446806563133
+    striping.max: 0.03018456493476763
     striping.first_t: 0.24
     kinetic-energy.initial: 785.3981632937264
-    kinetic-energy.final: 194.17835578911837
-    dust.max_speed: 1.0000000000000018
+    kinetic-energy.final: 4.259136028456593
+    dust.max_speed: 1.0000000000000029
   h0.6/micro/paper:
     conservation.mass_drift: 1.252649228391784e-15
-    conservation.momentum_drift: 1.136925041725961e-12
+    conservation.momentum_drift: 1.1369226727991041e-12
     dust.max: 0.0
     dust.walls: 0.0
     dust.first_t: -1.0
     striping.max: 0.3127399407358867
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974456
-    kinetic-energy.final: 97.68964772589148
+    kinetic-energy.final: 97.52218516429367
     dust.max_speed: 1.0
   h0.3/macro/paper:
-    macro-micro.l1_max: 130.740291928416
-    macro-micro.w2_max: 1.0333586601420808
-    macro-micro.l1@12: 130.740291928416
-    macro-micro.w2@12: 1.0333586601420808
-    macro-micro.kinetic_energy_macro@12: 100.83665101824441
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 132.31198093173057
+    macro-micro.w2_max: 1.0367542449057328
+    macro-micro.l1@12: 132.31198093173057
+    macro-micro.w2@12: 1.0367542449057328
+    macro-micro.kinetic_energy_macro@12: 100.85359444647017
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 92.25
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.013051085242908878
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013051085242908766
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.9591623799543625e-15
-    conservation.momentum_drift: 0.7247132632480158
-    dust.max: 2.0781184529459677e-06
-    dust.walls: 6.994405055138486e-15
+    conservation.mass_drift: 7.237528875152536e-15
+    conservation.momentum_drift: 0.7255827117106912
+    dust.max: 2.077815685523505e-06
+    dust.walls: 7.216449660063518e-15
     dust.first_t: 8.04
-    striping.max: 0.006796272198277518
+    striping.max: 0.00688924319000762
     striping.first_t: 1.2
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 100.83665101824441
-    dust.max_speed: 2.1535152270022095
+    kinetic-energy.final: 100.85359444647017
+    dust.max_speed: 2.153564257307179
   h0.3/macro/averaged:
-    macro-micro.l1_max: 124.14549181083457
-    macro-micro.w2_max: 0.9888215512629719
-    macro-micro.l1@12: 123.63902991410299
-    macro-micro.w2@12: 0.9888215512629719
-    macro-micro.kinetic_energy_macro@12: 99.90542508665433
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 124.78512237939009
+    macro-micro.w2_max: 0.9939351438720577
+    macro-micro.l1@12: 124.7100237691156
+    macro-micro.w2@12: 0.9939351438720577
+    macro-micro.kinetic_energy_macro@12: 99.90542502614983
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 92.25
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.013425567793770465
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013425567793770243
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.9591623799543625e-15
-    conservation.momentum_drift: 1.9305928376253938
+    conservation.mass_drift: 7.237528875152536e-15
+    conservation.momentum_drift: 1.930592844070233
     dust.max: 0.0
-    dust.walls: 6.994405055138486e-15
+    dust.walls: 7.216449660063518e-15
     dust.first_t: -1.0
-    striping.max: 0.010557611702740657
+    striping.max: 0.01055761167559567
     striping.first_t: 2.4
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 99.90542508665433
+    kinetic-energy.final: 99.90542502614983
     dust.max_speed: 1.0000000000000018
   h0.3/macro/subcell:
-    macro-micro.l1_max: 284.81819205903855
-    macro-micro.w2_max: 2.7116086395211143
-    macro-micro.l1@12: 284.81819205903855
-    macro-micro.w2@12: 2.7116086395211143
-    macro-micro.kinetic_energy_macro@12: 192.21362704525342
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 284.88835987104227
+    macro-micro.w2_max: 2.7113155952836676
+    macro-micro.l1@12: 284.88835987104227
+    macro-micro.w2@12: 2.7113155952836676
+    macro-micro.kinetic_energy_macro@12: 192.2136270452533
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 76.5
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.1493884968793544
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.14938849687935568
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 8.350994855945236e-15
-    conservation.momentum_drift: 61.09842335836214
+    conservation.mass_drift: 8.629361351143408e-15
+    conservation.momentum_drift: 61.09842335836203
     dust.max: 0.0
-    dust.walls: 8.326672684688674e-15
+    dust.walls: 8.43769498715119e-15
     dust.first_t: -1.0
-    striping.max: 0.0012881361287184223
+    striping.max: 0.0012881361287184292
     striping.first_t: 3.5999999999999996
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 192.21362704525342
+    kinetic-energy.final: 192.2136270452533
     dust.max_speed: 1.0000000000000018
   h0.3/macro/4-neighbours:
-    macro-micro.l1_max: 128.8956782216951
-    macro-micro.w2_max: 1.0544925597734482
-    macro-micro.l1@12: 128.6409502076298
-    macro-micro.w2@12: 1.0544925597734482
-    macro-micro.kinetic_energy_macro@12: 102.53911384429716
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 87.75
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.013032443193251309
+    macro-micro.l1_max: 130.01049427022375
+    macro-micro.w2_max: 1.0552235106502086
+    macro-micro.l1@12: 130.01049427022375
+    macro-micro.w2@12: 1.0552235106502086
+    macro-micro.kinetic_energy_macro@12: 102.48234952423388
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 90.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013032443193251086
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 7.237528875152537e-15
-    conservation.momentum_drift: 1.1469973706438727
-    dust.max: 3.903620272600852e-06
-    dust.walls: 6.994405055138486e-15
+    conservation.mass_drift: 7.237528875152536e-15
+    conservation.momentum_drift: 1.151085823402741
+    dust.max: 3.875182524593683e-06
+    dust.walls: 7.216449660063518e-15
     dust.first_t: 9.48
-    striping.max: 0.0106662905869215
+    striping.max: 0.011162435412635629
     striping.first_t: 0.48
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 102.53911384429716
-    dust.max_speed: 2.0058381451527167
+    kinetic-energy.final: 102.48234952423388
+    dust.max_speed: 2.005784688169859
   h0.3/macro/com:
-    macro-micro.l1_max: 128.17010183831624
-    macro-micro.w2_max: 1.022006733400238
-    macro-micro.l1@12: 128.17010183831624
-    macro-micro.w2@12: 1.022006733400238
-    macro-micro.kinetic_energy_macro@12: 100.10499313189314
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 129.79174210424787
+    macro-micro.w2_max: 1.0248195936193136
+    macro-micro.l1@12: 129.79174210424787
+    macro-micro.w2@12: 1.0248195936193136
+    macro-micro.kinetic_energy_macro@12: 100.10398418281764
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 90.0
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.013170625614027542
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.01317062561402721
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.9591623799543625e-15
-    conservation.momentum_drift: 2.0946275375506986e-11
-    dust.max: 3.015043305300268e-06
-    dust.walls: 6.994405055138486e-15
+    conservation.mass_drift: 7.237528875152536e-15
+    conservation.momentum_drift: 1.8759185848417353e-11
+    dust.max: 3.012251454765598e-06
+    dust.walls: 7.216449660063518e-15
     dust.first_t: 8.4
-    striping.max: 0.006887496809410217
+    striping.max: 0.007198601284240244
     striping.first_t: 1.2
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 100.10499313189314
-    dust.max_speed: 2.1515706307423224
+    kinetic-energy.final: 100.10398418281764
+    dust.max_speed: 2.151232092701565
   h0.3/macro/com-averaged:
-    macro-micro.l1_max: 121.65204106772865
-    macro-micro.w2_max: 0.9787364933379151
-    macro-micro.l1@12: 121.2265645257406
-    macro-micro.w2@12: 0.9787364933379151
-    macro-micro.kinetic_energy_macro@12: 98.21469781475008
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 122.08888423331578
+    macro-micro.w2_max: 0.9828685883346555
+    macro-micro.l1@12: 122.05198561800896
+    macro-micro.w2@12: 0.9828685883346555
+    macro-micro.kinetic_energy_macro@12: 98.21469757022709
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 92.25
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.013170625614026377
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013170625614026432
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 6.9591623799543625e-15
-    conservation.momentum_drift: 2.080469158699868e-11
+    conservation.mass_drift: 7.237528875152536e-15
+    conservation.momentum_drift: 2.077627287150919e-11
     dust.max: 0.0
-    dust.walls: 6.994405055138486e-15
+    dust.walls: 7.216449660063518e-15
     dust.first_t: -1.0
-    striping.max: 0.009588566191648462
+    striping.max: 0.00958856952943115
     striping.first_t: 2.4
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 98.21469781475008
+    kinetic-energy.final: 98.21469757022709
     dust.max_speed: 1.0000000000000018
   h0.3/macro/com-subcell:
-    macro-micro.l1_max: 214.23881957961243
-    macro-micro.w2_max: 1.8503396895571205
-    macro-micro.l1@12: 214.23881957961243
-    macro-micro.w2@12: 1.8503396895571205
-    macro-micro.kinetic_energy_macro@12: 115.60897096660037
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 213.899109889521
+    macro-micro.w2_max: 1.8491609972007892
+    macro-micro.l1@12: 213.899109889521
+    macro-micro.w2@12: 1.8491609972007892
+    macro-micro.kinetic_energy_macro@12: 115.60897096659984
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 72.0
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.013170625614027098
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.013170625614026932
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 7.794261865548886e-15
-    conservation.momentum_drift: 2.285863930615843e-11
+    conservation.mass_drift: 7.933445113147972e-15
+    conservation.momentum_drift: 2.3350769265464056e-11
     dust.max: 0.0
-    dust.walls: 7.66053886991358e-15
+    dust.walls: 7.882583474838611e-15
     dust.first_t: -1.0
-    striping.max: 0.0012168219447886116
+    striping.max: 0.0012168219447885576
     striping.first_t: 3.7199999999999998
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 115.60897096660037
+    kinetic-energy.final: 115.60897096659984
     dust.max_speed: 1.0000000000000018
   h0.3/macro/com-averaged+ld:
-    macro-micro.l1_max: 139.10833292712988
-    macro-micro.w2_max: 1.0314809997583263
-    macro-micro.l1@12: 139.10833292712988
-    macro-micro.w2@12: 1.0314809997583263
-    macro-micro.kinetic_energy_macro@12: 94.13000690275364
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 139.51853592725476
+    macro-micro.w2_max: 1.038681616963525
+    macro-micro.l1@12: 139.51853592725476
+    macro-micro.w2@12: 1.038681616963525
+    macro-micro.kinetic_energy_macro@12: 94.10057420321797
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 112.5
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.010828022269602083
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.010828022269602194
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 9.60364408433702e-15
-    conservation.momentum_drift: 7.145264793567194e-12
+    conservation.mass_drift: 1.002119382713428e-14
+    conservation.momentum_drift: 6.556768507212742e-12
     dust.max: 0.0
-    dust.walls: 9.658940314238862e-15
+    dust.walls: 9.992007221626409e-15
     dust.first_t: -1.0
-    striping.max: 0.013476632777921034
+    striping.max: 0.013788280552914442
     striping.first_t: 0.36
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 94.13000690275364
+    kinetic-energy.final: 94.10057420321797
     dust.max_speed: 1.0000000000000002
   h0.3/macro/com-subcell+ld:
-    macro-micro.l1_max: 220.40036826507935
-    macro-micro.w2_max: 1.8109527132063727
-    macro-micro.l1@12: 220.40036826507935
-    macro-micro.w2@12: 1.8109527132063727
-    macro-micro.kinetic_energy_macro@12: 110.89020776767694
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
+    macro-micro.l1_max: 220.34242534345438
+    macro-micro.w2_max: 1.8100633539054607
+    macro-micro.l1@12: 220.34242534345438
+    macro-micro.w2@12: 1.8100633539054607
+    macro-micro.kinetic_energy_macro@12: 110.89020776767576
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
     macro-micro.saturated_area_macro@12: 92.25
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.010828022269601889
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.010828022269601806
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 2.783664951981745e-15
-    conservation.momentum_drift: 7.801212268355797e-12
+    conservation.mass_drift: 2.9228481995808317e-15
+    conservation.momentum_drift: 7.79774897276446e-12
     dust.max: 0.0
-    dust.walls: 2.7755575615628914e-15
+    dust.walls: 2.886579864025407e-15
     dust.first_t: -1.0
-    striping.max: 0.0012867551235699784
+    striping.max: 0.0012867551235700699
     striping.first_t: 0.36
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 110.89020776767694
+    kinetic-energy.final: 110.89020776767576
     dust.max_speed: 1.0000000000000002
   h0.3/macro/neighbour-lp:
-    macro-micro.l1_max: 599.472969535175
-    macro-micro.w2_max: 14.053950127608081
-    macro-micro.l1@12: 599.472969535175
-    macro-micro.w2@12: 14.053950127608081
-    macro-micro.kinetic_energy_macro@12: 1498.901875856986
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 2.25
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 1.5181895634999953
+    macro-micro.l1_max: 596.7264819533882
+    macro-micro.w2_max: 13.784798975780172
+    macro-micro.l1@12: 596.7264819533882
+    macro-micro.w2@12: 13.784798975780172
+    macro-micro.kinetic_energy_macro@12: 1450.0786459401331
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 1.4805345740223665
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 0.00024411195326214845
-    conservation.momentum_drift: 620.1869917427827
+    conservation.mass_drift: 7.301092452957235e-05
+    conservation.momentum_drift: 605.7562306012657
     dust.max: 0.0
-    dust.walls: 0.0002441119532621272
+    dust.walls: 7.3010924529604e-05
     dust.first_t: -1.0
-    striping.max: 0.015531361341056876
+    striping.max: 0.018296405747044425
     striping.first_t: 0.48
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 1498.901875856986
-    dust.max_speed: 1.0577860429823507
+    kinetic-energy.final: 1450.0786459401331
+    dust.max_speed: 1.1761187440988925
   h0.3/macro/lp-averaged:
-    macro-micro.l1_max: 446.61677039930163
-    macro-micro.w2_max: 7.866055732760379
-    macro-micro.l1@12: 446.61677039930163
-    macro-micro.w2@12: 7.866055732760379
-    macro-micro.kinetic_energy_macro@12: 845.9892097630329
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 49.5
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.9294541133067312
+    macro-micro.l1_max: 454.1580720544012
+    macro-micro.w2_max: 8.240733950552405
+    macro-micro.l1@12: 454.1580720544012
+    macro-micro.w2@12: 8.240733950552405
+    macro-micro.kinetic_energy_macro@12: 881.9818076787273
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 40.5
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.9471036055972806
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 1.6841172959489557e-14
-    conservation.momentum_drift: 385.10293352605936
+    conservation.mass_drift: 1.85113719306786e-14
+    conservation.momentum_drift: 390.7789458724357
     dust.max: 0.0
-    dust.walls: 1.687538997430238e-14
+    dust.walls: 1.8540724511240114e-14
     dust.first_t: -1.0
-    striping.max: 0.005632671622573539
+    striping.max: 0.0051866950275252345
     striping.first_t: 0.6
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 845.9892097630329
+    kinetic-energy.final: 881.9818076787273
     dust.max_speed: 1.0000000000000018
   h0.3/macro/exact-ot:
-    macro-micro.l1_max: 584.6009420667456
-    macro-micro.w2_max: 15.673717113099002
-    macro-micro.l1@12: 584.6009420667456
-    macro-micro.w2@12: 15.673717113099002
-    macro-micro.kinetic_energy_macro@12: 1557.2295870838527
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 2.25
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 1.492399513935215
+    macro-micro.l1_max: 541.5275556483564
+    macro-micro.w2_max: 13.797108988171653
+    macro-micro.l1@12: 540.9738572861834
+    macro-micro.w2@12: 13.797108988171653
+    macro-micro.kinetic_energy_macro@12: 1274.0402280997896
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 1.4624532149659082
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 0.007815027748542371
-    conservation.momentum_drift: 616.1333411215722
-    dust.max: 0.0
-    dust.walls: 0.00781502774854237
-    dust.first_t: -1.0
-    striping.max: 0.02420308904205636
+    conservation.mass_drift: 0.05824833994295168
+    conservation.momentum_drift: 601.7702738284714
+    dust.max: 1.1744269012817894e-05
+    dust.walls: 0.058248339942951644
+    dust.first_t: 1.68
+    striping.max: 0.022542038456317567
     striping.first_t: 0.48
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 1557.2295870838527
-    dust.max_speed: 1.388690297968118
+    kinetic-energy.final: 1274.0402280997896
+    dust.max_speed: 2.0447556250928667
   h0.3/macro/exact-ot-averaged:
-    macro-micro.l1_max: 321.26877297509157
-    macro-micro.w2_max: 6.016418665164407
-    macro-micro.l1@12: 321.26877297509157
-    macro-micro.w2@12: 6.016418665164407
-    macro-micro.kinetic_energy_macro@12: 562.0841453793108
-    macro-micro.kinetic_energy_micro@12: 98.80776772077022
-    macro-micro.saturated_area_macro@12: 24.75
-    macro-micro.saturated_area_micro@12: 2.25
-    macro-micro.com_velocity_gap_max: 0.5180963390364667
+    macro-micro.l1_max: 300.29848099298084
+    macro-micro.w2_max: 6.483860653080281
+    macro-micro.l1@12: 300.29848099298084
+    macro-micro.w2@12: 6.483860653080281
+    macro-micro.kinetic_energy_macro@12: 1.0450464520335816
+    macro-micro.kinetic_energy_micro@12: 98.61469924017463
+    macro-micro.saturated_area_macro@12: 0.0
+    macro-micro.saturated_area_micro@12: 0.0
+    macro-micro.com_velocity_gap_max: 0.36795841263750556
     macro-micro.outputs: 101.0
-    conservation.mass_drift: 1.4193072490669324e-10
-    conservation.momentum_drift: 211.72643662662827
+    conservation.mass_drift: 2.93676652434074e-14
+    conservation.momentum_drift: 150.19356218999584
     dust.max: 0.0
-    dust.walls: 1.419306894234751e-10
+    dust.walls: 2.942091015256665e-14
     dust.first_t: -1.0
-    striping.max: 0.023321497599912526
-    striping.first_t: 0.6
+    striping.max: 0.025682886724303532
+    striping.first_t: 0.48
     kinetic-energy.initial: 785.3981633974479
-    kinetic-energy.final: 562.0841453793108
+    kinetic-energy.final: 1.0450464520335816
     dust.max_speed: 1.0000000000000018
   h0.3/micro/paper:
     conservation.mass_drift: 1.531015723589955e-15
-    conservation.momentum_drift: 2.188501687967046e-12
+    conservation.momentum_drift: 2.216896938455804e-12
     dust.max: 0.0
     dust.walls: 0.0
     dust.first_t: -1.0
     striping.max: 0.6481943922008461
     striping.first_t: 0.0
     kinetic-energy.initial: 785.3981633974423
-    kinetic-energy.final: 98.31677424732305
+    kinetic-energy.final: 98.12833619230928
     dust.max_speed: 1.0

@@ -65,17 +65,56 @@ tolerance:
     abs: 1.0e-09
     rel: 1.0e-06
     why: as symmetry.density
+  macro-micro.w2@1.02:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'measured between two machines (an AMD EPYC, an Intel Xeon; the same commit): the grains'' contact solver
+      stops at its tolerance after a number of iterations that round-off decides, and in the jam two answers within
+      the tolerance part; W2 to the grains moved by up to 0.51 %'
+  macro-micro.w2_max:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'across machines (see macro-micro.w2@1.02): W2 to the grains moved by up to 0.51 %'
+  macro-micro.l1@1.02:
+    abs: 1.0e-09
+    rel: 0.1
+    why: 'across machines (see macro-micro.w2@1.02): L1 to the grains moved by up to 3.9 % (lp-averaged; the paper''s
+      scheme 0.1 %, subcell 3.0 %), against a grain-to-grain noise floor of 28-116'
+  macro-micro.l1_max:
+    abs: 1.0e-09
+    rel: 0.1
+    why: 'across machines (see macro-micro.w2@1.02): as macro-micro.l1@1.02'
+  macro-micro.kinetic_energy_micro@1.02:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'across machines (see macro-micro.w2@1.02): the grains'' energy moved by 0.60 %'
+  macro-micro.com_velocity_gap_max:
+    abs: 0.3
+    rel: 0
+    why: 'across machines (see macro-micro.w2@1.02): the largest gap between the clouds'' velocities moved by up
+      to 0.108 (neighbour-lp; the paper''s scheme 0.067)'
+case_tolerance:
+  '*/micro/*':
+    default:
+      abs: 1.0e-09
+      rel: 0.05
+      why: 'across machines (see macro-micro.w2@1.02): the grains'' columns moved by up to 1.7 % (dust.max_speed;
+        symmetry.momentum 1.2 %, kinetic energy 0.58 %)'
+    dust.first_t:
+      abs: 1.0e-09
+      rel: 0
+      why: 'an output time (or -1: none), exact'
 cases:
   h0.6/macro/paper:
-    macro-micro.l1_max: 57.346382448838675
-    macro-micro.w2_max: 1.3765025073079815
-    macro-micro.l1@1.02: 57.346382448838675
-    macro-micro.w2@1.02: 1.3765025073079815
+    macro-micro.l1_max: 57.39933950440277
+    macro-micro.w2_max: 1.381324810335533
+    macro-micro.l1@1.02: 57.39933950440277
+    macro-micro.w2@1.02: 1.381324810335533
     macro-micro.kinetic_energy_macro@1.02: 7764.122311529444
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.46076862328063495
+    macro-micro.com_velocity_gap_max: 0.40677979038970546
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.4735327171592196e-12
@@ -89,15 +128,15 @@ cases:
     symmetry.momentum: 6.199485369506874e-12
     dust.max_speed: 1.0388118915405364
   h0.6/macro/averaged:
-    macro-micro.l1_max: 57.287196272501824
-    macro-micro.w2_max: 1.3848082964553274
-    macro-micro.l1@1.02: 57.287196272501824
-    macro-micro.w2@1.02: 1.3848082964553274
+    macro-micro.l1_max: 57.412456395501984
+    macro-micro.w2_max: 1.389760077582775
+    macro-micro.l1@1.02: 57.412456395501984
+    macro-micro.w2@1.02: 1.389760077582775
     macro-micro.kinetic_energy_macro@1.02: 7834.977320201509
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.408262476203626
+    macro-micro.com_velocity_gap_max: 0.344576645695458
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 1.3097176975181509e-12
@@ -111,15 +150,15 @@ cases:
     symmetry.momentum: 7.441269822550112e-13
     dust.max_speed: 1.0016463390929697
   h0.6/macro/subcell:
-    macro-micro.l1_max: 49.442329918558045
-    macro-micro.w2_max: 1.0505066258440094
-    macro-micro.l1@1.02: 49.442329918558045
-    macro-micro.w2@1.02: 1.0505066258440094
+    macro-micro.l1_max: 49.496313485143546
+    macro-micro.w2_max: 1.054192332009636
+    macro-micro.l1@1.02: 49.496313485143546
+    macro-micro.w2@1.02: 1.054192332009636
     macro-micro.kinetic_energy_macro@1.02: 7584.893293635958
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.2245360006810286
+    macro-micro.com_velocity_gap_max: 2.145003663282291
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.8421709430404005e-15
     conservation.momentum_drift: 1.0313670574434392e-11
@@ -133,15 +172,15 @@ cases:
     symmetry.momentum: 4.802824804528427e-13
     dust.max_speed: 1.0000000000000013
   h0.6/macro/4-neighbours:
-    macro-micro.l1_max: 58.10593229766326
-    macro-micro.w2_max: 1.3612975032984815
-    macro-micro.l1@1.02: 58.10593229766326
-    macro-micro.w2@1.02: 1.3612975032984815
+    macro-micro.l1_max: 57.89297646053169
+    macro-micro.w2_max: 1.364803206334727
+    macro-micro.l1@1.02: 57.89297646053169
+    macro-micro.w2@1.02: 1.364803206334727
     macro-micro.kinetic_energy_macro@1.02: 8168.999298663344
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.4675951819449242
+    macro-micro.com_velocity_gap_max: 0.3715740353661885
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.9895196601282803e-15
     conservation.momentum_drift: 1.1433343671829712e-11
@@ -155,15 +194,15 @@ cases:
     symmetry.momentum: 1.7824941522803783e-10
     dust.max_speed: 1.3525886625616446
   h0.6/macro/com:
-    macro-micro.l1_max: 57.34638244883814
-    macro-micro.w2_max: 1.3765025073079489
-    macro-micro.l1@1.02: 57.34638244883814
-    macro-micro.w2@1.02: 1.3765025073079489
+    macro-micro.l1_max: 57.39933950440428
+    macro-micro.w2_max: 1.3813248103354963
+    macro-micro.l1@1.02: 57.39933950440428
+    macro-micro.w2@1.02: 1.3813248103354963
     macro-micro.kinetic_energy_macro@1.02: 7764.122311528694
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 252.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.46076862328064694
+    macro-micro.com_velocity_gap_max: 0.40677979038899137
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
     conservation.momentum_drift: 3.314865420027731e-13
@@ -177,18 +216,18 @@ cases:
     symmetry.momentum: 1.4609757847949822e-11
     dust.max_speed: 5.353950222817529
   h0.6/macro/com-averaged:
-    macro-micro.l1_max: 57.287196272501134
-    macro-micro.w2_max: 1.38480829645531
-    macro-micro.l1@1.02: 57.287196272501134
-    macro-micro.w2@1.02: 1.38480829645531
+    macro-micro.l1_max: 57.41245639550149
+    macro-micro.w2_max: 1.389760077582757
+    macro-micro.l1@1.02: 57.41245639550149
+    macro-micro.w2@1.02: 1.389760077582757
     macro-micro.kinetic_energy_macro@1.02: 7834.977320201443
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.4082624762036211
+    macro-micro.com_velocity_gap_max: 0.34457664569602553
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.4158453015843404e-15
-    conservation.momentum_drift: 1.165497557580994e-11
+    conservation.momentum_drift: 1.1654975575809938e-11
     dust.max: 0.0
     dust.walls: 2.4424906541753444e-15
     dust.first_t: -1.0
@@ -199,15 +238,15 @@ cases:
     symmetry.momentum: 5.255407220516872e-11
     dust.max_speed: 1.0016463390929604
   h0.6/macro/com-subcell:
-    macro-micro.l1_max: 49.442329918558436
-    macro-micro.w2_max: 1.0505066258440263
-    macro-micro.l1@1.02: 49.442329918558436
-    macro-micro.w2@1.02: 1.0505066258440263
+    macro-micro.l1_max: 49.49631348514474
+    macro-micro.w2_max: 1.054192332009653
+    macro-micro.l1@1.02: 49.49631348514474
+    macro-micro.w2@1.02: 1.054192332009653
     macro-micro.kinetic_energy_macro@1.02: 7584.8932936357405
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.2245360006809327
+    macro-micro.com_velocity_gap_max: 2.1450036632822784
     macro-micro.outputs: 35.0
     conservation.mass_drift: 2.7000623958883803e-15
     conservation.momentum_drift: 2.2921287976648747e-12
@@ -221,15 +260,15 @@ cases:
     symmetry.momentum: 3.575806317712704e-12
     dust.max_speed: 1.0000000000000013
   h0.6/macro/com-averaged+ld:
-    macro-micro.l1_max: 29.7700887303603
-    macro-micro.w2_max: 1.189480847815571
-    macro-micro.l1@1.02: 29.7700887303603
-    macro-micro.w2@1.02: 1.189480847815571
+    macro-micro.l1_max: 29.58978825396148
+    macro-micro.w2_max: 1.1953329769813996
+    macro-micro.l1@1.02: 29.58978825396148
+    macro-micro.w2@1.02: 1.1953329769813996
     macro-micro.kinetic_energy_macro@1.02: 7610.195139978718
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.2836925149427447
+    macro-micro.com_velocity_gap_max: 0.2836925149397205
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.526512829121201e-16
     conservation.momentum_drift: 8.215787173369548e-13
@@ -243,15 +282,15 @@ cases:
     symmetry.momentum: 3.047384566912115e-11
     dust.max_speed: 1.056886108486135
   h0.6/macro/com-subcell+ld:
-    macro-micro.l1_max: 24.918629719302295
-    macro-micro.w2_max: 0.8551850787024956
-    macro-micro.l1@1.02: 24.918629719302295
-    macro-micro.w2@1.02: 0.8551850787024956
+    macro-micro.l1_max: 24.66369956724992
+    macro-micro.w2_max: 0.8572576351747827
+    macro-micro.l1@1.02: 24.66369956724992
+    macro-micro.w2@1.02: 0.8572576351747827
     macro-micro.kinetic_energy_macro@1.02: 7231.232078891208
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 279.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 2.057368691103821
+    macro-micro.com_velocity_gap_max: 1.9873686276331521
     macro-micro.outputs: 35.0
     conservation.mass_drift: 4.2632564145606005e-16
     conservation.momentum_drift: 3.1107905558633844e-12
@@ -265,15 +304,15 @@ cases:
     symmetry.momentum: 6.607159264149232e-12
     dust.max_speed: 1.0000000000000004
   h0.6/macro/neighbour-lp:
-    macro-micro.l1_max: 68.39339211203489
-    macro-micro.w2_max: 1.4439581045338332
-    macro-micro.l1@1.02: 68.39339211203489
-    macro-micro.w2@1.02: 1.4439581045338332
+    macro-micro.l1_max: 67.39354600371381
+    macro-micro.w2_max: 1.4389160413447637
+    macro-micro.l1@1.02: 67.39354600371381
+    macro-micro.w2@1.02: 1.4389160413447637
     macro-micro.kinetic_energy_macro@1.02: 10125.22687405385
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 225.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 0.41730827933615355
+    macro-micro.com_velocity_gap_max: 0.34473489794721335
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.242295734817162e-15
     conservation.momentum_drift: 93.35892076687799
@@ -287,15 +326,15 @@ cases:
     symmetry.momentum: 16.14147262850623
     dust.max_speed: 4.105983970030597
   h0.6/macro/lp-averaged:
-    macro-micro.l1_max: 76.31317027988484
-    macro-micro.w2_max: 1.7422284002439214
-    macro-micro.l1@1.02: 76.31317027988484
-    macro-micro.w2@1.02: 1.7422284002439214
+    macro-micro.l1_max: 75.56519943888648
+    macro-micro.w2_max: 1.7350489802258429
+    macro-micro.l1@1.02: 75.56519943888648
+    macro-micro.w2@1.02: 1.7350489802258429
     macro-micro.kinetic_energy_macro@1.02: 5162.596489945211
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 261.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.8165201154211965
+    macro-micro.com_velocity_gap_max: 1.8223745966326774
     macro-micro.outputs: 35.0
     conservation.mass_drift: 8.5265128291212e-15
     conservation.momentum_drift: 327.69677413714277
@@ -309,71 +348,71 @@ cases:
     symmetry.momentum: 15.791994914992761
     dust.max_speed: 1.1146380787062928
   h0.6/macro/exact-ot:
-    macro-micro.l1_max: 78.29529936895818
-    macro-micro.w2_max: 1.73266965739488
-    macro-micro.l1@1.02: 78.29529936895818
-    macro-micro.w2@1.02: 1.73266965739488
-    macro-micro.kinetic_energy_macro@1.02: 9519.215041194375
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
-    macro-micro.saturated_area_macro@1.02: 225.0
+    macro-micro.l1_max: 69.55155961307739
+    macro-micro.w2_max: 1.535982060764563
+    macro-micro.l1@1.02: 69.55155961307739
+    macro-micro.w2@1.02: 1.535982060764563
+    macro-micro.kinetic_energy_macro@1.02: 10953.913409516039
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
+    macro-micro.saturated_area_macro@1.02: 216.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.332324833740226
+    macro-micro.com_velocity_gap_max: 0.9784086617057954
     macro-micro.outputs: 35.0
-    conservation.mass_drift: 1.3073986337985841e-14
-    conservation.momentum_drift: 344.56555717367144
-    dust.max: 0.018774814973139865
-    dust.walls: 1.3100631690576847e-14
-    dust.first_t: 0.27
-    striping.max: 0.03232963337275695
+    conservation.mass_drift: 5.078964559274368e-05
+    conservation.momentum_drift: 144.60374378929632
+    dust.max: 0.027239166683379844
+    dust.walls: 5.078964559279697e-05
+    dust.first_t: 0.18
+    striping.max: 0.032301901235509446
     kinetic-energy.initial: 20000.0
-    kinetic-energy.final: 9519.215041194375
-    symmetry.density: 0.9999916535727366
-    symmetry.momentum: 19.763573248472593
-    dust.max_speed: 4.116306936254982
+    kinetic-energy.final: 10953.913409516039
+    symmetry.density: 0.9993633095224472
+    symmetry.momentum: 21.713377791785543
+    dust.max_speed: 4.01585180919756
   h0.6/macro/exact-ot-averaged:
-    macro-micro.l1_max: 82.13384285200411
-    macro-micro.w2_max: 1.811711649413067
-    macro-micro.l1@1.02: 82.13384285200411
-    macro-micro.w2@1.02: 1.811711649413067
-    macro-micro.kinetic_energy_macro@1.02: 4846.562988762163
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.l1_max: 64.84249445680554
+    macro-micro.w2_max: 1.7536460940046272
+    macro-micro.l1@1.02: 64.84249445680554
+    macro-micro.w2@1.02: 1.7536460940046272
+    macro-micro.kinetic_energy_macro@1.02: 4435.711817261929
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 270.0
     macro-micro.saturated_area_micro@1.02: 279.0
-    macro-micro.com_velocity_gap_max: 1.9173380878246182
+    macro-micro.com_velocity_gap_max: 0.9667946783190176
     macro-micro.outputs: 35.0
-    conservation.mass_drift: 8.5265128291212e-15
-    conservation.momentum_drift: 268.1895983732784
+    conservation.mass_drift: 1.1084466677857562e-14
+    conservation.momentum_drift: 60.37415594882591
     dust.max: 0.0
-    dust.walls: 8.548717289613705e-15
+    dust.walls: 1.1102230246251565e-14
     dust.first_t: -1.0
-    striping.max: 0.030675882387047642
+    striping.max: 0.016935210705325103
     kinetic-energy.initial: 20000.0
-    kinetic-energy.final: 4846.562988762163
-    symmetry.density: 0.9999999989103645
-    symmetry.momentum: 15.310905088664711
-    dust.max_speed: 1.122825293832903
+    kinetic-energy.final: 4435.711817261929
+    symmetry.density: 0.9907920210169174
+    symmetry.momentum: 16.351185248964818
+    dust.max_speed: 1.138693494148073
   h0.6/micro/paper:
     conservation.mass_drift: 9.948135953873443e-16
-    conservation.momentum_drift: 1.3114089307940481e-12
+    conservation.momentum_drift: 1.311771507827241e-12
     dust.max: 0.0
     dust.walls: 4.440892098500626e-16
     dust.first_t: -1.0
     striping.max: 0.12572281925443368
     kinetic-energy.initial: 19998.919087486276
-    kinetic-energy.final: 5514.840186079
-    symmetry.density: 0.8240887997462545
-    symmetry.momentum: 5.781249744007404
-    dust.max_speed: 1.00496760038004
+    kinetic-energy.final: 5546.676384883053
+    symmetry.density: 0.819230555767478
+    symmetry.momentum: 5.711025927727108
+    dust.max_speed: 1.0046754717728101
   h0.3/macro/paper:
-    macro-micro.l1_max: 46.81332801939394
-    macro-micro.w2_max: 1.0057864609244953
-    macro-micro.l1@1.02: 46.81332801939394
-    macro-micro.w2@1.02: 1.0057864609244953
+    macro-micro.l1_max: 46.767395808464315
+    macro-micro.w2_max: 1.0104944302668755
+    macro-micro.l1@1.02: 46.767395808464315
+    macro-micro.w2@1.02: 1.0104944302668755
     macro-micro.kinetic_energy_macro@1.02: 8052.3977440826175
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 0.48644202307288253
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 0.4197846307915345
     macro-micro.outputs: 35.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.3936412418655028e-12
@@ -387,15 +426,15 @@ cases:
     symmetry.momentum: 1.674660410344586e-11
     dust.max_speed: 5.656854249492381
   h0.3/macro/averaged:
-    macro-micro.l1_max: 45.80303666620104
-    macro-micro.w2_max: 0.960823150063765
-    macro-micro.l1@1.02: 45.80303666620104
-    macro-micro.w2@1.02: 0.960823150063765
+    macro-micro.l1_max: 45.63608842224457
+    macro-micro.w2_max: 0.9655505051602897
+    macro-micro.l1@1.02: 45.63608842224457
+    macro-micro.w2@1.02: 0.9655505051602897
     macro-micro.kinetic_energy_macro@1.02: 7861.615290005304
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 0.43995845130233
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 0.3946723255556406
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.552713678800499e-15
     conservation.momentum_drift: 1.310032033427597e-12
@@ -409,15 +448,15 @@ cases:
     symmetry.momentum: 2.787103881018993e-12
     dust.max_speed: 1.122725895538525
   h0.3/macro/subcell:
-    macro-micro.l1_max: 41.05973366331952
-    macro-micro.w2_max: 0.6629924968688722
-    macro-micro.l1@1.02: 40.06661605351701
-    macro-micro.w2@1.02: 0.6629924968688722
+    macro-micro.l1_max: 39.83243388750026
+    macro-micro.w2_max: 0.661798517905645
+    macro-micro.l1@1.02: 39.246024291891445
+    macro-micro.w2@1.02: 0.661798517905645
     macro-micro.kinetic_energy_macro@1.02: 6968.338656965171
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 299.25
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 1.6451471323708078
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 1.594133255884775
     macro-micro.outputs: 35.0
     conservation.mass_drift: 5.400124791776758e-15
     conservation.momentum_drift: 3.929052291693644e-12
@@ -431,15 +470,15 @@ cases:
     symmetry.momentum: 1.199040866595169e-13
     dust.max_speed: 1.0000000000000018
   h0.3/macro/4-neighbours:
-    macro-micro.l1_max: 48.197316519864344
-    macro-micro.w2_max: 1.02237744666306
-    macro-micro.l1@1.02: 48.197316519864344
-    macro-micro.w2@1.02: 1.02237744666306
+    macro-micro.l1_max: 47.72653493907485
+    macro-micro.w2_max: 1.0258514837531172
+    macro-micro.l1@1.02: 47.72653493907485
+    macro-micro.w2@1.02: 1.0258514837531172
     macro-micro.kinetic_energy_macro@1.02: 8268.355904942397
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 0.48551001199228105
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 0.4389890281469415
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.67292409029596e-06
     conservation.momentum_drift: 1.0363616863148659e-11
@@ -453,15 +492,15 @@ cases:
     symmetry.momentum: 4.2450043480357635e-10
     dust.max_speed: 4.0
   h0.3/macro/com:
-    macro-micro.l1_max: 46.81332801939246
-    macro-micro.w2_max: 1.0057864609246503
-    macro-micro.l1@1.02: 46.81332801939246
-    macro-micro.w2@1.02: 1.0057864609246503
+    macro-micro.l1_max: 46.767395808465565
+    macro-micro.w2_max: 1.010494430267031
+    macro-micro.l1@1.02: 46.767395808465565
+    macro-micro.w2@1.02: 1.010494430267031
     macro-micro.kinetic_energy_macro@1.02: 8052.397744083339
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 0.48644202307381734
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 0.4197846307928397
     macro-micro.outputs: 35.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.309832232911934e-12
@@ -475,15 +514,15 @@ cases:
     symmetry.momentum: 2.474003224506305e-10
     dust.max_speed: 5.65685424949238
   h0.3/macro/com-averaged:
-    macro-micro.l1_max: 45.8030366662044
-    macro-micro.w2_max: 0.9608231500637806
-    macro-micro.l1@1.02: 45.8030366662044
-    macro-micro.w2@1.02: 0.9608231500637806
+    macro-micro.l1_max: 45.63608842225181
+    macro-micro.w2_max: 0.9655505051603092
+    macro-micro.l1@1.02: 45.63608842225181
+    macro-micro.w2@1.02: 0.9655505051603092
     macro-micro.kinetic_energy_macro@1.02: 7861.615290005688
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 0.43995845130219724
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 0.39467232555556153
     macro-micro.outputs: 35.0
     conservation.mass_drift: 3.694822225952519e-15
     conservation.momentum_drift: 1.4737011264162933e-12
@@ -497,15 +536,15 @@ cases:
     symmetry.momentum: 2.1512569503556733e-11
     dust.max_speed: 1.1227258955385255
   h0.3/macro/com-subcell:
-    macro-micro.l1_max: 41.05973366331958
-    macro-micro.w2_max: 0.6629924968688873
-    macro-micro.l1@1.02: 40.066616053519965
-    macro-micro.w2@1.02: 0.6629924968688873
+    macro-micro.l1_max: 39.83243388750018
+    macro-micro.w2_max: 0.6617985179056545
+    macro-micro.l1@1.02: 39.24602429189321
+    macro-micro.w2@1.02: 0.6617985179056545
     macro-micro.kinetic_energy_macro@1.02: 6968.3386569648665
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 299.25
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 1.6451471323708007
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 1.594133255884775
     macro-micro.outputs: 35.0
     conservation.mass_drift: 5.400124791776758e-15
     conservation.momentum_drift: 6.876139767200726e-12
@@ -519,15 +558,15 @@ cases:
     symmetry.momentum: 6.744826919202751e-12
     dust.max_speed: 1.0000000000000018
   h0.3/macro/com-averaged+ld:
-    macro-micro.l1_max: 30.447007889798897
-    macro-micro.w2_max: 0.8689476296356844
-    macro-micro.l1@1.02: 30.447007889798897
-    macro-micro.w2@1.02: 0.8689476296356844
+    macro-micro.l1_max: 29.640616926788056
+    macro-micro.w2_max: 0.8731464864560443
+    macro-micro.l1@1.02: 29.640616926788056
+    macro-micro.w2@1.02: 0.8731464864560443
     macro-micro.kinetic_energy_macro@1.02: 7671.682408287208
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 283.5
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 0.31588039700450476
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 0.28118737647510006
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.947598300641398e-16
     conservation.momentum_drift: 1.6373782077114302e-12
@@ -541,15 +580,15 @@ cases:
     symmetry.momentum: 4.131623376757432e-10
     dust.max_speed: 1.130296172240622
   h0.3/macro/com-subcell+ld:
-    macro-micro.l1_max: 27.628707186219756
-    macro-micro.w2_max: 0.5913006378838559
-    macro-micro.l1@1.02: 27.628707186219756
-    macro-micro.w2@1.02: 0.5913006378838559
+    macro-micro.l1_max: 26.542903997031463
+    macro-micro.w2_max: 0.589905395227546
+    macro-micro.l1@1.02: 26.542903997031463
+    macro-micro.w2@1.02: 0.589905395227546
     macro-micro.kinetic_energy_macro@1.02: 6746.177929977488
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 301.5
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 1.5375917990648946
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 1.4911912210430138
     macro-micro.outputs: 35.0
     conservation.mass_drift: 1.7053025658242394e-15
     conservation.momentum_drift: 1.22791862264264e-11
@@ -563,15 +602,15 @@ cases:
     symmetry.momentum: 2.4584778657299466e-12
     dust.max_speed: 1.0000000000000004
   h0.3/macro/neighbour-lp:
-    macro-micro.l1_max: 165.8386695689025
-    macro-micro.w2_max: 2.3315888867565637
-    macro-micro.l1@1.02: 165.8386695689025
-    macro-micro.w2@1.02: 2.3315888867565637
+    macro-micro.l1_max: 166.2177199951278
+    macro-micro.w2_max: 2.3328117866741445
+    macro-micro.l1@1.02: 166.2177199951278
+    macro-micro.w2@1.02: 2.3328117866741445
     macro-micro.kinetic_energy_macro@1.02: 23061.82832713083
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 191.25
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 1.6870659098950864
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 1.7945722738984897
     macro-micro.outputs: 35.0
     conservation.mass_drift: 0.00021076993953542442
     conservation.momentum_drift: 264.8487095714374
@@ -585,15 +624,15 @@ cases:
     symmetry.momentum: 48.22960793337914
     dust.max_speed: 5.08292620478682
   h0.3/macro/lp-averaged:
-    macro-micro.l1_max: 84.26079471996903
-    macro-micro.w2_max: 1.197645612630667
-    macro-micro.l1@1.02: 84.26079471996903
-    macro-micro.w2@1.02: 1.197645612630667
+    macro-micro.l1_max: 82.91772050334895
+    macro-micro.w2_max: 1.1915170650638764
+    macro-micro.l1@1.02: 82.91772050334895
+    macro-micro.w2@1.02: 1.1915170650638764
     macro-micro.kinetic_energy_macro@1.02: 4119.977371709116
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 294.75
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 1.8252447512721728
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 1.7550313104323094
     macro-micro.outputs: 35.0
     conservation.mass_drift: 9.379164112033317e-15
     conservation.momentum_drift: 220.9503291573619
@@ -607,58 +646,58 @@ cases:
     symmetry.momentum: 17.40888205672294
     dust.max_speed: 1.275267555846103
   h0.3/macro/exact-ot:
-    macro-micro.l1_max: 225.59973429676464
-    macro-micro.w2_max: 2.3759074150212567
-    macro-micro.l1@1.02: 225.59973429676464
-    macro-micro.w2@1.02: 2.3759074150212567
-    macro-micro.kinetic_energy_macro@1.02: 24021.535643564635
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
-    macro-micro.saturated_area_macro@1.02: 148.5
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 2.6984345626217108
+    macro-micro.l1_max: 385.0876314644063
+    macro-micro.w2_max: 4.068323668044654
+    macro-micro.l1@1.02: 385.0876314644063
+    macro-micro.w2@1.02: 4.068323668044654
+    macro-micro.kinetic_energy_macro@1.02: 31616.88568189865
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
+    macro-micro.saturated_area_macro@1.02: 94.5
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 5.121214633099802
     macro-micro.outputs: 35.0
-    conservation.mass_drift: 3.395424326555483e-06
-    conservation.momentum_drift: 538.0148383253529
-    dust.max: 0.0808379825171578
-    dust.walls: 3.3954243265910122e-06
+    conservation.mass_drift: 0.0003643439209496078
+    conservation.momentum_drift: 665.6229977986478
+    dust.max: 0.18296467147273635
+    dust.walls: 0.0003643439209496391
     dust.first_t: 0.09
-    striping.max: 0.04528029166644534
+    striping.max: 0.049708460397042846
     kinetic-energy.initial: 20000.000000000004
-    kinetic-energy.final: 24021.535643564635
-    symmetry.density: 0.9999999999832652
-    symmetry.momentum: 49.916226834607855
-    dust.max_speed: 4.420666751411328
-  h0.3/macro/exact-ot-averaged:
-    macro-micro.l1_max: 144.47494201802405
-    macro-micro.w2_max: 2.25490878705021
-    macro-micro.l1@1.02: 144.47494201802405
-    macro-micro.w2@1.02: 2.25490878705021
-    macro-micro.kinetic_energy_macro@1.02: 4996.724306999558
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
-    macro-micro.saturated_area_macro@1.02: 231.75
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 4.718314160999276
-    macro-micro.outputs: 35.0
-    conservation.mass_drift: 1.1937117960769676e-14
-    conservation.momentum_drift: 1151.1644578487371
-    dust.max: 0.0
-    dust.walls: 1.199040866595169e-14
-    dust.first_t: -1.0
-    striping.max: 0.030193460282590665
-    kinetic-energy.initial: 20000.000000000004
-    kinetic-energy.final: 4996.724306999558
+    kinetic-energy.final: 31616.88568189865
     symmetry.density: 1.0000000000000002
-    symmetry.momentum: 17.12454664233044
-    dust.max_speed: 1.245002349323073
+    symmetry.momentum: 54.88980877748838
+    dust.max_speed: 5.544627909117661
+  h0.3/macro/exact-ot-averaged:
+    macro-micro.l1_max: 77.0978347565523
+    macro-micro.w2_max: 1.301332036661074
+    macro-micro.l1@1.02: 77.0978347565523
+    macro-micro.w2@1.02: 1.301332036661074
+    macro-micro.kinetic_energy_macro@1.02: 3399.0087208178084
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
+    macro-micro.saturated_area_macro@1.02: 306.0
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 1.556990860452062
+    macro-micro.outputs: 35.0
+    conservation.mass_drift: 1.1510792319313616e-14
+    conservation.momentum_drift: 79.53080321079665
+    dust.max: 0.0
+    dust.walls: 1.1546319456101628e-14
+    dust.first_t: -1.0
+    striping.max: 0.019928916444911793
+    kinetic-energy.initial: 20000.000000000004
+    kinetic-energy.final: 3399.0087208178084
+    symmetry.density: 0.9999947047165595
+    symmetry.momentum: 19.274104829106875
+    dust.max_speed: 1.3810614627716915
   h0.3/micro/paper:
     conservation.mass_drift: 1.421162279124775e-15
-    conservation.momentum_drift: 1.6389484218222335e-12
+    conservation.momentum_drift: 1.6386564609274715e-12
     dust.max: 0.0
     dust.walls: 1.4432899320127035e-15
     dust.first_t: -1.0
     striping.max: 0.25895196962259115
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5570.403270879836
-    symmetry.density: 1.0465896097200473
+    kinetic-energy.final: 5601.146587770832
+    symmetry.density: 1.043067917869529
     symmetry.momentum: 11.518219464374535
-    dust.max_speed: 1.0839860239752523
+    dust.max_speed: 1.0658893639770497

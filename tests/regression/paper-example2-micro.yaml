@@ -47,37 +47,125 @@ tolerance:
     why: 'a count of 5 x 5 blocks of h = 0.3 (2.25 each) with density at least 0.9: an arbitrarily small change
       of one block''s density at the threshold flips it'
   macro-micro.saturated_area_micro@1.02:
-    abs: 2.25
+    abs: 9.0
     rel: 0
-    why: as saturated_area_macro
+    why: as saturated_area_macro; across machines (see macro-micro.w2@1.02) the grains' mean over the seeds moved
+      by 4.5 (two blocks), so four
   conservation.momentum_drift:
     abs: 1.0e-09
     rel: 1.0e-06
     why: round-off (below 1e-9) where nothing leaves the domain; the paper's scheme ejects dust through the walls
       in Example 1 (outflow remove) and its momentum goes with it (0.046 at h = 1.2, 0.72 at h = 0.3, of 157), to
       1e-6 relative as the default
+  macro-micro.w2@1.02:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'measured between two machines (an AMD EPYC, an Intel Xeon; the same commit): the grains'' contact solver
+      stops at its tolerance after a number of iterations that round-off decides, and in the jam two answers within
+      the tolerance part; W2 to the grains moved by up to 0.48 %, against a grain-to-grain noise floor of 0.48'
+  macro-micro.w2_max:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'across machines (see macro-micro.w2@1.02): W2 to the grains moved by up to 0.48 %, against a grain-to-grain
+      noise floor of 0.48'
+  macro-micro.w2_mean@1.02:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'across machines (see macro-micro.w2@1.02): W2 to the grains moved by up to 0.48 %, against a grain-to-grain
+      noise floor of 0.48'
+  macro-micro.w2_mean_max:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'across machines (see macro-micro.w2@1.02): W2 to the grains moved by up to 0.48 %, against a grain-to-grain
+      noise floor of 0.48'
+  macro-micro.w2_seeds_min:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'across machines (see macro-micro.w2@1.02): W2 to the grains moved by up to 0.48 %, against a grain-to-grain
+      noise floor of 0.48'
+  macro-micro.w2_seeds_max:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'across machines (see macro-micro.w2@1.02): W2 to the grains moved by up to 0.48 %, against a grain-to-grain
+      noise floor of 0.48'
+  macro-micro.w2_floor_max:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'across machines (see macro-micro.w2@1.02): W2 to the grains moved by up to 0.48 %, against a grain-to-grain
+      noise floor of 0.48'
+  macro-micro.l1@1.02:
+    abs: 1.0e-09
+    rel: 0.08
+    why: 'across machines (see macro-micro.w2@1.02): L1 to the grains moved by up to 2.65 % (the recommended preset;
+      the paper''s scheme 0.10 %)'
+  macro-micro.l1_max:
+    abs: 1.0e-09
+    rel: 0.08
+    why: 'across machines (see macro-micro.w2@1.02): L1 to the grains moved by up to 2.65 % (the recommended preset;
+      the paper''s scheme 0.10 %)'
+  macro-micro.l1_mean@1.02:
+    abs: 1.0e-09
+    rel: 0.08
+    why: 'across machines (see macro-micro.w2@1.02): L1 to the grains moved by up to 2.65 % (the recommended preset;
+      the paper''s scheme 0.10 %)'
+  macro-micro.l1_mean_max:
+    abs: 1.0e-09
+    rel: 0.08
+    why: 'across machines (see macro-micro.w2@1.02): L1 to the grains moved by up to 2.65 % (the recommended preset;
+      the paper''s scheme 0.10 %)'
+  macro-micro.l1_seeds_min:
+    abs: 1.0e-09
+    rel: 0.08
+    why: 'across machines (see macro-micro.w2@1.02): L1 to the grains moved by up to 2.65 % (the recommended preset;
+      the paper''s scheme 0.10 %)'
+  macro-micro.l1_seeds_max:
+    abs: 1.0e-09
+    rel: 0.08
+    why: 'across machines (see macro-micro.w2@1.02): L1 to the grains moved by up to 2.65 % (the recommended preset;
+      the paper''s scheme 0.10 %)'
+  macro-micro.l1_floor_max:
+    abs: 1.0e-09
+    rel: 0.08
+    why: 'across machines (see macro-micro.w2@1.02): L1 to the grains moved by up to 2.65 % (the recommended preset;
+      the paper''s scheme 0.10 %)'
+  macro-micro.kinetic_energy_micro@1.02:
+    abs: 1.0e-09
+    rel: 0.02
+    why: 'across machines (see macro-micro.w2@1.02): the grains'' energy moved by 0.60 %'
+  macro-micro.com_velocity_gap_max:
+    abs: 0.2
+    rel: 0
+    why: 'across machines (see macro-micro.w2@1.02): the largest gap between the clouds'' velocities moved by up
+      to 0.067'
+case_tolerance:
+  micro*:
+    default:
+      abs: 1.0e-09
+      rel: 0.04
+      why: 'across machines (see macro-micro.w2@1.02): each sampling''s kinetic energy moved by up to 1.16 % (seed
+        2)'
 cases:
   macro:
-    macro-micro.l1_max: 46.81332801939394
-    macro-micro.w2_max: 1.0057864609244953
-    macro-micro.l1@1.02: 46.81332801939394
-    macro-micro.w2@1.02: 1.0057864609244953
+    macro-micro.l1_max: 46.767395808464315
+    macro-micro.w2_max: 1.0104944302668755
+    macro-micro.l1@1.02: 46.767395808464315
+    macro-micro.w2@1.02: 1.0104944302668755
     macro-micro.kinetic_energy_macro@1.02: 8052.3977440826175
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 279.0
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 0.48644202307288253
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 0.4197846307915345
     macro-micro.outputs: 35.0
     macro-micro.l1_floor_max: 28.33008473289739
-    macro-micro.w2_floor_max: 0.4776896180227866
-    macro-micro.l1_mean_max: 44.31955756657079
-    macro-micro.w2_mean_max: 0.9810380857954907
-    macro-micro.l1_mean@1.02: 44.31955756657079
-    macro-micro.w2_mean@1.02: 0.9810380857954907
-    macro-micro.l1_seeds_min: 44.40833754908578
-    macro-micro.l1_seeds_max: 48.78683636541956
-    macro-micro.w2_seeds_min: 0.9318091091312423
-    macro-micro.w2_seeds_max: 1.0233625666200619
+    macro-micro.w2_floor_max: 0.476106836376389
+    macro-micro.l1_mean_max: 44.47917904361276
+    macro-micro.w2_mean_max: 0.9821141072767664
+    macro-micro.l1_mean@1.02: 44.47917904361276
+    macro-micro.w2_mean@1.02: 0.9821141072767664
+    macro-micro.l1_seeds_min: 44.3847759197868
+    macro-micro.l1_seeds_max: 49.08454778319107
+    macro-micro.w2_seeds_min: 0.9339704959222515
+    macro-micro.w2_seeds_max: 1.021255716584179
     macro-micro.seeds: 3.0
     conservation.mass_drift: 7.543183042599817e-06
     conservation.momentum_drift: 1.3936412418655028e-12
@@ -85,26 +173,26 @@ cases:
     kinetic-energy.final: 8052.3977440826175
     kinetic-energy.ratio: 0.4026198872041308
   recommended:
-    macro-micro.l1_max: 30.447007889798897
-    macro-micro.w2_max: 0.8689476296356844
-    macro-micro.l1@1.02: 30.447007889798897
-    macro-micro.w2@1.02: 0.8689476296356844
+    macro-micro.l1_max: 29.640616926788056
+    macro-micro.w2_max: 0.8731464864560443
+    macro-micro.l1@1.02: 29.640616926788056
+    macro-micro.w2@1.02: 0.8731464864560443
     macro-micro.kinetic_energy_macro@1.02: 7671.682408287208
-    macro-micro.kinetic_energy_micro@1.02: 5638.426978870609
+    macro-micro.kinetic_energy_micro@1.02: 5672.120250451061
     macro-micro.saturated_area_macro@1.02: 283.5
-    macro-micro.saturated_area_micro@1.02: 281.25
-    macro-micro.com_velocity_gap_max: 0.31588039700450476
+    macro-micro.saturated_area_micro@1.02: 285.75
+    macro-micro.com_velocity_gap_max: 0.28118737647510006
     macro-micro.outputs: 35.0
     macro-micro.l1_floor_max: 28.33008473289739
-    macro-micro.w2_floor_max: 0.4776896180227866
-    macro-micro.l1_mean_max: 27.680495549591445
-    macro-micro.w2_mean_max: 0.8394463802966935
-    macro-micro.l1_mean@1.02: 27.680495549591445
-    macro-micro.w2_mean@1.02: 0.8394463802966935
-    macro-micro.l1_seeds_min: 28.620686767620384
-    macro-micro.l1_seeds_max: 32.86401895870273
-    macro-micro.w2_seeds_min: 0.790251134644384
-    macro-micro.w2_seeds_max: 0.8849304725190132
+    macro-micro.w2_floor_max: 0.476106836376389
+    macro-micro.l1_mean_max: 27.66359609099527
+    macro-micro.w2_mean_max: 0.8401838475566397
+    macro-micro.l1_mean@1.02: 27.66359609099527
+    macro-micro.w2_mean@1.02: 0.8401838475566397
+    macro-micro.l1_seeds_min: 28.440084226903853
+    macro-micro.l1_seeds_max: 33.307337772825434
+    macro-micro.w2_seeds_min: 0.7918275483485542
+    macro-micro.w2_seeds_max: 0.8836382294958987
     macro-micro.seeds: 3.0
     conservation.mass_drift: 9.947598300641398e-16
     conservation.momentum_drift: 1.6373782077114302e-12
@@ -113,19 +201,19 @@ cases:
     kinetic-energy.ratio: 0.38358412041436035
   micro:
     conservation.mass_drift: 1.421162279124775e-15
-    conservation.momentum_drift: 1.6389484218222335e-12
+    conservation.momentum_drift: 1.6386564609274715e-12
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5570.403270879836
-    kinetic-energy.ratio: 0.27853521715407814
+    kinetic-energy.final: 5601.146587770832
+    kinetic-energy.ratio: 0.28007246608020797
   micro-seed2:
     conservation.mass_drift: 1.1369298232998203e-15
-    conservation.momentum_drift: 1.638656460927471e-12
+    conservation.momentum_drift: 1.6395366773390079e-12
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5904.023379834137
-    kinetic-energy.ratio: 0.2952171241858963
+    kinetic-energy.final: 5835.789933851961
+    kinetic-energy.ratio: 0.2918052674908577
   micro-seed3:
     conservation.mass_drift: 1.421162279124775e-15
-    conservation.momentum_drift: 1.3119940788401974e-12
+    conservation.momentum_drift: 1.3096967648747098e-12
     kinetic-energy.initial: 19998.919087486305
-    kinetic-energy.final: 5504.515977316044
-    kinetic-energy.ratio: 0.2752406744202651
+    kinetic-energy.final: 5526.797101728911
+    kinetic-energy.ratio: 0.27635479085402825
