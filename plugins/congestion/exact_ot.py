@@ -19,9 +19,9 @@ momentum drift of 27.7 on one machine and 60.4 on another, and of 48.8 and 72.5 
 1 + 10⁻¹⁵ and 1 + 10⁻¹³ times normal noise. So every cost is lowered by TIE_BREAK · g(i, j) h², g a
 fixed pseudo-random number in [0, 1) of the pair of cells and of ``tie_break_seed``: the optimal plan
 is then unique and moves continuously with ρ̃ (the same runs: 56.589966 within 2e-9 relative at 10⁻¹⁵,
-6e-8 at 10⁻¹³), and another seed picks another optimal plan. The
-potentials are feasible for the lowered costs, hence for the true ones, so the certificate is the
-same, and the plan costs at most TIE_BREAK h² Σ ρ̃_S more than the optimum.
+6e-8 at 10⁻¹³), and another seed picks another optimal plan. The potentials are feasible for the
+lowered costs, hence for the true ones, so the certificate is the same, and the plan costs at most
+TIE_BREAK h² Σ ρ̃_S more than the optimum.
 """
 
 import warnings
@@ -78,8 +78,8 @@ class ExactOTProjection(CongestionProjection):
         plus the dummy source to every target.
         Every arc costs |x_i - x_j|²/h² + 1 - TIE_BREAK g(i, j) (see the module docstring): the shift
         (constant over the balanced problem's plans) keeps staying arcs and dummy arcs out of the sparse
-        matrix's zeros. After each solve the
-        reduced costs of all pairs of S × T are checked (in chunks); violated pairs join the arcs.
+        matrix's zeros. After each solve the reduced costs of all pairs of S × T are checked (in chunks);
+        violated pairs join the arcs.
         Returns the plan's real entries, the potentials u (sources) and w ≥ 0 (targets) in length²,
         and the number of arcs.
         """
