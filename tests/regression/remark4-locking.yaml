@@ -13,6 +13,12 @@ tolerance:
       Newton stop at 1e-10 to 1e-12 and every plan is verified to 1e-9, so a value at round-off may move by up to
       1e-9 with another BLAS or back-end release, and 1e-6 relative leaves room for that while a change of any step
       moves the scheme's errors and energies by 1e-3 or more
+  translation.l1_exact:
+    abs: 1.0e-07
+    rel: 1.0e-06
+    why: 'as the default, but where the exact translation is reached the error is the JKO QP back-end''s (piqp)
+      stopping tolerance, not round-off: 2d-axis/modified-4/1 measured 5.36e-7 on an AMD EPYC and 5.47e-7 on an
+      Intel Xeon (the same commit), so 1e-7 absolute'
 cases:
   1d/straight-4/0.05:
     translation.com_speed: 0.0
