@@ -112,8 +112,9 @@ def test_coarse_macro_micro_study(name, tmp_path, request):
 
 def test_the_same_study_twice_gives_identical_scores(tmp_path, example2_coarse):
     """The scores and their floor are deterministic: a second run of the study (in another directory,
-    with two jobs, so one BLAS thread per worker where the first had the machine's) gives every
-    macro-micro column bit for bit."""
+    with two jobs, so one BLAS thread per worker where the first had the machine's, and the
+    macro-micro metrics computed in two worker processes where the first computed them in its own)
+    gives every macro-micro column bit for bit."""
     first, first_output = example2_coarse
     second = run_study(STUDIES / "paper-example2-micro-coarse.yaml", tmp_path / "b", jobs=2, progress=False,
                        log=lambda *a: None)

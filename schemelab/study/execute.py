@@ -28,7 +28,7 @@ from ..runner import sigterm_as_interrupt
 from ..provenance import code_identity
 from .jobs import CASE_FILE, describe_identity, execute_case, identity_of, job_class, worker_case
 from .report import write_report
-from .results import case_dir, outcome_of, result_rows, write_results
+from .results import case_dir, metrics_in_worker, needs_computing, outcome_of, result_rows, write_results
 from .spec import Case, Study, load_study
 
 STUDY_COPY = "study.yaml"
@@ -136,6 +136,26 @@ def _pooled(cases, output, jobs):
         pool.shutdown(wait=True, cancel_futures=True)
 
 
+def _metrics_in_parallel(study: Study, output: Path, jobs: int) -> None:
+    """The metrics that compare cases with references, computed in ``jobs`` processes into each case's
+    cache before the study process writes results.csv (in one process they took 4 of
+    fidelity-2d-example1's 11 minutes: W2 distances and a picture of the grains per case). A metric
+    that fails here is computed again, and its error recorded, by the study process."""
+    cases = [case for case in study.cases if needs_computing(study, output, case)]
+    if len(cases) < 2:
+        return
+    with _threads_per_worker(jobs):
+        pool = ProcessPoolExecutor(max_workers=min(jobs, len(cases)), mp_context=multiprocessing.get_context("spawn"),
+                                   initializer=_end_with_parent, initargs=(os.getpid(),))
+        with pool:
+            futures = [pool.submit(metrics_in_worker, str(study.path), str(output), case.case_id) for case in cases]
+            for future in futures:
+                try:
+                    future.result()
+                except Exception:  # noqa: BLE001 - the study process computes it again and records why
+                    pass
+
+
 def _dask(cases, output, address):
     try:
         from distributed import Client, as_completed
@@ -232,6 +252,8 @@ def _run_claimed(study: Study, output: Path, jobs, dask_scheduler, progress, log
         if interrupted:
             runner.close()  # the workers end before anything is written
         # after a signal only the metrics already cached are written: none is computed anew
+        if not interrupted and jobs > 1 and not dask_scheduler:
+            _metrics_in_parallel(study, output, jobs)
         rows = result_rows(study, output, compute=not interrupted)
         write_results(study, output, rows)
         write_report(study.title, study.description, study.report, rows, output, study.parameter_keys,

@@ -91,15 +91,7 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
             if not with_reference:
                 continue
             try:
-                if spec.metric.multiple_references:
-                    references = find_references(study, spec.metric.reference(), case)
-                    if not references:
-                        raise SchemelabError(f"reference {spec.metric.reference()!r} matches no case")
-                else:
-                    references = [find_reference(study, spec.metric.reference(), case)]
-                for reference in references:
-                    if (outcome_of(output, reference) or {}).get("status") != "completed":
-                        raise SchemelabError(f"reference case {reference.case_id} did not complete")
+                references = _completed_references(study, output, spec, case)
             except SchemelabError as exc:
                 errors.append(f"{spec.label}: {exc}")
                 continue
@@ -124,6 +116,21 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
     return values, errors
 
 
+def _completed_references(study: Study, output: Path, spec: MetricSpec, case: Case) -> list[Case]:
+    """The reference cases of ``spec`` for ``case``; raises SchemelabError when there are none or one
+    did not complete."""
+    if spec.metric.multiple_references:
+        references = find_references(study, spec.metric.reference(), case)
+        if not references:
+            raise SchemelabError(f"reference {spec.metric.reference()!r} matches no case")
+    else:
+        references = [find_reference(study, spec.metric.reference(), case)]
+    for reference in references:
+        if (outcome_of(output, reference) or {}).get("status") != "completed":
+            raise SchemelabError(f"reference case {reference.case_id} did not complete")
+    return references
+
+
 def _cache_key(spec: MetricSpec, output: Path, case: Case, references: list[Case]) -> str:
     """The metric (and its revision), its options, and the outcomes (case.json) of the case and of its
     references: a value is computed again when any of them was run again, not only when a reference
@@ -141,6 +148,38 @@ def _cache_key(spec: MetricSpec, output: Path, case: Case, references: list[Case
     return digest({"metric": spec.metric.name, "options": dataclasses.asdict(spec.metric.options),
                    "references": [r.case_id for r in references],
                    "outcomes": [outcome(case), *(outcome(r) for r in references)], **revision})
+
+
+def needs_computing(study: Study, output: Path, case: Case) -> bool:
+    """Whether a completed case has a metric that compares it with references (the study's slow ones:
+    W2 distances, pictures) whose cached value is missing or stale."""
+    if (outcome_of(output, case) or {}).get("status") != "completed":
+        return False
+    cache_path = case_dir(output, case) / "metrics.json"
+    cache = json.loads(cache_path.read_text()) if cache_path.is_file() else {}
+    for spec in study.metrics:
+        if not spec.metric.needs_reference:
+            continue
+        try:
+            references = _completed_references(study, output, spec, case)
+        except SchemelabError:
+            continue  # recorded as the case's metric error by the study process
+        if (cache.get(spec.label) or {}).get("key") != _cache_key(spec, output, case, references):
+            return True
+    return False
+
+
+_loaded: dict[str, Study] = {}  # a metric worker's study, loaded once
+
+
+def metrics_in_worker(study_path: str, output: str, case_id: str) -> None:
+    """:func:`case_metrics` of one case in a worker process, for its cache (metrics.json): the study
+    process then reads the values from there."""
+    from .spec import load_study
+
+    study = _loaded.get(study_path) or _loaded.setdefault(study_path, load_study(study_path))
+    case = next(c for c in study.cases if c.case_id == case_id)
+    case_metrics(study, Path(output), case, with_reference=True)
 
 
 def result_rows(study: Study, output: Path, with_reference: bool = True, compute: bool = True) -> list[dict]:
