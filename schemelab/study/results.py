@@ -19,6 +19,7 @@ from .jobs import CASE_FILE, identity_of
 from .spec import CASE_COLUMNS, Case, MetricSpec, Study, digest, matches, same_value
 
 RESULTS = "results.csv"
+METRICS_CACHE = "metrics.json"
 FIXED_COLUMNS = CASE_COLUMNS[:-1]
 
 
@@ -81,8 +82,8 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
     """The metric columns of a completed case, and the errors of metrics that do not apply; with
     ``compute`` False only the values cached in metrics.json are given (after a signal)."""
     directory = case_dir(output, case)
-    cache_path = directory / "metrics.json"
-    cache = json.loads(cache_path.read_text()) if cache_path.is_file() else {}
+    cache_path = directory / METRICS_CACHE
+    cache = _cached(directory)
     values, errors, changed = {}, [], False
     outputs = CaseOutputs(directory, case.parameters)
     for spec in study.metrics:
@@ -114,6 +115,12 @@ def case_metrics(study: Study, output: Path, case: Case, with_reference: bool,
     if changed:
         write_atomic(cache_path, json.dumps(cache, indent=1, default=float))
     return values, errors
+
+
+def _cached(directory: Path) -> dict:
+    """A case's cached metric values (metrics.json), by metric label."""
+    path = directory / METRICS_CACHE
+    return json.loads(path.read_text()) if path.is_file() else {}
 
 
 def _completed_references(study: Study, output: Path, spec: MetricSpec, case: Case) -> list[Case]:
@@ -155,8 +162,7 @@ def needs_computing(study: Study, output: Path, case: Case) -> bool:
     W2 distances, pictures) whose cached value is missing or stale."""
     if (outcome_of(output, case) or {}).get("status") != "completed":
         return False
-    cache_path = case_dir(output, case) / "metrics.json"
-    cache = json.loads(cache_path.read_text()) if cache_path.is_file() else {}
+    cache = _cached(case_dir(output, case))
     for spec in study.metrics:
         if not spec.metric.needs_reference:
             continue
@@ -177,7 +183,9 @@ def metrics_in_worker(study_path: str, output: str, case_id: str) -> None:
     process then reads the values from there."""
     from .spec import load_study
 
-    study = _loaded.get(study_path) or _loaded.setdefault(study_path, load_study(study_path))
+    if study_path not in _loaded:
+        _loaded[study_path] = load_study(study_path)
+    study = _loaded[study_path]
     case = next(c for c in study.cases if c.case_id == case_id)
     case_metrics(study, Path(output), case, with_reference=True)
 
