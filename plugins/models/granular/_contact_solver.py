@@ -135,10 +135,8 @@ def solve_qp(contacts: Contacts, c, u, name, tolerance: Tolerance, ctx) -> tuple
                                     what="granular projection", ctx=ctx)
     lam = np.maximum(solution.z, 0.0)
     v = solution.x.reshape(n, d)
-    residual = kkt_residual(contacts, c, u, lam, v, tolerance)
-    if residual <= 1:
-        return Projection(v, lam, name, solution.iterations, residual), solution.status
-    return None, f"{solution.status} but scaled residual {residual:.3g} > 1"
+    # project() refuses it, with the back-end's status, when the residual is above 1
+    return Projection(v, lam, name, solution.iterations, kkt_residual(contacts, c, u, lam, v, tolerance)), solution.status
 
 
 def project(contacts: Contacts, c, u, lam0, chain, tolerance: Tolerance, max_sweeps, ctx=None,
