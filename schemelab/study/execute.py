@@ -111,9 +111,14 @@ def _local(cases, output, jobs):
         yield from _pooled(cases, output, jobs)
 
 
-def _pooled(cases, output, jobs):
-    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn"),
+def _worker_pool(workers: int) -> ProcessPoolExecutor:
+    """Fresh (spawned) worker processes that end with the study process."""
+    return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
                                initializer=_end_with_parent, initargs=(os.getpid(),))
+
+
+def _pooled(cases, output, jobs):
+    pool = _worker_pool(jobs)
     finished, pending = False, {}
     try:
         pending = {pool.submit(worker_case, c.job, c.config, str(case_dir(output, c))): c for c in cases}
@@ -144,16 +149,13 @@ def _metrics_in_parallel(study: Study, output: Path, jobs: int) -> None:
     cases = [case for case in study.cases if needs_computing(study, output, case)]
     if len(cases) < 2:
         return
-    with _threads_per_worker(jobs):
-        pool = ProcessPoolExecutor(max_workers=min(jobs, len(cases)), mp_context=multiprocessing.get_context("spawn"),
-                                   initializer=_end_with_parent, initargs=(os.getpid(),))
-        with pool:
-            futures = [pool.submit(metrics_in_worker, str(study.path), str(output), case.case_id) for case in cases]
-            for future in futures:
-                try:
-                    future.result()
-                except Exception:  # noqa: BLE001 - the study process computes it again and records why
-                    pass
+    with _threads_per_worker(jobs), _worker_pool(min(jobs, len(cases))) as pool:
+        futures = [pool.submit(metrics_in_worker, str(study.path), str(output), case.case_id) for case in cases]
+        for future in futures:
+            try:
+                future.result()
+            except Exception:  # noqa: BLE001 - the study process computes it again and records why
+                pass
 
 
 def _dask(cases, output, address):
