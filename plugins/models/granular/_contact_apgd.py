@@ -53,7 +53,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._contact_ipm import MAX_ROUNDS, working_set
+from ._contact_ipm import MAX_ROUNDS, near_violation, working_set
 from ._contacts import Contacts
 
 APGD = "apgd"
@@ -122,7 +122,7 @@ def solve_apgd(contacts: Contacts, c, u, lam0, tolerance, max_iterations: int):
                 if residual <= 1 and polished_ok:
                     v, lam, done = v_polished, polished, done + extra
             return v, lam, done, "converged"
-        work |= contacts.apply(v) - c < 0.5 * tolerance.allowed  # the violated ones, and those near it
+        work |= near_violation(contacts, c, v, tolerance)
         if done >= max_iterations:
             break
     return None, None, done, f"the working set kept growing ({MAX_ROUNDS} rounds, {done} iterations)"

@@ -185,6 +185,12 @@ def working_set(contacts: Contacts, c, u, lam0) -> np.ndarray:
     return (lam0 > 0) | (contacts.apply(u) - margin < c)
 
 
+def near_violation(contacts: Contacts, c, v, tolerance) -> np.ndarray:
+    """The contacts that ``v`` violates, or leaves within half their allowed undershoot of it: what
+    joins a working set after a round."""
+    return contacts.apply(v) - c < 0.5 * tolerance.allowed
+
+
 def solve_ipm(contacts: Contacts, c, u, lam0, tolerance) -> tuple[np.ndarray | None, np.ndarray | None, int, str]:
     """The projection on every candidate contact: (v, λ, iterations, status), v and λ None on failure.
 
@@ -223,6 +229,6 @@ def solve_ipm(contacts: Contacts, c, u, lam0, tolerance) -> tuple[np.ndarray | N
         worst, v = residual(lam)
         if worst <= 1:
             return v, lam, iterations, "converged"
-        work |= contacts.apply(v) - c < 0.5 * tolerance.allowed  # the violated ones, and those near it
+        work |= near_violation(contacts, c, v, tolerance)
         start = lam
     return None, None, iterations, f"the working set kept growing ({MAX_ROUNDS} rounds)"
