@@ -37,11 +37,13 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
 from schemelab import vectors
 from schemelab.errors import SolverError
 from schemelab.steps import CongestionProjection
+
+from . import _dual_kernels as kernels
+from . import _ldl as ldl
 
 ARMIJO = 1e-4
 MIN_STEP = 1e-8  # the shortest step of a line search before it gives way to the scaled gradient arc
@@ -69,8 +71,6 @@ class DualNewtonResult:
 
 def ldl_solve(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     """The default linear solver of the Newton systems: sparse LDLᵀ (:mod:`._ldl`) and its solve."""
-    from . import _ldl as ldl
-
     return ldl.Factor(indptr, indices, data).solve(rhs)
 
 
@@ -118,11 +118,6 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     columns, coefficients = problem.incidence
     w = density[problem.edge_source] / (2.0 * vectors.squared_norms(problem.edge_offset))
     linear = np.concatenate([1.0 - density[cells], density[sources], np.zeros(d * n_groups)])
-    m, width = columns.shape
-    rows = np.arange(0, m * width + 1, width)
-    A = sp.csr_matrix((coefficients.ravel(), columns.ravel(), rows), shape=(m, linear.size))
-    At = A.T  # CSC views: Aᵀy and (A∘A)ᵀy are products with no transposition
-    At_squared = sp.csr_matrix((coefficients.ravel() ** 2, columns.ravel(), rows), shape=A.shape).T
     bound = d * density[sources].sum()
     points = np.column_stack(np.unravel_index(np.concatenate([cells, sources]), problem.grid_shape))  # of p, q
     reach = int(np.abs(problem.edge_offset).max(initial=1))
@@ -133,19 +128,13 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         np.maximum(y[:n_bounded], 0.0, out=y[:n_bounded])
         return y
 
-    def objective(x):
-        s = A @ x
-        pos = np.maximum(s, 0.0)
-        return 0.5 * w @ pos**2 + linear @ x, s
-
     def search(x, f, gradient, step):
         """Armijo backtracking along the projection arc x(α) = max(x + α step, 0): (x(α), f, s) or None."""
         alpha = 1.0
         while alpha >= MIN_STEP:
-            trial = project(x + alpha * step)
-            predicted = gradient @ (trial - x)
+            trial, predicted = kernels.arc_point(x, step, alpha, n_bounded, gradient)
             if predicted <= 0:
-                f_trial, s_trial = objective(trial)
+                f_trial, s_trial = kernels.evaluate(columns, coefficients, w, linear, trial)
                 if f_trial <= f + ARMIJO * predicted or -predicted <= ROUND_OFF * max(abs(f), 1e-300):
                     return trial, f_trial, s_trial
             alpha *= 0.5
@@ -154,11 +143,11 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     x = np.zeros(linear.size)
     if p_start is not None:
         x[:nc] = np.maximum(p_start, 0.0)
-    f, s = objective(x)
+    f, s = kernels.evaluate(columns, coefficients, w, linear, x)
     system = None
     for iteration in range(max_iterations + 1):
-        flux = w * np.maximum(s, 0.0)
-        gradient = At @ flux + linear
+        # the weights count exact ties half: at a cold start every flux sits at its switching point
+        gradient, curvature, weight = kernels.derivatives(columns, coefficients, w, s, linear)
         residual = float(np.abs(x - project(x - gradient)).max(initial=0.0))
         if residual <= tol:
             break
@@ -168,9 +157,6 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
         if iteration == max_iterations:
             raise SolverError(f"no convergence in {max_iterations} iterations "
                               f"(projected gradient {residual:.3g} > {tol:g})")
-        # Exact ties count half: at a cold start every flux sits at its switching point.
-        weight = w * np.where(s > 0, 1.0, np.where(s == 0, 0.5, 0.0))
-        curvature = At_squared @ weight
         regularisation = max(float(curvature.max(initial=0.0)), 1.0) * REGULARISATION
         # Bertsekas's ε-active set, in the units of x: a variable that the scaled gradient step
         # -∇f/curvature would take to its bound is held there. A saturated cell (gradient
@@ -220,8 +206,6 @@ class NewtonSystem:
 
     def __init__(self, columns: np.ndarray, coefficients: np.ndarray, held: np.ndarray, n_capacity: int,
                  n_bounded: int, points: np.ndarray, reach: int):
-        from . import _ldl as ldl
-
         self.n_capacity = n_capacity
         self.n_bounded = n_bounded
         self.free_stay = np.flatnonzero(~held[n_capacity:n_bounded]) + n_capacity
@@ -231,21 +215,9 @@ class NewtonSystem:
         n = self.variables.size
         index = np.full(held.size, -1)
         index[self.variables] = np.arange(n)
-        self.local = index[columns]  # -1 for a held stay multiplier
-        m = columns.shape[0]
-        present = [k for k in range(columns.shape[1]) if (self.local[:, k] >= 0).any()]  # no held-only column
-        pairs = [(a, b) for i, a in enumerate(present) for b in present[i + 1:]]
-        u = np.concatenate([self.local[:, a] for a, _ in pairs])
-        v = np.concatenate([self.local[:, b] for _, b in pairs])
-        edge = np.tile(np.arange(m), len(pairs))
-        sign = np.concatenate([coefficients[:, a] * coefficients[:, b] for a, b in pairs])
-        kept = (u >= 0) & (v >= 0) & (u != v) & (sign != 0)
-        edge, sign, u, v = edge[kept], sign[kept], u[kept], v[kept]
-        self.indptr, self.indices, by_entry, order = ldl.upper_pattern(np.minimum(u, v), np.maximum(u, v), n)
-        self.diagonal_slot = self.indptr[1:] - 1
-        self.slot_column = np.repeat(np.arange(n), np.diff(self.indptr))
-        # the off-diagonal entries Σ_e weight_e c c', as a matrix on the edge weights
-        self.offdiagonal = sp.csr_matrix((sign[order], edge[order], by_entry), shape=(self.indices.size, m))
+        row, col, edge, sign = kernels.contributions(index[columns], coefficients)  # -1: a held stay multiplier
+        self.indptr, self.indices, self.by_entry, order = ldl.upper_pattern(row, col, n)
+        self.edge, self.sign = edge[order], sign[order]  # entry t sums sign·weight over by_entry[t]:by_entry[t + 1]
 
     def fits(self, held: np.ndarray) -> bool:
         return np.array_equal(np.flatnonzero(~held[self.n_capacity:self.n_bounded]) + self.n_capacity, self.free_stay)
@@ -255,7 +227,6 @@ class NewtonSystem:
         """The Newton step's solution for the edge weights ``weight``, whose diagonal Σ_e weight_e a_e²
         is ``curvature`` (both over every variable of x)."""
         free = ~held[self.variables]
-        data = self.offdiagonal @ weight
-        data *= free[self.indices] & free[self.slot_column]
-        data[self.diagonal_slot] = np.where(free, curvature[self.variables] + regularisation, 1.0)
-        return linear_solver(self.indptr, self.indices, data, np.where(free, gradient[self.variables], 0.0))
+        data, rhs = kernels.newton_values(self.indptr, self.indices, self.by_entry, self.sign, self.edge, weight, free,
+                                          curvature + regularisation, gradient, self.variables)
+        return linear_solver(self.indptr, self.indices, data, rhs)
