@@ -83,12 +83,16 @@ class NeighbourProblem:
         Edge e from i to j has a_e = e_{p_i} − e_{p_j} − e_{q_i} (− o_e on λ_k); an edge in no group has
         explicit zeros on λ_0, so that every row has the same width (the dual Newton's CSR layout).
         The primal's G is −Aᵀ with its rows reordered (:attr:`G`)."""
-        cells, sources = self.cells, self.sources
+        cells, sources, m = self.cells, self.sources, self.edge_source.size
         position = np.full(self.density.size, -1, dtype=np.int64)  # -1: no capacity row (``capacity`` off)
         position[cells] = np.arange(cells.size)
-        columns = np.column_stack([position[self.edge_source], position[self.edge_target],
-                                   cells.size + np.searchsorted(sources, self.edge_source)])
-        coefficients = np.tile([1.0, -1.0, -1.0], (columns.shape[0], 1))
+        columns = np.empty((m, 3), dtype=np.int64)
+        columns[:, 0] = position[self.edge_source]
+        columns[:, 1] = position[self.edge_target]
+        position[sources] = np.arange(cells.size, cells.size + sources.size)  # now the stay multipliers'
+        columns[:, 2] = position[self.edge_source]
+        coefficients = np.empty((m, 3))
+        coefficients[:] = (1.0, -1.0, -1.0)
         if self.n_groups:
             d, group = self.edge_offset.shape[1], self.edge_group
             balance = cells.size + sources.size + d * np.maximum(group, 0)[:, None] + np.arange(d)

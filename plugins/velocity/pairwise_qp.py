@@ -22,6 +22,7 @@ polished solution is the optimum to round-off.
 from dataclasses import dataclass
 from typing import Literal
 
+import numba
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
@@ -51,27 +52,44 @@ def half_stencil(dim: int, reach: float) -> np.ndarray:
 def stencil_violation(grid, density: np.ndarray, velocity: np.ndarray, offsets: np.ndarray,
                       slope: float) -> tuple[float, int]:
     """The largest relative violation of (19) over the pairs of occupied cells at the given offsets, and
-    their number, computed on shifted views of the grid arrays (no pair list).
+    their number, in one pass over the occupied cells per offset (no pair list).
 
     For cells i and j = i + o: -<v_i - v_j, n_ij> = <v_i - v_j, o>/|o| against (1 - c)|o|h/τ.
     """
-    occupied = grid.unflatten(density) > 0
-    box = tuple(slice(int(k.min()), int(k.max()) + 1) for k in np.nonzero(occupied))  # the occupied cells' bounding box
-    occupied = occupied[box]
-    v = [np.ascontiguousarray(grid.unflatten(velocity[:, k])[box]) for k in range(grid.dim)]
+    cells = np.flatnonzero(density > 0)
+    return _stencil_violation(cells, vectors.rows(grid.flat_index, cells), np.asarray(grid.shape, dtype=np.int64),
+                              grid.strides, density > 0, np.ascontiguousarray(velocity, dtype=float),
+                              np.ascontiguousarray(offsets, dtype=np.int64), slope, grid.h)
+
+
+@numba.njit(cache=True)
+def _stencil_violation(cells, coordinates, shape, strides, occupied, velocity, offsets, slope, h):
     worst, pairs = -np.inf, 0
-    for o in offsets:
-        a = tuple(slice(max(0, -k), n - max(0, k)) for k, n in zip(o, occupied.shape))
-        b = tuple(slice(max(0, k), n - max(0, -k)) for k, n in zip(o, occupied.shape))
-        both = occupied[a] & occupied[b]
-        count = int(np.count_nonzero(both))
-        if count == 0:
-            continue
-        length = np.sqrt(o @ o)
-        approach = sum((v[k][a] - v[k][b]) * (o[k] / length) for k in range(grid.dim) if o[k])
-        bound = slope * length * grid.h
-        worst = max(worst, float((approach[both].max() - bound) / bound))
-        pairs += count
+    d = shape.size
+    for k in range(offsets.shape[0]):
+        o = offsets[k]
+        length = np.sqrt(float(np.sum(o * o)))
+        shift = np.sum(o * strides)
+        bound = slope * length * h
+        largest, found = -np.inf, 0
+        for a in range(cells.size):
+            inside = True
+            for x in range(d):
+                c = coordinates[a, x] + o[x]
+                if c < 0 or c >= shape[x]:
+                    inside = False
+            i = cells[a]
+            if not inside or not occupied[i + shift]:
+                continue
+            approach = 0.0
+            for x in range(d):
+                if o[x] != 0:
+                    approach += (velocity[i, x] - velocity[i + shift, x]) * (o[x] / length)
+            found += 1
+            largest = max(largest, approach)
+        if found:
+            worst = max(worst, (largest - bound) / bound)
+            pairs += found
     return worst, pairs
 
 
