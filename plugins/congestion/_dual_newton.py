@@ -42,9 +42,6 @@ from schemelab import vectors
 from schemelab.errors import SolverError
 from schemelab.steps import CongestionProjection
 
-from . import _dual_kernels as kernels
-from . import _ldl as ldl
-
 ARMIJO = 1e-4
 MIN_STEP = 1e-8  # the shortest step of a line search before it gives way to the scaled gradient arc
 ROUND_OFF = 1e-13  # a predicted decrease below this relative to |f| is round-off: the full step is taken
@@ -71,6 +68,8 @@ class DualNewtonResult:
 
 def ldl_solve(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     """The default linear solver of the Newton systems: sparse LDLᵀ (:mod:`._ldl`) and its solve."""
+    from . import _ldl as ldl  # numba: imported by the runs that project, not by every plugin listing
+
     return ldl.Factor(indptr, indices, data).solve(rhs)
 
 
@@ -107,6 +106,8 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     SolverError
         When Newton does not converge.
     """
+    from . import _dual_kernels as kernels
+
     start = time.perf_counter()
     density = problem.density
     cells, sources = problem.cells, problem.sources
@@ -206,6 +207,9 @@ class NewtonSystem:
 
     def __init__(self, columns: np.ndarray, coefficients: np.ndarray, held: np.ndarray, n_capacity: int,
                  n_bounded: int, points: np.ndarray, reach: int):
+        from . import _dual_kernels as kernels
+        from . import _ldl as ldl
+
         self.n_capacity = n_capacity
         self.n_bounded = n_bounded
         self.free_stay = np.flatnonzero(~held[n_capacity:n_bounded]) + n_capacity
@@ -226,6 +230,8 @@ class NewtonSystem:
               gradient: np.ndarray, linear_solver=ldl_solve) -> np.ndarray:
         """The Newton step's solution for the edge weights ``weight``, whose diagonal Σ_e weight_e a_e²
         is ``curvature`` (both over every variable of x)."""
+        from . import _dual_kernels as kernels
+
         free = ~held[self.variables]
         data, rhs = kernels.newton_values(self.indptr, self.indices, self.by_entry, self.sign, self.edge, weight, free,
                                           curvature + regularisation, gradient, self.variables)

@@ -22,7 +22,6 @@ polished solution is the optimum to round-off.
 from dataclasses import dataclass
 from typing import Literal
 
-import numba
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
@@ -56,41 +55,12 @@ def stencil_violation(grid, density: np.ndarray, velocity: np.ndarray, offsets: 
 
     For cells i and j = i + o: -<v_i - v_j, n_ij> = <v_i - v_j, o>/|o| against (1 - c)|o|h/τ.
     """
+    from ._stencil import stencil_violation as violation  # numba: imported by the runs that project
+
     cells = np.flatnonzero(density > 0)
-    return _stencil_violation(cells, vectors.rows(grid.flat_index, cells), np.asarray(grid.shape, dtype=np.int64),
-                              grid.strides, density > 0, np.ascontiguousarray(velocity, dtype=float),
-                              np.ascontiguousarray(offsets, dtype=np.int64), slope, grid.h)
-
-
-@numba.njit(cache=True)
-def _stencil_violation(cells, coordinates, shape, strides, occupied, velocity, offsets, slope, h):
-    worst, pairs = -np.inf, 0
-    d = shape.size
-    for k in range(offsets.shape[0]):
-        o = offsets[k]
-        length = np.sqrt(float(np.sum(o * o)))
-        shift = np.sum(o * strides)
-        bound = slope * length * h
-        largest, found = -np.inf, 0
-        for a in range(cells.size):
-            inside = True
-            for x in range(d):
-                c = coordinates[a, x] + o[x]
-                if c < 0 or c >= shape[x]:
-                    inside = False
-            i = cells[a]
-            if not inside or not occupied[i + shift]:
-                continue
-            approach = 0.0
-            for x in range(d):
-                if o[x] != 0:
-                    approach += (velocity[i, x] - velocity[i + shift, x]) * (o[x] / length)
-            found += 1
-            largest = max(largest, approach)
-        if found:
-            worst = max(worst, (largest - bound) / bound)
-            pairs += found
-    return worst, pairs
+    return violation(cells, vectors.rows(grid.flat_index, cells), np.asarray(grid.shape, dtype=np.int64), grid.strides,
+                     density > 0, np.ascontiguousarray(velocity, dtype=float),
+                     np.ascontiguousarray(offsets, dtype=np.int64), slope, grid.h)
 
 
 class PairwiseQPVelocityProjection(VelocityProjection):
