@@ -36,7 +36,7 @@ from typing import Literal
 import numpy as np
 import scipy.sparse as sp
 
-from schemelab import backends, vectors
+from schemelab import backends
 from schemelab.errors import InfeasibleProjection, SolverError
 from schemelab.grid import Grid
 from schemelab.options import option, positive
@@ -194,6 +194,8 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     pressure support, which saves region rounds); any region is certified the same way.
     ``prepare``: adds constraints to each restricted problem (the centre-of-mass ones).
     """
+    from . import _plan as plan_kernels  # numba: imported by the runs that project
+
     info = {"region_cells": 0, "rounds": 0, "iterations": 0, "residual": 0.0}
     over = density > 1 + OVER_TOL
     occupied = density > 0
@@ -260,8 +262,7 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
             scale[over_spent] = density[over_spent] / out[over_spent]
             fluxes = fluxes * scale[problem.edge_source]
             out = np.bincount(problem.edge_source, weights=fluxes, minlength=grid.size)
-        incoming = np.bincount(problem.edge_target, weights=fluxes, minlength=grid.size)
-        projected = density - out + incoming
+        projected = plan_kernels.projected_density(density, out, problem.edge_target, fluxes)
         if region_mode == "full":
             break
         rim = np.setdiff1d(problem.cells, region, assume_unique=True)
@@ -273,15 +274,8 @@ def project_on_neighbours(grid: Grid, density: np.ndarray, ctx: StepContext, sol
     worst = projected.max()
     info.update(region_cells=int(problem.sources.size), backend=solution.backend, status=solution.status,
                 residual=max(float(worst) - 1.0, 0.0))
-    moving = fluxes > 0
-    stay_cells = np.flatnonzero(occupied)
-    stay = density[stay_cells] - out[stay_cells]
-    keep = stay > 0
-    source = np.concatenate([problem.edge_source[moving], stay_cells[keep]])
-    target = np.concatenate([problem.edge_target[moving], stay_cells[keep]])
-    mass = np.concatenate([fluxes[moving], stay[keep]])
-    displacement = np.concatenate([vectors.rows(problem.edge_offset, np.flatnonzero(moving)) * grid.h,
-                                   np.zeros((keep.sum(), grid.dim))])
+    source, target, mass, displacement = plan_kernels.plan_arrays(
+        problem.edge_source, problem.edge_target, problem.edge_offset, fluxes, density, out, grid.h)
     pressure = None
     if multipliers is not None:
         pressure = np.zeros(grid.size)
