@@ -15,6 +15,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from ._ldl import _upper_pattern
+
 
 @numba.njit(cache=True)
 def evaluate(columns, coefficients, w, linear, x):
@@ -77,32 +79,33 @@ def arc_point(x, step, alpha, n_bounded, gradient):
 
 
 @numba.njit(cache=True)
-def contributions(local, coefficients):
-    """The off-diagonal contributions of the Newton matrix Σ_e weight_e a_e a_eᵀ on the variables of
-    ``local`` (per edge and column, the variable's position in the system, -1 for none):
-    ``(row, col, edge, sign)`` with row < col, entry (row, col) receiving sign · weight_edge."""
-    m, width = local.shape
-    count = 0
-    for e in range(m):
-        for a in range(width):
-            for b in range(a + 1, width):
-                u, v = local[e, a], local[e, b]
-                if u >= 0 and v >= 0 and u != v and coefficients[e, a] * coefficients[e, b] != 0.0:
-                    count += 1
-    row = np.empty(count, np.int64)
-    col = np.empty(count, np.int64)
-    edge = np.empty(count, np.int64)
-    sign = np.empty(count)
+def newton_pattern(columns, coefficients, index, n):
+    """The pattern of the Newton matrix Σ_e weight_e a_e a_eᵀ on the n variables that ``index`` places
+    (a variable's position in the system, -1 for none), and how its entries sum the edge weights:
+    ``(indptr, indices, by_entry, edge, sign)``, the upper triangle in CSC form (:func:`._ldl.upper_pattern`)
+    with entry t receiving Σ sign[q] · weight[edge[q]] over q in by_entry[t]:by_entry[t + 1]."""
+    m, width = columns.shape
+    size = m * (width * (width - 1) // 2)
+    row = np.empty(size, np.int64)
+    col = np.empty(size, np.int64)
+    edge = np.empty(size, np.int64)
+    sign = np.empty(size)
     k = 0
     for a in range(width):  # by pair of columns, then by edge: the order of the contributions' sums
         for b in range(a + 1, width):
             for e in range(m):
-                u, v = local[e, a], local[e, b]
+                ca, cb = columns[e, a], columns[e, b]
+                if ca < 0 or cb < 0:
+                    continue
+                u, v = index[ca], index[cb]
+                if u < 0 or v < 0 or u == v:
+                    continue
                 product = coefficients[e, a] * coefficients[e, b]
-                if u >= 0 and v >= 0 and u != v and product != 0.0:
+                if product != 0.0:
                     row[k], col[k], edge[k], sign[k] = min(u, v), max(u, v), e, product
                     k += 1
-    return row, col, edge, sign
+    indptr, indices, by_entry, order = _upper_pattern(row[:k], col[:k], n)
+    return indptr, indices, by_entry, edge[order], sign[order]
 
 
 @numba.njit(cache=True)

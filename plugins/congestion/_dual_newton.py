@@ -219,9 +219,8 @@ class NewtonSystem:
         n = self.variables.size
         index = np.full(held.size, -1)
         index[self.variables] = np.arange(n)
-        row, col, edge, sign = kernels.contributions(index[columns], coefficients)  # -1: a held stay multiplier
-        self.indptr, self.indices, self.by_entry, order = ldl.upper_pattern(row, col, n)
-        self.edge, self.sign = edge[order], sign[order]  # entry t sums sign·weight over by_entry[t]:by_entry[t + 1]
+        self.indptr, self.indices, self.by_entry, self.edge, self.sign = kernels.newton_pattern(columns, coefficients,
+                                                                                             index, n)
 
     def fits(self, held: np.ndarray) -> bool:
         return np.array_equal(np.flatnonzero(~held[self.n_capacity:self.n_bounded]) + self.n_capacity, self.free_stay)
