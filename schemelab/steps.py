@@ -66,6 +66,11 @@ class Observer:
     def qp(self, what: str, problem: dict, ctx: StepContext | None) -> None:
         """A QP or LP about to be solved: ``problem`` has P (None for an LP), q, G, h, lb."""
 
+    @property
+    def listens_to_qp(self) -> bool:
+        """Whether :meth:`qp` is overridden: a step that would assemble a QP only to report it skips it."""
+        return type(self).qp is not Observer.qp
+
 
 class StepVariant(abc.ABC):
     """Common metadata of a variant of one of the four steps."""

@@ -58,7 +58,7 @@ class NeighbourQPProjection(NeighbourProjection):
         while k < len(chain):
             if chain[k] == NEWTON:
                 k += 1
-                if ctx is not None and ctx.observer is not None:  # the QP Newton solves, for benchmarks
+                if ctx is not None and ctx.observer is not None and ctx.observer.listens_to_qp:  # for benchmarks
                     P, G, h, _ = self.scaled_qp(problem)
                     ctx.observer.qp(QP_WHAT, {"P": P.tocsc(), "q": np.zeros(G.shape[1]), "G": G, "h": h,
                                               "lb": np.zeros(G.shape[1])}, ctx)
