@@ -8,7 +8,10 @@ transported density ρ̃ and the warm-start pressure that Step 3 received at tho
 restricted problem exactly as Step 3 does (``project_on_neighbours``, the same region), and solves it
 with the Newton method once per candidate linear solver:
 
-- ``ldl``: the default, sparse LDLᵀ ordered by geometric nested dissection (QDLDL's algorithm in numba);
+- ``ldl-reuse``: the default (``ReusedFactor``), sparse LDLᵀ ordered by geometric nested dissection
+  (QDLDL's algorithm in numba), a later system of the same solve whose couplings changed in at most 1 %
+  of the entries solved by conjugate gradients preconditioned with the last factor (at most 8 iterations);
+- ``ldl``: the same LDLᵀ, every Newton system factorised;
 - ``ldl-pcg``: the first Newton system of a pattern factorised, the later ones solved by conjugate
   gradients preconditioned with that factor (the systems of one step differ in a few edges);
 - ``superlu``: scipy's SuperLU (COLAMD) on the whole symmetric matrix;
@@ -18,7 +21,7 @@ with the Newton method once per candidate linear solver:
 
 Iterative solves stop at a residual of 1e-13 relative to the right-hand side. Reported per state:
 the region (capacity cells), the median wall time of the Newton solve over ``--repeat`` runs, its
-ratio to ``ldl``, the Newton iterations, and the largest flux difference from ``ldl`` (round-off: the
+ratio to the default, the Newton iterations, and the largest flux difference from the default (round-off: the
 QP is strictly convex). The states are saved in DIR/states-h<h>.npz and reused by a second call.
 
     python benchmarks/step3_solvers.py [--h 0.3 0.15 0.075] [--times 0.5 1.0] [-o DIR] [--repeat 3]
@@ -40,11 +43,12 @@ from schemelab.config import load_config
 from schemelab.runner import run
 from schemelab.steps import Observer, StepContext
 from schemelab_plugins.congestion import _ldl
-from schemelab_plugins.congestion._dual_newton import ldl_solve, solve_dual_newton
+from schemelab_plugins.congestion._dual_newton import ReusedFactor, ldl_solve, solve_dual_newton
 from schemelab_plugins.congestion.neighbour_problem import project_on_neighbours
 from schemelab_plugins.jobs._bench_grid import example2
 
 RTOL = 1e-13
+DEFAULT = "ldl-reuse"  # the lab's default, the column the others are compared with
 
 
 def symmetric(indptr, indices, data):
@@ -149,7 +153,7 @@ def superlu(indptr, indices, data, rhs):
 
 
 def candidates() -> dict:
-    found = {"ldl": lambda: ldl_solve, "ldl-pcg": LdlPcg, "superlu": lambda: superlu}
+    found = {DEFAULT: ReusedFactor, "ldl": lambda: ldl_solve, "ldl-pcg": LdlPcg, "superlu": lambda: superlu}
     try:
         import pypardiso  # noqa: F401
 
@@ -222,9 +226,9 @@ def main():
     parser.add_argument("-o", "--output", type=Path, default=Path("bench-step3"))
     args = parser.parse_args()
     args.output.mkdir(parents=True, exist_ok=True)
-    chosen = {k: v for k, v in candidates().items() if not args.only or k in args.only or k == "ldl"}
+    chosen = {k: v for k, v in candidates().items() if not args.only or k in args.only or k == DEFAULT}
     rows = []
-    print("h | t | cells | " + " | ".join(f"{name} ms (x ldl)" for name in chosen) + " | Newton its | max |dflux|")
+    print("h | t | cells | " + " | ".join(f"{name} ms (x {DEFAULT})" for name in chosen) + " | Newton its | max |dflux|")
     for h in args.h:
         grid, found = states(h, args.times, args.output)
         for t, density, pressure in found:
@@ -241,7 +245,7 @@ def main():
                 reference = result.fluxes if reference is None else reference
                 row["candidates"][name] = {"median_s": float(np.median(seconds[1:])), "iterations": result.iterations,
                                            "max_flux_diff": float(np.abs(result.fluxes - reference).max(initial=0.0))}
-            base = row["candidates"]["ldl"]["median_s"]
+            base = row["candidates"][DEFAULT]["median_s"]
             rows.append(row)
             (args.output / "step3_solvers.json").write_text(json.dumps(rows, indent=1))
             print(f"{h:g} | {t:g} | {row['cells']} | " + " | ".join(

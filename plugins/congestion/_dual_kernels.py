@@ -15,7 +15,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from ._ldl import _upper_pattern
+from ._ldl import _solve, _upper_pattern
 
 
 @numba.njit(cache=True)
@@ -133,3 +133,44 @@ def newton_values(indptr, indices, by_entry, sign, edge, weight, free, diagonal,
                 data[t] = 0.0
         rhs[j] = rhs_full[variables[j]] if free[j] else 0.0
     return data, rhs
+
+
+@numba.njit(cache=True)
+def _symmetric_product(indptr, indices, data, x):
+    """A x for the symmetric A given by its upper triangle in CSC form."""
+    y = np.zeros(x.size)
+    for j in range(indptr.size - 1):
+        for t in range(indptr[j], indptr[j + 1]):
+            i = indices[t]
+            y[i] += data[t] * x[j]
+            if i != j:
+                y[j] += data[t] * x[i]
+    return y
+
+
+@numba.njit(cache=True)
+def preconditioned_cg(indptr, indices, data, rhs, Lp, Li, Lx, D, tol, max_iterations):
+    """``(x, converged)``: conjugate gradients on A x = rhs (A by its upper triangle in CSC form),
+    preconditioned by the LDLᵀ factor (Lp, Li, Lx, D) of a nearby matrix, to ‖r‖∞ ≤ tol ‖rhs‖∞."""
+    target = tol * np.abs(rhs).max()
+    x = rhs.copy()
+    _solve(Lp, Li, Lx, D, x)
+    r = rhs - _symmetric_product(indptr, indices, data, x)
+    if np.abs(r).max() <= target:
+        return x, True
+    z = r.copy()
+    _solve(Lp, Li, Lx, D, z)
+    p = z.copy()
+    rz = r @ z
+    for _ in range(max_iterations):
+        q = _symmetric_product(indptr, indices, data, p)
+        alpha = rz / (p @ q)
+        x += alpha * p
+        r -= alpha * q
+        if np.abs(r).max() <= target:
+            return x, True
+        z[:] = r
+        _solve(Lp, Li, Lx, D, z)
+        previous, rz = rz, r @ z
+        p = z + (rz / previous) * p
+    return x, False

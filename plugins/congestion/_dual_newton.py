@@ -67,14 +67,53 @@ class DualNewtonResult:
 
 
 def ldl_solve(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """The default linear solver of the Newton systems: sparse LDLᵀ (:mod:`._ldl`) and its solve."""
+    """Sparse LDLᵀ (:mod:`._ldl`) of one Newton system and its solve."""
     from . import _ldl as ldl  # numba: imported by the runs that project, not by every plugin listing
 
     return ldl.Factor(indptr, indices, data).solve(rhs)
 
 
+class ReusedFactor:
+    """The default linear solver of one Newton solve: sparse LDLᵀ, its factor reused by the later systems.
+
+    The Newton systems of one solve share their pattern and differ in the edges that switched: on
+    Example 2's states at h = 0.3, 500–750 couplings of 19 000 between the first system and the
+    second, 8–56 between the second and the third. A system whose couplings differ from the
+    factorised one's in at most ``REUSE_SHARE`` of the entries is solved by conjugate gradients
+    preconditioned with that factor (1–5 iterations there, each one triangular solve); the others,
+    and any whose CG has not reached ‖r‖∞ ≤ ``REUSE_TOL`` ‖b‖∞ in ``REUSE_ITERATIONS``, are
+    factorised. The Newton method certifies its result by its own residual, whatever solved the steps.
+    """
+
+    REUSE_SHARE = 0.01
+    REUSE_ITERATIONS = 8
+    REUSE_TOL = 1e-13
+
+    def __init__(self):
+        self.factor, self.indptr, self.data = None, None, None
+        self.factorisations, self.cg_iterations = 0, 0
+
+    def __call__(self, indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        from . import _dual_kernels as kernels
+        from . import _ldl as ldl
+
+        if self.factor is not None and self.indptr is indptr:
+            couplings = np.ones(data.size, dtype=bool)
+            couplings[indptr[1:] - 1] = False  # the diagonals move with the regularisation, not with the edges
+            changed = np.count_nonzero((data != self.data) & couplings)
+            if changed <= self.REUSE_SHARE * np.count_nonzero(couplings):
+                x, converged = kernels.preconditioned_cg(indptr, indices, data, rhs, self.factor.Lp, self.factor.Li,
+                                                         self.factor.Lx, self.factor.D, self.REUSE_TOL,
+                                                         self.REUSE_ITERATIONS)
+                if converged:
+                    return x
+        self.factor, self.indptr, self.data = ldl.Factor(indptr, indices, data), indptr, data
+        self.factorisations += 1
+        return self.factor.solve(rhs)
+
+
 def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1e-12,
-                      max_iterations: int = 60, linear_solver=ldl_solve) -> DualNewtonResult:
+                      max_iterations: int = 60, linear_solver=None) -> DualNewtonResult:
     """Solve the restricted neighbour QP (13) of ``problem`` (a ``NeighbourProblem``) by its dual.
 
     Parameters
@@ -90,7 +129,8 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     linear_solver : callable
         ``(indptr, indices, data, rhs) -> x``: solves a Newton system given by its upper triangle in
         CSC form, in the order of elimination (nested dissection); its pattern (the same arrays) is
-        kept while the set of free stay multipliers is (``benchmarks/step3_solvers.py`` passes others).
+        kept while the set of free stay multipliers is. Default: a new :class:`ReusedFactor`
+        (``benchmarks/step3_solvers.py`` passes others).
 
     ``problem.edge_group`` (optional, -1 for none) puts edge e in the centre-of-mass constraint of
     its group.
@@ -109,6 +149,7 @@ def solve_dual_newton(problem, p_start: np.ndarray | None = None, tol: float = 1
     from . import _dual_kernels as kernels
 
     start = time.perf_counter()
+    linear_solver = ReusedFactor() if linear_solver is None else linear_solver
     density = problem.density
     cells, sources = problem.cells, problem.sources
     nc, ns = cells.size, sources.size
