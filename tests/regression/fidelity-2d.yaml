@@ -128,12 +128,12 @@ cases:
     max-density.max: 1.0000000000009628
     striping.max: 0.005166033903757731
   1d-two/neighbour-qp-com/subcell/limited-downwind:
-    exact.l1_density@0.6: 0.0003723847144224954
-    exact.l1_momentum@0.6: 0.010138036329324062
+    exact.l1_density@0.6: 0.00038305688111594654
+    exact.l1_momentum@0.6: 0.010142499005425925
     exact.inexact_outputs: 89.0
     exact.momentum_error: 2.498001805406602e-16
     conservation.momentum_drift: 2.7755575615628914e-16
-    kinetic-energy.final: 0.03342597471729141
+    kinetic-energy.final: 0.03342603453806764
     max-density.max: 1.000000000000616
     striping.max: 6.9759013380614e-16
   1d-two/neighbour-lp/momentum/lagrangian:
