@@ -70,7 +70,7 @@ cases:
   neighbour-qp/two:
     exact.l1_density@0.3: 0.11429762881061929
     exact.l1_momentum@0.3: 0.1161483531801317
-    exact.l1_density@0.6: 0.17306811445110398
+    exact.l1_density@0.6: 0.17306734858259565
     exact.l1_momentum@0.6: 0.1342759945046133
     exact.inexact_outputs: 12.0
     exact.first_inexact_t: 0.05

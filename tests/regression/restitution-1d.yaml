@@ -31,13 +31,13 @@ cases:
     law.e: 0.0
     law.kinetic_energy_0: 0.35000000000000003
     law.kinetic_energy@0.5: 0.0698288285762182
-    law.v1@0.5: 0.40435876415594296
-    law.error1@0.5: -0.024212664415485696
-    law.v2@0.5: 0.5078933973383524
-    law.error2@0.5: 0.07932196876692371
+    law.v1@0.5: 0.40436041740346257
+    law.error1@0.5: -0.02421101116796609
+    law.v2@0.5: 0.5078892638899936
+    law.error2@0.5: 0.0793178353185649
     law.exact1: 0.42857142857142866
     law.exact2: 0.42857142857142866
-    law.collision_steps: 138.0
+    law.collision_steps: 136.0
     conservation.mass_drift: 6.502734858518774e-15
     conservation.momentum_drift: 0.003758092042462302
   grid/unequal/0.25:
