@@ -91,7 +91,7 @@ class ReusedFactor:
 
     def __init__(self):
         self.factor, self.indptr, self.data = None, None, None
-        self.factorisations, self.cg_iterations = 0, 0
+        self.factorisations = 0  # of this solve, for benchmarks and tests
 
     def __call__(self, indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         from . import _dual_kernels as kernels
