@@ -1,4 +1,4 @@
-"""The plan of a restricted solution and its second marginal, compiled with numba.
+"""The plan of a restricted solution and the density it projects to, compiled with numba.
 
 Private module of :mod:`schemelab_plugins.congestion.neighbour_problem`: one pass over the edges
 or the grid each, in the order of the ``np.bincount`` and array expressions they replace (the same
@@ -24,8 +24,9 @@ def projected_density(density, out, edge_target, fluxes):
 
 @numba.njit(cache=True)
 def plan_arrays(edge_source, edge_target, edge_offset, fluxes, density, out, h):
-    """``(source, target, mass, displacement)``: the moving fluxes (edge order) with their offsets
-    times h, then the mass that stays in each occupied cell (ρ̃ - out > 0, cell order), in place."""
+    """``(source, target, mass, displacement)`` of the plan: the moving fluxes (edge order), displaced
+    by their offsets times h, then the mass that stays in each occupied cell (ρ̃ - out > 0, cell
+    order), displaced by 0."""
     moving = 0
     for e in range(fluxes.size):
         if fluxes[e] > 0:
