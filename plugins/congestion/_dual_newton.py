@@ -98,10 +98,9 @@ class ReusedFactor:
         from . import _ldl as ldl
 
         if self.factor is not None and self.indptr is indptr:
-            couplings = np.ones(data.size, dtype=bool)
-            couplings[indptr[1:] - 1] = False  # the diagonals move with the regularisation, not with the edges
-            changed = np.count_nonzero((data != self.data) & couplings)
-            if changed <= self.REUSE_SHARE * np.count_nonzero(couplings):
+            diagonal = indptr[1:] - 1  # the diagonals move with the regularisation, not with the edges
+            changed = np.count_nonzero(data != self.data) - np.count_nonzero(data[diagonal] != self.data[diagonal])
+            if changed <= self.REUSE_SHARE * (data.size - diagonal.size):
                 x, converged = kernels.preconditioned_cg(indptr, indices, data, rhs, self.factor.Lp, self.factor.Li,
                                                          self.factor.Lx, self.factor.D, self.REUSE_TOL,
                                                          self.REUSE_ITERATIONS)
@@ -267,9 +266,9 @@ class NewtonSystem:
         return np.array_equal(np.flatnonzero(~held[self.n_capacity:self.n_bounded]) + self.n_capacity, self.free_stay)
 
     def solve(self, weight: np.ndarray, curvature: np.ndarray, held: np.ndarray, regularisation: float,
-              gradient: np.ndarray, linear_solver=ldl_solve) -> np.ndarray:
+              gradient: np.ndarray, linear_solver) -> np.ndarray:
         """The Newton step's solution for the edge weights ``weight``, whose diagonal Σ_e weight_e a_e²
-        is ``curvature`` (both over every variable of x)."""
+        is ``curvature`` (both over every variable of x), by ``linear_solver`` (see :func:`solve_dual_newton`)."""
         from . import _dual_kernels as kernels
 
         free = ~held[self.variables]

@@ -57,9 +57,10 @@ def stencil_violation(grid, density: np.ndarray, velocity: np.ndarray, offsets: 
     """
     from ._stencil import stencil_violation as violation  # numba: imported by the runs that project
 
-    cells = np.flatnonzero(density > 0)
+    occupied = density > 0
+    cells = np.flatnonzero(occupied)
     return violation(cells, vectors.rows(grid.flat_index, cells), np.asarray(grid.shape, dtype=np.int64), grid.strides,
-                     density > 0, np.ascontiguousarray(velocity, dtype=float),
+                     occupied, np.ascontiguousarray(velocity, dtype=float),
                      np.ascontiguousarray(offsets, dtype=np.int64), slope, grid.h)
 
 
